@@ -1,0 +1,1 @@
+"""Planning: potential fields, sigmoid paths, the Planner protocol and the planners."""

@@ -1,0 +1,237 @@
+"""Definitions 1-5: hand-worked cases, one per branch.
+
+Unless stated, RSS params are rho = 1 s (no delay), a_acc = 2, b_min = 4,
+b_max = 8, and vehicles are 4 m long, so (l_r + l_f)/2 = 4 m and
+
+    D_long(v_r, v_f) = 4 + [v_r + 1 + (v_r + 2)^2 / 8 - v_f^2 / 16]_+ .
+"""
+
+import numpy as np
+import pytest
+
+from sumo_erss.safety import erss
+from sumo_erss.safety.erss import LongState, PlatoonSpacing
+from sumo_erss.safety.params import RssParams, VehicleSize
+from sumo_erss.safety.rss import safe_longitudinal_distance
+
+P = RssParams(
+    response_time_s=1.0,
+    comm_delay_s=0.0,
+    accel_max_mps2=2.0,
+    brake_min_mps2=4.0,
+    brake_max_mps2=8.0,
+)
+SIZE = VehicleSize(4.0, 1.8)
+
+
+def veh(x: float, v: float) -> LongState:
+    return LongState(x, v, P, SIZE)
+
+
+def d_long(v_r: float, v_f: float) -> float:
+    return 4.0 + max(v_r + 1.0 + (v_r + 2.0) ** 2 / 8.0 - v_f**2 / 16.0, 0.0)
+
+
+def test_hand_d_long_helper_agrees() -> None:
+    assert float(safe_longitudinal_distance(10, 12, P, P, 4, 4)) == pytest.approx(d_long(10, 12))
+
+
+# --- Definition 1.1 (ineq_1), merge ahead: threshold is a minimum speed ----------------
+def test_merge_ahead_noncoop_threshold() -> None:
+    # rho_lc = 2: rear at 10 m/s, 2 m/s^2 -> worst-case position 0 + 10 + 1 = 11, speed 12.
+    # need 11 <= 40 + v - D(12, v); D(12, v) = 4 + [13 + 24.5 - v^2/16]_+ .
+    # clamp active: 11 <= 40 + v - 41.5 + v^2/16 -> v^2/16 + v - 12.5 >= 0
+    # -> v = 8 (-1 + sqrt(1 + 3.125))
+    v_expected = 8.0 * (-1.0 + np.sqrt(1.0 + 12.5 / 4.0))
+    r = erss.merge_ahead_noncoop(veh(40.0, 5.0), veh(0.0, 10.0), rho_lc_s=2.0, v_max_mps=40.0)
+    assert bool(r.feasible)
+    assert float(r.speed_mps) == pytest.approx(v_expected, abs=1e-9)
+    assert not bool(r.holds)  # 5 m/s is below the threshold
+    assert bool(erss.merge_ahead_noncoop(veh(40.0, 10.0), veh(0.0, 10.0), 2.0, 40.0).holds)
+
+
+def test_merge_ahead_noncoop_infeasible_when_too_close() -> None:
+    r = erss.merge_ahead_noncoop(veh(2.0, 10.0), veh(0.0, 20.0), rho_lc_s=2.0, v_max_mps=25.0)
+    assert not bool(r.feasible)
+    assert not bool(r.holds)
+
+
+def test_merge_ahead_noncoop_far_ahead_needs_no_speed() -> None:
+    r = erss.merge_ahead_noncoop(veh(300.0, 0.0), veh(0.0, 10.0), 2.0, 40.0)
+    assert float(r.speed_mps) == 0.0 and bool(r.holds) and bool(r.feasible)
+
+
+# --- Definition 1.2 (ineq_2), merge behind: threshold is a maximum speed ---------------
+def test_merge_behind_noncoop_threshold() -> None:
+    # front at 100 m, 20 m/s, rho_lc = 2: need v*2 + D(v, 20) <= 140.
+    # D(v,20) = 4 + v + 1 + (v+2)^2/8 - 25 -> 3v + (v+2)^2/8 - 20 <= 140 -> v^2 + 28 v - 1276 <= 0
+    v_expected = -14.0 + np.sqrt(196.0 + 1276.0)
+    r = erss.merge_behind_noncoop(veh(0.0, 30.0), veh(100.0, 20.0), rho_lc_s=2.0, v_max_mps=40.0)
+    assert float(r.speed_mps) == pytest.approx(v_expected, abs=1e-9)
+    assert bool(r.feasible) and not bool(r.holds)  # 30 m/s is above the threshold
+    assert bool(erss.merge_behind_noncoop(veh(0.0, 20.0), veh(100.0, 20.0), 2.0, 40.0).holds)
+
+
+def test_merge_behind_noncoop_infeasible_when_front_is_alongside() -> None:
+    r = erss.merge_behind_noncoop(veh(0.0, 20.0), veh(1.0, 0.0), rho_lc_s=2.0)
+    assert not bool(r.feasible)
+
+
+# --- Definition 2.1 (ineq_3), cooperative ahead: rear vehicle brakes -----------------
+def test_merge_ahead_coop_target_speed() -> None:
+    # ego at 30 m, 20 m/s, P_c = 70; rear at 0, 20 m/s; rho_ct = 1, rho_lc = 2.
+    # need (20 + v)/2 + v <= 70 - D(v, 20) with D(v,20)= 4 + [v+1+(v+2)^2/8 - 25]_+.
+    # with clamp active: 1.5 v + 10 <= 70 - (v - 20 + (v+2)^2/8) -> (v+2)^2/8 + 2.5v - 80 <= 0
+    # -> v^2 + 24 v - 636 <= 0 -> v = -12 + sqrt(144 + 636)
+    v_expected = -12.0 + np.sqrt(780.0)
+    assert v_expected < 20.0
+    r = erss.merge_ahead_coop(
+        veh(30.0, 20.0), veh(0.0, 20.0), p_c_m=70.0, rho_ct_s=1.0, rho_lc_s=2.0
+    )
+    assert float(r.speed_mps) == pytest.approx(v_expected, abs=1e-9)
+    assert not bool(r.holds)  # it must brake
+    # reachable within rho_ct: 20 - b_min * rho_ct = 16 > 15.93 -> not feasible
+    assert not bool(r.feasible)
+
+
+def test_merge_ahead_coop_reachability() -> None:
+    r = erss.merge_ahead_coop(veh(30.0, 20.0), veh(0.0, 20.0), 70.0, rho_ct_s=1.0, rho_lc_s=2.0)
+    assert float(r.speed_mps) < 16.0
+    assert not bool(r.feasible)
+    r2 = erss.merge_ahead_coop(veh(30.0, 20.0), veh(0.0, 20.0), 72.0, rho_ct_s=1.0, rho_lc_s=2.0)
+    assert 16.0 <= float(r2.speed_mps) < 20.0
+    assert bool(r2.feasible) and not bool(r2.holds)
+
+
+def test_merge_ahead_coop_no_braking_needed() -> None:
+    r = erss.merge_ahead_coop(veh(80.0, 20.0), veh(0.0, 20.0), 150.0, 1.0, 2.0)
+    assert float(r.speed_mps) == 20.0 and bool(r.holds) and bool(r.feasible)
+
+
+# --- Definition 2.2 (ineq_4), cooperative behind: front vehicle accelerates ----------
+def test_merge_behind_coop_target_speed() -> None:
+    # ego at 0, 20 m/s, rho_ct = 1 -> travels 20 - 2 = 18, speed 16.
+    # front at 40, 16 m/s: need 18 <= 40 + (16 + v)/2 - D(16, v), D = 4 + 17 + 18^2/8 - v^2/16
+    # D(16, v) = 4 + 16 + 1 + 18^2/8 - v^2/16 = 61.5 - v^2/16
+    # -> 18 <= 48 + v/2 - 61.5 + v^2/16 -> v^2 + 8 v - 504 >= 0 -> v = -4 + sqrt(520)
+    v_expected = -4.0 + np.sqrt(520.0)
+    r = erss.merge_behind_coop(veh(0.0, 20.0), veh(40.0, 16.0), rho_ct_s=1.0, v_limit_mps=40.0)
+    assert float(r.speed_mps) == pytest.approx(v_expected, abs=1e-9)
+    assert not bool(r.holds)
+    assert not bool(r.feasible)  # needs +2.8 m/s in 1 s > a_max * rho_ct = 2
+    far = erss.merge_behind_coop(veh(0.0, 20.0), veh(60.0, 16.0), rho_ct_s=5.0, v_limit_mps=40.0)
+    assert bool(far.feasible)
+
+
+def test_merge_behind_coop_speed_limit_caps() -> None:
+    r = erss.merge_behind_coop(veh(0.0, 20.0), veh(40.0, 16.0), rho_ct_s=1.0, v_limit_mps=25.0)
+    assert not bool(r.feasible)
+    assert float(r.speed_mps) <= 25.0
+
+
+# --- Definition 3 (ineq_5) --------------------------------------------------------------
+def test_static_obstacles_max_speed_closed_form() -> None:
+    # gap 60 -> D <= 30: 4 + v + 1 + (v+2)^2/8 <= 30 -> v^2 + 12 v - 196 <= 0
+    v_expected = -6.0 + np.sqrt(36.0 + 196.0)
+    r = erss.static_obstacles_max_speed(veh(0.0, 20.0), veh(100.0, 0.0), veh(160.0, 0.0))
+    assert float(r.speed_mps) == pytest.approx(v_expected, abs=1e-9)
+    assert not bool(r.holds) and bool(r.feasible)
+    slow = erss.static_obstacles_max_speed(veh(0.0, 5.0), veh(100.0, 0.0), veh(160.0, 0.0))
+    assert bool(slow.holds)
+
+
+def test_static_obstacles_too_close_infeasible() -> None:
+    r = erss.static_obstacles_max_speed(veh(0.0, 20.0), veh(100.0, 0.0), veh(110.0, 0.0))
+    assert not bool(r.feasible)
+
+
+# --- Definition 4 ------------------------------------------------------------------------
+def test_emergency_noncoop_ahead_and_behind_reuse_def1() -> None:
+    a = erss.emergency_ahead_noncoop(veh(40.0, 5.0), veh(0.0, 10.0), 2.0, 40.0)
+    b = erss.merge_ahead_noncoop(veh(40.0, 5.0), veh(0.0, 10.0), 2.0, 40.0)
+    assert float(a.speed_mps) == float(b.speed_mps)
+    c = erss.emergency_behind_noncoop(veh(0.0, 30.0), veh(100.0, 20.0), 2.0, 40.0)
+    assert float(c.speed_mps) == pytest.approx(-14.0 + np.sqrt(1472.0), abs=1e-9)
+
+
+def test_emergency_swerve_ahead_window() -> None:
+    # platoon head far behind (threshold 0), fv ahead: window [0, ineq_8 max]
+    ok = erss.emergency_swerve_ahead_noncoop(
+        veh(100.0, 20.0), veh(0.0, 20.0), veh(200.0, 20.0), 2.0, 40.0
+    )
+    assert bool(ok.feasible)
+    # fv right alongside: no speed keeps D_long^fv -> infeasible
+    bad = erss.emergency_swerve_ahead_noncoop(
+        veh(100.0, 20.0), veh(0.0, 20.0), veh(101.0, 0.0), 2.0, 40.0
+    )
+    assert not bool(bad.feasible)
+
+
+# --- Definition 5 ------------------------------------------------------------------------
+SPACING = PlatoonSpacing(time_gap_s=0.5, d_min_m=2.0)
+
+
+def test_emergency_coop_ahead_ineq9() -> None:
+    # ego at 40 with 20 m/s, P_c = 80; c_p^1 at 0 with 20 m/s; rho_ct = 2.
+    # CTG = 20*0.5 + 2 + 4 = 16. need 80 - D(v, 20) - (20 + v) >= 16
+    # clamp active: 80 - 4 - (v + 1 + (v+2)^2/8 - 25) - 20 - v - 16 >= 0 -> (v+2)^2/8 + 2v - 64 <= 0
+    # -> v^2 + 20 v - 508 <= 0 -> v = -10 + sqrt(608)
+    v_expected = -10.0 + np.sqrt(608.0)
+    r = erss.emergency_ahead_coop(veh(40.0, 20.0), veh(0.0, 20.0), 80.0, 2.0, SPACING)
+    assert float(r.speed_mps) == pytest.approx(v_expected, abs=1e-9)
+    assert bool(r.feasible) and not bool(r.holds)
+
+
+def test_emergency_coop_behind_ineq12() -> None:
+    # ego at 0, 20 m/s, P_c = 30; tail c_p^n at 50, 20 m/s; rho_ct = 2.
+    # CTG(v_e) = 16. need 50 + (20 + v) - 30 - D(20, v) >= 16,
+    # D(20, v) = 4 + 21 + 60.5 - v^2/16 -> v^2/16 + v - 61.5 >= 0 -> v = 8(-1 + sqrt(1 + 61.5/4))
+    v_expected = 8.0 * (-1.0 + np.sqrt(1.0 + 61.5 / 4.0))
+    r = erss.emergency_front_member_coop(veh(0.0, 20.0), veh(50.0, 20.0), 30.0, 2.0, SPACING)
+    assert float(r.speed_mps) == pytest.approx(v_expected, abs=1e-9)
+    assert bool(r.feasible) == (v_expected <= 20.0 + 2.0 * 2.0)
+
+
+def test_emergency_coop_middle_returns_both_members() -> None:
+    ahead, behind = erss.emergency_middle_coop(
+        veh(0.0, 20.0), veh(50.0, 20.0), veh(-60.0, 20.0), 30.0, 2.0, SPACING
+    )
+    assert float(ahead.speed_mps) >= 20.0
+    assert float(behind.speed_mps) <= 20.0
+
+
+def test_emergency_swerve_ahead_coop_ineq13() -> None:
+    # horizon = rho_ct + rho_lc/2 = 1 + 1 = 2 -> identical to ineq_2 with rho_lc = 2
+    r = erss.emergency_swerve_ahead_coop(veh(0.0, 30.0), veh(100.0, 20.0), 1.0, 2.0, 40.0)
+    assert float(r.speed_mps) == pytest.approx(-14.0 + np.sqrt(1472.0), abs=1e-9)
+
+
+def test_rules_are_vectorised() -> None:
+    ego = LongState(np.array([40.0, 40.0, 300.0]), np.array([5.0, 12.0, 0.0]), P, SIZE)
+    rear = LongState(np.zeros(3), np.full(3, 10.0), P, SIZE)
+    r = erss.merge_ahead_noncoop(ego, rear, 2.0, 40.0)
+    assert r.speed_mps.shape == (3,)
+    assert list(r.holds) == [False, True, True]
+
+
+def test_ctg_spacing() -> None:
+    assert float(erss.ctg_spacing_m(20.0, 0.6, 2.0, 4.0, 5.0)) == pytest.approx(18.5)
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"time_gap_s": -1.0}, "PlatoonSpacing.time_gap_s"),
+        ({"d_min_m": float("nan")}, "PlatoonSpacing.d_min_m"),
+    ],
+)
+def test_spacing_validation(kwargs: dict[str, float], message: str) -> None:
+    with pytest.raises(ValueError, match=message):
+        PlatoonSpacing(**kwargs)
+
+
+def test_state_and_time_validation() -> None:
+    with pytest.raises(ValueError, match=r"LongState\.v_mps"):
+        LongState(0.0, -1.0)
+    with pytest.raises(ValueError, match="rho_lc_s"):
+        erss.merge_ahead_noncoop(veh(0, 1), veh(0, 1), rho_lc_s=-1.0)
