@@ -1,1 +1,1 @@
-"""sumo_erss.road"""
+"""Road geometry: Frenet reference lines and merge-zone discovery in SUMO networks."""

@@ -1,1 +1,1 @@
-"""sumo_erss.vehicle"""
+"""Vehicle models and controllers: the ego's bicycle model, path/speed tracking, platoons."""

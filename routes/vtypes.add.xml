@@ -1,0 +1,28 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Vehicle types. Background traffic: a car/truck mix driven by SUMO's
+     Krauss car-following and LC2013 lane-change models. "ego_car" and
+     "connected_car" are the types of the vehicles sumo_erss controls. -->
+<additional xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/additional_file.xsd">
+    <vType id="bg_car" vClass="passenger" length="4.6" width="1.8" minGap="2.5" accel="2.6"
+           decel="4.5" emergencyDecel="9.0" sigma="0.5" tau="1.2" maxSpeed="38.0"
+           speedFactor="normc(1.0,0.1,0.8,1.2)" lcStrategic="1.0" lcCooperative="1.0"
+           lcSpeedGain="1.0" color="0.7,0.7,0.7"/>
+    <vType id="bg_truck" vClass="truck" length="16.5" width="2.55" minGap="3.0" accel="1.1"
+           decel="4.0" emergencyDecel="7.0" sigma="0.5" tau="1.5" maxSpeed="25.0"
+           speedFactor="normc(1.0,0.05,0.9,1.1)" color="0.45,0.45,0.55"/>
+    <vTypeDistribution id="bg_mix">
+        <vType id="bg_mix_car" vClass="passenger" length="4.6" width="1.8" minGap="2.5"
+               accel="2.6" decel="4.5" emergencyDecel="9.0" sigma="0.5" tau="1.2"
+               maxSpeed="38.0" speedFactor="normc(1.0,0.1,0.8,1.2)" probability="0.9"
+               color="0.7,0.7,0.7"/>
+        <vType id="bg_mix_truck" vClass="truck" length="16.5" width="2.55" minGap="3.0"
+               accel="1.1" decel="4.0" emergencyDecel="7.0" sigma="0.5" tau="1.5"
+               maxSpeed="25.0" speedFactor="normc(1.0,0.05,0.9,1.1)" probability="0.1"
+               color="0.45,0.45,0.55"/>
+    </vTypeDistribution>
+    <vType id="ego_car" vClass="passenger" length="4.8" width="1.8" minGap="2.0" accel="3.5"
+           decel="8.0" emergencyDecel="9.0" sigma="0.0" maxSpeed="40.0" color="1,0,0"/>
+    <vType id="connected_car" vClass="passenger" length="4.8" width="1.8" minGap="2.0"
+           accel="3.5" decel="8.0" emergencyDecel="9.0" sigma="0.0" tau="1.0" maxSpeed="40.0"
+           color="0,0.4,1"/>
+</additional>

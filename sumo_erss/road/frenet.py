@@ -1,0 +1,122 @@
+"""A polyline reference line with (s, d) lane coordinates (HighwayEnv style).
+
+``s`` is the arc length along the line (m), ``d`` the signed lateral offset
+(m, positive to the left of the driving direction). The input polyline is
+resampled at a uniform spacing; heading (rad, mathematical: 0 = +x, counter
+clockwise) and curvature (1/m) come from the resampled points, so curved
+SUMO lane shapes give smooth values.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True, eq=False)
+class ReferenceLine:
+    """Frenet frame along a polyline. Build with :meth:`from_points`."""
+
+    xy: FloatArray  # (N, 2) resampled points, m
+    s: FloatArray  # (N,) arc length at the points, m
+    heading: FloatArray  # (N,) unwrapped heading, rad
+    curvature: FloatArray  # (N,) 1/m
+    _seg_dir: FloatArray = field(repr=False)  # (N-1, 2) unit segment directions
+    _seg_len: FloatArray = field(repr=False)  # (N-1,)
+
+    @classmethod
+    def from_points(cls, points: ArrayLike, spacing_m: float = 1.0) -> ReferenceLine:
+        """Resample ``points`` ((N, 2), m) every ``spacing_m`` and build the frame."""
+        pts = np.asarray(points, dtype=np.float64)
+        if pts.ndim != 2 or pts.shape[1] != 2 or pts.shape[0] < 2:
+            raise ValueError("ReferenceLine.points: need an (N >= 2, 2) array of x, y in m")
+        if not np.all(np.isfinite(pts)):
+            raise ValueError("ReferenceLine.points: must be finite")
+        if spacing_m <= 0.0:
+            raise ValueError(f"ReferenceLine.spacing_m: must be > 0, got {spacing_m}")
+        seg = np.diff(pts, axis=0)
+        keep = np.concatenate([[True], np.hypot(seg[:, 0], seg[:, 1]) > 1e-9])
+        pts = pts[keep]
+        if pts.shape[0] < 2:
+            raise ValueError("ReferenceLine.points: all points coincide")
+        cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
+        seg = np.diff(pts, axis=0)
+        seg_heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
+        # vertex headings: mean of the adjacent segments; between vertices the
+        # heading varies linearly in s (exact curvature on sampled arcs)
+        vertex_heading = np.empty(pts.shape[0])
+        vertex_heading[0], vertex_heading[-1] = seg_heading[0], seg_heading[-1]
+        vertex_heading[1:-1] = 0.5 * (seg_heading[:-1] + seg_heading[1:])
+        n = max(int(np.ceil(cum[-1] / spacing_m)), 1) + 1
+        s = np.linspace(0.0, cum[-1], n)
+        xy = np.column_stack([np.interp(s, cum, pts[:, 0]), np.interp(s, cum, pts[:, 1])])
+        heading = np.interp(s, cum, vertex_heading)
+        curvature = np.gradient(heading, s) if s.size > 2 else np.zeros_like(s)
+        seg_r = np.diff(xy, axis=0)
+        seg_len = np.hypot(seg_r[:, 0], seg_r[:, 1])
+        seg_dir = seg_r / seg_len[:, None]
+        return cls(xy, s, heading, curvature, seg_dir, seg_len)
+
+    @property
+    def length_m(self) -> float:
+        return float(self.s[-1])
+
+    def to_frenet(self, x: ArrayLike, y: ArrayLike) -> tuple[FloatArray, FloatArray]:
+        """Project points onto the line: ``(s, d)`` in m (vectorised).
+
+        Points beyond the ends are extrapolated along the end segments.
+        """
+        px = np.asarray(x, dtype=np.float64)
+        py = np.asarray(y, dtype=np.float64)
+        shape = np.broadcast(px, py).shape
+        px, py = np.broadcast_to(px, shape).ravel(), np.broadcast_to(py, shape).ravel()
+        a = self.xy[:-1]
+        rel_x = px[:, None] - a[None, :, 0]
+        rel_y = py[:, None] - a[None, :, 1]
+        t = rel_x * self._seg_dir[None, :, 0] + rel_y * self._seg_dir[None, :, 1]
+        tc = np.clip(t, 0.0, self._seg_len[None, :])
+        cx = rel_x - tc * self._seg_dir[None, :, 0]
+        cy = rel_y - tc * self._seg_dir[None, :, 1]
+        dist2 = cx**2 + cy**2
+        k = np.argmin(dist2, axis=1)
+        rows = np.arange(px.size)
+        tk = t[rows, k]
+        # extrapolate beyond the ends along the end segments
+        last = self._seg_len.size - 1
+        tk = np.where(
+            (k == 0) & (tk < 0.0),
+            tk,
+            np.where(
+                (k == last) & (tk > self._seg_len[last]), tk, np.clip(tk, 0.0, self._seg_len[k])
+            ),
+        )
+        s = self.s[k] + tk
+        d = rel_x[rows, k] * -self._seg_dir[k, 1] + rel_y[rows, k] * self._seg_dir[k, 0]
+        return s.reshape(shape), d.reshape(shape)
+
+    def heading_at(self, s: ArrayLike) -> FloatArray:
+        """Heading of the line at arc length s, rad."""
+        out: FloatArray = np.interp(np.asarray(s, dtype=np.float64), self.s, self.heading)
+        return out
+
+    def curvature_at(self, s: ArrayLike) -> FloatArray:
+        """Curvature of the line at arc length s, 1/m."""
+        out: FloatArray = np.interp(np.asarray(s, dtype=np.float64), self.s, self.curvature)
+        return out
+
+    def to_xy(self, s: ArrayLike, d: ArrayLike) -> tuple[FloatArray, FloatArray]:
+        """Point at (s, d): ``(x, y)`` in m (vectorised; extrapolates past the ends)."""
+        sa = np.asarray(s, dtype=np.float64)
+        da = np.asarray(d, dtype=np.float64)
+        k = np.clip(np.searchsorted(self.s, sa, side="right") - 1, 0, self._seg_len.size - 1)
+        t = sa - self.s[k]
+        ux, uy = self._seg_dir[k, 0], self._seg_dir[k, 1]
+        # the normal uses the smoothed heading, so offsets turn smoothly around bends
+        h = self.heading_at(sa)
+        x = self.xy[k, 0] + t * ux - da * np.sin(h)
+        y = self.xy[k, 1] + t * uy + da * np.cos(h)
+        return x, y
