@@ -96,7 +96,7 @@ class PathTracker:
         ff = math.atan(p.wheelbase_m * k_path) + self.understeer * v * v * k_path
         fb = psi_e + math.atan2(-g.stanley_gain * e, v + g.softening_mps)
         damp = -g.yaw_damping_s * (state.yaw_rate_radps - v * k_path)
-        return ff + fb + damp
+        return float(ff + fb + damp)
 
 
 class SpeedTracker:
