@@ -502,3 +502,15 @@ def emergency_swerve_ahead_coop(
     _check_time("rho_ct_s", rho_ct_s)
     _check_time("rho_lc_s", rho_lc_s)
     return _max_speed_behind(ego, front_vehicle, rho_ct_s + 0.5 * rho_lc_s, v_max_mps)
+
+
+def max_following_speed(
+    ego: LongState, front: LongState, v_max_mps: float = _SPEED_CAP_MPS
+) -> RuleResult:
+    """RSS rule 1 (Lemma 1) now: the largest ego speed with ``X_f - X >= D_long(v, v_f)``.
+
+    The proper response of a rear vehicle: above this speed it must brake
+    (at least a_brake^min). Infeasible when the gap is unsafe even at
+    standstill.
+    """
+    return _max_speed_behind(ego, front, 0.0, v_max_mps)

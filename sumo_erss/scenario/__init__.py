@@ -1,1 +1,1 @@
-"""sumo_erss.scenario"""
+"""Scenarios: frozen configs, the TOML loader with ``--set`` overrides, the bundled catalogue."""

@@ -1,1 +1,1 @@
-"""sumo_erss.sim"""
+"""Co-simulation with SUMO: the backend (the only libsumo/traci importer), the loop, monitors."""

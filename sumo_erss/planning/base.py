@@ -1,0 +1,108 @@
+"""The planner interface: one ``plan`` method taking a frozen :class:`Observation`.
+
+All positions are lane coordinates of the merge geometry's reference line
+(s along the target lane, d to the left, m); speeds m/s; times s.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+from sumo_erss.planning.paths import LateralPath
+from sumo_erss.road.merge import MergeGeometry
+from sumo_erss.safety.params import RssParams, VehicleSize
+from sumo_erss.scenario.config import PlannerConfig
+
+
+@dataclass(frozen=True, slots=True)
+class ObjectObs:
+    """A perceived vehicle: centre (s, d), speed, acceleration, size, lane index."""
+
+    id: str
+    s_m: float
+    d_m: float
+    speed_mps: float
+    accel_mps2: float
+    length_m: float
+    width_m: float
+    lane: int
+    connected: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class EgoObs:
+    """The ego's centre (s, d), speed along the road, acceleration, heading error, lane."""
+
+    s_m: float
+    d_m: float
+    speed_mps: float
+    accel_mps2: float
+    heading_error_rad: float
+    lane: int
+    length_m: float
+    width_m: float
+
+
+@dataclass(frozen=True)
+class Observation:
+    """What the planner may know at one control period."""
+
+    time_s: float
+    ego: EgoObs
+    objects: tuple[ObjectObs, ...]
+    messages: tuple[Any, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class PlanEvent:
+    """A decision worth recording in run.json (T_LC^dec, revoke, wait, ...)."""
+
+    time_s: float
+    kind: str
+    details: tuple[tuple[str, Any], ...] = ()
+
+    def as_dict(self) -> dict[str, Any]:
+        return {"t": round(self.time_s, 6), "kind": self.kind, **dict(self.details)}
+
+
+@dataclass(frozen=True)
+class Plan:
+    """The planner's output for one control period.
+
+    Attributes:
+        path: the lateral path d(s) to track.
+        target_speed_mps: the speed to track now.
+        phase: a short label of the planner's state (recorded every step).
+        events: decisions made in this period.
+        risk: max potential-field value along the planned path (dimensionless).
+        outbox: V2V messages to send (cooperative planners).
+    """
+
+    path: LateralPath
+    target_speed_mps: float
+    phase: str
+    events: tuple[PlanEvent, ...] = ()
+    risk: float = 0.0
+    outbox: tuple[Any, ...] = field(default_factory=tuple)
+
+
+@dataclass(frozen=True)
+class PlannerContext:
+    """Static things a planner is built with (road, parameters, the ego's size)."""
+
+    geometry: MergeGeometry
+    config: PlannerConfig
+    rss: RssParams
+    ego_size: VehicleSize
+    step_length_s: float
+
+
+class Planner(Protocol):
+    """A motion planner for the ego."""
+
+    name: str
+
+    def plan(self, obs: Observation) -> Plan:
+        """Decide the path and speed for the next control period."""
+        ...

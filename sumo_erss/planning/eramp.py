@@ -1,0 +1,456 @@
+"""eRSS-RAMP (eRAMP): the rule-adherence motion planner of the paper.
+
+Non-cooperative mode (``eramp-nc``, Definition 1) for the lane merge:
+
+1. **Approach.** For every gap of the target lane within the sensor range
+   (rear vehicle c_o^j, front vehicle c_o^{j-1}, either may be missing) the
+   ego's admissible speeds are ``[v_min, v_max]`` with v_min from ``ineq_1``
+   (merge ahead of c_o^j) and v_max from ``ineq_2`` (merge behind c_o^{j-1}).
+   The gap whose admissible speed is closest to the current speed (and can be
+   reached before the lane end) is chosen and its v_e* becomes the speed
+   target. Other vehicles are assumed to have the ego's RSS parameters.
+2. **Decision T_LC^dec.** When the current speed satisfies the chosen gap's
+   rules, a sigmoid is selected under (10a)-(10c) (``planning/sigmoid.py``):
+   kappa by erratum 4 with bounds that make the change last at most rho_lc
+   and keep the lateral acceleration comfortable; P_c is the earliest point
+   at which the gap is RSS-safe at the predicted positions and from which the
+   change ends before the lane drop. The potential field (erratum 3) along
+   the planned path is the running risk check: the change is not started,
+   and is revoked before the ego crosses the marking, while the path enters
+   any vehicle's RSS ellipse (field > risk_factor * eps).
+3. **Lane change.** The ego holds v_e* (the paper: keep the speed while
+   changing lanes) unless RSS rule 1 to a vehicle ahead demands less. The
+   rules are re-checked every period against the current neighbours; if
+   (10c) or the rules become untenable before the ego crosses the marking,
+   the change is revoked and the ego returns to the acceleration lane.
+4. **No gap (Definition 1.3).** The speed target never exceeds the speed from
+   which the ego can stop, braking comfortably, before the lane end; there
+   it waits and re-merges when a gap opens.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from sumo_erss.planning.base import (
+    EgoObs,
+    ObjectObs,
+    Observation,
+    Plan,
+    PlanEvent,
+    PlannerContext,
+)
+from sumo_erss.planning.fields import FieldParams, Obstacles, obstacle_field
+from sumo_erss.planning.paths import LaneKeepPath, LateralPath, SigmoidPath
+from sumo_erss.planning.sigmoid import (
+    SETTLE_LOGIT,
+    Sigmoid,
+    SigmoidConstraints,
+    kappa_for_lateral_accel,
+    select_sigmoid,
+)
+from sumo_erss.safety import erss
+from sumo_erss.safety.erss import LongState
+from sumo_erss.safety.params import VehicleSize
+from sumo_erss.safety.rss import safe_lateral_distance, safe_longitudinal_distance
+
+_INFEASIBLE_COST = 1000.0
+_DONE_D_M = 0.2
+_DONE_HEADING_RAD = math.radians(1.0)
+
+
+@dataclass(frozen=True, slots=True)
+class GapChoice:
+    """The gap the ego aims at: rear/front ids (None = open), v_e* window and target."""
+
+    rear: str | None
+    front: str | None
+    v_min_mps: float
+    v_max_mps: float
+    v_star_mps: float
+    feasible: bool
+    cost: float
+
+    @property
+    def branch(self) -> str:
+        if self.rear is None and self.front is None:
+            return "free"
+        return "ahead" if self.rear is not None else "behind"
+
+
+class ERampPlanner:
+    """eRAMP in non-cooperative mode (Definition 1); see the module docstring."""
+
+    name = "eramp-nc"
+
+    def __init__(self, ctx: PlannerContext) -> None:
+        self.ctx = ctx
+        self.fields = FieldParams()
+        self.phase = "approach"
+        self.sigmoid: Sigmoid | None = None
+        self.v_star_mps = 0.0
+        self.gap: GapChoice | None = None
+        self._waiting = False
+        self._ego_size = ctx.ego_size
+
+    # ----------------------------------------------------------------- helpers
+    def _state(self, o: ObjectObs) -> LongState:
+        return LongState(
+            o.s_m, max(o.speed_mps, 0.0), self.ctx.rss, VehicleSize(o.length_m, o.width_m)
+        )
+
+    def _ego_state(self, ego: EgoObs, speed: float | None = None) -> LongState:
+        v = ego.speed_mps if speed is None else speed
+        return LongState(ego.s_m, max(v, 0.0), self.ctx.rss, self._ego_size)
+
+    def _v_limit(self) -> float:
+        return min(self.ctx.geometry.speed_limit_mps, self.ctx.config.desired_speed_mps)
+
+    def _s_stop(self) -> float:
+        g, c = self.ctx.geometry, self.ctx.config
+        return g.merge_end_s_m - c.lane_end_margin_m - 0.5 * self._ego_size.length_m
+
+    def _stop_speed(self, s: float) -> float:
+        room = max(self._s_stop() - s, 0.0)
+        return math.sqrt(2.0 * self.ctx.config.brake_comfort_mps2 * room)
+
+    def _follow_speed(self, ego: EgoObs, lane: int, objects: tuple[ObjectObs, ...]) -> float:
+        ahead = [o for o in objects if o.lane == lane and o.s_m > ego.s_m]
+        if not ahead:
+            return math.inf
+        front = min(ahead, key=lambda o: o.s_m)
+        r = erss.max_following_speed(self._ego_state(ego), self._state(front), self._v_limit())
+        return float(r.speed_mps)
+
+    # ----------------------------------------------------------------- gaps
+    def _gaps(self, ego: EgoObs, target: list[ObjectObs]) -> list[GapChoice]:
+        c = self.ctx.config
+        v = ego.speed_mps
+        v_lim = self._v_limit()
+        ego_st = self._ego_state(ego)
+        room = self._s_stop() - ego.s_m
+        out = []
+        for i in range(len(target) + 1):
+            rear = target[i - 1] if i > 0 else None
+            front = target[i] if i < len(target) else None
+            lo, hi, ok = 0.0, v_lim, True
+            if rear is not None:
+                r = erss.merge_ahead_noncoop(ego_st, self._state(rear), c.rho_lc_s, v_lim)
+                lo, ok = float(r.speed_mps), ok and bool(r.feasible)
+            if front is not None:
+                f = erss.merge_behind_noncoop(ego_st, self._state(front), c.rho_lc_s, v_lim)
+                hi, ok = float(f.speed_mps), ok and bool(f.feasible)
+            ok = ok and lo <= hi
+            v_star = min(max(v, lo), hi) if ok else (lo if rear is not None else hi)
+            cost = abs(v_star - v)
+            need = abs(v_star**2 - v**2) / (2.0 * c.accel_mps2) + v_star * c.rho_lc_s * 0.5
+            if not ok or need > room:
+                cost += _INFEASIBLE_COST
+            out.append(
+                GapChoice(
+                    rear.id if rear else None,
+                    front.id if front else None,
+                    lo,
+                    hi,
+                    v_star,
+                    ok and need <= room,
+                    cost,
+                )
+            )
+        return out
+
+    def _risk(
+        self,
+        path: LateralPath,
+        ego: EgoObs,
+        speed: float,
+        objects: tuple[ObjectObs, ...],
+        horizon_s: float,
+    ) -> float:
+        """Max obstacle potential along the path over the horizon (constant speeds)."""
+        if not objects or horizon_s <= 0.0:
+            return 0.0
+        tau = np.linspace(0.0, horizon_s, 16)
+        s_e = ego.s_m + speed * tau
+        d_e = np.array([path.d(float(s)) for s in s_e])
+        obs = [o for o in objects if abs(o.s_m - ego.s_m) < self.ctx.config.sensor_range_m]
+        if not obs:
+            return 0.0
+        rss_p = self.ctx.rss
+        v_o = np.array([max(o.speed_mps, 0.0) for o in obs])
+        lengths = np.array([o.length_m for o in obs])
+        widths = np.array([o.width_m for o in obs])
+        d_behind = safe_longitudinal_distance(
+            speed, v_o, rss_p, rss_p, self._ego_size.length_m, lengths
+        )
+        d_ahead = safe_longitudinal_distance(
+            v_o, speed, rss_p, rss_p, lengths, self._ego_size.length_m
+        )
+        d_lat = safe_lateral_distance(0.0, 0.0, rss_p, rss_p, self._ego_size.width_m, widths)
+        risk = 0.0
+        for k, t in enumerate(tau):
+            field = Obstacles(
+                x_m=np.array([o.s_m for o in obs]) + v_o * t,
+                y_m=np.array([o.d_m for o in obs]),
+                yaw_rad=np.zeros(len(obs)),
+                d_long_behind_m=d_behind,
+                d_long_ahead_m=d_ahead,
+                d_lat_m=d_lat,
+            )
+            p, _, _ = obstacle_field(s_e[k], d_e[k], field, self.fields)
+            risk = max(risk, float(p))
+        return risk
+
+    def _cp_window(
+        self,
+        ego: EgoObs,
+        speed: float,
+        kappa: float,
+        rear: ObjectObs | None,
+        front: ObjectObs | None,
+    ) -> tuple[float, float]:
+        """(P_c min, P_c max): RSS-safe at the predicted CP and ending before the lane drop."""
+        half = SETTLE_LOGIT / kappa
+        lo = ego.s_m + half
+        hi = self._s_stop() - half
+        if hi < lo or speed <= 0.0:
+            return lo, hi
+        cands = np.linspace(lo, hi, 64)
+        t_c = (cands - ego.s_m) / speed
+        ok = np.ones_like(cands, dtype=bool)
+        rss_p = self.ctx.rss
+        if rear is not None:
+            d = safe_longitudinal_distance(
+                rear.speed_mps, speed, rss_p, rss_p, rear.length_m, self._ego_size.length_m
+            )
+            ok &= cands >= rear.s_m + rear.speed_mps * t_c + d
+        if front is not None:
+            d = safe_longitudinal_distance(
+                speed, front.speed_mps, rss_p, rss_p, self._ego_size.length_m, front.length_m
+            )
+            ok &= cands <= front.s_m + front.speed_mps * t_c - d
+        if not np.any(ok):
+            return hi + 1.0, hi  # empty: (10c) untenable
+        first = int(np.argmax(ok))
+        last = first
+        while last + 1 < ok.size and ok[last + 1]:
+            last += 1
+        return float(cands[first]), float(cands[last])
+
+    def _select(
+        self,
+        ego: EgoObs,
+        speed: float,
+        objects: tuple[ObjectObs, ...],
+        rear: ObjectObs | None,
+        front: ObjectObs | None,
+    ) -> tuple[Sigmoid | None, str]:
+        g, c = self.ctx.geometry, self.ctx.config
+        width = 0.0 - ego.d_m
+        k_lo = max(c.kappa_min_1pm, 2.0 * SETTLE_LOGIT / max(speed * c.rho_lc_s, 1e-6))
+        k_hi = min(c.kappa_max_1pm, kappa_for_lateral_accel(width, speed, c.lat_accel_max_mps2))
+        if k_lo > k_hi:
+            return None, (
+                f"no slope meets rho_lc and the lateral-acceleration bound "
+                f"({k_lo:.3f} > {k_hi:.3f} 1/m)"
+            )
+        # the obstacle ahead for the slope rule: the target-lane front vehicle, else the lane end
+        if front is not None:
+            x_o = front.s_m
+            d_long = float(
+                safe_longitudinal_distance(
+                    speed,
+                    front.speed_mps,
+                    self.ctx.rss,
+                    self.ctx.rss,
+                    self._ego_size.length_m,
+                    front.length_m,
+                )
+            )
+        else:
+            x_o = g.merge_end_s_m
+            d_long = float(
+                safe_longitudinal_distance(
+                    speed, 0.0, self.ctx.rss, self.ctx.rss, self._ego_size.length_m, 0.0
+                )
+            )
+        probe = SigmoidConstraints(
+            x_start_m=ego.s_m,
+            y_start_m=ego.d_m,
+            y_target_m=0.0,
+            y_lane_m=g.marking_d_m,
+            y_low_m=g.road_low_d_m,
+            y_high_m=g.road_high_d_m,
+            half_width_m=0.5 * self._ego_size.width_m,
+            d_long_m=d_long,
+            x_obstacle_m=x_o,
+            kappa_min_1pm=k_lo,
+            kappa_max_1pm=k_hi,
+        )
+        kappa = probe.slope_rule()
+        p_lo, p_hi = self._cp_window(ego, speed, kappa, rear, front)
+        cons = SigmoidConstraints(
+            x_start_m=ego.s_m,
+            y_start_m=ego.d_m,
+            y_target_m=0.0,
+            y_lane_m=g.marking_d_m,
+            y_low_m=g.road_low_d_m,
+            y_high_m=g.road_high_d_m,
+            half_width_m=0.5 * self._ego_size.width_m,
+            p_c_min_m=p_lo,
+            p_c_max_m=p_hi,
+            d_long_m=d_long,
+            x_obstacle_m=x_o,
+            kappa_min_1pm=k_lo,
+            kappa_max_1pm=k_hi,
+        )
+        res = select_sigmoid(cons)
+        return res.sigmoid, res.reason
+
+    def _neighbours(
+        self, ego: EgoObs, target: list[ObjectObs]
+    ) -> tuple[ObjectObs | None, ObjectObs | None]:
+        rear = [o for o in target if o.s_m <= ego.s_m]
+        front = [o for o in target if o.s_m > ego.s_m]
+        return (
+            max(rear, key=lambda o: o.s_m) if rear else None,
+            min(front, key=lambda o: o.s_m) if front else None,
+        )
+
+    # ----------------------------------------------------------------- phases
+    def plan(self, obs: Observation) -> Plan:
+        ego = obs.ego
+        c = self.ctx.config
+        objects = tuple(o for o in obs.objects if abs(o.s_m - ego.s_m) <= c.sensor_range_m)
+        target = sorted((o for o in objects if o.lane == 0), key=lambda o: o.s_m)
+        if self.phase == "approach" and ego.lane == 0 and abs(ego.d_m) < _DONE_D_M:
+            self.phase = "merged"
+        if self.phase == "approach":
+            return self._approach(obs.time_s, ego, objects, target)
+        if self.phase == "changing":
+            return self._changing(obs.time_s, ego, objects, target)
+        return self._merged(ego, objects)
+
+    def _approach(
+        self, t: float, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
+    ) -> Plan:
+        g = self.ctx.geometry
+        gaps = self._gaps(ego, target)
+        best = min(gaps, key=lambda gc: gc.cost)
+        self.gap = best
+        lane_keep = LaneKeepPath(g.merge_lane_d_m)
+        by_id = {o.id: o for o in target}
+        rear = by_id.get(best.rear) if best.rear else None
+        front = by_id.get(best.front) if best.front else None
+        v = ego.speed_mps
+        events: list[PlanEvent] = []
+        holds = best.feasible and best.v_min_mps - 1e-6 <= v <= best.v_max_mps + 1e-6
+        reason = ""
+        if holds and v > 0.5:
+            sig, reason = self._select(ego, v, objects, rear, front)
+            if sig is not None:
+                path = SigmoidPath(sig)
+                horizon = (sig.end_m - ego.s_m) / v
+                risk = self._risk(path, ego, v, objects, horizon)
+                if risk <= self.ctx.config.risk_factor * self.fields.eps:
+                    self.phase, self.sigmoid, self.v_star_mps = "changing", sig, v
+                    self._waiting = False
+                    events.append(
+                        PlanEvent(
+                            t,
+                            "lane_change_decision",
+                            (
+                                ("branch", best.branch),
+                                ("rear", best.rear),
+                                ("front", best.front),
+                                ("v_e_star_mps", round(v, 4)),
+                                ("v_min_mps", round(best.v_min_mps, 4)),
+                                ("v_max_mps", round(best.v_max_mps, 4)),
+                                ("p_c_m", round(sig.center_m, 3)),
+                                ("kappa_1pm", round(sig.slope_1pm, 5)),
+                                ("rho_lc_s", round((sig.end_m - sig.start_m) / v, 3)),
+                                ("s_m", round(ego.s_m, 3)),
+                            ),
+                        )
+                    )
+                    target_v = min(v, self._follow_speed(ego, 0, objects))
+                    return Plan(path, target_v, self.phase, tuple(events), risk)
+                reason = f"path enters an RSS ellipse (field {risk:.3f})"
+        v_target = min(
+            best.v_star_mps,
+            self._stop_speed(ego.s_m),
+            self._v_limit(),
+            self._follow_speed(ego, ego.lane, objects),
+        )
+        if not best.feasible and v < 0.1 and not self._waiting and ego.s_m >= self._s_stop() - 2.0:
+            self._waiting = True
+            events.append(
+                PlanEvent(
+                    t,
+                    "waiting_for_gap",
+                    (("s_m", round(ego.s_m, 3)), ("reason", reason or "no gap")),
+                )
+            )
+        return Plan(lane_keep, max(v_target, 0.0), self.phase, tuple(events))
+
+    def _changing(
+        self, t: float, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
+    ) -> Plan:
+        g, c = self.ctx.geometry, self.ctx.config
+        sig = self.sigmoid
+        assert_sig = sig if sig is not None else Sigmoid(1.0, 1.0, ego.s_m, ego.d_m)
+        path = SigmoidPath(assert_sig)
+        v = max(ego.speed_mps, 0.1)
+        if abs(ego.d_m) < _DONE_D_M and abs(ego.heading_error_rad) < _DONE_HEADING_RAD:
+            self.phase = "merged"
+            ev = PlanEvent(t, "merge_complete", (("s_m", round(ego.s_m, 3)),))
+            plan = self._merged(ego, objects)
+            return Plan(plan.path, plan.target_speed_mps, plan.phase, (ev,), plan.risk)
+        crossed = ego.d_m > g.marking_d_m
+        rear, front = self._neighbours(ego, target)
+        horizon = max((assert_sig.end_m - ego.s_m) / v, 0.0)
+        risk = self._risk(path, ego, v, objects, horizon)
+        if not crossed:
+            t_cp = max((assert_sig.center_m - ego.s_m) / v, 0.0)
+            ego_st = self._ego_state(ego)
+            bad = ""
+            if rear is not None and not bool(
+                erss.merge_ahead_noncoop(
+                    ego_st, self._state(rear), 2.0 * t_cp, self._v_limit()
+                ).holds
+            ):
+                bad = f"rule ineq_1 fails against {rear.id}"
+            if front is not None and not bool(
+                erss.merge_behind_noncoop(ego_st, self._state(front), t_cp, self._v_limit()).holds
+            ):
+                bad = f"rule ineq_2 fails against {front.id}"
+            if assert_sig.end_m > self._s_stop() + 1e-6:
+                bad = "(10c) untenable: the change would end after the lane drop"
+            if risk > c.risk_factor * self.fields.eps:
+                bad = f"path enters an RSS ellipse (field {risk:.3f})"
+            if bad:
+                self.phase, self.sigmoid = "approach", None
+                ev = PlanEvent(
+                    t, "lane_change_revoked", (("reason", bad), ("s_m", round(ego.s_m, 3)))
+                )
+                v_target = min(
+                    self._stop_speed(ego.s_m),
+                    self._v_limit(),
+                    self._follow_speed(ego, -1, objects),
+                    ego.speed_mps,
+                )
+                return Plan(LaneKeepPath(g.merge_lane_d_m), v_target, self.phase, (ev,), risk)
+        v_target = min(
+            self.v_star_mps,
+            self._follow_speed(ego, 0, objects),
+            self._follow_speed(ego, ego.lane, objects),
+            self._v_limit(),
+        )
+        return Plan(path, v_target, self.phase, (), risk)
+
+    def _merged(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> Plan:
+        v_target = min(self._v_limit(), self._follow_speed(ego, 0, objects))
+        return Plan(LaneKeepPath(0.0), v_target, self.phase)

@@ -1,0 +1,45 @@
+"""Planner names -> factories. ``sumo-erss planners`` lists them."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from sumo_erss.errors import InputError
+from sumo_erss.planning.base import Planner, PlannerContext
+
+
+@dataclass(frozen=True)
+class PlannerEntry:
+    name: str
+    summary: str
+    factory: Callable[[PlannerContext], Planner]
+
+
+def _eramp_nc(ctx: PlannerContext) -> Planner:
+    from sumo_erss.planning.eramp import ERampPlanner
+
+    return ERampPlanner(ctx)
+
+
+def planner_entries() -> tuple[PlannerEntry, ...]:
+    """The registered planners, in display order."""
+    return (
+        PlannerEntry(
+            "eramp-nc",
+            "eRSS-RAMP, non-cooperative (Definitions 1, 3, 4): RSS threshold speeds, "
+            "sigmoid paths under (10a)-(10c), RSS potential field as risk check",
+            _eramp_nc,
+        ),
+    )
+
+
+def planner_names() -> tuple[str, ...]:
+    return tuple(e.name for e in planner_entries())
+
+
+def make_planner(name: str, ctx: PlannerContext) -> Planner:
+    for entry in planner_entries():
+        if entry.name == name:
+            return entry.factory(ctx)
+    raise InputError(f"planner: unknown name {name!r}; allowed: {', '.join(planner_names())}")

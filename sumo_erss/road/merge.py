@@ -1,0 +1,121 @@
+"""Merge-zone geometry of a SUMO network, read with sumolib (no simulation needed).
+
+A merge zone is described by the chain of lanes of the *target* lane (the
+main-road lane the ego merges into) and the chain of the *merge* lane (the
+acceleration lane, ending in a lane drop). Lane coordinates (s, d) are taken
+along the target lane's centreline: d = 0 is the target lane centre, the merge
+lane lies at d < 0 (to the right).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from sumo_erss.errors import InputError
+from sumo_erss.road.frenet import ReferenceLine
+
+
+@dataclass(frozen=True, eq=False)
+class MergeGeometry:
+    """Where the merge happens, in lane coordinates of the target lane (m, m/s)."""
+
+    reference: ReferenceLine
+    lane_width_m: float
+    merge_lane_d_m: float
+    merge_start_s_m: float
+    merge_end_s_m: float
+    speed_limit_mps: float
+    road_low_d_m: float
+    road_high_d_m: float
+    target_lanes: tuple[str, ...]
+    merge_lanes: tuple[str, ...]
+
+    @property
+    def marking_d_m(self) -> float:
+        """Lateral position of the marking between merge lane and target lane, m."""
+        return 0.5 * self.merge_lane_d_m
+
+    def lane_index(self, d_m: float) -> int:
+        """Lane index relative to the target lane (0), merge lane = -1, next left = +1."""
+        return int(np.floor(d_m / self.lane_width_m + 0.5))
+
+
+def _read_net(net_file: Path) -> object:
+    import sumolib
+
+    if not net_file.is_file():
+        raise InputError(f"{net_file}: network file not found")
+    try:
+        return sumolib.net.readNet(str(net_file), withInternal=False)
+    except Exception as exc:  # sumolib raises xml.sax / ValueError / IndexError variants
+        raise InputError(f"{net_file}: not a readable SUMO network ({exc})") from exc
+
+
+def merge_geometry(
+    net_file: Path,
+    target_lanes: Sequence[str],
+    merge_lanes: Sequence[str],
+    left_lanes: int = 1,
+) -> MergeGeometry:
+    """Build the :class:`MergeGeometry` from lane ids of ``net_file``.
+
+    Args:
+        net_file: the ``.net.xml``.
+        target_lanes: lane ids of the target lane, upstream to downstream.
+        merge_lanes: lane ids of the acceleration lane, upstream to downstream
+            (the last one ends in the lane drop).
+        left_lanes: main-road lanes left of the target lane (road boundary).
+    """
+    net = _read_net(net_file)
+    if not target_lanes or not merge_lanes:
+        raise InputError(f"{net_file}: road.target_lanes and road.merge_lanes must be non-empty")
+
+    def lane(lane_id: str, field: str) -> object:
+        try:
+            return net.getLane(lane_id)  # type: ignore[attr-defined]
+        except Exception:
+            raise InputError(
+                f"{net_file}: road.{field} names lane {lane_id!r}, which the network lacks"
+            ) from None
+
+    pts: list[tuple[float, float]] = []
+    widths = []
+    speeds = []
+    for lid in target_lanes:
+        ln = lane(lid, "target_lanes")
+        shape = [(float(x), float(y)) for x, y in ln.getShape()]  # type: ignore[attr-defined]
+        if pts and np.hypot(pts[-1][0] - shape[0][0], pts[-1][1] - shape[0][1]) < 1e-6:
+            shape = shape[1:]
+        pts.extend(shape)
+        widths.append(float(ln.getWidth()))  # type: ignore[attr-defined]
+        speeds.append(float(ln.getSpeed()))  # type: ignore[attr-defined]
+    ref = ReferenceLine.from_points(np.asarray(pts), spacing_m=1.0)
+    m_pts: list[tuple[float, float]] = []
+    for lid in merge_lanes:
+        ln = lane(lid, "merge_lanes")
+        m_pts.extend((float(x), float(y)) for x, y in ln.getShape())  # type: ignore[attr-defined]
+    m_arr = np.asarray(m_pts)
+    s_m, d_m = ref.to_frenet(m_arr[:, 0], m_arr[:, 1])
+    width = float(np.mean(widths))
+    merge_d = float(np.median(d_m))
+    if merge_d >= 0.0:
+        raise InputError(
+            f"{net_file}: road.merge_lanes must lie to the right of road.target_lanes "
+            f"(found mean offset {merge_d:+.2f} m)"
+        )
+    return MergeGeometry(
+        reference=ref,
+        lane_width_m=width,
+        merge_lane_d_m=merge_d,
+        merge_start_s_m=float(np.min(s_m)),
+        merge_end_s_m=float(np.max(s_m)),
+        speed_limit_mps=float(min(speeds)),
+        road_low_d_m=merge_d - 0.5 * width,
+        road_high_d_m=(left_lanes + 0.5) * width,
+        target_lanes=tuple(target_lanes),
+        merge_lanes=tuple(merge_lanes),
+    )

@@ -1,0 +1,208 @@
+"""Scenario configuration: frozen, validated dataclasses (SI units in the names)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from sumo_erss.safety.params import RssParams
+
+DEMAND_LEVELS: tuple[str, ...] = ("none", "light", "medium", "heavy")
+VEHICLE_ROLES: tuple[str, ...] = ("ego", "main", "obstacle")
+
+
+def _positive(owner: str, name: str, value: float, *, allow_zero: bool = False) -> None:
+    if not isinstance(value, int | float) or not math.isfinite(value):
+        raise ValueError(f"{owner}.{name}: must be a finite number, got {value!r}")
+    if value < 0.0 or (value == 0.0 and not allow_zero):
+        bound = ">= 0" if allow_zero else "> 0"
+        raise ValueError(f"{owner}.{name}: must be {bound}, got {value!r}")
+
+
+@dataclass(frozen=True)
+class SimConfig:
+    """Stepping: SUMO step, control period (a whole multiple of it), duration, all in s."""
+
+    step_length_s: float = 0.1
+    control_period_s: float = 0.1
+    duration_s: float = 60.0
+    lateral_resolution_m: float = 0.0
+    observe_radius_m: float = 250.0
+    post_merge_s: float = 6.0
+    substep_s: float = 0.02
+
+    def __post_init__(self) -> None:
+        for name in (
+            "step_length_s",
+            "control_period_s",
+            "duration_s",
+            "observe_radius_m",
+            "substep_s",
+        ):
+            _positive("sim", name, getattr(self, name))
+        _positive("sim", "lateral_resolution_m", self.lateral_resolution_m, allow_zero=True)
+        _positive("sim", "post_merge_s", self.post_merge_s, allow_zero=True)
+        ratio = self.control_period_s / self.step_length_s
+        if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+            raise ValueError(
+                f"sim.control_period_s: must be a whole multiple of step_length_s "
+                f"({self.step_length_s}), got {self.control_period_s}"
+            )
+
+    @property
+    def control_every(self) -> int:
+        return round(self.control_period_s / self.step_length_s)
+
+    @property
+    def steps(self) -> int:
+        return round(self.duration_s / self.step_length_s)
+
+
+@dataclass(frozen=True)
+class RoadConfig:
+    """Lane ids of the target lane and of the acceleration (merge) lane, upstream first."""
+
+    target_lanes: tuple[str, ...] = ()
+    merge_lanes: tuple[str, ...] = ()
+    left_lanes: int = 1
+
+    def __post_init__(self) -> None:
+        if not self.target_lanes:
+            raise ValueError("road.target_lanes: must list at least one lane id")
+        if not self.merge_lanes:
+            raise ValueError("road.merge_lanes: must list at least one lane id")
+        if self.left_lanes < 0:
+            raise ValueError(f"road.left_lanes: must be >= 0, got {self.left_lanes}")
+
+
+@dataclass(frozen=True)
+class BackgroundConfig:
+    """Background traffic driven by SUMO: one of DEMAND_LEVELS and its route file per level."""
+
+    demand: str = "none"
+    routes: tuple[tuple[str, Path], ...] = ()
+
+    def __post_init__(self) -> None:
+        if self.demand not in DEMAND_LEVELS:
+            raise ValueError(
+                f"background.demand: must be one of {', '.join(DEMAND_LEVELS)}, got {self.demand!r}"
+            )
+        known = dict(self.routes)
+        if self.demand not in known:
+            raise ValueError(
+                f"background.routes: no route file for demand {self.demand!r} "
+                f"(have: {', '.join(known) or 'none'})"
+            )
+
+    @property
+    def route_file(self) -> Path:
+        return dict(self.routes)[self.demand]
+
+
+@dataclass(frozen=True)
+class VehicleConfig:
+    """A vehicle the scenario inserts: where, how fast, and its role.
+
+    ``role``: ``ego`` (driven by the planner through the bicycle model),
+    ``main`` (a main-lane vehicle driven by SUMO), ``obstacle``.
+    ``max_speed_mps`` 0 keeps the type's maximum.
+    """
+
+    id: str
+    role: str = "main"
+    type_id: str = "bg_car"
+    route: tuple[str, ...] = ()
+    lane: int = 0
+    pos_m: float = 0.0
+    speed_mps: float = 0.0
+    max_speed_mps: float = 0.0
+    depart_s: float = 0.0
+
+    def __post_init__(self) -> None:
+        where = f"vehicles.{self.id}"
+        if not self.id:
+            raise ValueError("vehicles.id: must be a non-empty string")
+        if self.role not in VEHICLE_ROLES:
+            raise ValueError(
+                f"{where}.role: must be one of {', '.join(VEHICLE_ROLES)}, got {self.role!r}"
+            )
+        if not self.route:
+            raise ValueError(f"{where}.route: must list at least one edge id")
+        if self.lane < 0:
+            raise ValueError(f"{where}.lane: must be >= 0, got {self.lane}")
+        for name in ("pos_m", "speed_mps", "max_speed_mps", "depart_s"):
+            _positive(where, name, getattr(self, name), allow_zero=True)
+
+
+@dataclass(frozen=True)
+class PlannerConfig:
+    """Planner settings shared by the planners (each uses what applies to it)."""
+
+    name: str = "eramp-nc"
+    sensor_range_m: float = 150.0
+    rho_lc_s: float = 5.0
+    rho_ct_s: float = 1.0
+    kappa_min_1pm: float = 0.05
+    kappa_max_1pm: float = 0.5
+    lat_accel_max_mps2: float = 1.5
+    desired_speed_mps: float = 30.0
+    accel_mps2: float = 2.5
+    brake_comfort_mps2: float = 3.0
+    lane_end_margin_m: float = 5.0
+    risk_factor: float = 1.5
+
+    def __post_init__(self) -> None:
+        for name in (
+            "sensor_range_m",
+            "rho_lc_s",
+            "rho_ct_s",
+            "kappa_min_1pm",
+            "kappa_max_1pm",
+            "lat_accel_max_mps2",
+            "desired_speed_mps",
+            "accel_mps2",
+            "brake_comfort_mps2",
+            "risk_factor",
+        ):
+            _positive("planner", name, getattr(self, name))
+        _positive("planner", "lane_end_margin_m", self.lane_end_margin_m, allow_zero=True)
+        if self.kappa_min_1pm > self.kappa_max_1pm:
+            raise ValueError(
+                f"planner.kappa_min_1pm: must be <= kappa_max_1pm ({self.kappa_max_1pm}), "
+                f"got {self.kappa_min_1pm}"
+            )
+
+
+@dataclass(frozen=True)
+class ScenarioConfig:
+    """A whole scenario. Paths are resolved (absolute) by the loader."""
+
+    name: str
+    network: Path
+    road: RoadConfig
+    vehicles: tuple[VehicleConfig, ...]
+    description: str = ""
+    additional: tuple[Path, ...] = ()
+    seed: int = 1
+    sim: SimConfig = field(default_factory=SimConfig)
+    background: BackgroundConfig = field(
+        default_factory=lambda: BackgroundConfig(routes=(("none", Path("none")),))
+    )
+    planner: PlannerConfig = field(default_factory=PlannerConfig)
+    rss: RssParams = field(default_factory=RssParams)
+    source: Path | None = None
+
+    def __post_init__(self) -> None:
+        egos = [v for v in self.vehicles if v.role == "ego"]
+        if len(egos) != 1:
+            raise ValueError(f"vehicles: need exactly one vehicle with role 'ego', got {len(egos)}")
+        ids = [v.id for v in self.vehicles]
+        if len(set(ids)) != len(ids):
+            raise ValueError("vehicles: ids must be unique")
+        if not 0 <= self.seed < 2**31:
+            raise ValueError(f"seed: must be in [0, 2^31), got {self.seed}")
+
+    @property
+    def ego(self) -> VehicleConfig:
+        return next(v for v in self.vehicles if v.role == "ego")

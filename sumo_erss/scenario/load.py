@@ -1,0 +1,274 @@
+"""Load a scenario TOML into :class:`ScenarioConfig`, with ``--set key=value`` overrides.
+
+Every error is an :class:`InputError` naming the file, the field and what is
+allowed. Relative paths in the TOML are resolved against the TOML's folder.
+Override keys are dotted paths into the TOML, e.g. ``background.demand``,
+``rss.response_time_s`` or ``vehicles.<id>.speed_mps``; the value is parsed
+with the type of the field it sets.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import tomllib
+import types
+import typing
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from sumo_erss.errors import InputError
+from sumo_erss.safety.params import RssParams
+from sumo_erss.scenario.config import (
+    BackgroundConfig,
+    PlannerConfig,
+    RoadConfig,
+    ScenarioConfig,
+    SimConfig,
+    VehicleConfig,
+)
+
+_SECTIONS: dict[str, type] = {
+    "sim": SimConfig,
+    "road": RoadConfig,
+    "planner": PlannerConfig,
+    "rss": RssParams,
+}
+
+
+def _type_name(tp: Any) -> str:
+    return getattr(tp, "__name__", str(tp))
+
+
+def _parse_scalar(text: str, tp: Any, where: str) -> Any:
+    """Parse an override string for a field of type ``tp``."""
+    try:
+        if tp is bool:
+            low = text.strip().lower()
+            if low in ("true", "1", "yes", "on"):
+                return True
+            if low in ("false", "0", "no", "off"):
+                return False
+            raise ValueError(text)
+        if tp is int:
+            return int(text)
+        if tp is float:
+            return float(text)
+        if tp is str:
+            return text
+        origin = typing.get_origin(tp)
+        if origin is tuple:
+            return [part.strip() for part in text.split(",") if part.strip()]
+    except ValueError:
+        raise InputError(f"--set {where}: {text!r} is not a valid {_type_name(tp)}") from None
+    raise InputError(f"--set {where}: this field cannot be set from the command line")
+
+
+def _coerce(value: Any, tp: Any, where: str, file: Path) -> Any:
+    """Check/convert a TOML value against a field type."""
+    origin = typing.get_origin(tp)
+    if tp is float:
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            raise InputError(f"{file}: {where}: must be a number, got {value!r}")
+        return float(value)
+    if tp is int:
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise InputError(f"{file}: {where}: must be an integer, got {value!r}")
+        return value
+    if tp is bool:
+        if not isinstance(value, bool):
+            raise InputError(f"{file}: {where}: must be true or false, got {value!r}")
+        return value
+    if tp is str:
+        if not isinstance(value, str):
+            raise InputError(f"{file}: {where}: must be a string, got {value!r}")
+        return value
+    if origin is tuple:
+        if not isinstance(value, list | tuple) or not all(isinstance(v, str) for v in value):
+            raise InputError(f"{file}: {where}: must be a list of strings, got {value!r}")
+        return tuple(value)
+    if origin in (typing.Union, types.UnionType):
+        return value
+    raise InputError(f"{file}: {where}: unsupported value {value!r}")
+
+
+def _build(cls: type, data: Mapping[str, Any], where: str, file: Path) -> Any:
+    if not isinstance(data, Mapping):
+        raise InputError(f"{file}: [{where}] must be a table")
+    hints = typing.get_type_hints(cls)
+    names = [f.name for f in dataclasses.fields(cls)]
+    unknown = sorted(set(data) - set(names))
+    if unknown:
+        raise InputError(
+            f"{file}: [{where}] unknown key {unknown[0]!r}; allowed: {', '.join(names)}"
+        )
+    kwargs = {k: _coerce(v, hints[k], f"{where}.{k}", file) for k, v in data.items()}
+    try:
+        return cls(**kwargs)
+    except ValueError as exc:
+        raise InputError(f"{file}: {exc}") from None
+
+
+def _schema_type(path: Sequence[str], raw: Mapping[str, Any]) -> Any:
+    """The field type an override key points to (raises InputError if unknown)."""
+    key = ".".join(path)
+    head = path[0]
+    top = {
+        "name": str,
+        "description": str,
+        "seed": int,
+        "network": str,
+    }
+    if len(path) == 1 and head in top:
+        return top[head]
+    if head in _SECTIONS and len(path) == 2:
+        cls = _SECTIONS[head]
+        hints = typing.get_type_hints(cls)
+        if path[1] in hints:
+            return hints[path[1]]
+        allowed = ", ".join(f.name for f in dataclasses.fields(cls))
+        raise InputError(f"--set {key}: unknown key; allowed under {head}: {allowed}")
+    if head == "background" and len(path) == 2 and path[1] == "demand":
+        return str
+    if head == "vehicles" and len(path) == 3:
+        ids = [v.get("id") for v in raw.get("vehicles", [])]
+        if path[1] not in ids:
+            raise InputError(f"--set {key}: no vehicle {path[1]!r}; vehicles: {', '.join(ids)}")
+        hints = typing.get_type_hints(VehicleConfig)
+        if path[2] in hints and path[2] != "id":
+            return hints[path[2]]
+        allowed = ", ".join(f.name for f in dataclasses.fields(VehicleConfig) if f.name != "id")
+        raise InputError(f"--set {key}: unknown key; allowed under vehicles.<id>: {allowed}")
+    sections = ", ".join([*top, *_SECTIONS, "background.demand", "vehicles.<id>.<field>"])
+    raise InputError(f"--set {key}: unknown key; allowed: {sections}")
+
+
+def apply_overrides(raw: dict[str, Any], overrides: Mapping[str, str]) -> dict[str, Any]:
+    """Apply dotted ``key=value`` overrides (values as strings) to a raw TOML dict."""
+    out = {k: (dict(v) if isinstance(v, dict) else v) for k, v in raw.items()}
+    out["vehicles"] = [dict(v) for v in raw.get("vehicles", [])]
+    for key, text in overrides.items():
+        path = key.split(".")
+        tp = _schema_type(path, out)
+        value = _parse_scalar(str(text), tp, key)
+        if len(path) == 1:
+            out[path[0]] = value
+        elif path[0] == "vehicles":
+            for v in out["vehicles"]:
+                if v.get("id") == path[1]:
+                    v[path[2]] = value
+        else:
+            section = out.setdefault(path[0], {})
+            if not isinstance(section, dict):
+                raise InputError(f"--set {key}: [{path[0]}] is not a table in the scenario")
+            section[path[1]] = value
+    return out
+
+
+def parse_overrides(items: Sequence[str]) -> dict[str, str]:
+    """``["a.b=1", ...]`` -> ``{"a.b": "1"}`` (InputError on a missing '=')."""
+    out: dict[str, str] = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise InputError(f"--set {item!r}: expected key=value, e.g. background.demand=heavy")
+        out[key.strip()] = value.strip()
+    return out
+
+
+def _path(base: Path, value: Any, where: str, file: Path, *, must_exist: bool = True) -> Path:
+    if not isinstance(value, str) or not value:
+        raise InputError(f"{file}: {where}: must be a file path string, got {value!r}")
+    p = Path(value)
+    p = p if p.is_absolute() else (base / p)
+    p = p.resolve()
+    if must_exist and not p.is_file():
+        raise InputError(f"{file}: {where}: file not found: {p}")
+    return p
+
+
+def load_scenario(path: Path, overrides: Mapping[str, str] | None = None) -> ScenarioConfig:
+    """Read ``path`` (TOML), apply overrides, validate, and resolve file paths."""
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"{path}: scenario file not found")
+    try:
+        raw = tomllib.loads(path.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(f"{path}: malformed TOML ({exc})") from None
+    except UnicodeDecodeError:
+        raise InputError(f"{path}: not a UTF-8 text file") from None
+    data = apply_overrides(raw, overrides or {})
+    base = path.parent
+    allowed_top = {
+        "name",
+        "description",
+        "network",
+        "additional",
+        "seed",
+        "sim",
+        "road",
+        "background",
+        "planner",
+        "rss",
+        "vehicles",
+    }
+    unknown = sorted(set(data) - allowed_top)
+    if unknown:
+        raise InputError(
+            f"{path}: unknown top-level key {unknown[0]!r}; "
+            f"allowed: {', '.join(sorted(allowed_top))}"
+        )
+    for req in ("name", "network", "road", "vehicles"):
+        if req not in data or (req == "vehicles" and not data["vehicles"]):
+            raise InputError(f"{path}: missing required key {req!r}")
+    sections = {
+        name: _build(cls, data.get(name, {}), name, path) for name, cls in _SECTIONS.items()
+    }
+    bg = data.get("background", {})
+    if not isinstance(bg, Mapping):
+        raise InputError(f"{path}: [background] must be a table")
+    unknown = sorted(set(bg) - {"demand", "routes"})
+    if unknown:
+        raise InputError(
+            f"{path}: [background] unknown key {unknown[0]!r}; allowed: demand, routes"
+        )
+    routes_raw = bg.get("routes", {})
+    if not isinstance(routes_raw, Mapping):
+        raise InputError(f"{path}: background.routes must be a table demand = file")
+    routes = tuple(
+        (level, _path(base, f, f"background.routes.{level}", path))
+        for level, f in routes_raw.items()
+    )
+    try:
+        background = BackgroundConfig(demand=str(bg.get("demand", "none")), routes=routes)
+    except ValueError as exc:
+        raise InputError(f"{path}: {exc}") from None
+    vehicles_raw = data["vehicles"]
+    if not isinstance(vehicles_raw, list):
+        raise InputError(f"{path}: vehicles must be an array of tables ([[vehicles]])")
+    vehicles = tuple(
+        _build(VehicleConfig, v, f"vehicles[{i}]", path) for i, v in enumerate(vehicles_raw)
+    )
+    additional = data.get("additional", [])
+    if not isinstance(additional, list):
+        raise InputError(f"{path}: additional must be a list of file paths")
+    try:
+        return ScenarioConfig(
+            name=_coerce(data["name"], str, "name", path),
+            description=_coerce(data.get("description", ""), str, "description", path),
+            network=_path(base, data["network"], "network", path),
+            additional=tuple(
+                _path(base, a, f"additional[{i}]", path) for i, a in enumerate(additional)
+            ),
+            seed=_coerce(data.get("seed", 1), int, "seed", path),
+            sim=sections["sim"],
+            road=sections["road"],
+            background=background,
+            planner=sections["planner"],
+            rss=sections["rss"],
+            vehicles=vehicles,
+            source=path.resolve(),
+        )
+    except ValueError as exc:
+        raise InputError(f"{path}: {exc}") from None

@@ -1,0 +1,397 @@
+"""The SUMO backend: the ONLY module that imports libsumo or traci.
+
+It starts SUMO (libsumo by default, TraCI for sumo-gui), reads state once per
+step through subscriptions and converts it at the boundary into frozen
+snapshot dataclasses, and carries out commands (moveToXY, speeds, modes).
+Every SUMO exception is converted into :class:`SumoError`.
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import sys
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from enum import IntFlag
+from pathlib import Path
+from types import ModuleType
+from typing import Any
+
+
+class SpeedMode(IntFlag):
+    """Bits of ``vehicle.setSpeedMode`` (SUMO docs, "speed mode (0xb3)")."""
+
+    SAFE_SPEED = 1  # regard the safe speed to the leader
+    MAX_ACCEL = 2  # regard the maximum acceleration
+    MAX_DECEL = 4  # regard the maximum deceleration
+    RIGHT_OF_WAY = 8  # regard right of way at intersections
+    RED_LIGHT = 16  # brake hard for red lights
+    IGNORE_JUNCTION_RIGHT_OF_WAY = 32  # (inverted) disregard right of way within intersections
+
+    @classmethod
+    def sumo_default(cls) -> SpeedMode:
+        return cls.SAFE_SPEED | cls.MAX_ACCEL | cls.MAX_DECEL | cls.RIGHT_OF_WAY | cls.RED_LIGHT
+
+    @classmethod
+    def controlled(cls) -> SpeedMode:
+        """Safe-speed checks OFF, physical limits ON (a planner's mistake shows as a collision)."""
+        return cls.MAX_ACCEL | cls.MAX_DECEL | cls.RIGHT_OF_WAY | cls.RED_LIGHT
+
+
+class LaneChangeMode(IntFlag):
+    """Bits of ``vehicle.setLaneChangeMode`` (SUMO docs, "lane change mode (0xb6)")."""
+
+    STRATEGIC = 1
+    STRATEGIC_OVERRIDE = 2
+    COOPERATIVE = 4
+    COOPERATIVE_OVERRIDE = 8
+    SPEED_GAIN = 16
+    SPEED_GAIN_OVERRIDE = 32
+    KEEP_RIGHT = 64
+    KEEP_RIGHT_OVERRIDE = 128
+    RESPECT_OTHERS = 256
+    RESPECT_OTHERS_ALL = 512
+    SUBLANE = 1024
+    SUBLANE_OVERRIDE = 2048
+
+    @classmethod
+    def sumo_default(cls) -> LaneChangeMode:
+        return LaneChangeMode(1621)
+
+    @classmethod
+    def none(cls) -> LaneChangeMode:
+        return LaneChangeMode(0)
+
+
+class SumoError(RuntimeError):
+    """SUMO failed (start, step or command); the run gets status ``error``."""
+
+
+@dataclass(frozen=True, slots=True)
+class VehicleSnapshot:
+    """One vehicle as SUMO reports it in a step (SI units, heading mathematical rad).
+
+    ``x_m, y_m`` is the front-bumper centre (SUMO's position).
+    """
+
+    id: str
+    x_m: float
+    y_m: float
+    heading_rad: float
+    speed_mps: float
+    accel_mps2: float
+    lane_id: str
+    length_m: float
+    width_m: float
+    type_id: str
+
+    @property
+    def centre(self) -> tuple[float, float]:
+        h = 0.5 * self.length_m
+        return self.x_m - h * math.cos(self.heading_rad), self.y_m - h * math.sin(self.heading_rad)
+
+
+@dataclass(frozen=True, slots=True)
+class CollisionRecord:
+    """One entry of SUMO's collision list in a step."""
+
+    collider: str
+    victim: str
+    kind: str
+    lane_id: str
+    time_s: float
+
+
+@dataclass(frozen=True)
+class Snapshot:
+    """Everything read from SUMO after one step."""
+
+    step: int
+    time_s: float
+    vehicles: Mapping[str, VehicleSnapshot]
+    collisions: tuple[CollisionRecord, ...] = ()
+    arrived: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
+class SumoOptions:
+    """How to start SUMO. Paths are absolute or relative to the working directory."""
+
+    net_file: Path
+    route_files: tuple[Path, ...] = ()
+    additional_files: tuple[Path, ...] = ()
+    step_length_s: float = 0.1
+    seed: int = 1
+    lateral_resolution_m: float = 0.0  # 0: no sublane model
+    backend: str = "libsumo"
+    gui: bool = False
+    extra_args: tuple[str, ...] = field(default_factory=tuple)
+
+    def __post_init__(self) -> None:
+        if self.backend not in ("libsumo", "traci"):
+            raise ValueError(
+                f"SumoOptions.backend: must be 'libsumo' or 'traci', got {self.backend!r}"
+            )
+        if self.gui and self.backend != "traci":
+            raise ValueError("SumoOptions.gui: sumo-gui needs backend 'traci'")
+
+    def command(self) -> list[str]:
+        binary = _binary("sumo-gui" if self.gui else "sumo")
+        cmd = [
+            binary,
+            "-n",
+            str(self.net_file),
+            "--step-length",
+            repr(self.step_length_s),
+            "--seed",
+            str(self.seed),
+            "--collision.action",
+            "warn",
+            "--collision.mingap-factor",
+            "0",
+            "--collision.check-junctions",
+            "true",
+            "--no-step-log",
+            "true",
+            "--no-warnings",
+            "true",
+            "--duration-log.disable",
+            "true",
+            "--time-to-teleport",
+            "-1",
+        ]
+        if self.route_files:
+            cmd += ["-r", ",".join(str(p) for p in self.route_files)]
+        if self.additional_files:
+            cmd += ["-a", ",".join(str(p) for p in self.additional_files)]
+        if self.lateral_resolution_m > 0.0:
+            cmd += ["--lateral-resolution", repr(self.lateral_resolution_m)]
+        if self.gui:
+            cmd += ["--start", "--quit-on-end"]
+        return cmd + list(self.extra_args)
+
+
+def _binary(name: str) -> str:
+    """Path of a SUMO binary: next to this Python (the eclipse-sumo wheel), else on PATH."""
+    local = Path(sys.executable).parent / name
+    if local.exists():
+        return str(local)
+    found = shutil.which(name)
+    return found if found else name
+
+
+def _load_module(backend: str) -> ModuleType:
+    if backend == "libsumo":
+        import libsumo
+
+        lib: ModuleType = libsumo
+        return lib
+    import traci
+
+    remote: ModuleType = traci
+    return remote
+
+
+class SumoBackend:
+    """One SUMO simulation. Use as a context manager; one simulation per process at a time."""
+
+    def __init__(self, options: SumoOptions) -> None:
+        self.options = options
+        self._api: ModuleType | None = None
+        self._tc: Any = None
+        self._step = 0
+        self._observers: dict[str, float] = {}
+        self._watched: set[str] = set()
+        self._moved = False
+        self._vars: list[int] = []
+
+    # ------------------------------------------------------------------ lifecycle
+    def __enter__(self) -> SumoBackend:
+        self.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def start(self) -> None:
+        try:
+            api = _load_module(self.options.backend)
+            import traci.constants as tc
+
+            self._tc = tc
+            self._vars = [
+                tc.VAR_POSITION,
+                tc.VAR_ANGLE,
+                tc.VAR_SPEED,
+                tc.VAR_ACCELERATION,
+                tc.VAR_LANE_ID,
+                tc.VAR_LENGTH,
+                tc.VAR_WIDTH,
+                tc.VAR_TYPE,
+            ]
+            api.start(self.options.command())
+            api.simulation.subscribe(
+                [tc.VAR_ARRIVED_VEHICLES_IDS, tc.VAR_COLLIDING_VEHICLES_NUMBER]
+            )
+            self._api = api
+        except Exception as exc:  # libsumo raises its own TraCIException / FatalTraCIError
+            raise SumoError(f"SUMO did not start: {exc}") from exc
+
+    def close(self) -> None:
+        api = self._api
+        if api is None:
+            return
+        try:
+            if self._moved:
+                api.simulationStep()  # a pending moveToXY at close() breaks the next start
+            api.close()
+        except Exception:  # closing must never raise; the run already has its status
+            pass
+        finally:
+            self._api = None
+
+    @property
+    def api(self) -> ModuleType:
+        if self._api is None:
+            raise SumoError("SUMO is not running")
+        return self._api
+
+    # ------------------------------------------------------------------ stepping
+    def step(self) -> Snapshot:
+        """Advance one step and read everything through subscriptions."""
+        api, tc = self.api, self._tc
+        try:
+            api.simulationStep()
+            self._step += 1
+            self._moved = False
+            sim = api.simulation.getSubscriptionResults()
+            arrived = tuple(sim.get(tc.VAR_ARRIVED_VEHICLES_IDS, ()))
+            for vid in arrived:
+                self._observers.pop(vid, None)
+                self._watched.discard(vid)
+            raw: dict[str, dict[int, Any]] = {}
+            for vid in self._observers:
+                raw.update(api.vehicle.getContextSubscriptionResults(vid))
+            for vid in self._watched:
+                if vid not in raw:
+                    res = api.vehicle.getSubscriptionResults(vid)
+                    if res:
+                        raw[vid] = res
+            collisions: tuple[CollisionRecord, ...] = ()
+            t = self._step * self.options.step_length_s
+            if sim.get(tc.VAR_COLLIDING_VEHICLES_NUMBER, 0):
+                collisions = tuple(
+                    CollisionRecord(c.collider, c.victim, c.type, c.lane, t)
+                    for c in api.simulation.getCollisions()
+                )
+        except Exception as exc:
+            raise SumoError(f"SUMO step {self._step} failed: {exc}") from exc
+        vehicles = {vid: self._convert(vid, r) for vid, r in raw.items()}
+        return Snapshot(self._step, t, vehicles, collisions, arrived)
+
+    def _convert(self, vid: str, r: Mapping[int, Any]) -> VehicleSnapshot:
+        tc = self._tc
+        x, y = r[tc.VAR_POSITION]
+        return VehicleSnapshot(
+            id=vid,
+            x_m=float(x),
+            y_m=float(y),
+            heading_rad=math.radians(90.0 - float(r[tc.VAR_ANGLE])),
+            speed_mps=float(r[tc.VAR_SPEED]),
+            accel_mps2=float(r[tc.VAR_ACCELERATION]),
+            lane_id=str(r[tc.VAR_LANE_ID]),
+            length_m=float(r[tc.VAR_LENGTH]),
+            width_m=float(r[tc.VAR_WIDTH]),
+            type_id=str(r[tc.VAR_TYPE]),
+        )
+
+    @property
+    def time_s(self) -> float:
+        return self._step * self.options.step_length_s
+
+    # ------------------------------------------------------------------ vehicles
+    def _call(self, what: str, fn: Any, *args: Any) -> Any:
+        try:
+            return fn(*args)
+        except Exception as exc:
+            raise SumoError(f"{what}: {exc}") from exc
+
+    def add_vehicle(
+        self,
+        vid: str,
+        edges: Sequence[str],
+        type_id: str,
+        lane: int,
+        pos_m: float,
+        speed_mps: float,
+    ) -> None:
+        """Insert a vehicle now on ``edges[0]``, lane ``lane``, front bumper at ``pos_m``."""
+        api = self.api
+        route_id = f"route_{vid}"
+        self._call("route.add", api.route.add, route_id, list(edges))
+        self._call(
+            f"vehicle.add {vid}",
+            api.vehicle.add,
+            vid,
+            route_id,
+            type_id,
+            "now",
+            str(lane),
+            repr(float(pos_m)),
+            repr(float(speed_mps)),
+        )
+
+    def present(self) -> frozenset[str]:
+        return frozenset(self._call("vehicle.getIDList", self.api.vehicle.getIDList))
+
+    def observe(self, vid: str, radius_m: float) -> None:
+        """Context-subscribe around ``vid``: every vehicle within ``radius_m`` each step."""
+        api = self.api
+        self._call(
+            f"subscribeContext {vid}",
+            api.vehicle.subscribeContext,
+            vid,
+            self._tc.CMD_GET_VEHICLE_VARIABLE,
+            float(radius_m),
+            self._vars,
+        )
+        self._observers[vid] = radius_m
+
+    def watch(self, vid: str) -> None:
+        """Subscribe to one vehicle (read every step even outside all contexts)."""
+        self._call(f"subscribe {vid}", self.api.vehicle.subscribe, vid, self._vars)
+        self._watched.add(vid)
+
+    def modes(self, vid: str) -> tuple[SpeedMode, LaneChangeMode]:
+        api = self.api
+        sm = self._call("getSpeedMode", api.vehicle.getSpeedMode, vid)
+        lcm = self._call("getLaneChangeMode", api.vehicle.getLaneChangeMode, vid)
+        return SpeedMode(int(sm)), LaneChangeMode(int(lcm))
+
+    def set_modes(self, vid: str, speed_mode: SpeedMode, lc_mode: LaneChangeMode) -> None:
+        api = self.api
+        self._call("setSpeedMode", api.vehicle.setSpeedMode, vid, int(speed_mode))
+        self._call("setLaneChangeMode", api.vehicle.setLaneChangeMode, vid, int(lc_mode))
+
+    def set_speed(self, vid: str, speed_mps: float) -> None:
+        """Command a speed for the next step (-1 hands the speed back to SUMO)."""
+        self._call("setSpeed", self.api.vehicle.setSpeed, vid, float(speed_mps))
+
+    def set_max_speed(self, vid: str, speed_mps: float) -> None:
+        self._call("setMaxSpeed", self.api.vehicle.setMaxSpeed, vid, float(speed_mps))
+
+    def set_color(self, vid: str, rgba: tuple[int, int, int, int]) -> None:
+        self._call("setColor", self.api.vehicle.setColor, vid, rgba)
+
+    def move_to_xy(self, vid: str, x_m: float, y_m: float, heading_rad: float) -> None:
+        """Place ``vid``'s front bumper at (x, y) with the given heading (keepRoute=2)."""
+        angle = 90.0 - math.degrees(heading_rad)
+        self._call(
+            "moveToXY", self.api.vehicle.moveToXY, vid, "", -1, float(x_m), float(y_m), angle, 2
+        )
+        self._moved = True
+
+    def lane_shape(self, lane_id: str) -> list[tuple[float, float]]:
+        shape = self._call(f"lane.getShape {lane_id}", self.api.lane.getShape, lane_id)
+        return [(float(x), float(y)) for x, y in shape]
