@@ -3,6 +3,15 @@
 The method is Lin et al., "eRSS-RAMP: A Rule-Adherence Motion Planner Based on
 Extended Responsibility-Sensitive Safety for Autonomous Driving"; the package
 layout and the errata we apply are described in DESIGN.md.
+
+    import sumo_erss
+    result = sumo_erss.run("merge", planner="eramp-nc", seed=1)
+    result.kpi_row()      # one-row DataFrame
+    result.history        # per-step DataFrame
 """
 
 __version__ = "0.1.0"
+
+from sumo_erss.api import RunResult, run
+
+__all__ = ["RunResult", "__version__", "run"]

@@ -8,6 +8,7 @@ from __future__ import annotations
 import argparse
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
 from sumo_erss.errors import InputError
 
@@ -32,6 +33,68 @@ def _cmd_rss(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_scenarios(args: argparse.Namespace) -> int:
+    from sumo_erss.scenario.catalogue import bundled, describe
+
+    for name, path in bundled().items():
+        print(f"{name:<20} {describe(path)}")
+    return 0
+
+
+def _cmd_planners(args: argparse.Namespace) -> int:
+    from sumo_erss.planning.registry import planner_entries
+
+    for entry in planner_entries():
+        print(f"{entry.name:<12} {entry.summary}")
+    return 0
+
+
+def _format_kpis(row: dict[str, object]) -> str:
+    lines = []
+    for key, value in row.items():
+        if isinstance(value, float):
+            text = "" if value != value else f"{value:.4g}"  # NaN -> empty: does not apply
+        else:
+            text = str(value)
+        lines.append(f"  {key:<28} {text}")
+    return "\n".join(lines)
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from sumo_erss.api import run
+    from sumo_erss.metrics.export import ensure_writable
+    from sumo_erss.scenario.load import parse_overrides
+
+    overrides = parse_overrides(args.set or [])
+    out = Path(args.out) if args.out else None
+    if out is not None:
+        ensure_writable(out)
+    result = run(
+        args.scenario,
+        planner=args.planner,
+        seed=args.seed,
+        overrides=overrides,
+        backend=args.backend,
+        gui=args.gui,
+    )
+    if out is not None:
+        result.write(out)
+    row = {str(k): v for k, v in result.kpi_row().iloc[0].to_dict().items()}
+    print(
+        f"{result.scenario} / {result.planner} / seed {result.seed}: {result.status} "
+        f"({result.reason})"
+    )
+    print(_format_kpis(row))
+    t = result.timing
+    print(
+        f"  wall {t['wall_s']:.2f} s for {t['sim_s']:.1f} simulated s "
+        f"({t['sim_s_per_wall_s']:.1f} sim-s per wall-s)"
+    )
+    if out is not None:
+        print(f"wrote {out / 'kpis.csv'}, {out / 'trajectory.csv'}, {out / 'run.json'}")
+    return 0 if result.ok else 1
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="sumo-erss",
@@ -47,12 +110,34 @@ def build_parser() -> argparse.ArgumentParser:
     rss.add_argument("--response-time", type=float, default=None, help="rho_rt, s")
     rss.add_argument("--delay", type=float, default=None, help="rho_cd, s")
     rss.set_defaults(func=_cmd_rss)
+
+    sc = sub.add_parser("scenarios", help="list bundled scenarios")
+    sc.set_defaults(func=_cmd_scenarios)
+    pl = sub.add_parser("planners", help="list planners")
+    pl.set_defaults(func=_cmd_planners)
+
+    r = sub.add_parser("run", help="run one scenario with one planner")
+    r.add_argument("scenario", help="bundled scenario name or path to a .toml")
+    r.add_argument("--planner", default=None, help="planner name (default: the scenario's)")
+    r.add_argument("--seed", type=int, default=None, help="SUMO seed (default: the scenario's)")
+    r.add_argument(
+        "--set",
+        action="append",
+        metavar="KEY=VALUE",
+        help="override a scenario field, e.g. background.demand=heavy",
+    )
+    r.add_argument("--out", default=None, help="folder for kpis.csv, trajectory.csv, run.json")
+    r.add_argument("--gui", action="store_true", help="open sumo-gui (implies --backend traci)")
+    r.add_argument("--backend", default="libsumo", choices=("libsumo", "traci"))
+    r.set_defaults(func=_cmd_run)
     return parser
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    if getattr(args, "gui", False):
+        args.backend = "traci"
     try:
         code: int = args.func(args)
     except (InputError, ValueError) as exc:

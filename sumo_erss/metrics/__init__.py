@@ -1,1 +1,1 @@
-"""sumo_erss.metrics"""
+"""KPIs computed from a finished run's history, and their export."""

@@ -77,6 +77,8 @@ class Plan:
         events: decisions made in this period.
         risk: max potential-field value along the planned path (dimensionless).
         outbox: V2V messages to send (cooperative planners).
+        brake_limit_mps2: the hardest braking the tracker may use for this
+            target (None: the vehicle's maximum, for safety-critical targets).
     """
 
     path: LateralPath
@@ -85,6 +87,7 @@ class Plan:
     events: tuple[PlanEvent, ...] = ()
     risk: float = 0.0
     outbox: tuple[Any, ...] = field(default_factory=tuple)
+    brake_limit_mps2: float | None = None
 
 
 @dataclass(frozen=True)

@@ -376,15 +376,16 @@ class ERampPlanner:
                             ),
                         )
                     )
-                    target_v = min(v, self._follow_speed(ego, 0, objects))
+                    target_v = min(v, self._follow_speed(ego, ego.lane, objects))
                     return Plan(path, target_v, self.phase, tuple(events), risk)
                 reason = f"path enters an RSS ellipse (field {risk:.3f})"
-        v_target = min(
-            best.v_star_mps,
-            self._stop_speed(ego.s_m),
-            self._v_limit(),
-            self._follow_speed(ego, ego.lane, objects),
-        )
+        follow = self._follow_speed(ego, ego.lane, objects)
+        stop = self._stop_speed(ego.s_m)
+        v_target = min(best.v_star_mps, stop, self._v_limit(), follow)
+        # comfortable braking toward a gap's v_e*; full braking when RSS rule 1
+        # or the stop before the lane end (Definition 1.3) is what binds
+        critical = v_target >= min(follow, stop) - 1e-9
+        brake = None if critical else self.ctx.config.brake_comfort_mps2
         if not best.feasible and v < 0.1 and not self._waiting and ego.s_m >= self._s_stop() - 2.0:
             self._waiting = True
             events.append(
@@ -394,7 +395,9 @@ class ERampPlanner:
                     (("s_m", round(ego.s_m, 3)), ("reason", reason or "no gap")),
                 )
             )
-        return Plan(lane_keep, max(v_target, 0.0), self.phase, tuple(events))
+        return Plan(
+            lane_keep, max(v_target, 0.0), self.phase, tuple(events), brake_limit_mps2=brake
+        )
 
     def _changing(
         self, t: float, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
@@ -410,23 +413,31 @@ class ERampPlanner:
             plan = self._merged(ego, objects)
             return Plan(plan.path, plan.target_speed_mps, plan.phase, (ev,), plan.risk)
         crossed = ego.d_m > g.marking_d_m
-        rear, front = self._neighbours(ego, target)
         horizon = max((assert_sig.end_m - ego.s_m) / v, 0.0)
         risk = self._risk(path, ego, v, objects, horizon)
         if not crossed:
             t_cp = max((assert_sig.center_m - ego.s_m) / v, 0.0)
             ego_st = self._ego_state(ego)
+            gap = self.gap
             bad = ""
-            if rear is not None and not bool(
-                erss.merge_ahead_noncoop(
-                    ego_st, self._state(rear), 2.0 * t_cp, self._v_limit()
-                ).holds
-            ):
-                bad = f"rule ineq_1 fails against {rear.id}"
-            if front is not None and not bool(
-                erss.merge_behind_noncoop(ego_st, self._state(front), t_cp, self._v_limit()).holds
-            ):
-                bad = f"rule ineq_2 fails against {front.id}"
+            for o in target:
+                # the chosen gap keeps its roles; any other vehicle by its position now
+                ahead_of_it = (gap is not None and o.id == gap.rear) or (
+                    (gap is None or o.id != gap.front) and o.s_m <= ego.s_m
+                )
+                if ahead_of_it:
+                    ok = erss.merge_ahead_noncoop(
+                        ego_st, self._state(o), 2.0 * t_cp, self._v_limit()
+                    ).holds
+                    rule = "ineq_1"
+                else:
+                    ok = erss.merge_behind_noncoop(
+                        ego_st, self._state(o), t_cp, self._v_limit()
+                    ).holds
+                    rule = "ineq_2"
+                if not bool(ok):
+                    bad = f"rule {rule} fails against {o.id}"
+                    break
             if assert_sig.end_m > self._s_stop() + 1e-6:
                 bad = "(10c) untenable: the change would end after the lane drop"
             if risk > c.risk_factor * self.fields.eps:
@@ -443,12 +454,10 @@ class ERampPlanner:
                     ego.speed_mps,
                 )
                 return Plan(LaneKeepPath(g.merge_lane_d_m), v_target, self.phase, (ev,), risk)
-        v_target = min(
-            self.v_star_mps,
-            self._follow_speed(ego, 0, objects),
-            self._follow_speed(ego, ego.lane, objects),
-            self._v_limit(),
-        )
+        # hold v_e* while changing; RSS rule 1 applies to the target lane once across
+        v_target = min(self.v_star_mps, self._follow_speed(ego, ego.lane, objects), self._v_limit())
+        if crossed:
+            v_target = min(v_target, self._follow_speed(ego, 0, objects))
         return Plan(path, v_target, self.phase, (), risk)
 
     def _merged(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> Plan:

@@ -1,0 +1,42 @@
+"""The bundled scenarios: TOML files in the repository's ``scenarios/`` folder."""
+
+from __future__ import annotations
+
+import tomllib
+from pathlib import Path
+
+from sumo_erss.errors import InputError
+
+
+def scenarios_dir() -> Path:
+    """The folder of the bundled scenario TOMLs (next to the package)."""
+    return Path(__file__).resolve().parents[2] / "scenarios"
+
+
+def bundled() -> dict[str, Path]:
+    """name -> TOML path of every bundled scenario."""
+    folder = scenarios_dir()
+    return {p.stem: p for p in sorted(folder.glob("*.toml"))} if folder.is_dir() else {}
+
+
+def describe(path: Path) -> str:
+    try:
+        return str(tomllib.loads(path.read_text(encoding="utf-8")).get("description", ""))
+    except (OSError, tomllib.TOMLDecodeError):
+        return "(unreadable)"
+
+
+def resolve(scenario: str | Path) -> Path:
+    """A bundled scenario's name, or a path to a TOML file, -> the TOML path."""
+    as_path = Path(scenario)
+    if as_path.suffix == ".toml" or as_path.exists():
+        if not as_path.is_file():
+            raise InputError(f"{as_path}: scenario file not found")
+        return as_path
+    known = bundled()
+    if str(scenario) not in known:
+        raise InputError(
+            f"scenario: unknown name {str(scenario)!r}; allowed: {', '.join(known)} "
+            "or a path to a .toml file"
+        )
+    return known[str(scenario)]

@@ -1,0 +1,369 @@
+"""The co-simulation loop: one readable loop from SUMO step to SUMO command.
+
+Per step:  backend.step() -> snapshot -> (every control period) perception ->
+planner.plan(observation) -> tracking -> bicycle model -> moveToXY -> monitor +
+recorder. A run ends in a :class:`RunOutcome`; KPIs are computed afterwards
+from the history alone (``metrics/kpis.py``).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from sumo_erss.planning.base import EgoObs, ObjectObs, Observation, Plan, PlannerContext
+from sumo_erss.planning.registry import make_planner
+from sumo_erss.road.merge import MergeGeometry, merge_geometry
+from sumo_erss.safety.params import VehicleSize
+from sumo_erss.scenario.config import ScenarioConfig, VehicleConfig
+from sumo_erss.sim.backend import (
+    LaneChangeMode,
+    Snapshot,
+    SpeedMode,
+    SumoBackend,
+    SumoError,
+    SumoOptions,
+    VehicleSnapshot,
+)
+from sumo_erss.sim.monitor import Box, CollisionLog, PairMeasure, boxes_overlap, measure
+from sumo_erss.sim.recorder import Recorder
+from sumo_erss.sim.takeover import Takeovers
+from sumo_erss.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
+from sumo_erss.vehicle.tracking import PathTracker, SpeedTracker, TrackingParams, wrap_angle
+
+_INSERT_TIMEOUT_S = 5.0
+
+
+def _pair(a: str, b: str) -> tuple[str, str]:
+    return (a, b) if a <= b else (b, a)
+
+
+@dataclass
+class RunOutcome:
+    """What the loop produced: status, reason, history, events, timing."""
+
+    status: str
+    reason: str
+    history: pd.DataFrame
+    events: list[dict[str, Any]] = field(default_factory=list)
+    wall_time_s: float = 0.0
+    sim_time_s: float = 0.0
+    sumo_time_s: float = 0.0
+    merged: bool = False
+
+
+def sumo_options(cfg: ScenarioConfig, backend: str = "libsumo", gui: bool = False) -> SumoOptions:
+    return SumoOptions(
+        net_file=cfg.network,
+        route_files=(cfg.background.route_file,),
+        additional_files=cfg.additional,
+        step_length_s=cfg.sim.step_length_s,
+        seed=cfg.seed,
+        lateral_resolution_m=cfg.sim.lateral_resolution_m,
+        backend=backend,
+        gui=gui,
+    )
+
+
+class CoSimulation:
+    """One scenario run with one planner. Build, then call :meth:`run` once."""
+
+    def __init__(
+        self, cfg: ScenarioConfig, planner_name: str, backend: str = "libsumo", gui: bool = False
+    ) -> None:
+        self.cfg = cfg
+        self.geometry: MergeGeometry = merge_geometry(
+            cfg.network, cfg.road.target_lanes, cfg.road.merge_lanes, cfg.road.left_lanes
+        )
+        self.vehicle = BicycleParams()
+        self.ego_size = VehicleSize(self.vehicle.length_m, self.vehicle.width_m)
+        ctx = PlannerContext(
+            self.geometry, cfg.planner, cfg.rss, self.ego_size, cfg.sim.step_length_s
+        )
+        self.planner = make_planner(planner_name, ctx)
+        self.options = sumo_options(cfg, backend, gui)
+        tp = TrackingParams(
+            accel_limit_mps2=cfg.planner.accel_mps2, brake_limit_mps2=cfg.rss.brake_max_mps2
+        )
+        self.model = BicycleModel(self.vehicle, cfg.sim.substep_s)
+        self.tracker = PathTracker(self.geometry.reference, self.vehicle, tp)
+        self.speed = SpeedTracker(tp)
+        self.recorder = Recorder()
+        self.events: list[dict[str, Any]] = []
+        self.geom_log = CollisionLog()
+        self.sumo_log = CollisionLog()
+
+    # ------------------------------------------------------------------ perception
+    def _frenet(self, vehicles: list[VehicleSnapshot]) -> tuple[np.ndarray, np.ndarray]:
+        cx = np.array([v.centre[0] for v in vehicles])
+        cy = np.array([v.centre[1] for v in vehicles])
+        s, d = self.geometry.reference.to_frenet(cx, cy)
+        return np.atleast_1d(s), np.atleast_1d(d)
+
+    def _objects(
+        self, snap: Snapshot, ego_id: str, connected: frozenset[str]
+    ) -> tuple[ObjectObs, ...]:
+        others = [v for vid, v in snap.vehicles.items() if vid != ego_id]
+        if not others:
+            return ()
+        s, d = self._frenet(others)
+        g = self.geometry
+        out = []
+        for v, si, di in zip(others, s, d, strict=True):
+            lane = g.lane_index(float(di))
+            if lane < -1 or lane > self.cfg.road.left_lanes:
+                continue  # on the ramp upstream or elsewhere: not on the merge road
+            if abs(float(di) - lane * g.lane_width_m) > g.lane_width_m:
+                continue
+            out.append(
+                ObjectObs(
+                    v.id,
+                    float(si),
+                    float(di),
+                    v.speed_mps,
+                    v.accel_mps2,
+                    v.length_m,
+                    v.width_m,
+                    lane,
+                    v.id in connected,
+                )
+            )
+        return tuple(out)
+
+    def _ego_obs(self, st: BicycleState) -> EgoObs:
+        cx, cy = st.centre(self.vehicle)
+        s_arr, d_arr = self.geometry.reference.to_frenet(cx, cy)
+        s, d = float(s_arr), float(d_arr)
+        heading_err = wrap_angle(st.yaw_rad - float(self.geometry.reference.heading_at(s)))
+        return EgoObs(
+            s,
+            d,
+            st.speed_mps * math.cos(heading_err),
+            st.accel_mps2,
+            heading_err,
+            self.geometry.lane_index(d),
+            self.vehicle.length_m,
+            self.vehicle.width_m,
+        )
+
+    # ------------------------------------------------------------------ monitor
+    def _pairs(
+        self, ego: EgoObs, objects: tuple[ObjectObs, ...]
+    ) -> tuple[PairMeasure | None, PairMeasure | None]:
+        same = [o for o in objects if o.lane == ego.lane]
+        ahead = [o for o in same if o.s_m > ego.s_m]
+        behind = [o for o in same if o.s_m <= ego.s_m]
+        rss = self.cfg.rss
+        lead = follow = None
+        if ahead:
+            f = min(ahead, key=lambda o: o.s_m)
+            lead = measure(
+                ego.s_m, ego.speed_mps, ego.length_m, f.s_m, f.speed_mps, f.length_m, rss, f.id
+            )
+        if behind:
+            r = max(behind, key=lambda o: o.s_m)
+            follow = measure(
+                r.s_m, r.speed_mps, r.length_m, ego.s_m, ego.speed_mps, ego.length_m, rss, r.id
+            )
+        return lead, follow
+
+    def _geom_collisions(self, ego_id: str, st: BicycleState, snap: Snapshot) -> set[str]:
+        cx, cy = st.centre(self.vehicle)
+        mine = Box(cx, cy, st.yaw_rad, self.vehicle.length_m, self.vehicle.width_m)
+        hits = set()
+        for vid, v in snap.vehicles.items():
+            if vid == ego_id:
+                continue
+            ox, oy = v.centre
+            if boxes_overlap(mine, Box(ox, oy, v.heading_rad, v.length_m, v.width_m)):
+                hits.add(vid)
+        return hits
+
+    # ------------------------------------------------------------------ the loop
+    def run(self) -> RunOutcome:
+        cfg = self.cfg
+        started = time.perf_counter()
+        sumo_time = 0.0
+        ego_cfg = cfg.ego
+        pending = sorted(cfg.vehicles, key=lambda v: v.depart_s)
+        takeovers = Takeovers()
+        state: BicycleState | None = None
+        plan: Plan | None = None
+        status, reason = "timeout", "duration reached"
+        merged_at: float | None = None
+        last_t = 0.0
+        try:
+            with SumoBackend(self.options) as sumo:
+                for k in range(cfg.sim.steps):
+                    t = k * cfg.sim.step_length_s
+                    pending = self._insert_due(sumo, pending, t)
+                    if state is not None:
+                        cx, cy = state.front_bumper(self.vehicle)
+                        sumo.move_to_xy(ego_cfg.id, cx, cy, state.yaw_rad)
+                    t0 = time.perf_counter()
+                    snap = sumo.step()
+                    sumo_time += time.perf_counter() - t0
+                    last_t = snap.time_s
+                    if ego_cfg.id in snap.arrived:
+                        status, reason = (
+                            ("completed", "ego left the network")
+                            if merged_at is not None
+                            else ("merge_failed", "ego left without merging")
+                        )
+                        break
+                    if state is None:
+                        taken = self._take_over(sumo, takeovers, ego_cfg)
+                        if taken is not None:
+                            state, snap = taken
+                        if state is None:
+                            if snap.time_s > ego_cfg.depart_s + _INSERT_TIMEOUT_S:
+                                raise SumoError(f"vehicle {ego_cfg.id!r} was never inserted")
+                            continue
+                    ego = self._ego_obs(state)
+                    objects = self._objects(snap, ego_cfg.id, frozenset())
+                    if plan is None or k % cfg.sim.control_every == 0:
+                        plan = self.planner.plan(Observation(snap.time_s, ego, objects))
+                        for ev in plan.events:
+                            self.events.append({"vehicle": ego_cfg.id, **ev.as_dict()})
+                            if ev.kind == "merge_complete" and merged_at is None:
+                                merged_at = ev.time_s
+                    hits = self._geom_collisions(ego_cfg.id, state, snap)
+                    self.geom_log.update(snap.time_s, {_pair(ego_cfg.id, h) for h in hits}, "geom")
+                    sumo_pairs = {_pair(c.collider, c.victim) for c in snap.collisions}
+                    self.sumo_log.update(snap.time_s, sumo_pairs, "sumo")
+                    lead, follow = self._pairs(ego, objects)
+                    self._record(
+                        snap.time_s, ego_cfg.id, state, ego, plan, lead, follow, hits, sumo_pairs
+                    )
+                    if hits or sumo_pairs:
+                        status, reason = "collision", "collision detected"
+                        break
+                    if merged_at is not None and snap.time_s - merged_at >= cfg.sim.post_merge_s:
+                        status, reason = "completed", "merged"
+                        break
+                    steer = self.tracker.steer(state, plan.path)
+                    accel = self.speed.accel(
+                        state.vx_mps,
+                        plan.target_speed_mps,
+                        state.accel_mps2,
+                        cfg.sim.step_length_s,
+                        plan.brake_limit_mps2,
+                    )
+                    state = self.model.step(state, steer, accel, cfg.sim.step_length_s)
+                else:
+                    if merged_at is None:
+                        stopped = state is not None and state.vx_mps < 0.5
+                        status = "merge_failed" if stopped else "timeout"
+                        reason = (
+                            "ego waited at the lane end without a gap"
+                            if stopped
+                            else "duration reached before the merge"
+                        )
+                    else:
+                        status, reason = "completed", "merged"
+                for vid in takeovers.ids():
+                    if vid in sumo.present():
+                        takeovers.release(sumo, vid)
+        except SumoError as exc:
+            status, reason = "error", str(exc)
+        events = sorted(
+            self.events + self.geom_log.events + self.sumo_log.events, key=lambda e: float(e["t"])
+        )  # type: ignore[arg-type]
+        return RunOutcome(
+            status=status,
+            reason=reason,
+            history=self.recorder.frame(),
+            events=events,
+            wall_time_s=time.perf_counter() - started,
+            sim_time_s=last_t,
+            sumo_time_s=sumo_time,
+            merged=merged_at is not None,
+        )
+
+    def _insert_due(
+        self, sumo: SumoBackend, pending: list[VehicleConfig], t: float
+    ) -> list[VehicleConfig]:
+        rest = []
+        for v in pending:
+            if v.depart_s <= t + 1e-9:
+                sumo.add_vehicle(v.id, v.route, v.type_id, v.lane, v.pos_m, v.speed_mps)
+                self.events.append({"t": round(t, 6), "kind": "inserted", "vehicle": v.id})
+            else:
+                rest.append(v)
+        return rest
+
+    def _take_over(
+        self, sumo: SumoBackend, takeovers: Takeovers, ego_cfg: VehicleConfig
+    ) -> tuple[BicycleState, Snapshot] | None:
+        present = sumo.present()
+        if ego_cfg.id not in present:
+            return None
+        for v in self.cfg.vehicles:
+            if v.id != ego_cfg.id and v.id in present:
+                if v.max_speed_mps > 0.0:
+                    sumo.set_max_speed(v.id, v.max_speed_mps)
+                sumo.watch(v.id)
+        takeovers.take(sumo, ego_cfg.id, "ego", SpeedMode(0), LaneChangeMode.none())
+        sumo.observe(ego_cfg.id, self.cfg.sim.observe_radius_m)
+        sumo.watch(ego_cfg.id)
+        snap2 = sumo.step()  # read the ego once through its new subscription
+        me = snap2.vehicles[ego_cfg.id]
+        self.events.append({"t": round(snap2.time_s, 6), "kind": "takeover", "vehicle": ego_cfg.id})
+        c = self.vehicle.cg_to_front_bumper_m
+        state = BicycleState(
+            x_m=me.x_m - c * math.cos(me.heading_rad),
+            y_m=me.y_m - c * math.sin(me.heading_rad),
+            yaw_rad=me.heading_rad,
+            vx_mps=me.speed_mps,
+        )
+        return state, snap2
+
+    def _record(
+        self,
+        t: float,
+        vid: str,
+        st: BicycleState,
+        ego: EgoObs,
+        plan: Plan,
+        lead: PairMeasure | None,
+        follow: PairMeasure | None,
+        hits: set[str],
+        sumo_pairs: set[tuple[str, str]],
+    ) -> None:
+        cx, cy = st.centre(self.vehicle)
+        sumo_hit = sorted({p for pair in sumo_pairs if vid in pair for p in pair if p != vid})
+        self.recorder.add(
+            t=t,
+            id=vid,
+            x=cx,
+            y=cy,
+            s=ego.s_m,
+            d=ego.d_m,
+            speed=st.speed_mps,
+            accel=st.accel_mps2,
+            heading=st.yaw_rad,
+            yaw_rate=st.yaw_rate_radps,
+            sideslip=st.sideslip_rad,
+            steer=st.steer_rad,
+            role="ego",
+            heading_error=ego.heading_error_rad,
+            lane=ego.lane,
+            phase=plan.phase,
+            target_speed=plan.target_speed_mps,
+            risk=plan.risk,
+            lead_id=lead.other if lead else "",
+            lead_gap_m=lead.gap_m if lead else math.nan,
+            lead_ttc_s=lead.ttc_s if lead else math.nan,
+            lead_rss_margin_m=lead.rss_margin_m if lead else math.nan,
+            follow_id=follow.other if follow else "",
+            follow_gap_m=follow.gap_m if follow else math.nan,
+            follow_ttc_s=follow.ttc_s if follow else math.nan,
+            follow_rss_margin_m=follow.rss_margin_m if follow else math.nan,
+            collision_geom=";".join(sorted(hits)),
+            collision_sumo=";".join(sumo_hit),
+        )
