@@ -20,6 +20,10 @@
                maxSpeed="25.0" speedFactor="normc(1.0,0.05,0.9,1.1)" probability="0.1"
                color="0.45,0.45,0.55"/>
     </vTypeDistribution>
+    <vType id="steady_car" vClass="passenger" length="4.6" width="1.8" minGap="2.5" accel="2.6"
+           decel="4.5" emergencyDecel="9.0" sigma="0.0" tau="1.0" maxSpeed="38.0"
+           lcStrategic="-1" lcCooperative="0" lcSpeedGain="0" lcKeepRight="0"
+           color="0.9,0.8,0.2"/>
     <vType id="ego_car" vClass="passenger" length="4.8" width="1.8" minGap="2.0" accel="3.5"
            decel="8.0" emergencyDecel="9.0" sigma="0.0" maxSpeed="40.0" color="1,0,0"/>
     <vType id="connected_car" vClass="passenger" length="4.8" width="1.8" minGap="2.0"

@@ -59,6 +59,7 @@ from sumo_erss.safety.rss import safe_lateral_distance, safe_longitudinal_distan
 
 _INFEASIBLE_COST = 1000.0
 _DONE_D_M = 0.2
+_TRACKING_LAG_S = 1.0
 _DONE_HEADING_RAD = math.radians(1.0)
 
 
@@ -94,6 +95,7 @@ class ERampPlanner:
         self.v_star_mps = 0.0
         self.gap: GapChoice | None = None
         self._waiting = False
+        self._from_standstill = False
         self._ego_size = ctx.ego_size
 
     # ----------------------------------------------------------------- helpers
@@ -109,12 +111,33 @@ class ERampPlanner:
     def _v_limit(self) -> float:
         return min(self.ctx.geometry.speed_limit_mps, self.ctx.config.desired_speed_mps)
 
-    def _s_stop(self) -> float:
+    def _s_drop(self) -> float:
+        """The ego's centre must be back in a through lane before this s (lane drop), m."""
         g, c = self.ctx.geometry, self.ctx.config
         return g.merge_end_s_m - c.lane_end_margin_m - 0.5 * self._ego_size.length_m
 
-    def _stop_speed(self, s: float) -> float:
-        room = max(self._s_stop() - s, 0.0)
+    def _s_stop(self) -> float:
+        """Where a waiting ego stops: the shortest lane change (kappa_max) still fits, m."""
+        return self._s_drop() - 2.0 * SETTLE_LOGIT / self.ctx.config.kappa_max_1pm
+
+    def _standstill_speed(self) -> float:
+        """Speed a re-merge from standstill aims at, m/s: reachable within the shortest
+        change (kappa_max) and with the comfortable lateral acceleration at kappa_max."""
+        c, g = self.ctx.config, self.ctx.geometry
+        reach = math.sqrt(2.0 * c.accel_mps2 * 2.0 * SETTLE_LOGIT / c.kappa_max_1pm)
+        width = abs(g.merge_lane_d_m)
+        lateral = math.sqrt(
+            c.lat_accel_max_mps2 * 6.0 * math.sqrt(3.0) / (width * c.kappa_max_1pm**2)
+        )
+        return min(reach, lateral)
+
+    def _stop_speed(self, s: float, v: float) -> float:
+        """Highest speed from which a comfortable stop ends at s_stop, m/s.
+
+        The distance covered during ``_TRACKING_LAG_S`` (the speed tracker's lag)
+        is taken off first, so the tracked speed really stops in time.
+        """
+        room = max(self._s_stop() - s - v * _TRACKING_LAG_S, 0.0)
         return math.sqrt(2.0 * self.ctx.config.brake_comfort_mps2 * room)
 
     def _follow_speed(self, ego: EgoObs, lane: int, objects: tuple[ObjectObs, ...]) -> float:
@@ -126,37 +149,65 @@ class ERampPlanner:
         return float(r.speed_mps)
 
     # ----------------------------------------------------------------- gaps
+    def _column(self, objs: list[ObjectObs]) -> LongState:
+        """Several vehicles as one vectorised LongState (they share the assumed RSS params)."""
+        return LongState(
+            np.array([o.s_m for o in objs]),
+            np.array([max(o.speed_mps, 0.0) for o in objs]),
+            self.ctx.rss,
+            self._ego_size,
+            length_m=np.array([o.length_m for o in objs]),
+        )
+
+    def _thresholds(
+        self, ego_st: LongState, target: list[ObjectObs], rho_ahead_s: float, rho_behind_s: float
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Per target-lane vehicle: v_min if the ego merges ahead of it (ineq_1) with its
+        feasibility, and v_max if the ego merges behind it (ineq_2) with its feasibility."""
+        col = self._column(target)
+        v_lim = self._v_limit()
+        ahead = erss.merge_ahead_noncoop(ego_st, col, rho_ahead_s, v_lim)
+        behind = erss.merge_behind_noncoop(ego_st, col, rho_behind_s, v_lim)
+        return (
+            np.atleast_1d(ahead.speed_mps),
+            np.atleast_1d(ahead.feasible),
+            np.atleast_1d(behind.speed_mps),
+            np.atleast_1d(behind.feasible),
+        )
+
     def _gaps(self, ego: EgoObs, target: list[ObjectObs]) -> list[GapChoice]:
+        """Every gap i (between target[i-1] and target[i]): the ego must be ahead of all
+        vehicles behind the gap (ineq_1) and behind all vehicles ahead of it (ineq_2)."""
         c = self.ctx.config
         v = ego.speed_mps
         v_lim = self._v_limit()
-        ego_st = self._ego_state(ego)
         room = self._s_stop() - ego.s_m
+        n = len(target)
+        if n:
+            lo_i, lo_ok, hi_i, hi_ok = self._thresholds(
+                self._ego_state(ego), target, c.rho_lc_s, c.rho_lc_s
+            )
         out = []
-        for i in range(len(target) + 1):
-            rear = target[i - 1] if i > 0 else None
-            front = target[i] if i < len(target) else None
-            lo, hi, ok = 0.0, v_lim, True
-            if rear is not None:
-                r = erss.merge_ahead_noncoop(ego_st, self._state(rear), c.rho_lc_s, v_lim)
-                lo, ok = float(r.speed_mps), ok and bool(r.feasible)
-            if front is not None:
-                f = erss.merge_behind_noncoop(ego_st, self._state(front), c.rho_lc_s, v_lim)
-                hi, ok = float(f.speed_mps), ok and bool(f.feasible)
+        for i in range(n + 1):
+            lo = float(np.max(lo_i[:i])) if i > 0 else 0.0
+            hi = float(np.min(hi_i[i:])) if i < n else v_lim
+            ok = (i == 0 or bool(np.all(lo_ok[:i]))) and (i == n or bool(np.all(hi_ok[i:])))
             ok = ok and lo <= hi
-            v_star = min(max(v, lo), hi) if ok else (lo if rear is not None else hi)
+            v_star = min(max(v, lo), hi) if ok else (lo if i > 0 else hi)
             cost = abs(v_star - v)
             need = abs(v_star**2 - v**2) / (2.0 * c.accel_mps2) + v_star * c.rho_lc_s * 0.5
-            if not ok or need > room:
+            # a waiting ego re-merges from standstill behind a vehicle (checked in _select)
+            reachable = need <= room or (i == 0 and v < self._standstill_speed())
+            if not ok or not reachable:
                 cost += _INFEASIBLE_COST
             out.append(
                 GapChoice(
-                    rear.id if rear else None,
-                    front.id if front else None,
+                    target[i - 1].id if i > 0 else None,
+                    target[i].id if i < n else None,
                     lo,
                     hi,
                     v_star,
-                    ok and need <= room,
+                    ok and reachable,
                     cost,
                 )
             )
@@ -171,38 +222,30 @@ class ERampPlanner:
         horizon_s: float,
     ) -> float:
         """Max obstacle potential along the path over the horizon (constant speeds)."""
-        if not objects or horizon_s <= 0.0:
-            return 0.0
-        tau = np.linspace(0.0, horizon_s, 16)
-        s_e = ego.s_m + speed * tau
-        d_e = np.array([path.d(float(s)) for s in s_e])
         obs = [o for o in objects if abs(o.s_m - ego.s_m) < self.ctx.config.sensor_range_m]
-        if not obs:
+        if not obs or horizon_s <= 0.0:
             return 0.0
+        tau = np.linspace(0.0, horizon_s, 16)[:, None]  # (k, 1)
+        s_e = ego.s_m + speed * tau
+        d_e = np.array([[path.d(float(si))] for si in s_e[:, 0]])
         rss_p = self.ctx.rss
         v_o = np.array([max(o.speed_mps, 0.0) for o in obs])
         lengths = np.array([o.length_m for o in obs])
         widths = np.array([o.width_m for o in obs])
-        d_behind = safe_longitudinal_distance(
-            speed, v_o, rss_p, rss_p, self._ego_size.length_m, lengths
+        ego_len = self._ego_size.length_m
+        field = Obstacles(
+            x_m=np.array([o.s_m for o in obs]),
+            y_m=np.array([o.d_m for o in obs]),
+            yaw_rad=np.zeros(len(obs)),
+            d_long_behind_m=safe_longitudinal_distance(speed, v_o, rss_p, rss_p, ego_len, lengths),
+            d_long_ahead_m=safe_longitudinal_distance(v_o, speed, rss_p, rss_p, lengths, ego_len),
+            d_lat_m=safe_lateral_distance(0.0, 0.0, rss_p, rss_p, self._ego_size.width_m, widths),
         )
-        d_ahead = safe_longitudinal_distance(
-            v_o, speed, rss_p, rss_p, lengths, self._ego_size.length_m
-        )
-        d_lat = safe_lateral_distance(0.0, 0.0, rss_p, rss_p, self._ego_size.width_m, widths)
-        risk = 0.0
-        for k, t in enumerate(tau):
-            field = Obstacles(
-                x_m=np.array([o.s_m for o in obs]) + v_o * t,
-                y_m=np.array([o.d_m for o in obs]),
-                yaw_rad=np.zeros(len(obs)),
-                d_long_behind_m=d_behind,
-                d_long_ahead_m=d_ahead,
-                d_lat_m=d_lat,
-            )
-            p, _, _ = obstacle_field(s_e[k], d_e[k], field, self.fields)
-            risk = max(risk, float(p))
-        return risk
+        # the ego at time tau seen against each obstacle predicted to tau (shift by -v_o tau)
+        x_rel = s_e - v_o[None, :] * tau
+        y_rel = np.broadcast_to(d_e, x_rel.shape)
+        p, _, _ = obstacle_field(x_rel, y_rel, field, self.fields, per_obstacle=True)
+        return float(np.max(p))
 
     def _cp_window(
         self,
@@ -215,7 +258,7 @@ class ERampPlanner:
         """(P_c min, P_c max): RSS-safe at the predicted CP and ending before the lane drop."""
         half = SETTLE_LOGIT / kappa
         lo = ego.s_m + half
-        hi = self._s_stop() - half
+        hi = self._s_drop() - half
         if hi < lo or speed <= 0.0:
             return lo, hi
         cands = np.linspace(lo, hi, 64)
@@ -247,10 +290,23 @@ class ERampPlanner:
         objects: tuple[ObjectObs, ...],
         rear: ObjectObs | None,
         front: ObjectObs | None,
+        standstill: bool = False,
     ) -> tuple[Sigmoid | None, str]:
+        """The sigmoid for a change at ``speed`` or the reason there is none.
+
+        kappa is bounded below so the change lasts at most rho_lc (dropped for a
+        re-merge from standstill behind a vehicle: a longer change only ends further
+        behind it) and fits before the lane drop, and above by kappa_max and the
+        comfortable lateral acceleration.
+        """
         g, c = self.ctx.geometry, self.ctx.config
         width = 0.0 - ego.d_m
-        k_lo = max(c.kappa_min_1pm, 2.0 * SETTLE_LOGIT / max(speed * c.rho_lc_s, 1e-6))
+        room = max(self._s_drop() - ego.s_m, 1e-6)  # the whole change must fit before the drop
+        k_lo = max(
+            c.kappa_min_1pm,
+            0.0 if standstill else 2.0 * SETTLE_LOGIT / max(speed * c.rho_lc_s, 1e-6),
+            2.0 * SETTLE_LOGIT / room,
+        )
         k_hi = min(c.kappa_max_1pm, kappa_for_lateral_accel(width, speed, c.lat_accel_max_mps2))
         if k_lo > k_hi:
             return None, (
@@ -320,6 +376,35 @@ class ERampPlanner:
             min(front, key=lambda o: o.s_m) if front else None,
         )
 
+    def _recheck(self, ego: EgoObs, target: list[ObjectObs], t_cp_s: float) -> str:
+        """Re-check Definition 1 for the committed gap with the time left to the CP.
+
+        Vehicles keep their side of the chosen gap (by order along the lane);
+        a vehicle that was not seen at the decision is placed by its position.
+        Returns the reason the rules fail, or "".
+        """
+        if not target:
+            return ""
+        gap = self.gap
+        ids = [o.id for o in target]
+        if gap is not None and gap.front in ids:
+            split = ids.index(gap.front)
+        elif gap is not None and gap.rear in ids:
+            split = ids.index(gap.rear) + 1
+        else:
+            split = sum(1 for o in target if o.s_m <= ego.s_m)
+        lo_i, lo_ok, hi_i, hi_ok = self._thresholds(
+            self._ego_state(ego), target, 2.0 * t_cp_s, t_cp_s
+        )
+        v = ego.speed_mps
+        for k in range(split):
+            if not (lo_ok[k] and v >= lo_i[k] - 1e-6):
+                return f"rule ineq_1 fails against {target[k].id}"
+        for k in range(split, len(target)):
+            if not (hi_ok[k] and v <= hi_i[k] + 1e-6):
+                return f"rule ineq_2 fails against {target[k].id}"
+        return ""
+
     # ----------------------------------------------------------------- phases
     def plan(self, obs: Observation) -> Plan:
         ego = obs.ego
@@ -349,14 +434,26 @@ class ERampPlanner:
         events: list[PlanEvent] = []
         holds = best.feasible and best.v_min_mps - 1e-6 <= v <= best.v_max_mps + 1e-6
         reason = ""
-        if holds and v > 0.5:
-            sig, reason = self._select(ego, v, objects, rear, front)
+        v_go: float | None = None
+        slow = v < self._standstill_speed()
+        standstill = False
+        if holds and slow and best.rear is None:
+            # Definition 1.3 re-merge from (near) standstill: only behind a vehicle or into a
+            # free lane, where a slower ego is always the safer one; the ego accelerates to
+            # v_go (<= v_max, so the rules hold at every speed on the way)
+            v_go = min(best.v_max_mps, self._standstill_speed())
+            standstill = True
+        elif holds and v > 0.5:
+            v_go = v
+        if v_go is not None and v_go > 0.5:
+            sig, reason = self._select(ego, v_go, objects, rear, front, standstill)
             if sig is not None:
                 path = SigmoidPath(sig)
-                horizon = (sig.end_m - ego.s_m) / v
-                risk = self._risk(path, ego, v, objects, horizon)
+                horizon = (sig.end_m - ego.s_m) / v_go
+                risk = self._risk(path, ego, v_go, objects, horizon)
                 if risk <= self.ctx.config.risk_factor * self.fields.eps:
-                    self.phase, self.sigmoid, self.v_star_mps = "changing", sig, v
+                    self.phase, self.sigmoid, self.v_star_mps = "changing", sig, v_go
+                    self._from_standstill = standstill
                     self._waiting = False
                     events.append(
                         PlanEvent(
@@ -366,33 +463,40 @@ class ERampPlanner:
                                 ("branch", best.branch),
                                 ("rear", best.rear),
                                 ("front", best.front),
-                                ("v_e_star_mps", round(v, 4)),
+                                ("v_e_star_mps", round(v_go, 4)),
+                                ("from_standstill", standstill),
                                 ("v_min_mps", round(best.v_min_mps, 4)),
                                 ("v_max_mps", round(best.v_max_mps, 4)),
                                 ("p_c_m", round(sig.center_m, 3)),
                                 ("kappa_1pm", round(sig.slope_1pm, 5)),
-                                ("rho_lc_s", round((sig.end_m - sig.start_m) / v, 3)),
+                                ("rho_lc_s", round((sig.end_m - sig.start_m) / v_go, 3)),
                                 ("s_m", round(ego.s_m, 3)),
                             ),
                         )
                     )
-                    target_v = min(v, self._follow_speed(ego, ego.lane, objects))
+                    target_v = min(v_go, self._follow_speed(ego, ego.lane, objects))
                     return Plan(path, target_v, self.phase, tuple(events), risk)
                 reason = f"path enters an RSS ellipse (field {risk:.3f})"
         follow = self._follow_speed(ego, ego.lane, objects)
-        stop = self._stop_speed(ego.s_m)
-        v_target = min(best.v_star_mps, stop, self._v_limit(), follow)
+        stop = self._stop_speed(ego.s_m, ego.speed_mps)
+        # toward the chosen gap's v_e*; with no feasible gap, keep the speed and let the
+        # stop profile bring the ego to a halt before the lane end (Definition 1.3)
+        aim = best.v_star_mps if best.feasible else v
+        v_target = min(aim, stop, self._v_limit(), follow)
         # comfortable braking toward a gap's v_e*; full braking when RSS rule 1
         # or the stop before the lane end (Definition 1.3) is what binds
         critical = v_target >= min(follow, stop) - 1e-9
         brake = None if critical else self.ctx.config.brake_comfort_mps2
-        if not best.feasible and v < 0.1 and not self._waiting and ego.s_m >= self._s_stop() - 2.0:
+        if v < 0.1 and not self._waiting and ego.s_m >= self._s_stop() - 2.0:
             self._waiting = True
             events.append(
                 PlanEvent(
                     t,
                     "waiting_for_gap",
-                    (("s_m", round(ego.s_m, 3)), ("reason", reason or "no gap")),
+                    (
+                        ("s_m", round(ego.s_m, 3)),
+                        ("reason", reason or "no gap satisfies Definition 1"),
+                    ),
                 )
             )
         return Plan(
@@ -417,28 +521,8 @@ class ERampPlanner:
         risk = self._risk(path, ego, v, objects, horizon)
         if not crossed:
             t_cp = max((assert_sig.center_m - ego.s_m) / v, 0.0)
-            ego_st = self._ego_state(ego)
-            gap = self.gap
-            bad = ""
-            for o in target:
-                # the chosen gap keeps its roles; any other vehicle by its position now
-                ahead_of_it = (gap is not None and o.id == gap.rear) or (
-                    (gap is None or o.id != gap.front) and o.s_m <= ego.s_m
-                )
-                if ahead_of_it:
-                    ok = erss.merge_ahead_noncoop(
-                        ego_st, self._state(o), 2.0 * t_cp, self._v_limit()
-                    ).holds
-                    rule = "ineq_1"
-                else:
-                    ok = erss.merge_behind_noncoop(
-                        ego_st, self._state(o), t_cp, self._v_limit()
-                    ).holds
-                    rule = "ineq_2"
-                if not bool(ok):
-                    bad = f"rule {rule} fails against {o.id}"
-                    break
-            if assert_sig.end_m > self._s_stop() + 1e-6:
+            bad = self._recheck(ego, target, t_cp)
+            if assert_sig.end_m > self._s_drop() + 1e-6:
                 bad = "(10c) untenable: the change would end after the lane drop"
             if risk > c.risk_factor * self.fields.eps:
                 bad = f"path enters an RSS ellipse (field {risk:.3f})"
@@ -448,14 +532,23 @@ class ERampPlanner:
                     t, "lane_change_revoked", (("reason", bad), ("s_m", round(ego.s_m, 3)))
                 )
                 v_target = min(
-                    self._stop_speed(ego.s_m),
+                    self._stop_speed(ego.s_m, ego.speed_mps),
                     self._v_limit(),
                     self._follow_speed(ego, -1, objects),
                     ego.speed_mps,
                 )
                 return Plan(LaneKeepPath(g.merge_lane_d_m), v_target, self.phase, (ev,), risk)
-        # hold v_e* while changing; RSS rule 1 applies to the target lane once across
-        v_target = min(self.v_star_mps, self._follow_speed(ego, ego.lane, objects), self._v_limit())
+        # hold v_e* while changing; RSS rule 1 applies to the target lane once across.
+        # After a re-merge from standstill the ego accelerates toward the standstill speed as
+        # far as RSS rule 1 to the vehicles it merges behind allows now (that speed only
+        # grows as they pull away, and it keeps the ego outside their RSS ellipses).
+        v_hold = self.v_star_mps
+        if self._from_standstill and target:
+            _, _, hi_i, _ = self._thresholds(self._ego_state(ego), target, 0.0, 0.0)
+            v_hold = max(v_hold, min(self._standstill_speed(), float(np.min(hi_i))))
+        elif self._from_standstill:
+            v_hold = max(v_hold, self._standstill_speed())
+        v_target = min(v_hold, self._follow_speed(ego, ego.lane, objects), self._v_limit())
         if crossed:
             v_target = min(v_target, self._follow_speed(ego, 0, objects))
         return Plan(path, v_target, self.phase, (), risk)

@@ -103,14 +103,24 @@ class Obstacles:
 
 
 def obstacle_field(
-    x: ArrayLike, y: ArrayLike, obstacles: Obstacles, params: FieldParams
+    x: ArrayLike,
+    y: ArrayLike,
+    obstacles: Obstacles,
+    params: FieldParams,
+    *,
+    per_obstacle: bool = False,
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Summed obstacle potential and its gradient at points (x, y).
 
     Returns ``(P, dP/dx, dP/dy)``, each with the broadcast shape of x and y.
+    With ``per_obstacle`` the last axis of x and y already runs over the m
+    obstacles (e.g. a query point against obstacles predicted to a time each),
+    and the sum is over that axis.
     """
-    xa = np.asarray(x, dtype=np.float64)[..., None]
-    ya = np.asarray(y, dtype=np.float64)[..., None]
+    xa = np.asarray(x, dtype=np.float64)
+    ya = np.asarray(y, dtype=np.float64)
+    if not per_obstacle:
+        xa, ya = xa[..., None], ya[..., None]
     ox, oy, yaw, d_behind, d_ahead, d_lat = obstacles.arrays()
     c, s = np.cos(yaw), np.sin(yaw)
     dx, dy = xa - ox, ya - oy

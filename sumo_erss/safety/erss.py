@@ -55,7 +55,7 @@ from sumo_erss.safety.rss import FloatArray, safe_longitudinal_distance
 
 BoolArray = NDArray[np.bool_]
 
-_BISECT_ITERATIONS = 64
+_BISECT_ITERATIONS = 42
 _SPEED_CAP_MPS = 100.0
 
 
@@ -64,13 +64,15 @@ class LongState:
     """A vehicle on the reference line: position s (m), speed (m/s), params, size.
 
     ``x_m`` is the centre of the vehicle. ``x_m`` and ``v_mps`` may be numpy
-    arrays (they broadcast).
+    arrays (they broadcast); when they describe several vehicles of different
+    lengths, ``length_m`` gives the per-vehicle lengths (m) instead of ``size``.
     """
 
     x_m: ArrayLike
     v_mps: ArrayLike
     params: RssParams = field(default_factory=RssParams)
     size: VehicleSize = field(default_factory=VehicleSize)
+    length_m: ArrayLike | None = None
 
     def __post_init__(self) -> None:
         v = np.asarray(self.v_mps, dtype=np.float64)
@@ -87,6 +89,12 @@ class LongState:
     @property
     def v(self) -> FloatArray:
         return np.asarray(self.v_mps, dtype=np.float64)
+
+    @property
+    def length(self) -> FloatArray:
+        if self.length_m is None:
+            return np.asarray(self.size.length_m, dtype=np.float64)
+        return np.asarray(self.length_m, dtype=np.float64)
 
 
 @dataclass(frozen=True)
@@ -112,7 +120,7 @@ def _check_time(name: str, value: float) -> None:
 
 def _d_long(v_rear: ArrayLike, v_front: ArrayLike, rear: LongState, front: LongState) -> FloatArray:
     return safe_longitudinal_distance(
-        v_rear, v_front, rear.params, front.params, rear.size.length_m, front.size.length_m
+        v_rear, v_front, rear.params, front.params, rear.length, front.length
     )
 
 
@@ -155,14 +163,14 @@ def ctg_spacing_m(
     v_follower_mps: ArrayLike,
     time_gap_s: float,
     d_min_m: float,
-    length_a_m: float,
-    length_b_m: float,
+    length_a_m: ArrayLike,
+    length_b_m: ArrayLike,
 ) -> FloatArray:
     """Constant-time-gap spacing ``v tau + D_p,safe^min + (l_a + l_b)/2`` (m)."""
     result: FloatArray = (
         np.asarray(v_follower_mps, dtype=np.float64) * time_gap_s
         + d_min_m
-        + 0.5 * (length_a_m + length_b_m)
+        + 0.5 * (np.asarray(length_a_m, dtype=np.float64) + np.asarray(length_b_m))
     )
     return result
 
@@ -429,11 +437,7 @@ def emergency_ahead_coop(
     c_p brakes at a_brake^min. Also used for c_p^j in 5.1.B.
     """
     ctg = ctg_spacing_m(
-        member_behind.v,
-        spacing.time_gap_s,
-        spacing.d_min_m,
-        ego.size.length_m,
-        member_behind.size.length_m,
+        member_behind.v, spacing.time_gap_s, spacing.d_min_m, ego.length, member_behind.length
     )
 
     def extra(v: FloatArray) -> FloatArray:
@@ -456,9 +460,7 @@ def emergency_front_member_coop(
     (see the module note on the sign of D*); c_p accelerates at most
     a_accel^max; ``speed_mps`` is the smallest v_p* >= v_p.
     """
-    ctg = ctg_spacing_m(
-        ego.v, spacing.time_gap_s, spacing.d_min_m, ego.size.length_m, member_ahead.size.length_m
-    )
+    ctg = ctg_spacing_m(ego.v, spacing.time_gap_s, spacing.d_min_m, ego.length, member_ahead.length)
     pos = np.asarray(p_c_m, dtype=np.float64)
 
     def extra(v: FloatArray) -> FloatArray:
