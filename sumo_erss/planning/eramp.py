@@ -60,6 +60,7 @@ from sumo_erss.safety.rss import safe_lateral_distance, safe_longitudinal_distan
 _INFEASIBLE_COST = 1000.0
 _DONE_D_M = 0.2
 _TRACKING_LAG_S = 1.0
+_STOP_BUFFER_M = 3.0
 _DONE_HEADING_RAD = math.radians(1.0)
 
 
@@ -118,17 +119,23 @@ class ERampPlanner:
 
     def _s_stop(self) -> float:
         """Where a waiting ego stops: the shortest lane change (kappa_max) still fits, m."""
-        return self._s_drop() - 2.0 * SETTLE_LOGIT / self.ctx.config.kappa_max_1pm
+        return self._s_drop() - 2.0 * SETTLE_LOGIT / self.ctx.config.kappa_max_1pm - _STOP_BUFFER_M
 
-    def _standstill_speed(self) -> float:
-        """Speed a re-merge from standstill aims at, m/s: reachable within the shortest
-        change (kappa_max) and with the comfortable lateral acceleration at kappa_max."""
+    def _standstill_kappa(self, s_m: float) -> float:
+        """Slope of a re-merge from standstill at ``s_m``: kappa_max, or steeper (up to
+        kappa_standstill_max) when less room than the kappa_max change is left, 1/m."""
+        c = self.ctx.config
+        room = max(self._s_drop() - s_m, 1e-6)
+        return min(max(c.kappa_max_1pm, 2.0 * SETTLE_LOGIT / room), c.kappa_standstill_max_1pm)
+
+    def _standstill_speed(self, s_m: float | None = None) -> float:
+        """Speed a re-merge from standstill aims at, m/s: reachable within the change and
+        within the comfortable lateral acceleration at the change's slope."""
         c, g = self.ctx.config, self.ctx.geometry
-        reach = math.sqrt(2.0 * c.accel_mps2 * 2.0 * SETTLE_LOGIT / c.kappa_max_1pm)
+        kappa = c.kappa_max_1pm if s_m is None else self._standstill_kappa(s_m)
+        reach = math.sqrt(2.0 * c.accel_mps2 * 2.0 * SETTLE_LOGIT / kappa)
         width = abs(g.merge_lane_d_m)
-        lateral = math.sqrt(
-            c.lat_accel_max_mps2 * 6.0 * math.sqrt(3.0) / (width * c.kappa_max_1pm**2)
-        )
+        lateral = math.sqrt(c.lat_accel_max_mps2 * 6.0 * math.sqrt(3.0) / (width * kappa**2))
         return min(reach, lateral)
 
     def _stop_speed(self, s: float, v: float) -> float:
@@ -233,13 +240,16 @@ class ERampPlanner:
         lengths = np.array([o.length_m for o in obs])
         widths = np.array([o.width_m for o in obs])
         ego_len = self._ego_size.length_m
+        # lateral RSS distance with the ego's largest lateral speed along the path, toward
+        # the obstacle (Lemma 2; the obstacles are assumed to hold their lanes)
+        v_lat = float(np.max(np.abs([path.dd_ds(float(si)) for si in s_e[:, 0]]))) * speed
         field = Obstacles(
             x_m=np.array([o.s_m for o in obs]),
             y_m=np.array([o.d_m for o in obs]),
             yaw_rad=np.zeros(len(obs)),
             d_long_behind_m=safe_longitudinal_distance(speed, v_o, rss_p, rss_p, ego_len, lengths),
             d_long_ahead_m=safe_longitudinal_distance(v_o, speed, rss_p, rss_p, lengths, ego_len),
-            d_lat_m=safe_lateral_distance(0.0, 0.0, rss_p, rss_p, self._ego_size.width_m, widths),
+            d_lat_m=safe_lateral_distance(v_lat, 0.0, rss_p, rss_p, self._ego_size.width_m, widths),
         )
         # the ego at time tau seen against each obstacle predicted to tau (shift by -v_o tau)
         x_rel = s_e - v_o[None, :] * tau
@@ -307,7 +317,8 @@ class ERampPlanner:
             0.0 if standstill else 2.0 * SETTLE_LOGIT / max(speed * c.rho_lc_s, 1e-6),
             2.0 * SETTLE_LOGIT / room,
         )
-        k_hi = min(c.kappa_max_1pm, kappa_for_lateral_accel(width, speed, c.lat_accel_max_mps2))
+        k_cap = self._standstill_kappa(ego.s_m) if standstill else c.kappa_max_1pm
+        k_hi = min(k_cap, kappa_for_lateral_accel(width, speed, c.lat_accel_max_mps2))
         if k_lo > k_hi:
             return None, (
                 f"no slope meets rho_lc and the lateral-acceleration bound "
@@ -376,8 +387,12 @@ class ERampPlanner:
             min(front, key=lambda o: o.s_m) if front else None,
         )
 
-    def _recheck(self, ego: EgoObs, target: list[ObjectObs], t_cp_s: float) -> str:
-        """Re-check Definition 1 for the committed gap with the time left to the CP.
+    def _recheck(self, ego: EgoObs, target: list[ObjectObs], t_cp_s: float, t_end_s: float) -> str:
+        """Check Definition 1 for the chosen gap against the planned sigmoid's timing.
+
+        ``ineq_1`` covers [now, CP] (rho_lc/2 -> the time to P_c, t_cp) and ``ineq_2``
+        [now, end of the change] (rho_lc -> t_end). Used before committing and
+        every period while changing, so a decision is never undone by its own check.
 
         Vehicles keep their side of the chosen gap (by order along the lane);
         a vehicle that was not seen at the decision is placed by its position.
@@ -394,7 +409,7 @@ class ERampPlanner:
         else:
             split = sum(1 for o in target if o.s_m <= ego.s_m)
         lo_i, lo_ok, hi_i, hi_ok = self._thresholds(
-            self._ego_state(ego), target, 2.0 * t_cp_s, t_cp_s
+            self._ego_state(ego), target, 2.0 * t_cp_s, t_end_s
         )
         v = ego.speed_mps
         for k in range(split):
@@ -441,7 +456,7 @@ class ERampPlanner:
             # Definition 1.3 re-merge from (near) standstill: only behind a vehicle or into a
             # free lane, where a slower ego is always the safer one; the ego accelerates to
             # v_go (<= v_max, so the rules hold at every speed on the way)
-            v_go = min(best.v_max_mps, self._standstill_speed())
+            v_go = min(best.v_max_mps, self._standstill_speed(ego.s_m))
             standstill = True
         elif holds and v > 0.5:
             v_go = v
@@ -451,7 +466,11 @@ class ERampPlanner:
                 path = SigmoidPath(sig)
                 horizon = (sig.end_m - ego.s_m) / v_go
                 risk = self._risk(path, ego, v_go, objects, horizon)
-                if risk <= self.ctx.config.risk_factor * self.fields.eps:
+                t_cp = max((sig.center_m - ego.s_m) / v_go, 0.0)
+                broken = self._recheck(ego, target, t_cp, horizon)
+                if broken:
+                    reason = broken
+                elif risk <= self.ctx.config.risk_factor * self.fields.eps:
                     self.phase, self.sigmoid, self.v_star_mps = "changing", sig, v_go
                     self._from_standstill = standstill
                     self._waiting = False
@@ -476,12 +495,19 @@ class ERampPlanner:
                     )
                     target_v = min(v_go, self._follow_speed(ego, ego.lane, objects))
                     return Plan(path, target_v, self.phase, tuple(events), risk)
-                reason = f"path enters an RSS ellipse (field {risk:.3f})"
+                if not broken:
+                    reason = f"path enters an RSS ellipse (field {risk:.3f})"
         follow = self._follow_speed(ego, ego.lane, objects)
         stop = self._stop_speed(ego.s_m, ego.speed_mps)
-        # toward the chosen gap's v_e*; with no feasible gap, keep the speed and let the
-        # stop profile bring the ego to a halt before the lane end (Definition 1.3)
-        aim = best.v_star_mps if best.feasible else v
+        # toward the chosen gap's v_e*; with no feasible gap, match the target lane's speed
+        # (to find a gap) and let the stop profile bring the ego to a halt before the lane
+        # end (Definition 1.3)
+        if best.feasible:
+            aim = best.v_star_mps
+        elif target:
+            aim = float(np.mean([o.speed_mps for o in target]))
+        else:
+            aim = v
         v_target = min(aim, stop, self._v_limit(), follow)
         # comfortable braking toward a gap's v_e*; full braking when RSS rule 1
         # or the stop before the lane end (Definition 1.3) is what binds
@@ -521,7 +547,8 @@ class ERampPlanner:
         risk = self._risk(path, ego, v, objects, horizon)
         if not crossed:
             t_cp = max((assert_sig.center_m - ego.s_m) / v, 0.0)
-            bad = self._recheck(ego, target, t_cp)
+            t_end = max((assert_sig.end_m - ego.s_m) / v, 0.0)
+            bad = self._recheck(ego, target, t_cp, t_end)
             if assert_sig.end_m > self._s_drop() + 1e-6:
                 bad = "(10c) untenable: the change would end after the lane drop"
             if risk > c.risk_factor * self.fields.eps:

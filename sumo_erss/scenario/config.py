@@ -22,11 +22,17 @@ def _positive(owner: str, name: str, value: float, *, allow_zero: bool = False) 
 
 @dataclass(frozen=True)
 class SimConfig:
-    """Stepping: SUMO step, control period (a whole multiple of it), duration, all in s."""
+    """Stepping: SUMO step, control period (a whole multiple of it), duration, all in s.
+
+    ``warmup_s``: background traffic runs alone this long before the scenario's
+    vehicles are inserted (their ``depart_s`` counts from the end of the warm-up);
+    ``duration_s`` counts from there too.
+    """
 
     step_length_s: float = 0.1
     control_period_s: float = 0.1
     duration_s: float = 60.0
+    warmup_s: float = 0.0
     lateral_resolution_m: float = 0.0
     observe_radius_m: float = 250.0
     post_merge_s: float = 6.0
@@ -43,6 +49,7 @@ class SimConfig:
             _positive("sim", name, getattr(self, name))
         _positive("sim", "lateral_resolution_m", self.lateral_resolution_m, allow_zero=True)
         _positive("sim", "post_merge_s", self.post_merge_s, allow_zero=True)
+        _positive("sim", "warmup_s", self.warmup_s, allow_zero=True)
         ratio = self.control_period_s / self.step_length_s
         if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
             raise ValueError(
@@ -56,7 +63,7 @@ class SimConfig:
 
     @property
     def steps(self) -> int:
-        return round(self.duration_s / self.step_length_s)
+        return round((self.warmup_s + self.duration_s) / self.step_length_s)
 
 
 @dataclass(frozen=True)
@@ -145,6 +152,7 @@ class PlannerConfig:
     rho_ct_s: float = 1.0
     kappa_min_1pm: float = 0.05
     kappa_max_1pm: float = 0.5
+    kappa_standstill_max_1pm: float = 1.0
     lat_accel_max_mps2: float = 1.5
     desired_speed_mps: float = 30.0
     accel_mps2: float = 2.5
@@ -159,6 +167,7 @@ class PlannerConfig:
             "rho_ct_s",
             "kappa_min_1pm",
             "kappa_max_1pm",
+            "kappa_standstill_max_1pm",
             "lat_accel_max_mps2",
             "desired_speed_mps",
             "accel_mps2",
@@ -167,6 +176,11 @@ class PlannerConfig:
         ):
             _positive("planner", name, getattr(self, name))
         _positive("planner", "lane_end_margin_m", self.lane_end_margin_m, allow_zero=True)
+        if self.kappa_standstill_max_1pm < self.kappa_max_1pm:
+            raise ValueError(
+                "planner.kappa_standstill_max_1pm: must be >= kappa_max_1pm "
+                f"({self.kappa_max_1pm}), got {self.kappa_standstill_max_1pm}"
+            )
         if self.kappa_min_1pm > self.kappa_max_1pm:
             raise ValueError(
                 f"planner.kappa_min_1pm: must be <= kappa_max_1pm ({self.kappa_max_1pm}), "

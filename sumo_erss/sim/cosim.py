@@ -221,7 +221,8 @@ class CoSimulation:
                         if taken is not None:
                             state, snap = taken
                         if state is None:
-                            if snap.time_s > ego_cfg.depart_s + _INSERT_TIMEOUT_S:
+                            due = cfg.sim.warmup_s + ego_cfg.depart_s
+                            if snap.time_s > due + _INSERT_TIMEOUT_S:
                                 raise SumoError(f"vehicle {ego_cfg.id!r} was never inserted")
                             continue
                     ego = self._ego_obs(state)
@@ -290,7 +291,7 @@ class CoSimulation:
     ) -> list[VehicleConfig]:
         rest = []
         for v in pending:
-            if v.depart_s <= t + 1e-9:
+            if self.cfg.sim.warmup_s + v.depart_s <= t + 1e-9:
                 sumo.add_vehicle(v.id, v.route, v.type_id, v.lane, v.pos_m, v.speed_mps)
                 self.events.append({"t": round(t, 6), "kind": "inserted", "vehicle": v.id})
             else:
