@@ -240,21 +240,24 @@ class ERampPlanner:
         lengths = np.array([o.length_m for o in obs])
         widths = np.array([o.width_m for o in obs])
         ego_len = self._ego_size.length_m
-        # lateral RSS distance with the ego's largest lateral speed along the path, toward
-        # the obstacle (Lemma 2; the obstacles are assumed to hold their lanes)
-        v_lat = float(np.max(np.abs([path.dd_ds(float(si)) for si in s_e[:, 0]]))) * speed
+        # lateral RSS distance (Lemma 2) with the ego's lateral speed at each sample,
+        # signed toward each obstacle; the obstacles are assumed to hold their lanes
+        v_lat = np.array([[path.dd_ds(float(si))] for si in s_e[:, 0]]) * speed  # (k, 1)
+        d_o = np.array([o.d_m for o in obs])
+        toward = np.where(d_o[None, :] >= d_e, v_lat, -v_lat)  # (k, m)
+        d_lat = safe_lateral_distance(toward, 0.0, rss_p, rss_p, self._ego_size.width_m, widths)
         field = Obstacles(
             x_m=np.array([o.s_m for o in obs]),
             y_m=np.array([o.d_m for o in obs]),
             yaw_rad=np.zeros(len(obs)),
             d_long_behind_m=safe_longitudinal_distance(speed, v_o, rss_p, rss_p, ego_len, lengths),
             d_long_ahead_m=safe_longitudinal_distance(v_o, speed, rss_p, rss_p, lengths, ego_len),
-            d_lat_m=safe_lateral_distance(v_lat, 0.0, rss_p, rss_p, self._ego_size.width_m, widths),
+            d_lat_m=d_lat.max(axis=0),
         )
         # the ego at time tau seen against each obstacle predicted to tau (shift by -v_o tau)
         x_rel = s_e - v_o[None, :] * tau
         y_rel = np.broadcast_to(d_e, x_rel.shape)
-        p, _, _ = obstacle_field(x_rel, y_rel, field, self.fields, per_obstacle=True)
+        p, _, _ = obstacle_field(x_rel, y_rel, field, self.fields, per_obstacle=True, d_lat_m=d_lat)
         return float(np.max(p))
 
     def _cp_window(

@@ -109,13 +109,16 @@ def obstacle_field(
     params: FieldParams,
     *,
     per_obstacle: bool = False,
+    d_lat_m: ArrayLike | None = None,
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Summed obstacle potential and its gradient at points (x, y).
 
     Returns ``(P, dP/dx, dP/dy)``, each with the broadcast shape of x and y.
     With ``per_obstacle`` the last axis of x and y already runs over the m
     obstacles (e.g. a query point against obstacles predicted to a time each),
-    and the sum is over that axis.
+    and the sum is over that axis. ``d_lat_m`` (broadcast to ``(..., m)``)
+    replaces the obstacles' lateral RSS distances per query point, e.g. when
+    the ego's lateral speed differs along a path.
     """
     xa = np.asarray(x, dtype=np.float64)
     ya = np.asarray(y, dtype=np.float64)
@@ -128,7 +131,7 @@ def obstacle_field(
     w = -s * dx + c * dy
     k = np.sqrt(2.0 * params.log_ratio)
     sx = np.where(u >= 0.0, d_ahead, d_behind) / k
-    sy = d_lat / k
+    sy = (d_lat if d_lat_m is None else np.asarray(d_lat_m, dtype=np.float64)) / k
     p = params.amplitude * np.exp(-(u**2 / (2.0 * sx**2) + w**2 / (2.0 * sy**2)))
     dp_du = -p * u / sx**2
     dp_dw = -p * w / sy**2

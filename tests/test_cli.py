@@ -1,0 +1,117 @@
+"""The command line: listings, a real run, and exit code 2 with a one-line message on bad input."""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from sumo_erss.metrics.kpis import KPI_COLUMNS
+from sumo_erss.sim.recorder import TRAJECTORY_COLUMNS
+
+
+def cli(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "sumo_erss", *args],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=300,
+    )
+
+
+def test_lists() -> None:
+    out = cli("scenarios")
+    assert out.returncode == 0 and "merge" in out.stdout
+    out = cli("planners")
+    assert out.returncode == 0 and "eramp-nc" in out.stdout
+
+
+def test_run_writes_three_files(tmp_path: Path) -> None:
+    out = cli("run", "merge", "--planner", "eramp-nc", "--seed", "1", "--out", str(tmp_path))
+    assert out.returncode == 0, out.stderr
+    assert "completed" in out.stdout
+    kpis = pd.read_csv(tmp_path / "kpis.csv")
+    assert list(kpis.columns) == ["scenario", "planner", "seed", "status", *KPI_COLUMNS]
+    assert kpis.loc[0, "status"] == "completed"
+    traj = pd.read_csv(tmp_path / "trajectory.csv")
+    assert list(traj.columns) == list(TRAJECTORY_COLUMNS)
+    assert (tmp_path / "run.json").read_text().count('"lane_change_decision"') >= 1
+
+
+@pytest.mark.parametrize(
+    ("args", "needle"),
+    [
+        (("run", "nowhere"), "scenario: unknown name 'nowhere'"),
+        (
+            ("run", "merge", "--planner", "magic"),
+            "planner: unknown name 'magic'; allowed: eramp-nc",
+        ),
+        (("run", "merge", "--set", "rss.foo=1"), "--set rss.foo: unknown key"),
+        (("run", "merge", "--set", "seed=x"), "--set seed: 'x' is not a valid int"),
+        (("run", "merge", "--set", "rss.brake_min_mps2=0"), "RssParams.brake_min_mps2"),
+        (("run", "merge", "--set", "broken"), "expected key=value"),
+    ],
+)
+def test_bad_input_exit_2(args: tuple[str, ...], needle: str) -> None:
+    out = cli(*args)
+    assert out.returncode == 2, out.stdout + out.stderr
+    assert needle in out.stderr
+    assert "Traceback" not in out.stderr
+    assert len(out.stderr.strip().splitlines()) == 1
+
+
+def test_malformed_toml(tmp_path: Path) -> None:
+    bad = tmp_path / "bad.toml"
+    bad.write_text("name = [\n", encoding="utf-8")
+    out = cli("run", str(bad))
+    assert out.returncode == 2 and "malformed TOML" in out.stderr and "Traceback" not in out.stderr
+
+
+@pytest.mark.parametrize(
+    ("content", "needle"),
+    [
+        ("<net><edge id=", "broken.net.xml: not a readable SUMO network"),
+        ('<net version="1.20">\n</net>\n', "road.target_lanes names lane 'main_in_0'"),
+        # a truncated <net> crashes SUMO 1.28 itself: it must never reach SUMO
+        ("<net>", "broken.net.xml: not a readable SUMO network"),
+    ],
+)
+def test_corrupt_network(tmp_path: Path, root: Path, content: str, needle: str) -> None:
+    net = tmp_path / "broken.net.xml"
+    net.write_text(content, encoding="utf-8")
+    text = (root / "scenarios" / "merge.toml").read_text(encoding="utf-8")
+    text = text.replace('"../networks/onramp/onramp.net.xml"', f'"{net}"')
+    text = text.replace('"../', f'"{root}/')
+    toml = tmp_path / "corrupt.toml"
+    toml.write_text(text, encoding="utf-8")
+    out = cli("run", str(toml))
+    assert out.returncode == 2, out.stdout + out.stderr
+    assert needle in out.stderr
+    assert "Traceback" not in out.stderr
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root can write anywhere")
+def test_unwritable_out_non_root(tmp_path: Path) -> None:
+    ro = tmp_path / "ro"
+    ro.mkdir()
+    ro.chmod(0o500)
+    out = cli("run", "merge", "--out", str(ro / "x"))
+    assert out.returncode == 2 and "cannot be written" in out.stderr
+
+
+def test_unwritable_out(tmp_path: Path) -> None:
+    blocker = tmp_path / "file"
+    blocker.write_text("", encoding="utf-8")
+    out = cli("run", "merge", "--out", str(blocker / "sub"))
+    assert out.returncode == 2
+    assert "--out" in out.stderr and "cannot be written" in out.stderr
+    assert "Traceback" not in out.stderr
+
+
+def test_failed_run_exits_1(tmp_path: Path, nogap_toml: Path) -> None:
+    out = cli("run", str(nogap_toml), "--set", "sim.duration_s=24")
+    assert out.returncode == 1, out.stdout + out.stderr
+    assert "merge_failed" in out.stdout

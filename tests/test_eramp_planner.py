@@ -1,0 +1,87 @@
+"""eRAMP-NC on hand-made observations (no SUMO): the decision, the branch, the stop."""
+
+from pathlib import Path
+
+import pytest
+
+from sumo_erss.planning.base import EgoObs, ObjectObs, Observation, PlannerContext
+from sumo_erss.planning.eramp import ERampPlanner
+from sumo_erss.planning.paths import LaneKeepPath, SigmoidPath
+from sumo_erss.road.merge import merge_geometry
+from sumo_erss.safety.params import RssParams, VehicleSize
+from sumo_erss.scenario.config import PlannerConfig
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture
+def ctx() -> PlannerContext:
+    geo = merge_geometry(
+        ROOT / "networks" / "onramp" / "onramp.net.xml",
+        ["main_in_0", "merge_1", "taper_1", "main_out_0"],
+        ["merge_0", "taper_0"],
+    )
+    return PlannerContext(geo, PlannerConfig(), RssParams(), VehicleSize(4.8, 1.8), 0.1)
+
+
+def ego(s: float, v: float) -> EgoObs:
+    return EgoObs(s, -3.5, v, 0.0, 0.0, -1, 4.8, 1.8)
+
+
+def car(vid: str, s: float, v: float, lane: int = 0) -> ObjectObs:
+    return ObjectObs(vid, s, lane * 3.5, v, 0.0, 4.6, 1.8, lane)
+
+
+def test_free_lane_commits_with_a_feasible_sigmoid(ctx: PlannerContext) -> None:
+    p = ERampPlanner(ctx)
+    plan = p.plan(Observation(0.0, ego(760.0, 20.0), ()))
+    assert p.phase == "changing"
+    assert isinstance(plan.path, SigmoidPath)
+    sig = plan.path.sigmoid
+    assert sig.bias_m == pytest.approx(-3.5) and sig.bias_m + sig.width_m == pytest.approx(0.0)
+    assert sig.end_m <= ctx.geometry.merge_end_s_m
+    assert (sig.end_m - sig.start_m) / 20.0 <= ctx.config.rho_lc_s + 1e-9
+    assert plan.events[0].kind == "lane_change_decision"
+    assert dict(plan.events[0].details)["branch"] == "free"
+    assert plan.target_speed_mps == pytest.approx(20.0)
+
+
+def test_fast_car_alongside_blocks_the_merge(ctx: PlannerContext) -> None:
+    p = ERampPlanner(ctx)
+    plan = p.plan(Observation(0.0, ego(760.0, 20.0), (car("c", 755.0, 25.0),)))
+    assert p.phase == "approach"
+    assert isinstance(plan.path, LaneKeepPath)
+
+
+def test_merges_behind_a_faster_car_ahead(ctx: PlannerContext) -> None:
+    p = ERampPlanner(ctx)
+    plan = p.plan(Observation(0.0, ego(760.0, 18.0), (car("c", 840.0, 25.0),)))
+    assert p.phase == "changing"
+    assert dict(plan.events[0].details)["branch"] == "behind"
+
+
+def test_left_lane_vehicles_do_not_form_gaps(ctx: PlannerContext) -> None:
+    p = ERampPlanner(ctx)
+    plan = p.plan(Observation(0.0, ego(760.0, 20.0), (car("left", 850.0, 20.0, lane=1),)))
+    assert p.phase == "changing"
+    assert dict(plan.events[0].details)["branch"] == "free"
+
+
+def test_left_lane_car_alongside_is_inside_the_lateral_rss_distance(ctx: PlannerContext) -> None:
+    """Lemma 2 with the ego's lateral speed (about 1.7 m/s at the CP) asks for ~5.7 m
+    centre to centre; a car alongside in the far lane is 5.25 m away then: no merge yet."""
+    p = ERampPlanner(ctx)
+    plan = p.plan(Observation(0.0, ego(760.0, 20.0), (car("left", 760.0, 20.0, lane=1),)))
+    assert p.phase == "approach" and plan.risk == 0.0
+
+
+def test_stop_profile_never_overshoots_the_lane_end(ctx: PlannerContext) -> None:
+    """A wall of cars: no gap; the speed target must allow a comfortable stop before the end."""
+    wall = tuple(car(f"c{i}", 700.0 + 15.0 * i, 20.0) for i in range(20))
+    p = ERampPlanner(ctx)
+    s_end = ctx.geometry.merge_end_s_m
+    for s in (900.0, 950.0, 975.0, 990.0):
+        plan = p.plan(Observation(0.0, ego(s, 15.0), wall))
+        assert p.phase == "approach"
+        room = s_end - s - 2.4
+        assert plan.target_speed_mps**2 / (2 * ctx.config.brake_comfort_mps2) <= max(room, 0)

@@ -1,0 +1,125 @@
+"""KPIs from synthetic histories: merge interval, AMS = ML/MT, PO, counts, empty cells."""
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from sumo_erss.metrics.kpis import KPI_COLUMNS, compute_kpis, merge_interval
+from sumo_erss.sim.recorder import TRAJECTORY_COLUMNS, Recorder
+
+DT = 0.1
+
+
+def history(d: np.ndarray, phase: list[str], speed: float = 20.0, **extra: object) -> pd.DataFrame:
+    rec = Recorder()
+    for k, (dk, ph) in enumerate(zip(d, phase, strict=True)):
+        row = dict(
+            t=k * DT,
+            id="ego",
+            x=k * DT * speed,
+            y=dk,
+            s=k * DT * speed,
+            d=dk,
+            speed=speed,
+            accel=0.0,
+            heading=0.0,
+            yaw_rate=0.0,
+            sideslip=0.0,
+            steer=0.0,
+            role="ego",
+            heading_error=0.0,
+            lane=0,
+            phase=ph,
+            collision_geom="",
+            collision_sumo="",
+        )
+        row.update(
+            {
+                key: (val[k] if isinstance(val, list | np.ndarray) else val)
+                for key, val in extra.items()
+            }
+        )
+        rec.add(**row)
+    return rec.frame()
+
+
+def sigmoid_merge(n: int = 200, start: int = 50, overshoot: float = 0.0) -> pd.DataFrame:
+    t = np.arange(n) * DT
+    d = -3.5 + 3.5 / (1.0 + np.exp(-2.0 * (t - (start * DT + 2.5))))
+    d = d + overshoot * np.exp(-((t - (start * DT + 4.0)) ** 2))
+    phase = ["approach"] * start + ["changing"] * (n - start)
+    done = np.nonzero((np.abs(d) < 0.2) & (np.arange(n) > start))[0][0]
+    phase = phase[:done] + ["merged"] * (n - done)
+    return history(d, phase)
+
+
+def test_columns_complete() -> None:
+    assert len(TRAJECTORY_COLUMNS) == len(set(TRAJECTORY_COLUMNS))
+    k = compute_kpis(sigmoid_merge(), DT)
+    assert set(k) == set(KPI_COLUMNS)
+
+
+def test_merge_interval_and_ams() -> None:
+    h = sigmoid_merge()
+    i0, i1 = merge_interval(h)  # type: ignore[misc]
+    assert i0 == 50
+    assert abs(h["d"].iloc[i1]) < 0.2 and abs(h["d"].iloc[i1 - 1]) >= 0.2
+    k = compute_kpis(h, DT)
+    assert k["merge_time_s"] == pytest.approx((i1 - i0) * DT)
+    assert k["merge_length_m"] == pytest.approx((i1 - i0) * DT * 20.0)
+    assert k["avg_merge_speed_mps"] == pytest.approx(k["merge_length_m"] / k["merge_time_s"])
+    assert k["path_oscillation"] is False
+
+
+def test_overshoot_triggers_path_oscillation() -> None:
+    k = compute_kpis(sigmoid_merge(overshoot=0.3), DT)
+    assert k["path_oscillation"] is True
+    assert k["lateral_overshoot_m"] > 0.1
+
+
+def test_weaving_triggers_path_oscillation_without_overshoot() -> None:
+    n = 200
+    t = np.arange(n) * DT
+    d = np.minimum(-3.5 + 0.5 * t, 0.0) + np.where(t < 7, 0.3 * np.sin(3 * t), 0.0)
+    d = np.minimum(d, 0.0)
+    phase = ["changing"] * 80 + ["merged"] * 120
+    k = compute_kpis(history(d, phase), DT)
+    assert k["path_oscillation"] is True
+
+
+def test_no_merge_leaves_merge_kpis_empty() -> None:
+    h = history(np.full(50, -3.5), ["approach"] * 50)
+    k = compute_kpis(h, DT)
+    for col in (
+        "merge_length_m",
+        "merge_time_s",
+        "avg_merge_speed_mps",
+        "path_oscillation",
+        "platoon_max_speed_drop_mps",
+        "min_ttc_s",
+        "min_rss_margin_m",
+    ):
+        assert isinstance(k[col], float) and math.isnan(k[col]), col
+    assert k["collisions_geom"] == 0
+
+
+def test_collision_and_rss_counts() -> None:
+    n = 30
+    geom = [""] * 10 + ["car1"] * 5 + [""] * 5 + ["car1;car2"] * 10
+    margin = np.where(np.arange(n) < 12, 5.0, -1.0)
+    h = history(
+        np.zeros(n),
+        ["merged"] * n,
+        collision_geom=geom,
+        lead_rss_margin_m=margin,
+        lead_gap_m=np.linspace(30, 1, n),
+        lead_ttc_s=np.linspace(9, 2, n),
+    )
+    k = compute_kpis(h, DT)
+    assert k["collisions_geom"] == 3  # car1, car1 again after a gap, car2
+    assert k["rss_violation_s"] == pytest.approx(18 * DT)
+    assert k["min_rss_margin_m"] == -1.0
+    assert k["min_gap_m"] == pytest.approx(1.0)
+    assert k["min_ttc_s"] == pytest.approx(2.0)

@@ -1,0 +1,117 @@
+"""The lane-merge study end to end in real SUMO (libsumo, the committed network)."""
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import sumo_erss
+from sumo_erss.api import RunResult
+
+
+@pytest.fixture(scope="module")
+def nc_run() -> RunResult:
+    return sumo_erss.run("merge", planner="eramp-nc", seed=1)
+
+
+def test_merge_completes_without_collision(nc_run: RunResult) -> None:
+    assert nc_run.status == "completed", nc_run.reason
+    assert nc_run.kpis["collisions_geom"] == 0
+    assert nc_run.kpis["collisions_sumo"] == 0
+
+
+def test_ego_ends_in_the_main_lane(nc_run: RunResult) -> None:
+    last = nc_run.history.iloc[-1]
+    assert abs(last["d"]) < 0.2 and last["lane"] == 0
+    k = nc_run.kpis
+    for col in ("merge_length_m", "merge_time_s", "avg_merge_speed_mps", "max_curvature_1pm"):
+        assert math.isfinite(k[col]) and k[col] > 0, col
+    assert k["avg_merge_speed_mps"] == pytest.approx(k["merge_length_m"] / k["merge_time_s"])
+    assert k["path_oscillation"] is False
+    assert k["max_abs_steer_deg"] <= 10.0
+    assert k["rss_violation_s"] == 0.0
+
+
+def test_decision_recorded(nc_run: RunResult) -> None:
+    decisions = [e for e in nc_run.events if e["kind"] == "lane_change_decision"]
+    assert decisions and decisions[-1]["branch"] in ("ahead", "behind", "free")
+    assert nc_run.kpis["t_lc_dec_s"] == pytest.approx(decisions[-1]["t"])
+    assert any(e["kind"] == "merge_complete" for e in nc_run.events)
+
+
+def test_trajectory_holds_motion_states(nc_run: RunResult) -> None:
+    h = nc_run.history
+    for col in (
+        "t",
+        "x",
+        "y",
+        "s",
+        "d",
+        "speed",
+        "accel",
+        "heading",
+        "yaw_rate",
+        "sideslip",
+        "steer",
+    ):
+        assert h[col].notna().all(), col
+    assert h["steer"].abs().max() > 0.0  # the ego really steered
+    assert np.all(np.diff(h["t"]) > 0)
+
+
+def test_same_seed_same_kpis(tmp_path: Path, nc_run: RunResult) -> None:
+    again = sumo_erss.run("merge", planner="eramp-nc", seed=1)
+    nc_run.write(tmp_path / "a")
+    again.write(tmp_path / "b")
+    assert (tmp_path / "a" / "kpis.csv").read_bytes() == (tmp_path / "b" / "kpis.csv").read_bytes()
+    assert (tmp_path / "a" / "trajectory.csv").read_bytes() == (
+        tmp_path / "b" / "trajectory.csv"
+    ).read_bytes()
+
+
+def test_different_seed_changes_sumo_traffic() -> None:
+    a = sumo_erss.run("merge", seed=1, overrides={"background.demand": "light", "sim.warmup_s": 60})
+    b = sumo_erss.run("merge", seed=2, overrides={"background.demand": "light", "sim.warmup_s": 60})
+    assert not a.history[["s", "speed"]].equals(b.history[["s", "speed"]])
+
+
+@pytest.mark.parametrize("demand", ["light", "medium", "heavy"])
+def test_background_demand_no_collision(demand: str) -> None:
+    r = sumo_erss.run("merge", seed=3, overrides={"background.demand": demand, "sim.warmup_s": 60})
+    assert r.status in ("completed", "merge_failed", "timeout"), r.reason
+    assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+
+
+def test_no_gap_stops_before_lane_end_then_merges(nogap_toml: Path) -> None:
+    r = sumo_erss.run(nogap_toml)
+    assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+    h = r.history
+    stopped = h[h["speed"] < 0.1]
+    assert not stopped.empty, "the ego never stopped"
+    geo_end = 1006.0  # end of taper_0 in lane coordinates
+    assert stopped["s"].max() + 2.4 < geo_end  # front bumper before the lane drop
+    assert (stopped["d"] < -3.0).all()  # it waited in the acceleration lane
+    assert r.status == "completed"  # a later merge, behind the column
+    assert r.kpis["t_lc_dec_s"] > stopped["t"].min()
+
+
+def test_no_gap_short_run_is_merge_failed(nogap_toml: Path) -> None:
+    r = sumo_erss.run(nogap_toml, overrides={"sim.duration_s": 24})
+    assert r.status == "merge_failed"
+    assert any(e["kind"] == "waiting_for_gap" for e in r.events)
+    assert math.isnan(r.kpis["merge_length_m"])
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("demand", ["light", "medium", "heavy"])
+def test_twenty_seeds_no_collision(demand: str) -> None:
+    statuses = []
+    for seed in range(1, 21):
+        r = sumo_erss.run(
+            "merge", seed=seed, overrides={"background.demand": demand, "sim.warmup_s": 60}
+        )
+        assert r.kpis["collisions_geom"] == 0, (seed, r.events)
+        assert r.kpis["collisions_sumo"] == 0, (seed, r.events)
+        statuses.append(r.status)
+    assert "error" not in statuses
