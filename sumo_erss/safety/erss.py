@@ -180,6 +180,83 @@ def ctg_spacing_m(
 # --------------------------------------------------------------------------
 
 
+def _min_front_speed(
+    ego: LongState,
+    x_rear_m: FloatArray,
+    v_rear_mps: FloatArray,
+    rear: LongState,
+    horizon_s: float,
+    v_max_mps: float,
+) -> tuple[FloatArray, BoolArray, FloatArray]:
+    """Smallest ego speed v in [0, v_max] with ``X + v h - D_long(v_r, v) >= x_r`` (closed form).
+
+    The ego is the *front* car of Lemma 1. With ``K0 = v_r rho + a rho^2/2 +
+    (v_r + a rho)^2 / (2 b)`` (the rear car's terms) the kinematic part is
+    ``K0 - v^2 / (2 B_ego)``, zero at ``v_k = sqrt(2 B_ego K0)``; below ``v_k``
+    the condition is a quadratic in v, above it linear. Returns
+    ``(speed, feasible, g(v_ego))``.
+    """
+    rp, ep = rear.params, ego.params
+    rho, a, b, big_b = rp.total_delay_s, rp.accel_max_mps2, rp.brake_min_mps2, ep.brake_max_mps2
+    h = horizon_s
+    half = 0.5 * (rear.length + ego.length)
+    k0 = v_rear_mps * rho + 0.5 * a * rho**2 + (v_rear_mps + a * rho) ** 2 / (2.0 * b)
+    c = ego.x - x_rear_m - half
+    v_k = np.sqrt(2.0 * big_b * np.maximum(k0, 0.0))
+
+    def g(v: FloatArray) -> FloatArray:
+        out: FloatArray = c + v * h - np.maximum(k0 - v**2 / (2.0 * big_b), 0.0)
+        return out
+
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        quad = big_b * (-h + np.sqrt(h * h - 2.0 * (c - k0) / big_b))
+        lin = np.where(h > 0.0, -c / h, np.inf)
+    root = np.where(g(np.zeros_like(c)) >= 0.0, 0.0, np.where(c + v_k * h >= 0.0, quad, lin))
+    root = np.maximum(root, 0.0)
+    feasible = np.asarray(root <= v_max_mps)
+    speed = np.where(feasible, root, v_max_mps).astype(np.float64)
+    now = g(np.broadcast_to(ego.v, speed.shape).astype(np.float64))
+    return speed, feasible, now
+
+
+def _max_rear_speed(
+    ego: LongState, front: LongState, horizon_s: float, v_max_mps: float
+) -> tuple[FloatArray, BoolArray, FloatArray]:
+    """Largest ego speed v in [0, v_max] with ``X + v h + D_long(v, v_f) <= X_f + v_f h``.
+
+    The ego is the *rear* car of Lemma 1. With ``u = v + a rho`` the kinematic
+    part is ``u^2 / (2 b) + u rho - a rho^2 / 2 - v_f^2 / (2 B_f)``, zero at
+    ``u_k``; above ``v_k = u_k - a rho`` the condition is a quadratic in u, below
+    it linear. Returns ``(speed, feasible, g(v_ego))`` (closed form).
+    """
+    ep, fp = ego.params, front.params
+    rho, a, b, big_b = ep.total_delay_s, ep.accel_max_mps2, ep.brake_min_mps2, fp.brake_max_mps2
+    h = horizon_s
+    half = 0.5 * (ego.length + front.length)
+    q = front.v**2 / (2.0 * big_b)
+    c = front.x + front.v * h - ego.x - half
+
+    def kin(v: FloatArray) -> FloatArray:
+        out: FloatArray = v * rho + 0.5 * a * rho**2 + (v + a * rho) ** 2 / (2.0 * b) - q
+        return out
+
+    def g(v: FloatArray) -> FloatArray:
+        out: FloatArray = c - v * h - np.maximum(kin(v), 0.0)
+        return out
+
+    u_k = b * (-rho + np.sqrt(rho**2 + 2.0 * (0.5 * a * rho**2 + q) / b))
+    v_b = np.maximum(u_k - a * rho, 0.0)
+    r = c + a * rho * h + 0.5 * a * rho**2 + q
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        quad = b * (-(rho + h) + np.sqrt((rho + h) ** 2 + 2.0 * r / b)) - a * rho
+        lin = np.where(h > 0.0, c / h, np.where(c >= 0.0, v_b, -np.inf))
+    root = np.where(g(v_b) >= 0.0, quad, lin)
+    feasible = np.asarray(g(np.zeros_like(c)) >= 0.0)
+    speed = np.where(feasible, np.clip(root, 0.0, v_max_mps), 0.0).astype(np.float64)
+    now = g(np.broadcast_to(ego.v, speed.shape).astype(np.float64))
+    return speed, feasible, now
+
+
 def merge_ahead_noncoop(
     ego: LongState, rear: LongState, rho_lc_s: float, v_max_mps: float = _SPEED_CAP_MPS
 ) -> RuleResult:
@@ -189,20 +266,15 @@ def merge_ahead_noncoop(
     over [T_LC^dec, T_LC^dec + rho_lc/2], with ``v_o' = v_o + a_o rho_lc/2``.
     The left side is increasing in v_e*, so ``speed_mps`` is the *minimum*
     ego speed (threshold) in [0, v_max]; infeasible when even v_max fails.
+    Solved in closed form (the condition is piecewise quadratic in v_e*).
     """
     _check_time("rho_lc_s", rho_lc_s)
     h = 0.5 * rho_lc_s
     a_o = rear.params.accel_max_mps2
     rear_pos = rear.x + rear.v * h + a_o * rho_lc_s**2 / 8.0
     v_rear_worst = rear.v + a_o * h
-
-    def g(v: FloatArray) -> FloatArray:
-        out: FloatArray = ego.x + v * h - _d_long(v_rear_worst, v, rear, ego) - rear_pos
-        return out
-
-    speed, feasible = _boundary(g, 0.0, v_max_mps, increasing=True)
-    holds = np.asarray(g(np.broadcast_to(ego.v, speed.shape).astype(np.float64)) >= 0.0)
-    return RuleResult(holds=holds, speed_mps=speed, feasible=feasible)
+    speed, feasible, now = _min_front_speed(ego, rear_pos, v_rear_worst, rear, h, v_max_mps)
+    return RuleResult(holds=np.asarray(now >= 0.0), speed_mps=speed, feasible=feasible)
 
 
 def _max_speed_behind(
@@ -210,19 +282,8 @@ def _max_speed_behind(
 ) -> RuleResult:
     """Largest v with ``X + v h + D_long(v, v_f) <= X_f + v_f h`` (``ineq_2`` form)."""
     _check_time("horizon_s", horizon_s)
-
-    def g(v: FloatArray) -> FloatArray:
-        out: FloatArray = (
-            front.x
-            + front.v * horizon_s
-            - _d_long(v, front.v, ego, front)
-            - (ego.x + v * horizon_s)
-        )
-        return out
-
-    speed, feasible = _boundary(g, 0.0, v_max_mps, increasing=False)
-    holds = np.asarray(g(np.broadcast_to(ego.v, speed.shape).astype(np.float64)) >= 0.0)
-    return RuleResult(holds=holds, speed_mps=speed, feasible=feasible)
+    speed, feasible, now = _max_rear_speed(ego, front, horizon_s, v_max_mps)
+    return RuleResult(holds=np.asarray(now >= 0.0), speed_mps=speed, feasible=feasible)
 
 
 def merge_behind_noncoop(
