@@ -1,1 +1,1 @@
-"""sumo_erss.comm"""
+"""V2V communication: typed messages and a bus with delay, loss and non-response."""

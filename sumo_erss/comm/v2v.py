@@ -1,0 +1,183 @@
+"""V2V messages and the bus that carries them.
+
+Messages are frozen dataclasses stamped with the simulation time they were
+sent (s). The :class:`V2VBus` delivers each message ``delay_s`` later (exact
+simulation time, sub-step delays included: a message becomes visible at the
+first step whose time has reached its delivery time), drops it with
+probability ``loss_prob`` from its own seeded RNG, and keeps a list of
+receivers that never answer (non-responsive vehicles still receive).
+"""
+
+from __future__ import annotations
+
+import heapq
+import math
+from dataclasses import dataclass, field, replace
+from typing import Literal
+
+import numpy as np
+
+
+@dataclass(frozen=True, slots=True)
+class StateBeacon:
+    """Periodic state broadcast: position (s, d) in lane coordinates (m), speed, accel, lane."""
+
+    sender: str
+    t_sent_s: float
+    s_m: float
+    d_m: float
+    speed_mps: float
+    accel_mps2: float
+    lane: int
+    receiver: str = "*"
+
+
+@dataclass(frozen=True, slots=True)
+class CooperationRequest:
+    """Definition 2 / 5: the ego asks ``receiver`` to brake or accelerate to a target speed.
+
+    ``p_c_m``: the sigmoid's centre point P_c (m along the road); ``d_rss_star_m``:
+    D_rss^long,* at P_c (m); ``response``: what the receiver must do;
+    ``target_speed_mps``: its cooperative speed v_o* (m/s); ``accel_limit_mps2``:
+    the bound it must respect (a_brake^min when braking, a_accel^max when
+    accelerating).
+    """
+
+    sender: str
+    receiver: str
+    t_sent_s: float
+    request_id: int
+    p_c_m: float
+    d_rss_star_m: float
+    response: Literal["brake", "accelerate"]
+    target_speed_mps: float
+    accel_limit_mps2: float
+
+
+@dataclass(frozen=True, slots=True)
+class CooperationReply:
+    """The answer to a :class:`CooperationRequest`."""
+
+    sender: str
+    receiver: str
+    t_sent_s: float
+    request_id: int
+    accepted: bool
+    reason: str = ""
+
+
+@dataclass(frozen=True, slots=True)
+class CooperationEnd:
+    """The ego no longer needs the cooperation (merged, revoked or fallen back)."""
+
+    sender: str
+    receiver: str
+    t_sent_s: float
+    request_id: int
+
+
+@dataclass(frozen=True, slots=True)
+class PlatoonCommand:
+    """Definition 5: a command to a platoon member (brake to / accelerate to / open a gap)."""
+
+    sender: str
+    receiver: str
+    t_sent_s: float
+    request_id: int
+    kind: Literal["brake_to", "accelerate_to", "open_gap"]
+    target_speed_mps: float
+    accel_limit_mps2: float
+
+
+Message = StateBeacon | CooperationRequest | CooperationReply | CooperationEnd | PlatoonCommand
+
+
+@dataclass(frozen=True)
+class V2VConfig:
+    """V2V link and partner behaviour.
+
+    Attributes:
+        delay_s: rho_cd, one-way delivery delay, s.
+        loss_prob: probability that a message is lost, in [0, 1].
+        cooperation_prob: probability that a responsive partner accepts a request.
+        response_delay_s: time a partner takes to decide before replying, s.
+        non_responsive: ids of vehicles that never answer.
+        beacon_period_s: period of state beacons, s.
+    """
+
+    delay_s: float = 0.0005
+    loss_prob: float = 0.0
+    cooperation_prob: float = 1.0
+    response_delay_s: float = 0.1
+    non_responsive: tuple[str, ...] = field(default_factory=tuple)
+    beacon_period_s: float = 0.1
+
+    def __post_init__(self) -> None:
+        for name in ("delay_s", "response_delay_s", "beacon_period_s"):
+            v = getattr(self, name)
+            if not math.isfinite(v) or v < 0.0 or v > 60.0:
+                raise ValueError(f"v2v.{name}: must be in [0, 60] s, got {v!r}")
+        for name in ("loss_prob", "cooperation_prob"):
+            v = getattr(self, name)
+            if not math.isfinite(v) or not 0.0 <= v <= 1.0:
+                raise ValueError(f"v2v.{name}: must be in [0, 1], got {v!r}")
+        if self.beacon_period_s <= 0.0:
+            raise ValueError("v2v.beacon_period_s: must be > 0 s")
+
+
+@dataclass(frozen=True, order=True)
+class _Queued:
+    deliver_at_s: float
+    seq: int
+    message: Message = field(compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Delivered:
+    """A message as received: what was sent and when it arrived (s)."""
+
+    message: Message
+    t_delivered_s: float
+
+
+class V2VBus:
+    """Delivers messages after a delay, with seeded loss. One bus per simulation."""
+
+    def __init__(self, config: V2VConfig, seed: int) -> None:
+        self.config = config
+        self._rng = np.random.default_rng(seed)
+        self._queue: list[_Queued] = []
+        self._seq = 0
+        self.sent = 0
+        self.lost = 0
+
+    def send(self, message: Message) -> None:
+        """Queue ``message`` (stamped with its own ``t_sent_s``) unless it is lost."""
+        self.sent += 1
+        if self.config.loss_prob > 0.0 and self._rng.random() < self.config.loss_prob:
+            self.lost += 1
+            return
+        self._seq += 1
+        deliver = message.t_sent_s + self.config.delay_s
+        heapq.heappush(self._queue, _Queued(deliver, self._seq, message))
+
+    def deliver(self, now_s: float) -> dict[str, list[Delivered]]:
+        """All messages due by ``now_s``, by receiver ("*" = broadcast), in delivery order."""
+        out: dict[str, list[Delivered]] = {}
+        while self._queue and self._queue[0].deliver_at_s <= now_s + 1e-9:
+            q = heapq.heappop(self._queue)
+            out.setdefault(q.message.receiver, []).append(Delivered(q.message, q.deliver_at_s))
+        return out
+
+    def responds(self, vehicle_id: str) -> bool:
+        return vehicle_id not in self.config.non_responsive
+
+    def decide(self) -> bool:
+        """A partner's seeded accept/decline draw (cooperation_prob)."""
+        p = self.config.cooperation_prob
+        return p >= 1.0 or (p > 0.0 and bool(self._rng.random() < p))
+
+
+def restamp(message: Message, t_sent_s: float) -> Message:
+    """A copy of ``message`` sent at ``t_sent_s`` (for delayed replies)."""
+    return replace(message, t_sent_s=t_sent_s)
