@@ -21,8 +21,12 @@ def test_merge_completes_without_collision(nc_run: RunResult) -> None:
     assert nc_run.kpis["collisions_sumo"] == 0
 
 
+def ego_rows(r: RunResult):  # type: ignore[no-untyped-def]
+    return r.history[r.history["role"] == "ego"]
+
+
 def test_ego_ends_in_the_main_lane(nc_run: RunResult) -> None:
-    last = nc_run.history.iloc[-1]
+    last = ego_rows(nc_run).iloc[-1]
     assert abs(last["d"]) < 0.2 and last["lane"] == 0
     k = nc_run.kpis
     for col in ("merge_length_m", "merge_time_s", "avg_merge_speed_mps", "max_curvature_1pm"):
@@ -41,7 +45,7 @@ def test_decision_recorded(nc_run: RunResult) -> None:
 
 
 def test_trajectory_holds_motion_states(nc_run: RunResult) -> None:
-    h = nc_run.history
+    h = ego_rows(nc_run)
     for col in (
         "t",
         "x",
@@ -73,7 +77,7 @@ def test_same_seed_same_kpis(tmp_path: Path, nc_run: RunResult) -> None:
 def test_different_seed_changes_sumo_traffic() -> None:
     a = sumo_erss.run("merge", seed=1, overrides={"background.demand": "light", "sim.warmup_s": 60})
     b = sumo_erss.run("merge", seed=2, overrides={"background.demand": "light", "sim.warmup_s": 60})
-    assert not a.history[["s", "speed"]].equals(b.history[["s", "speed"]])
+    assert not ego_rows(a)[["s", "speed"]].equals(ego_rows(b)[["s", "speed"]])
 
 
 @pytest.mark.parametrize("demand", ["light", "medium", "heavy"])
@@ -86,7 +90,7 @@ def test_background_demand_no_collision(demand: str) -> None:
 def test_no_gap_stops_before_lane_end_then_merges(nogap_toml: Path) -> None:
     r = sumo_erss.run(nogap_toml)
     assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
-    h = r.history
+    h = ego_rows(r)
     stopped = h[h["speed"] < 0.1]
     assert not stopped.empty, "the ego never stopped"
     geo_end = 1006.0  # end of taper_0 in lane coordinates

@@ -136,8 +136,9 @@ def compute_kpis(
             t_lc_dec_s=float(t[i0]),
             t_merge_end_s=float(t[i1]),
         )
-    out["min_ttc_s"] = _finite_min(ego["lead_ttc_s"], ego["follow_ttc_s"])
-    out["min_gap_m"] = _finite_min(ego["lead_gap_m"], ego["follow_gap_m"])
+    # TTC and gaps over every pair that involves a controlled vehicle (all rows)
+    out["min_ttc_s"] = _finite_min(history["lead_ttc_s"], history["follow_ttc_s"])
+    out["min_gap_m"] = _finite_min(history["lead_gap_m"], history["follow_gap_m"])
     out["min_rss_margin_m"] = _finite_min(ego["lead_rss_margin_m"], ego["follow_rss_margin_m"])
     margins = np.fmin(
         ego["lead_rss_margin_m"].to_numpy(dtype=float),

@@ -6,10 +6,12 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from sumo_erss.comm.v2v import V2VConfig
 from sumo_erss.safety.params import RssParams
+from sumo_erss.vehicle.platoon import CaccParams
 
 DEMAND_LEVELS: tuple[str, ...] = ("none", "light", "medium", "heavy")
-VEHICLE_ROLES: tuple[str, ...] = ("ego", "main", "obstacle")
+VEHICLE_ROLES: tuple[str, ...] = ("ego", "main", "platoon", "obstacle")
 
 
 def _positive(owner: str, name: str, value: float, *, allow_zero: bool = False) -> None:
@@ -112,8 +114,11 @@ class VehicleConfig:
     """A vehicle the scenario inserts: where, how fast, and its role.
 
     ``role``: ``ego`` (driven by the planner through the bicycle model),
-    ``main`` (a main-lane vehicle driven by SUMO), ``obstacle``.
-    ``max_speed_mps`` 0 keeps the type's maximum.
+    ``main`` (a main-lane vehicle), ``platoon`` (a member of the connected
+    platoon, listed front to back), ``obstacle``. ``connected``: taken over
+    longitudinally (CACC/ACC, V2V cooperation), keeps its lane; otherwise SUMO
+    drives it. ``max_speed_mps`` 0 keeps the type's maximum; ``desired_speed_mps``
+    0 means the vehicle's insertion speed (connected vehicles cruise at it).
     """
 
     id: str
@@ -125,6 +130,8 @@ class VehicleConfig:
     speed_mps: float = 0.0
     max_speed_mps: float = 0.0
     depart_s: float = 0.0
+    connected: bool = False
+    desired_speed_mps: float = 0.0
 
     def __post_init__(self) -> None:
         where = f"vehicles.{self.id}"
@@ -138,7 +145,9 @@ class VehicleConfig:
             raise ValueError(f"{where}.route: must list at least one edge id")
         if self.lane < 0:
             raise ValueError(f"{where}.lane: must be >= 0, got {self.lane}")
-        for name in ("pos_m", "speed_mps", "max_speed_mps", "depart_s"):
+        if self.role == "platoon" and not self.connected:
+            raise ValueError(f"{where}.connected: platoon members must be connected")
+        for name in ("pos_m", "speed_mps", "max_speed_mps", "depart_s", "desired_speed_mps"):
             _positive(where, name, getattr(self, name), allow_zero=True)
 
 
@@ -205,6 +214,8 @@ class ScenarioConfig:
     )
     planner: PlannerConfig = field(default_factory=PlannerConfig)
     rss: RssParams = field(default_factory=RssParams)
+    v2v: V2VConfig = field(default_factory=V2VConfig)
+    platoon: CaccParams = field(default_factory=CaccParams)
     source: Path | None = None
 
     def __post_init__(self) -> None:
@@ -220,3 +231,7 @@ class ScenarioConfig:
     @property
     def ego(self) -> VehicleConfig:
         return next(v for v in self.vehicles if v.role == "ego")
+
+    @property
+    def connected(self) -> tuple[VehicleConfig, ...]:
+        return tuple(v for v in self.vehicles if v.connected and v.role != "ego")

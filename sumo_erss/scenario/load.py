@@ -17,6 +17,7 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from sumo_erss.comm.v2v import V2VConfig
 from sumo_erss.errors import InputError
 from sumo_erss.safety.params import RssParams
 from sumo_erss.scenario.config import (
@@ -27,12 +28,15 @@ from sumo_erss.scenario.config import (
     SimConfig,
     VehicleConfig,
 )
+from sumo_erss.vehicle.platoon import CaccParams
 
 _SECTIONS: dict[str, type] = {
     "sim": SimConfig,
     "road": RoadConfig,
     "planner": PlannerConfig,
     "rss": RssParams,
+    "v2v": V2VConfig,
+    "platoon": CaccParams,
 }
 
 
@@ -206,12 +210,9 @@ def load_scenario(path: Path, overrides: Mapping[str, str] | None = None) -> Sce
         "network",
         "additional",
         "seed",
-        "sim",
-        "road",
         "background",
-        "planner",
-        "rss",
         "vehicles",
+        *_SECTIONS,
     }
     unknown = sorted(set(data) - allowed_top)
     if unknown:
@@ -267,6 +268,8 @@ def load_scenario(path: Path, overrides: Mapping[str, str] | None = None) -> Sce
             background=background,
             planner=sections["planner"],
             rss=sections["rss"],
+            v2v=sections["v2v"],
+            platoon=sections["platoon"],
             vehicles=vehicles,
             source=path.resolve(),
         )

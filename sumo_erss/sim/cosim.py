@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from sumo_erss.comm.v2v import Delivered, V2VBus
 from sumo_erss.planning.base import EgoObs, ObjectObs, Observation, Plan, PlannerContext
 from sumo_erss.planning.registry import make_planner
 from sumo_erss.road.merge import MergeGeometry, merge_geometry
@@ -30,6 +31,7 @@ from sumo_erss.sim.backend import (
     SumoOptions,
     VehicleSnapshot,
 )
+from sumo_erss.sim.fleet import Command, ConnectedFleet
 from sumo_erss.sim.monitor import Box, CollisionLog, PairMeasure, boxes_overlap, measure
 from sumo_erss.sim.recorder import Recorder
 from sumo_erss.sim.takeover import Takeovers
@@ -97,6 +99,7 @@ class CoSimulation:
         self.events: list[dict[str, Any]] = []
         self.geom_log = CollisionLog()
         self.sumo_log = CollisionLog()
+        self.fleet = ConnectedFleet(cfg, V2VBus(cfg.v2v, cfg.seed), cfg.ego.id)
 
     # ------------------------------------------------------------------ perception
     def _frenet(self, vehicles: list[VehicleSnapshot]) -> tuple[np.ndarray, np.ndarray]:
@@ -153,36 +156,40 @@ class CoSimulation:
 
     # ------------------------------------------------------------------ monitor
     def _pairs(
-        self, ego: EgoObs, objects: tuple[ObjectObs, ...]
+        self, me: ObjectObs | EgoObs, my_id: str, tracks: dict[str, ObjectObs]
     ) -> tuple[PairMeasure | None, PairMeasure | None]:
-        same = [o for o in objects if o.lane == ego.lane]
-        ahead = [o for o in same if o.s_m > ego.s_m]
-        behind = [o for o in same if o.s_m <= ego.s_m]
+        """Leader and follower of ``me`` in its lane: gap, TTC, RSS margin."""
+        same = [o for o in tracks.values() if o.id != my_id and o.lane == me.lane]
+        ahead = [o for o in same if o.s_m > me.s_m]
+        behind = [o for o in same if o.s_m <= me.s_m]
         rss = self.cfg.rss
         lead = follow = None
         if ahead:
             f = min(ahead, key=lambda o: o.s_m)
             lead = measure(
-                ego.s_m, ego.speed_mps, ego.length_m, f.s_m, f.speed_mps, f.length_m, rss, f.id
+                me.s_m, me.speed_mps, me.length_m, f.s_m, f.speed_mps, f.length_m, rss, f.id
             )
         if behind:
             r = max(behind, key=lambda o: o.s_m)
             follow = measure(
-                r.s_m, r.speed_mps, r.length_m, ego.s_m, ego.speed_mps, ego.length_m, rss, r.id
+                r.s_m, r.speed_mps, r.length_m, me.s_m, me.speed_mps, me.length_m, rss, r.id
             )
         return lead, follow
 
-    def _geom_collisions(self, ego_id: str, st: BicycleState, snap: Snapshot) -> set[str]:
-        cx, cy = st.centre(self.vehicle)
-        mine = Box(cx, cy, st.yaw_rad, self.vehicle.length_m, self.vehicle.width_m)
+    def _geom_collisions(self, my_id: str, mine: Box, snap: Snapshot) -> set[str]:
+        """Ids of the vehicles whose footprint overlaps ``mine`` (oriented boxes)."""
         hits = set()
         for vid, v in snap.vehicles.items():
-            if vid == ego_id:
+            if vid == my_id:
                 continue
             ox, oy = v.centre
             if boxes_overlap(mine, Box(ox, oy, v.heading_rad, v.length_m, v.width_m)):
                 hits.add(vid)
         return hits
+
+    def _ego_box(self, st: BicycleState) -> Box:
+        cx, cy = st.centre(self.vehicle)
+        return Box(cx, cy, st.yaw_rad, self.vehicle.length_m, self.vehicle.width_m)
 
     # ------------------------------------------------------------------ the loop
     def run(self) -> RunOutcome:
@@ -197,6 +204,7 @@ class CoSimulation:
         status, reason = "timeout", "duration reached"
         merged_at: float | None = None
         last_t = 0.0
+        inbox: list[Delivered] = []
         try:
             with SumoBackend(self.options) as sumo:
                 for k in range(cfg.sim.steps):
@@ -225,22 +233,51 @@ class CoSimulation:
                             if snap.time_s > due + _INSERT_TIMEOUT_S:
                                 raise SumoError(f"vehicle {ego_cfg.id!r} was never inserted")
                             continue
+                    if len(self.fleet.adopted) < len(self.fleet.agents):
+                        self.fleet.adopt(sumo, sumo.present(), takeovers)
                     ego = self._ego_obs(state)
-                    objects = self._objects(snap, ego_cfg.id, frozenset())
+                    objects = self._objects(snap, ego_cfg.id, self.fleet.ids)
+                    tracks = {o.id: o for o in objects}
+                    tracks[ego_cfg.id] = ObjectObs(
+                        ego_cfg.id,
+                        ego.s_m,
+                        ego.d_m,
+                        ego.speed_mps,
+                        ego.accel_mps2,
+                        ego.length_m,
+                        ego.width_m,
+                        ego.lane,
+                        True,
+                    )
+                    inbox.extend(self.fleet.exchange(snap.time_s))
                     if plan is None or k % cfg.sim.control_every == 0:
-                        plan = self.planner.plan(Observation(snap.time_s, ego, objects))
+                        obs = Observation(snap.time_s, ego, objects, tuple(inbox))
+                        inbox.clear()
+                        plan = self.planner.plan(obs)
+                        self.fleet.send(plan.outbox)
                         for ev in plan.events:
                             self.events.append({"vehicle": ego_cfg.id, **ev.as_dict()})
                             if ev.kind == "merge_complete" and merged_at is None:
                                 merged_at = ev.time_s
-                    hits = self._geom_collisions(ego_cfg.id, state, snap)
-                    self.geom_log.update(snap.time_s, {_pair(ego_cfg.id, h) for h in hits}, "geom")
+                    self.fleet.send_beacons(k, snap.time_s, tracks)
+                    commands = self.fleet.command(sumo, snap.time_s, tracks, cfg.sim.step_length_s)
+                    hits = self._geom_collisions(ego_cfg.id, self._ego_box(state), snap)
+                    pairs = {_pair(ego_cfg.id, h) for h in hits}
+                    for vid in commands:
+                        me = snap.vehicles.get(vid)
+                        if me is not None:
+                            box = Box(*me.centre, me.heading_rad, me.length_m, me.width_m)
+                            pairs |= {_pair(vid, h) for h in self._geom_collisions(vid, box, snap)}
+                    self.geom_log.update(snap.time_s, pairs, "geom")
                     sumo_pairs = {_pair(c.collider, c.victim) for c in snap.collisions}
                     self.sumo_log.update(snap.time_s, sumo_pairs, "sumo")
-                    lead, follow = self._pairs(ego, objects)
+                    lead, follow = self._pairs(ego, ego_cfg.id, tracks)
                     self._record(
                         snap.time_s, ego_cfg.id, state, ego, plan, lead, follow, hits, sumo_pairs
                     )
+                    for vid, cmd in commands.items():
+                        self._record_connected(snap, tracks[vid], cmd, tracks, pairs, sumo_pairs)
+                    hits = {p for pair in pairs for p in pair}
                     if hits or sumo_pairs:
                         status, reason = "collision", "collision detected"
                         break
@@ -273,8 +310,9 @@ class CoSimulation:
         except SumoError as exc:
             status, reason = "error", str(exc)
         events = sorted(
-            self.events + self.geom_log.events + self.sumo_log.events, key=lambda e: float(e["t"])
-        )  # type: ignore[arg-type]
+            self.events + self.fleet.events() + self.geom_log.events + self.sumo_log.events,
+            key=lambda e: float(e["t"]),  # type: ignore[arg-type]
+        )
         return RunOutcome(
             status=status,
             reason=reason,
@@ -323,6 +361,50 @@ class CoSimulation:
             vx_mps=me.speed_mps,
         )
         return state, snap2
+
+    def _record_connected(
+        self,
+        snap: Snapshot,
+        me: ObjectObs,
+        cmd: Command,
+        tracks: dict[str, ObjectObs],
+        geom_pairs: set[tuple[str, str]],
+        sumo_pairs: set[tuple[str, str]],
+    ) -> None:
+        v = snap.vehicles[me.id]
+        lead, follow = self._pairs(me, me.id, tracks)
+        cx, cy = v.centre
+
+        def others(pairs: set[tuple[str, str]]) -> str:
+            return ";".join(sorted({p for pr in pairs if me.id in pr for p in pr if p != me.id}))
+
+        heading_err = wrap_angle(v.heading_rad - float(self.geometry.reference.heading_at(me.s_m)))
+        self.recorder.add(
+            t=snap.time_s,
+            id=me.id,
+            x=cx,
+            y=cy,
+            s=me.s_m,
+            d=me.d_m,
+            speed=v.speed_mps,
+            accel=v.accel_mps2,
+            heading=v.heading_rad,
+            role=self.fleet.roles[me.id],
+            heading_error=heading_err,
+            lane=me.lane,
+            phase="cooperating" if cmd.cooperating else "cacc",
+            target_speed=cmd.speed_mps,
+            lead_id=lead.other if lead else "",
+            lead_gap_m=lead.gap_m if lead else math.nan,
+            lead_ttc_s=lead.ttc_s if lead else math.nan,
+            lead_rss_margin_m=lead.rss_margin_m if lead else math.nan,
+            follow_id=follow.other if follow else "",
+            follow_gap_m=follow.gap_m if follow else math.nan,
+            follow_ttc_s=follow.ttc_s if follow else math.nan,
+            follow_rss_margin_m=follow.rss_margin_m if follow else math.nan,
+            collision_geom=others(geom_pairs),
+            collision_sumo=others(sumo_pairs),
+        )
 
     def _record(
         self,

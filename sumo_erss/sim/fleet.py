@@ -1,0 +1,122 @@
+"""The connected vehicles of one simulation: adoption, V2V exchange, beacons, CACC commands.
+
+Each step the loop calls :meth:`ConnectedFleet.exchange` (deliver due
+messages, let the agents answer) and :meth:`ConnectedFleet.command` (one speed
+command per connected vehicle, from its agent's acceleration). Positions are
+the merge geometry's lane coordinates (``ObjectObs``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from sumo_erss.comm.v2v import Delivered, Message, StateBeacon, V2VBus
+from sumo_erss.planning.base import ObjectObs
+from sumo_erss.scenario.config import ScenarioConfig
+from sumo_erss.sim.backend import LaneChangeMode, SpeedMode, SumoBackend
+from sumo_erss.sim.takeover import Takeovers
+from sumo_erss.vehicle.connected import ConnectedAgent
+
+
+@dataclass(frozen=True, slots=True)
+class Command:
+    """What a connected vehicle was told in a step (for the history)."""
+
+    accel_mps2: float
+    speed_mps: float
+    predecessor: str
+    cooperating: bool
+
+
+class ConnectedFleet:
+    """Agents of all connected vehicles plus the V2V bus they share with the ego."""
+
+    def __init__(self, cfg: ScenarioConfig, bus: V2VBus, ego_id: str) -> None:
+        self.bus = bus
+        self.ego_id = ego_id
+        self.roles = {v.id: v.role for v in cfg.connected}
+        self.agents = {
+            v.id: ConnectedAgent(
+                v.id,
+                cfg.platoon,
+                v.desired_speed_mps or v.speed_mps,
+                cfg.v2v.response_delay_s,
+                bus.responds(v.id),
+            )
+            for v in cfg.connected
+        }
+        self.adopted: set[str] = set()
+        self.beacons: dict[str, StateBeacon] = {}
+        self._beacon_every = max(round(cfg.v2v.beacon_period_s / cfg.sim.step_length_s), 1)
+
+    @property
+    def ids(self) -> frozenset[str]:
+        return frozenset(self.agents)
+
+    def adopt(self, sumo: SumoBackend, present: frozenset[str], takeovers: Takeovers) -> None:
+        """Take over every connected vehicle that has entered: lane kept, speed ours."""
+        for vid in self.agents.keys() - self.adopted:
+            if vid in present:
+                takeovers.take(
+                    sumo, vid, self.roles[vid], SpeedMode.controlled(), LaneChangeMode.none()
+                )
+                sumo.watch(vid)
+                self.adopted.add(vid)
+
+    def exchange(self, now_s: float) -> list[Delivered]:
+        """Deliver due messages; agents answer; returns what arrived for the ego."""
+        delivered = self.bus.deliver(now_s)
+        for item in delivered.get("*", []):
+            if isinstance(item.message, StateBeacon):
+                self.beacons[item.message.sender] = item.message
+        for vid, agent in self.agents.items():
+            agent.receive(now_s, delivered.get(vid, []), self.bus.decide)
+            for msg in agent.outbox(now_s):
+                self.bus.send(msg)
+        return delivered.get(self.ego_id, [])
+
+    def send(self, messages: tuple[Message, ...]) -> None:
+        for msg in messages:
+            self.bus.send(msg)
+
+    def send_beacons(self, step: int, now_s: float, tracks: dict[str, ObjectObs]) -> None:
+        if step % self._beacon_every:
+            return
+        for vid in (self.ego_id, *sorted(self.adopted)):
+            o = tracks.get(vid)
+            if o is not None:
+                self.bus.send(
+                    StateBeacon(vid, now_s, o.s_m, o.d_m, o.speed_mps, o.accel_mps2, o.lane)
+                )
+
+    def command(
+        self, sumo: SumoBackend, now_s: float, tracks: dict[str, ObjectObs], dt_s: float
+    ) -> dict[str, Command]:
+        """One speed command per adopted vehicle (CACC/ACC plus any cooperation)."""
+        out: dict[str, Command] = {}
+        for vid in sorted(self.adopted):
+            me = tracks.get(vid)
+            if me is None:
+                continue
+            ahead = [
+                o for o in tracks.values() if o.id != vid and o.lane == me.lane and o.s_m > me.s_m
+            ]
+            pred = min(ahead, key=lambda o: o.s_m) if ahead else None
+            beacon = self.beacons.get(pred.id) if pred is not None else None
+            agent = self.agents[vid]
+            a = agent.accel(
+                now_s,
+                me.speed_mps,
+                me.length_m,
+                None if pred is None else pred.s_m - me.s_m,
+                0.0 if pred is None else pred.speed_mps,
+                None if beacon is None else beacon.accel_mps2,
+                0.0 if pred is None else pred.length_m,
+            )
+            v_cmd = max(me.speed_mps + a * dt_s, 0.0)
+            sumo.set_speed(vid, v_cmd)
+            out[vid] = Command(a, v_cmd, pred.id if pred else "", agent.cooperation is not None)
+        return out
+
+    def events(self) -> list[dict[str, object]]:
+        return [e for agent in self.agents.values() for e in agent.log]
