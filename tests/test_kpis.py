@@ -123,3 +123,18 @@ def test_collision_and_rss_counts() -> None:
     assert k["min_rss_margin_m"] == -1.0
     assert k["min_gap_m"] == pytest.approx(1.0)
     assert k["min_ttc_s"] == pytest.approx(2.0)
+
+
+def test_follower_margin_counts_only_during_the_cut_in() -> None:
+    h = sigmoid_merge()
+    i0, i1 = merge_interval(h)  # type: ignore[misc]
+    n = len(h)
+    margin = np.full(n, 5.0)
+    margin[i1 + 20 :] = -3.0  # the follower closes in after the merge: its responsibility
+    h["follow_rss_margin_m"] = margin
+    k = compute_kpis(h, DT)
+    assert k["min_rss_margin_m"] == 5.0 and k["rss_violation_s"] == 0.0
+    margin[i0 + 5] = -1.0  # a cut-in inside the follower's RSS distance: the ego's
+    h["follow_rss_margin_m"] = margin
+    k = compute_kpis(h, DT)
+    assert k["min_rss_margin_m"] == -1.0 and k["rss_violation_s"] == pytest.approx(DT)

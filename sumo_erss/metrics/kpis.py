@@ -5,6 +5,11 @@ interval starts at the lane-change decision T_LC^dec (the first step of the
 last ``changing`` phase before the merge ends) and ends at the first later
 step with ``|d - d_target| < 0.2 m`` and ``|heading - lane heading| < 1 deg``.
 A KPI that does not apply is NaN (an empty CSV cell), never 0.
+
+``min_rss_margin_m`` / ``rss_violation_s`` follow RSS responsibility: the gap to
+the ego's leader minus D_rss^long at every step, and the gap to its follower
+only within the merge interval (the cut-in is the ego's responsibility; once
+merged, keeping distance is the follower's).
 """
 
 from __future__ import annotations
@@ -139,11 +144,16 @@ def compute_kpis(
     # TTC and gaps over every pair that involves a controlled vehicle (all rows)
     out["min_ttc_s"] = _finite_min(history["lead_ttc_s"], history["follow_ttc_s"])
     out["min_gap_m"] = _finite_min(history["lead_gap_m"], history["follow_gap_m"])
-    out["min_rss_margin_m"] = _finite_min(ego["lead_rss_margin_m"], ego["follow_rss_margin_m"])
-    margins = np.fmin(
-        ego["lead_rss_margin_m"].to_numpy(dtype=float),
-        ego["follow_rss_margin_m"].to_numpy(dtype=float),
-    )
+    # RSS responsibility: the ego as the rear car always; as the front car only while it
+    # cuts in (the merge interval, RSS rule 2) - afterwards its follower is responsible
+    lead_m = ego["lead_rss_margin_m"].to_numpy(dtype=float)
+    follow_m = ego["follow_rss_margin_m"].to_numpy(dtype=float).copy()
+    in_merge = np.zeros(t.size, dtype=bool)
+    if interval is not None:
+        in_merge[interval[0] : interval[1] + 1] = True
+    follow_m[~in_merge] = np.nan
+    out["min_rss_margin_m"] = _finite_min(pd.Series(lead_m), pd.Series(follow_m))
+    margins = np.fmin(lead_m, follow_m)
     if not np.all(np.isnan(margins)):
         out["rss_violation_s"] = float(np.count_nonzero(margins < 0.0) * step_length_s)
     out["collisions_geom"] = _contact_events(history["collision_geom"])

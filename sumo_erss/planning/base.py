@@ -99,6 +99,7 @@ class PlannerContext:
     rss: RssParams
     ego_size: VehicleSize
     step_length_s: float
+    ego_id: str = "ego"
 
 
 class Planner(Protocol):

@@ -32,9 +32,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
+from sumo_erss.comm.v2v import CooperationEnd, CooperationReply, CooperationRequest, Message
 from sumo_erss.planning.base import (
     EgoObs,
     ObjectObs,
@@ -61,6 +63,9 @@ _INFEASIBLE_COST = 1000.0
 _DONE_D_M = 0.2
 _TRACKING_LAG_S = 1.0
 _STOP_BUFFER_M = 3.0
+#: Slack in the cooperative targets (m): v_o* is solved with P_c this much closer, so
+#: step discretisation never leaves the partner inside D_rss^long,* at the CP.
+_COOP_MARGIN_M = 2.0
 _DONE_HEADING_RAD = math.radians(1.0)
 
 
@@ -98,6 +103,8 @@ class ERampPlanner:
         self._waiting = False
         self._from_standstill = False
         self._ego_size = ctx.ego_size
+        self._inbox: tuple[Any, ...] = ()
+        self.ego_id = ctx.ego_id
 
     # ----------------------------------------------------------------- helpers
     def _state(self, o: ObjectObs) -> LongState:
@@ -424,7 +431,17 @@ class ERampPlanner:
         return ""
 
     # ----------------------------------------------------------------- phases
+    # ----------------------------------------------------------------- hooks (eRAMP-C)
+    def _exempt_ids(self, target: list[ObjectObs]) -> frozenset[str]:
+        """Vehicles the lane-change re-check skips (cooperating ones, in eRAMP-C)."""
+        return frozenset()
+
+    def _release_messages(self, t: float) -> tuple[Message, ...]:
+        """Messages to send when a change is revoked or completed."""
+        return ()
+
     def plan(self, obs: Observation) -> Plan:
+        self._inbox = obs.messages
         ego = obs.ego
         c = self.ctx.config
         objects = tuple(o for o in obs.objects if abs(o.s_m - ego.s_m) <= c.sensor_range_m)
@@ -544,20 +561,30 @@ class ERampPlanner:
             self.phase = "merged"
             ev = PlanEvent(t, "merge_complete", (("s_m", round(ego.s_m, 3)),))
             plan = self._merged(ego, objects)
-            return Plan(plan.path, plan.target_speed_mps, plan.phase, (ev,), plan.risk)
+            return Plan(
+                plan.path,
+                plan.target_speed_mps,
+                plan.phase,
+                (ev,),
+                plan.risk,
+                self._release_messages(t),
+            )
         crossed = ego.d_m > g.marking_d_m
         horizon = max((assert_sig.end_m - ego.s_m) / v, 0.0)
-        risk = self._risk(path, ego, v, objects, horizon)
+        exempt = self._exempt_ids(target)
+        checked = [o for o in target if o.id not in exempt]
+        risk = self._risk(path, ego, v, tuple(o for o in objects if o.id not in exempt), horizon)
         if not crossed:
             t_cp = max((assert_sig.center_m - ego.s_m) / v, 0.0)
             t_end = max((assert_sig.end_m - ego.s_m) / v, 0.0)
-            bad = self._recheck(ego, target, t_cp, t_end)
+            bad = self._recheck(ego, checked, t_cp, t_end)
             if assert_sig.end_m > self._s_drop() + 1e-6:
                 bad = "(10c) untenable: the change would end after the lane drop"
             if risk > c.risk_factor * self.fields.eps:
                 bad = f"path enters an RSS ellipse (field {risk:.3f})"
             if bad:
                 self.phase, self.sigmoid = "approach", None
+                outbox = self._release_messages(t)
                 ev = PlanEvent(
                     t, "lane_change_revoked", (("reason", bad), ("s_m", round(ego.s_m, 3)))
                 )
@@ -567,7 +594,9 @@ class ERampPlanner:
                     self._follow_speed(ego, -1, objects),
                     ego.speed_mps,
                 )
-                return Plan(LaneKeepPath(g.merge_lane_d_m), v_target, self.phase, (ev,), risk)
+                return Plan(
+                    LaneKeepPath(g.merge_lane_d_m), v_target, self.phase, (ev,), risk, outbox
+                )
         # hold v_e* while changing; RSS rule 1 applies to the target lane once across.
         # After a re-merge from standstill the ego accelerates toward the standstill speed as
         # far as RSS rule 1 to the vehicles it merges behind allows now (that speed only
@@ -586,3 +615,309 @@ class ERampPlanner:
     def _merged(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> Plan:
         v_target = min(self._v_limit(), self._follow_speed(ego, 0, objects))
         return Plan(LaneKeepPath(0.0), v_target, self.phase)
+
+
+@dataclass(frozen=True, slots=True)
+class CoopOption:
+    """A cooperative merge the ego can ask for (Definition 2)."""
+
+    partner: str
+    response: str  # "brake" (2.1, ego ahead) or "accelerate" (2.2, ego behind)
+    target_speed_mps: float
+    d_rss_star_m: float
+    accel_limit_mps2: float
+    sigmoid: Sigmoid
+    ego_speed_mps: float
+    change_mps: float
+
+
+class ERampCooperativePlanner(ERampPlanner):
+    """eRAMP in cooperative mode (``eramp-c``, Definition 2 with the Definition 1 fallback).
+
+    When the non-cooperative rules do not allow a merge now, the ego picks the
+    connected target-lane vehicle it would merge ahead of (2.1: that vehicle
+    brakes at most a_brake^min to v_o*, ``ineq_3``) or behind (2.2: it
+    accelerates at most a_accel^max to v_o*, ``ineq_4``), plans the sigmoid
+    from where it will be after rho_ct at its current speed, and sends a
+    :class:`CooperationRequest` at T_LC^dec. It keeps its lane (the sigmoid
+    starts after rho_ct) and waits up to rho_ct for the reply. On acceptance it
+    changes lanes at its current speed (2.2: after braking at most
+    a_brake^min, as ``ineq_4`` assumes); the partner and the vehicles it
+    shields (those behind it in 2.1, ahead of it in 2.2) are left out of the
+    re-checks because they follow the partner. A decline, no reply within
+    rho_ct (lost message, non-responsive partner) falls back to Definition 1
+    for the rest of the merge (Definition 2.3). The cooperation ends with a
+    :class:`CooperationEnd` when the merge completes or is revoked.
+    """
+
+    name = "eramp-c"
+
+    def __init__(self, ctx: PlannerContext) -> None:
+        super().__init__(ctx)
+        self._fallback = False
+        self._request: CooperationRequest | None = None
+        self._option: CoopOption | None = None
+        self._partner: str | None = None
+        self._shielded: frozenset[str] = frozenset()
+        self._next_id = 1
+
+    # ----------------------------------------------------------------- options
+    def _coop_options(
+        self, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
+    ) -> list[CoopOption]:
+        c = self.ctx.config
+        v = ego.speed_mps
+        if v < 1.0:
+            return []
+        rho_ct = c.rho_ct_s
+        start = EgoObs(
+            ego.s_m + v * rho_ct,
+            ego.d_m,
+            v,
+            ego.accel_mps2,
+            ego.heading_error_rad,
+            ego.lane,
+            ego.length_m,
+            ego.width_m,
+        )
+        ego_st = self._ego_state(ego)
+        out: list[CoopOption] = []
+        ids = [o.id for o in target]
+        for k, partner in enumerate(target):
+            if not partner.connected:
+                continue
+            p_st = self._state(partner)
+            if partner.s_m <= ego.s_m + ego.length_m:
+                # 2.1: the ego merges ahead of the partner, which brakes
+                ahead = target[k + 1 :]
+                shielded = frozenset(ids[: k + 1])
+                front = ahead[0] if ahead else None
+                rest = tuple(o for o in objects if o.id not in shielded)
+                sig, _ = self._select(start, v, rest, None, front)
+                if sig is None:
+                    continue
+                rho_lc = 2.0 * (sig.center_m - start.s_m) / v
+                res = erss.merge_ahead_coop(
+                    ego_st, p_st, sig.center_m - _COOP_MARGIN_M, rho_ct, rho_lc
+                )
+                if not bool(res.feasible):
+                    continue
+                t_end = (sig.end_m - ego.s_m) / v
+                if ahead and self._recheck(ego, ahead, t_end, t_end):
+                    continue
+                v_o = float(res.speed_mps)
+                d_star = float(
+                    safe_longitudinal_distance(
+                        v_o, v, self.ctx.rss, self.ctx.rss, partner.length_m, ego.length_m
+                    )
+                )
+                out.append(
+                    CoopOption(
+                        partner.id,
+                        "brake",
+                        v_o,
+                        d_star,
+                        self.ctx.rss.brake_min_mps2,
+                        sig,
+                        v,
+                        abs(v_o - partner.speed_mps),
+                    )
+                )
+            else:
+                # 2.2: the ego merges behind the partner, which accelerates
+                behind = target[:k]
+                rear = behind[-1] if behind else None
+                rest = tuple(o for o in objects if o.id not in ids[k:])
+                v_e = max(v - self.ctx.rss.brake_min_mps2 * rho_ct, 0.5)
+                sig, _ = self._select(start, v_e, rest, rear, None)
+                if sig is None:
+                    continue
+                shifted = LongState(
+                    ego.s_m + _COOP_MARGIN_M, ego.speed_mps, self.ctx.rss, self._ego_size
+                )
+                res = erss.merge_behind_coop(shifted, p_st, rho_ct, self._v_limit())
+                if not bool(res.feasible):
+                    continue
+                t_cp = (sig.center_m - ego.s_m) / v_e
+                if behind and self._recheck(ego, behind, t_cp, t_cp):
+                    continue
+                v_o = float(res.speed_mps)
+                d_star = float(
+                    safe_longitudinal_distance(
+                        v_e, v_o, self.ctx.rss, self.ctx.rss, ego.length_m, partner.length_m
+                    )
+                )
+                out.append(
+                    CoopOption(
+                        partner.id,
+                        "accelerate",
+                        v_o,
+                        d_star,
+                        self.ctx.rss.accel_max_mps2,
+                        sig,
+                        v_e,
+                        abs(v_o - partner.speed_mps),
+                    )
+                )
+        return out
+
+    # ----------------------------------------------------------------- phases
+    def _approach(
+        self, t: float, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
+    ) -> Plan:
+        base = super()._approach(t, ego, objects, target)
+        if self._fallback or self.phase == "changing":
+            return base  # Definition 1 merges now (or cooperation already failed)
+        options = self._coop_options(ego, objects, target)
+        if not options:
+            return base
+        best = min(options, key=lambda o: o.change_mps)
+        req = CooperationRequest(
+            sender=self.ego_id,
+            receiver=best.partner,
+            t_sent_s=t,
+            request_id=self._next_id,
+            p_c_m=best.sigmoid.center_m,
+            d_rss_star_m=best.d_rss_star_m,
+            response="brake" if best.response == "brake" else "accelerate",
+            target_speed_mps=best.target_speed_mps,
+            accel_limit_mps2=best.accel_limit_mps2,
+        )
+        self._next_id += 1
+        self._request, self._option = req, best
+        self.phase, self.sigmoid, self.v_star_mps = "changing", best.sigmoid, best.ego_speed_mps
+        self._from_standstill = False
+        branch = "ahead" if best.response == "brake" else "behind"
+        events = (
+            *base.events,
+            PlanEvent(
+                t,
+                "lane_change_decision",
+                (
+                    ("branch", f"{branch}_coop"),
+                    ("partner", best.partner),
+                    ("v_e_star_mps", round(best.ego_speed_mps, 4)),
+                    ("p_c_m", round(best.sigmoid.center_m, 3)),
+                    ("kappa_1pm", round(best.sigmoid.slope_1pm, 5)),
+                    ("s_m", round(ego.s_m, 3)),
+                ),
+            ),
+            PlanEvent(
+                t,
+                "cooperation_request",
+                (
+                    ("partner", best.partner),
+                    ("request_id", req.request_id),
+                    ("response", best.response),
+                    ("v_o_star_mps", round(best.target_speed_mps, 4)),
+                    ("d_rss_star_m", round(best.d_rss_star_m, 3)),
+                ),
+            ),
+        )
+        return Plan(
+            SigmoidPath(best.sigmoid),
+            ego.speed_mps,
+            self.phase,
+            events,
+            0.0,
+            (req,),
+            brake_limit_mps2=self.ctx.rss.brake_min_mps2,
+        )
+
+    def _changing(
+        self, t: float, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
+    ) -> Plan:
+        req = self._request
+        if req is not None and self._partner is None:
+            reply = next(
+                (
+                    d.message
+                    for d in self._inbox
+                    if isinstance(d.message, CooperationReply)
+                    and d.message.request_id == req.request_id
+                ),
+                None,
+            )
+            if reply is not None and reply.accepted:
+                self._accept(req, target)
+                accepted = PlanEvent(
+                    t,
+                    "cooperation_accepted",
+                    (("partner", req.receiver), ("request_id", req.request_id)),
+                )
+                plan = super()._changing(t, ego, objects, target)
+                return Plan(
+                    plan.path,
+                    plan.target_speed_mps,
+                    plan.phase,
+                    (accepted, *plan.events),
+                    plan.risk,
+                    plan.outbox,
+                    self.ctx.rss.brake_min_mps2,
+                )
+            why = ""
+            if reply is not None:
+                why = f"declined by {req.receiver}"
+            elif t - req.t_sent_s > self.ctx.config.rho_ct_s + 1e-9:
+                why = f"no reply from {req.receiver} within rho_ct (lost or non-responsive)"
+            if why:
+                return self._fall_back(t, ego, objects, target, why)
+            # waiting for the reply: keep the lane (the sigmoid starts after rho_ct)
+            path = SigmoidPath(self.sigmoid) if self.sigmoid else LaneKeepPath(ego.d_m)
+            return Plan(
+                path, self.v_star_mps, self.phase, brake_limit_mps2=self.ctx.rss.brake_min_mps2
+            )
+        plan = super()._changing(t, ego, objects, target)
+        return Plan(
+            plan.path,
+            plan.target_speed_mps,
+            plan.phase,
+            plan.events,
+            plan.risk,
+            plan.outbox,
+            self.ctx.rss.brake_min_mps2 if self._partner else None,
+        )
+
+    def _accept(self, req: CooperationRequest, target: list[ObjectObs]) -> None:
+        self._partner = req.receiver
+        ids = [o.id for o in target]
+        if req.receiver in ids:
+            k = ids.index(req.receiver)
+            shield = ids[: k + 1] if req.response == "brake" else ids[k:]
+        else:
+            shield = [req.receiver]
+        self._shielded = frozenset(shield)
+
+    def _fall_back(
+        self,
+        t: float,
+        ego: EgoObs,
+        objects: tuple[ObjectObs, ...],
+        target: list[ObjectObs],
+        why: str,
+    ) -> Plan:
+        """Definition 2.3: merge by Definition 1 from here on."""
+        outbox = self._release_messages(t)
+        self._fallback = True
+        self.phase, self.sigmoid = "approach", None
+        ev = PlanEvent(t, "cooperation_fallback", (("reason", why),))
+        plan = super()._approach(t, ego, objects, target)
+        return Plan(
+            plan.path,
+            plan.target_speed_mps,
+            plan.phase,
+            (ev, *plan.events),
+            plan.risk,
+            outbox + plan.outbox,
+            plan.brake_limit_mps2,
+        )
+
+    def _exempt_ids(self, target: list[ObjectObs]) -> frozenset[str]:
+        return self._shielded if self._partner is not None else frozenset()
+
+    def _release_messages(self, t: float) -> tuple[Message, ...]:
+        req = self._request
+        self._request, self._partner, self._shielded = None, None, frozenset()
+        if req is None:
+            return ()
+        return (CooperationEnd(self.ego_id, req.receiver, t, req.request_id),)

@@ -22,6 +22,12 @@ def _eramp_nc(ctx: PlannerContext) -> Planner:
     return ERampPlanner(ctx)
 
 
+def _eramp_c(ctx: PlannerContext) -> Planner:
+    from sumo_erss.planning.eramp import ERampCooperativePlanner
+
+    return ERampCooperativePlanner(ctx)
+
+
 def planner_entries() -> tuple[PlannerEntry, ...]:
     """The registered planners, in display order."""
     return (
@@ -30,6 +36,12 @@ def planner_entries() -> tuple[PlannerEntry, ...]:
             "eRSS-RAMP, non-cooperative (Definitions 1, 3, 4): RSS threshold speeds, "
             "sigmoid paths under (10a)-(10c), RSS potential field as risk check",
             _eramp_nc,
+        ),
+        PlannerEntry(
+            "eramp-c",
+            "eRSS-RAMP, cooperative (Definitions 2, 5): V2V requests for v_o* to a connected "
+            "partner, Definition 1 fallback on decline / timeout / loss",
+            _eramp_c,
         ),
     )
 

@@ -85,7 +85,7 @@ class CoSimulation:
         self.vehicle = BicycleParams()
         self.ego_size = VehicleSize(self.vehicle.length_m, self.vehicle.width_m)
         ctx = PlannerContext(
-            self.geometry, cfg.planner, cfg.rss, self.ego_size, cfg.sim.step_length_s
+            self.geometry, cfg.planner, cfg.rss, self.ego_size, cfg.sim.step_length_s, cfg.ego.id
         )
         self.planner = make_planner(planner_name, ctx)
         self.options = sumo_options(cfg, backend, gui)

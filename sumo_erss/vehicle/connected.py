@@ -24,6 +24,10 @@ from sumo_erss.comm.v2v import (
 )
 from sumo_erss.vehicle.platoon import CaccParams, cacc_accel
 
+#: How fast a cooperating vehicle closes on v_o* (s): about linear at the bound, so
+#: v_o* is reached within rho_ct as ineq_3 / ineq_4 assume when it is feasible.
+_COOP_TIME_CONSTANT_S = 0.3
+
 
 @dataclass(frozen=True, slots=True)
 class Cooperation:
@@ -159,7 +163,7 @@ class ConnectedAgent:
                 length_pred_m,
             )
         # Definition 2.1.B / 2.2.B: toward v_o* within the stated bound ...
-        toward = 2.0 * p.cruise_gain_1ps * (coop.target_speed_mps - v_mps)
+        toward = (coop.target_speed_mps - v_mps) / _COOP_TIME_CONSTANT_S
         if coop.braking:
             toward = min(max(toward, -coop.accel_limit_mps2), 0.0)
         else:
