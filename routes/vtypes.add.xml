@@ -27,6 +27,6 @@
     <vType id="ego_car" vClass="passenger" length="4.8" width="1.8" minGap="2.0" accel="3.5"
            decel="8.0" emergencyDecel="9.0" sigma="0.0" maxSpeed="40.0" color="1,0,0"/>
     <vType id="connected_car" vClass="passenger" length="4.8" width="1.8" minGap="2.0"
-           accel="3.5" decel="8.0" emergencyDecel="9.0" sigma="0.0" tau="1.0" maxSpeed="40.0"
+           accel="3.5" decel="8.0" emergencyDecel="9.0" sigma="0.0" tau="0.5" maxSpeed="40.0"
            color="0,0.4,1"/>
 </additional>

@@ -267,6 +267,18 @@ class ERampPlanner:
         p, _, _ = obstacle_field(x_rel, y_rel, field, self.fields, per_obstacle=True, d_lat_m=d_lat)
         return float(np.max(p))
 
+    def _too_risky(
+        self,
+        path: LateralPath,
+        ego: EgoObs,
+        speed: float,
+        objects: tuple[ObjectObs, ...],
+        horizon_s: float,
+    ) -> bool:
+        """The running risk check: the path enters some vehicle's RSS ellipse."""
+        risk = self._risk(path, ego, speed, objects, horizon_s)
+        return risk > self.ctx.config.risk_factor * self.fields.eps
+
     def _cp_window(
         self,
         ego: EgoObs,
@@ -660,6 +672,7 @@ class ERampCooperativePlanner(ERampPlanner):
         self._partner: str | None = None
         self._shielded: frozenset[str] = frozenset()
         self._next_id = 1
+        self._quiet_until_s = -math.inf
 
     # ----------------------------------------------------------------- options
     def _coop_options(
@@ -705,6 +718,8 @@ class ERampCooperativePlanner(ERampPlanner):
                 t_end = (sig.end_m - ego.s_m) / v
                 if ahead and self._recheck(ego, ahead, t_end, t_end):
                     continue
+                if self._too_risky(SigmoidPath(sig), ego, v, rest, t_end):
+                    continue
                 v_o = float(res.speed_mps)
                 d_star = float(
                     safe_longitudinal_distance(
@@ -741,6 +756,8 @@ class ERampCooperativePlanner(ERampPlanner):
                 t_cp = (sig.center_m - ego.s_m) / v_e
                 if behind and self._recheck(ego, behind, t_cp, t_cp):
                     continue
+                if self._too_risky(SigmoidPath(sig), ego, v_e, rest, (sig.end_m - ego.s_m) / v_e):
+                    continue
                 v_o = float(res.speed_mps)
                 d_star = float(
                     safe_longitudinal_distance(
@@ -766,8 +783,8 @@ class ERampCooperativePlanner(ERampPlanner):
         self, t: float, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
     ) -> Plan:
         base = super()._approach(t, ego, objects, target)
-        if self._fallback or self.phase == "changing":
-            return base  # Definition 1 merges now (or cooperation already failed)
+        if self._fallback or self.phase == "changing" or t < self._quiet_until_s:
+            return base  # Definition 1 merges now, cooperation failed, or just revoked
         options = self._coop_options(ego, objects, target)
         if not options:
             return base
@@ -918,6 +935,8 @@ class ERampCooperativePlanner(ERampPlanner):
     def _release_messages(self, t: float) -> tuple[Message, ...]:
         req = self._request
         self._request, self._partner, self._shielded = None, None, frozenset()
+        # after a revoked or finished cooperation, no new request for rho_ct
+        self._quiet_until_s = t + self.ctx.config.rho_ct_s
         if req is None:
             return ()
         return (CooperationEnd(self.ego_id, req.receiver, t, req.request_id),)

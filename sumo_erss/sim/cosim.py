@@ -84,8 +84,10 @@ class CoSimulation:
         )
         self.vehicle = BicycleParams()
         self.ego_size = VehicleSize(self.vehicle.length_m, self.vehicle.width_m)
+        # the planner never assumes less V2V delay (rho_cd in Lemma 1) than the link has
+        rss = cfg.rss.with_(comm_delay_s=max(cfg.rss.comm_delay_s, cfg.v2v.delay_s))
         ctx = PlannerContext(
-            self.geometry, cfg.planner, cfg.rss, self.ego_size, cfg.sim.step_length_s, cfg.ego.id
+            self.geometry, cfg.planner, rss, self.ego_size, cfg.sim.step_length_s, cfg.ego.id
         )
         self.planner = make_planner(planner_name, ctx)
         self.options = sumo_options(cfg, backend, gui)
@@ -224,33 +226,31 @@ class CoSimulation:
                             else ("merge_failed", "ego left without merging")
                         )
                         break
+                    if len(self.fleet.adopted) < len(self.fleet.agents):
+                        self.fleet.adopt(sumo, sumo.present(), takeovers)
                     if state is None:
                         taken = self._take_over(sumo, takeovers, ego_cfg)
                         if taken is not None:
                             state, snap = taken
-                        if state is None:
-                            due = cfg.sim.warmup_s + ego_cfg.depart_s
-                            if snap.time_s > due + _INSERT_TIMEOUT_S:
-                                raise SumoError(f"vehicle {ego_cfg.id!r} was never inserted")
-                            continue
-                    if len(self.fleet.adopted) < len(self.fleet.agents):
-                        self.fleet.adopt(sumo, sumo.present(), takeovers)
-                    ego = self._ego_obs(state)
+                    # perception of everything around: lane coordinates of every vehicle
                     objects = self._objects(snap, ego_cfg.id, self.fleet.ids)
                     tracks = {o.id: o for o in objects}
-                    tracks[ego_cfg.id] = ObjectObs(
-                        ego_cfg.id,
-                        ego.s_m,
-                        ego.d_m,
-                        ego.speed_mps,
-                        ego.accel_mps2,
-                        ego.length_m,
-                        ego.width_m,
-                        ego.lane,
-                        True,
-                    )
+                    ego = self._ego_obs(state) if state is not None else None
+                    if ego is not None:
+                        tracks[ego_cfg.id] = ObjectObs(
+                            ego_cfg.id,
+                            ego.s_m,
+                            ego.d_m,
+                            ego.speed_mps,
+                            ego.accel_mps2,
+                            ego.length_m,
+                            ego.width_m,
+                            ego.lane,
+                            True,
+                        )
+                    # V2V: deliveries and the connected vehicles' answers, then the ego plans
                     inbox.extend(self.fleet.exchange(snap.time_s))
-                    if plan is None or k % cfg.sim.control_every == 0:
+                    if ego is not None and (plan is None or k % cfg.sim.control_every == 0):
                         obs = Observation(snap.time_s, ego, objects, tuple(inbox))
                         inbox.clear()
                         plan = self.planner.plan(obs)
@@ -261,7 +261,12 @@ class CoSimulation:
                                 merged_at = ev.time_s
                     self.fleet.send_beacons(k, snap.time_s, tracks)
                     commands = self.fleet.command(sumo, snap.time_s, tracks, cfg.sim.step_length_s)
-                    hits = self._geom_collisions(ego_cfg.id, self._ego_box(state), snap)
+                    # monitor: geometric overlaps of every controlled vehicle, SUMO's list
+                    hits = (
+                        self._geom_collisions(ego_cfg.id, self._ego_box(state), snap)
+                        if state is not None
+                        else set()
+                    )
                     pairs = {_pair(ego_cfg.id, h) for h in hits}
                     for vid in commands:
                         me = snap.vehicles.get(vid)
@@ -271,14 +276,21 @@ class CoSimulation:
                     self.geom_log.update(snap.time_s, pairs, "geom")
                     sumo_pairs = {_pair(c.collider, c.victim) for c in snap.collisions}
                     self.sumo_log.update(snap.time_s, sumo_pairs, "sumo")
+                    for vid, cmd in commands.items():
+                        self._record_connected(snap, tracks[vid], cmd, tracks, pairs, sumo_pairs)
+                    if state is None or ego is None or plan is None:
+                        if pairs or sumo_pairs:
+                            status, reason = "collision", "collision before the ego entered"
+                            break
+                        due = cfg.sim.warmup_s + ego_cfg.depart_s
+                        if snap.time_s > due + _INSERT_TIMEOUT_S:
+                            raise SumoError(f"vehicle {ego_cfg.id!r} was never inserted")
+                        continue
                     lead, follow = self._pairs(ego, ego_cfg.id, tracks)
                     self._record(
                         snap.time_s, ego_cfg.id, state, ego, plan, lead, follow, hits, sumo_pairs
                     )
-                    for vid, cmd in commands.items():
-                        self._record_connected(snap, tracks[vid], cmd, tracks, pairs, sumo_pairs)
-                    hits = {p for pair in pairs for p in pair}
-                    if hits or sumo_pairs:
+                    if pairs or sumo_pairs:
                         status, reason = "collision", "collision detected"
                         break
                     if merged_at is not None and snap.time_s - merged_at >= cfg.sim.post_merge_s:

@@ -48,6 +48,7 @@ class ConnectedFleet:
         self.adopted: set[str] = set()
         self.beacons: dict[str, StateBeacon] = {}
         self._beacon_every = max(round(cfg.v2v.beacon_period_s / cfg.sim.step_length_s), 1)
+        self.observe_radius_m = min(cfg.sim.observe_radius_m, 150.0)
 
     @property
     def ids(self) -> frozenset[str]:
@@ -60,20 +61,24 @@ class ConnectedFleet:
                 takeovers.take(
                     sumo, vid, self.roles[vid], SpeedMode.controlled(), LaneChangeMode.none()
                 )
-                sumo.watch(vid)
+                sumo.observe(vid, self.observe_radius_m)  # sees its predecessor anywhere
                 self.adopted.add(vid)
 
     def exchange(self, now_s: float) -> list[Delivered]:
         """Deliver due messages; agents answer; returns what arrived for the ego."""
-        delivered = self.bus.deliver(now_s)
-        for item in delivered.get("*", []):
-            if isinstance(item.message, StateBeacon):
-                self.beacons[item.message.sender] = item.message
-        for vid, agent in self.agents.items():
-            agent.receive(now_s, delivered.get(vid, []), self.bus.decide)
-            for msg in agent.outbox(now_s):
-                self.bus.send(msg)
-        return delivered.get(self.ego_id, [])
+        for_ego: list[Delivered] = []
+        # twice: a reply an agent sends in this step may already be due (short delays)
+        for _ in range(2):
+            delivered = self.bus.deliver(now_s)
+            for item in delivered.get("*", []):
+                if isinstance(item.message, StateBeacon):
+                    self.beacons[item.message.sender] = item.message
+            for vid, agent in self.agents.items():
+                agent.receive(now_s, delivered.get(vid, []), self.bus.decide)
+                for msg in agent.outbox(now_s):
+                    self.bus.send(msg)
+            for_ego.extend(delivered.get(self.ego_id, []))
+        return for_ego
 
     def send(self, messages: tuple[Message, ...]) -> None:
         for msg in messages:
