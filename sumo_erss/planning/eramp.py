@@ -63,6 +63,8 @@ _INFEASIBLE_COST = 1000.0
 _DONE_D_M = 0.2
 _TRACKING_LAG_S = 1.0
 _STOP_BUFFER_M = 3.0
+_CREEP_MPS = 2.0
+_BACK_IN_LANE_M = 0.3
 #: Slack in the cooperative targets (m): v_o* is solved with P_c this much closer, so
 #: step discretisation never leaves the partner inside D_rss^long,* at the CP.
 _COOP_MARGIN_M = 2.0
@@ -153,6 +155,15 @@ class ERampPlanner:
         """
         room = max(self._s_stop() - s - v * _TRACKING_LAG_S, 0.0)
         return math.sqrt(2.0 * self.ctx.config.brake_comfort_mps2 * room)
+
+    def _return_speed(self, ego: EgoObs) -> float:
+        """Creep speed (m/s) that lets the ego steer back to the acceleration-lane centre
+        after a revoked change (a car cannot move sideways at standstill); 0 when it is
+        back, and never more than lets it stop before the lane drop."""
+        if abs(ego.d_m - self.ctx.geometry.merge_lane_d_m) <= _BACK_IN_LANE_M:
+            return 0.0
+        room = max(self._s_drop() - ego.s_m, 0.0)
+        return min(_CREEP_MPS, math.sqrt(2.0 * self.ctx.config.brake_comfort_mps2 * room))
 
     def _follow_speed(self, ego: EgoObs, lane: int, objects: tuple[ObjectObs, ...]) -> float:
         ahead = [o for o in objects if o.lane == lane and o.s_m > ego.s_m]
@@ -541,6 +552,8 @@ class ERampPlanner:
         else:
             aim = v
         v_target = min(aim, stop, self._v_limit(), follow)
+        # a revoked change may leave the ego off its lane centre: roll on until it is back
+        v_target = max(v_target, min(self._return_speed(ego), follow))
         # comfortable braking toward a gap's v_e*; full braking when RSS rule 1
         # or the stop before the lane end (Definition 1.3) is what binds
         critical = v_target >= min(follow, stop) - 1e-9
@@ -600,12 +613,14 @@ class ERampPlanner:
                 ev = PlanEvent(
                     t, "lane_change_revoked", (("reason", bad), ("s_m", round(ego.s_m, 3)))
                 )
+                follow = self._follow_speed(ego, -1, objects)
                 v_target = min(
                     self._stop_speed(ego.s_m, ego.speed_mps),
                     self._v_limit(),
-                    self._follow_speed(ego, -1, objects),
+                    follow,
                     ego.speed_mps,
                 )
+                v_target = max(v_target, min(self._return_speed(ego), follow))
                 return Plan(
                     LaneKeepPath(g.merge_lane_d_m), v_target, self.phase, (ev,), risk, outbox
                 )
