@@ -1,0 +1,103 @@
+"""Cooperative merging (eRAMP-C) against eRAMP-NC in real SUMO, V2V failures and delays."""
+
+import math
+
+import pytest
+
+import sumo_erss
+from sumo_erss.api import RunResult
+
+
+def kinds(r: RunResult) -> list[str]:
+    return [str(e["kind"]) for e in r.events]
+
+
+def last_decision(r: RunResult) -> dict[str, object]:
+    return dict([e for e in r.events if e["kind"] == "lane_change_decision"][-1])
+
+
+@pytest.fixture(scope="module")
+def nc() -> RunResult:
+    return sumo_erss.run("merge", planner="eramp-nc", seed=1)
+
+
+@pytest.fixture(scope="module")
+def coop() -> RunResult:
+    return sumo_erss.run("merge", planner="eramp-c", seed=1)
+
+
+def test_cooperative_merge_is_shorter_and_faster(nc: RunResult, coop: RunResult) -> None:
+    assert nc.status == coop.status == "completed"
+    assert coop.kpis["merge_length_m"] < nc.kpis["merge_length_m"]
+    assert coop.kpis["merge_time_s"] < nc.kpis["merge_time_s"]
+    for r in (nc, coop):
+        assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+        assert r.kpis["path_oscillation"] is False
+        assert r.kpis["rss_violation_s"] == 0.0
+
+
+def test_cooperation_is_negotiated_and_recorded(coop: RunResult) -> None:
+    k = kinds(coop)
+    for kind in (
+        "cooperation_request",
+        "cooperation_started",
+        "cooperation_accepted",
+        "merge_complete",
+        "cooperation_released",
+    ):
+        assert kind in k, kind
+    assert k.index("cooperation_request") < k.index("cooperation_accepted")
+    assert str(last_decision(coop)["branch"]).endswith("_coop")
+    partner = coop.history[coop.history["id"] == "main"]
+    req = next(e for e in coop.events if e["kind"] == "cooperation_request")
+    # Definition 2.1.B: the partner brakes at most a_brake^min down to v_o*
+    assert partner["speed"].min() >= float(req["v_o_star_mps"]) - 0.2
+    dv = partner["speed"].diff().dropna() / 0.1
+    assert dv.min() >= -coop.config.rss.brake_min_mps2 - 0.3  # type: ignore[union-attr]
+
+
+@pytest.mark.parametrize(
+    "overrides",
+    [{"v2v.loss_prob": 1.0}, {"v2v.non_responsive": "main"}, {"v2v.cooperation_prob": 0.0}],
+    ids=["loss", "non-responsive", "declined"],
+)
+def test_failed_cooperation_falls_back_to_definition_1(
+    nc: RunResult, overrides: dict[str, object]
+) -> None:
+    r = sumo_erss.run("merge", planner="eramp-c", seed=1, overrides=overrides)
+    assert "cooperation_fallback" in kinds(r)
+    assert "cooperation_accepted" not in kinds(r)
+    assert r.status == "completed"
+    assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+    assert last_decision(r)["branch"] == last_decision(nc)["branch"]
+
+
+@pytest.mark.parametrize("delay", [0.0005, 0.05, 0.3])
+def test_v2v_delay_never_causes_a_collision(delay: float) -> None:
+    r = sumo_erss.run("merge", planner="eramp-c", seed=1, overrides={"v2v.delay_s": delay})
+    assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+    assert r.status == "completed"
+
+
+def dense(seed: int) -> RunResult:
+    return sumo_erss.run("merge-dense", planner="eramp-c", seed=seed)
+
+
+def check_dense(r: RunResult) -> None:
+    assert r.status != "error" and r.status != "collision", r.reason
+    assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+    d_min = r.config.platoon.d_min_m  # type: ignore[union-attr]
+    assert r.kpis["platoon_min_gap_m"] >= d_min
+    assert math.isfinite(r.kpis["platoon_max_speed_drop_mps"])
+    assert set(r.history["role"]) >= {"ego", "platoon"}
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_merge_dense_platoon_keeps_its_spacing(seed: int) -> None:
+    check_dense(dense(seed))
+
+
+@pytest.mark.slow
+def test_merge_dense_twenty_seeds() -> None:
+    for seed in range(1, 21):
+        check_dense(dense(seed))
