@@ -15,9 +15,10 @@ Non-cooperative mode (``eramp-nc``, Definition 1) for the lane merge:
    and keep the lateral acceleration comfortable; P_c is the earliest point
    at which the gap is RSS-safe at the predicted positions and from which the
    change ends before the lane drop. The potential field (erratum 3) along
-   the planned path is the running risk check: the change is not started,
-   and is revoked before the ego crosses the marking, while the path enters
-   any vehicle's RSS ellipse (field > risk_factor * eps).
+   the planned path is the running risk check: the change is not started
+   while the path enters any vehicle's RSS ellipse (field > eps), and is
+   revoked before the ego crosses the marking once the field exceeds
+   risk_factor * eps (the gap between the two stops decide/revoke chatter).
 3. **Lane change.** The ego holds v_e* (the paper: keep the speed while
    changing lanes) unless RSS rule 1 to a vehicle ahead demands less. The
    rules are re-checked every period against the current neighbours; if
@@ -162,7 +163,9 @@ class ERampPlanner:
         back, and never more than lets it stop before the lane drop."""
         if abs(ego.d_m - self.ctx.geometry.merge_lane_d_m) <= _BACK_IN_LANE_M:
             return 0.0
-        room = max(self._s_drop() - ego.s_m, 0.0)
+        # up to the physical end of the lane (the margin before the drop is for merging)
+        end = self.ctx.geometry.merge_end_s_m - 0.5 * self._ego_size.length_m - 0.5
+        room = max(end - ego.s_m, 0.0)
         return min(_CREEP_MPS, math.sqrt(2.0 * self.ctx.config.brake_comfort_mps2 * room))
 
     def _follow_speed(self, ego: EgoObs, lane: int, objects: tuple[ObjectObs, ...]) -> float:
@@ -286,9 +289,9 @@ class ERampPlanner:
         objects: tuple[ObjectObs, ...],
         horizon_s: float,
     ) -> bool:
-        """The running risk check: the path enters some vehicle's RSS ellipse."""
-        risk = self._risk(path, ego, speed, objects, horizon_s)
-        return risk > self.ctx.config.risk_factor * self.fields.eps
+        """The risk check before committing: the path enters some vehicle's RSS ellipse
+        (field > eps). Revoking needs risk_factor * eps, so the two never chatter."""
+        return self._risk(path, ego, speed, objects, horizon_s) > self.fields.eps
 
     def _cp_window(
         self,
@@ -513,7 +516,7 @@ class ERampPlanner:
                 broken = self._recheck(ego, target, t_cp, horizon)
                 if broken:
                     reason = broken
-                elif risk <= self.ctx.config.risk_factor * self.fields.eps:
+                elif risk <= self.fields.eps:  # commit strictly outside every RSS ellipse
                     self.phase, self.sigmoid, self.v_star_mps = "changing", sig, v_go
                     self._from_standstill = standstill
                     self._waiting = False
