@@ -31,6 +31,7 @@ Non-cooperative mode (``eramp-nc``, Definition 1) for the lane merge:
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -395,21 +396,7 @@ class ERampPlanner:
         )
         kappa = probe.slope_rule()
         p_lo, p_hi = self._cp_window(ego, speed, kappa, rear, front)
-        cons = SigmoidConstraints(
-            x_start_m=ego.s_m,
-            y_start_m=ego.d_m,
-            y_target_m=0.0,
-            y_lane_m=g.marking_d_m,
-            y_low_m=g.road_low_d_m,
-            y_high_m=g.road_high_d_m,
-            half_width_m=0.5 * self._ego_size.width_m,
-            p_c_min_m=p_lo,
-            p_c_max_m=p_hi,
-            d_long_m=d_long,
-            x_obstacle_m=x_o,
-            kappa_min_1pm=k_lo,
-            kappa_max_1pm=k_hi,
-        )
+        cons = dataclasses.replace(probe, p_c_min_m=p_lo, p_c_max_m=p_hi)
         res = select_sigmoid(cons)
         return res.sigmoid, res.reason
 

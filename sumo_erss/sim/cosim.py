@@ -45,6 +45,22 @@ def _pair(a: str, b: str) -> tuple[str, str]:
     return (a, b) if a <= b else (b, a)
 
 
+def _pair_columns(lead: PairMeasure | None, follow: PairMeasure | None) -> dict[str, object]:
+    """The monitor's leader / follower columns of one history row."""
+    out: dict[str, object] = {}
+    for name, m in (("lead", lead), ("follow", follow)):
+        out[f"{name}_id"] = m.other if m else ""
+        out[f"{name}_gap_m"] = m.gap_m if m else math.nan
+        out[f"{name}_ttc_s"] = m.ttc_s if m else math.nan
+        out[f"{name}_rss_margin_m"] = m.rss_margin_m if m else math.nan
+    return out
+
+
+def _partners(pairs: set[tuple[str, str]], vid: str) -> str:
+    """';'-joined ids of the vehicles ``vid`` is in contact with."""
+    return ";".join(sorted({p for pair in pairs if vid in pair for p in pair if p != vid}))
+
+
 @dataclass
 class RunOutcome:
     """What the loop produced: status, reason, history, events, timing."""
@@ -387,9 +403,6 @@ class CoSimulation:
         lead, follow = self._pairs(me, me.id, tracks)
         cx, cy = v.centre
 
-        def others(pairs: set[tuple[str, str]]) -> str:
-            return ";".join(sorted({p for pr in pairs if me.id in pr for p in pr if p != me.id}))
-
         heading_err = wrap_angle(v.heading_rad - float(self.geometry.reference.heading_at(me.s_m)))
         self.recorder.add(
             t=snap.time_s,
@@ -406,16 +419,9 @@ class CoSimulation:
             lane=me.lane,
             phase="cooperating" if cmd.cooperating else "cacc",
             target_speed=cmd.speed_mps,
-            lead_id=lead.other if lead else "",
-            lead_gap_m=lead.gap_m if lead else math.nan,
-            lead_ttc_s=lead.ttc_s if lead else math.nan,
-            lead_rss_margin_m=lead.rss_margin_m if lead else math.nan,
-            follow_id=follow.other if follow else "",
-            follow_gap_m=follow.gap_m if follow else math.nan,
-            follow_ttc_s=follow.ttc_s if follow else math.nan,
-            follow_rss_margin_m=follow.rss_margin_m if follow else math.nan,
-            collision_geom=others(geom_pairs),
-            collision_sumo=others(sumo_pairs),
+            **_pair_columns(lead, follow),
+            collision_geom=_partners(geom_pairs, me.id),
+            collision_sumo=_partners(sumo_pairs, me.id),
         )
 
     def _record(
@@ -431,7 +437,6 @@ class CoSimulation:
         sumo_pairs: set[tuple[str, str]],
     ) -> None:
         cx, cy = st.centre(self.vehicle)
-        sumo_hit = sorted({p for pair in sumo_pairs if vid in pair for p in pair if p != vid})
         self.recorder.add(
             t=t,
             id=vid,
@@ -451,14 +456,7 @@ class CoSimulation:
             phase=plan.phase,
             target_speed=plan.target_speed_mps,
             risk=plan.risk,
-            lead_id=lead.other if lead else "",
-            lead_gap_m=lead.gap_m if lead else math.nan,
-            lead_ttc_s=lead.ttc_s if lead else math.nan,
-            lead_rss_margin_m=lead.rss_margin_m if lead else math.nan,
-            follow_id=follow.other if follow else "",
-            follow_gap_m=follow.gap_m if follow else math.nan,
-            follow_ttc_s=follow.ttc_s if follow else math.nan,
-            follow_rss_margin_m=follow.rss_margin_m if follow else math.nan,
+            **_pair_columns(lead, follow),
             collision_geom=";".join(sorted(hits)),
-            collision_sumo=";".join(sumo_hit),
+            collision_sumo=_partners(sumo_pairs, vid),
         )
