@@ -85,3 +85,44 @@ def test_stop_profile_never_overshoots_the_lane_end(ctx: PlannerContext) -> None
         assert p.phase == "approach"
         room = s_end - s - 2.4
         assert plan.target_speed_mps**2 / (2 * ctx.config.brake_comfort_mps2) <= max(room, 0)
+
+
+def coop_ctx(ctx: PlannerContext, rho_ct_s: float) -> PlannerContext:
+    import dataclasses
+
+    return dataclasses.replace(ctx, config=dataclasses.replace(ctx.config, rho_ct_s=rho_ct_s))
+
+
+def member(vid: str, s: float, v: float) -> ObjectObs:
+    return ObjectObs(vid, s, 0.0, v, 0.0, 4.8, 1.8, 0, connected=True)
+
+
+def test_cooperative_planner_asks_the_member_behind_to_brake(ctx: PlannerContext) -> None:
+    from sumo_erss.comm.v2v import CooperationRequest
+    from sumo_erss.planning.eramp import ERampCooperativePlanner
+
+    p = ERampCooperativePlanner(ctx)
+    plan = p.plan(Observation(0.0, ego(760.0, 20.0), (member("m", 757.0, 16.0),)))
+    (req,) = plan.outbox
+    assert isinstance(req, CooperationRequest)
+    assert req.receiver == "m" and req.response == "brake"
+    assert req.target_speed_mps < 16.0
+    assert 16.0 - req.target_speed_mps <= ctx.rss.brake_min_mps2 * ctx.config.rho_ct_s + 1e-9
+    assert p.phase == "changing"
+
+
+def test_inside_a_platoon_needs_two_partners(ctx: PlannerContext) -> None:
+    """Alongside p2 with p1 70 m ahead (both 25 m/s): D_rss^long behind p1 is ~85 m, so no
+    single partner is enough; with rho_ct = 3 s p2 brakes and p1 accelerates (rho_ct = 1 s:
+    p1 cannot pull away far enough)."""
+    from sumo_erss.planning.eramp import ERampCooperativePlanner
+
+    pair = (member("p2", 759.0, 25.0), member("p1", 830.0, 25.0))
+    p = ERampCooperativePlanner(ctx)
+    assert p._coop_options(ego(760.0, 25.0), pair, list(pair)) == []
+    q = ERampCooperativePlanner(coop_ctx(ctx, 3.0))
+    options = q._coop_options(ego(760.0, 25.0), pair, list(pair))
+    inside = [o for o in options if o.branch == "inside_coop"]
+    assert inside, options
+    kinds = {a.vehicle: a.response for a in inside[0].asks}
+    assert kinds == {"p2": "brake", "p1": "accelerate"}

@@ -235,3 +235,13 @@ def test_state_and_time_validation() -> None:
         LongState(0.0, -1.0)
     with pytest.raises(ValueError, match="rho_lc_s"):
         erss.merge_ahead_noncoop(veh(0, 1), veh(0, 1), rho_lc_s=-1.0)
+
+
+def test_merge_behind_coop_holding_speed_is_the_worst_case() -> None:
+    # ego holds 20 m/s for rho_ct = 1: travels 20 and D uses 20 m/s -> a higher v_o*
+    braking = erss.merge_behind_coop(veh(0.0, 20.0), veh(40.0, 16.0), 1.0, 40.0)
+    holding = erss.merge_behind_coop(veh(0.0, 20.0), veh(40.0, 16.0), 1.0, 40.0, ego_brakes=False)
+    assert float(holding.speed_mps) > float(braking.speed_mps)
+    # 20 <= 40 + (16 + v)/2 - D(20, v), D(20, v) = 4 + 21 + 60.5 - v^2/16
+    # -> v^2/16 + v/2 - 57.5 >= 0 -> v = -4 + sqrt(16 + 920)
+    assert float(holding.speed_mps) == pytest.approx(-4.0 + np.sqrt(936.0), abs=1e-9)

@@ -635,14 +635,23 @@ class ERampPlanner:
 
 
 @dataclass(frozen=True, slots=True)
-class CoopOption:
-    """A cooperative merge the ego can ask for (Definition 2)."""
+class PartnerAsk:
+    """What one connected vehicle is asked for (Definition 2 / 5.1.B)."""
 
-    partner: str
-    response: str  # "brake" (2.1, ego ahead) or "accelerate" (2.2, ego behind)
+    vehicle: str
+    response: str  # "brake" (it ends up behind the ego) or "accelerate" (ahead of it)
     target_speed_mps: float
     d_rss_star_m: float
     accel_limit_mps2: float
+
+
+@dataclass(frozen=True, slots=True)
+class CoopOption:
+    """A cooperative merge the ego can ask for: one or two partners and the sigmoid."""
+
+    branch: str  # "ahead_coop", "behind_coop" or "inside_coop"
+    asks: tuple[PartnerAsk, ...]
+    shielded: frozenset[str]
     sigmoid: Sigmoid
     ego_speed_mps: float
     change_mps: float
@@ -651,20 +660,25 @@ class CoopOption:
 class ERampCooperativePlanner(ERampPlanner):
     """eRAMP in cooperative mode (``eramp-c``, Definition 2 with the Definition 1 fallback).
 
-    When the non-cooperative rules do not allow a merge now, the ego picks the
-    connected target-lane vehicle it would merge ahead of (2.1: that vehicle
-    brakes at most a_brake^min to v_o*, ``ineq_3``) or behind (2.2: it
-    accelerates at most a_accel^max to v_o*, ``ineq_4``), plans the sigmoid
-    from where it will be after rho_ct at its current speed, and sends a
-    :class:`CooperationRequest` at T_LC^dec. It keeps its lane (the sigmoid
-    starts after rho_ct) and waits up to rho_ct for the reply. On acceptance it
-    changes lanes at its current speed (2.2: after braking at most
-    a_brake^min, as ``ineq_4`` assumes); the partner and the vehicles it
-    shields (those behind it in 2.1, ahead of it in 2.2) are left out of the
-    re-checks because they follow the partner. A decline, no reply within
+    When the non-cooperative rules do not allow a merge now, the ego looks for
+    connected target-lane vehicles to cooperate with, at its current speed:
+
+    * ``ahead_coop`` (2.1): the vehicle it merges ahead of brakes at most
+      a_brake^min to v_o* (``ineq_3``);
+    * ``behind_coop`` (2.2): the vehicle it merges behind accelerates at most
+      a_accel^max to v_o* (``ineq_4``);
+    * ``inside_coop``: between two platoon members, the one behind brakes
+      (``ineq_3``) and the one ahead accelerates (``ineq_4``, evaluated for an
+      ego that holds its speed) - the two-member opening of Definition 5.1.B
+      applied to a merge, with Definition 2's distances.
+
+    The sigmoid is planned from where the ego will be after rho_ct; requests go
+    out at T_LC^dec and the ego keeps its lane until every partner has
+    accepted, at most rho_ct. The partners and the vehicles they shield (behind
+    a braking partner, ahead of an accelerating one) are left out of the
+    re-checks because they follow the partners. A decline or no reply within
     rho_ct (lost message, non-responsive partner) falls back to Definition 1
-    for the rest of the merge (Definition 2.3). The cooperation ends with a
-    :class:`CooperationEnd` when the merge completes or is revoked.
+    for the rest of the merge (Definition 2.3); accepted partners are released.
     """
 
     name = "eramp-c"
@@ -672,14 +686,59 @@ class ERampCooperativePlanner(ERampPlanner):
     def __init__(self, ctx: PlannerContext) -> None:
         super().__init__(ctx)
         self._fallback = False
-        self._request: CooperationRequest | None = None
-        self._option: CoopOption | None = None
-        self._partner: str | None = None
+        self._requests: tuple[CooperationRequest, ...] = ()
+        self._accepted: set[int] = set()
+        self._active = False
         self._shielded: frozenset[str] = frozenset()
         self._next_id = 1
         self._quiet_until_s = -math.inf
 
     # ----------------------------------------------------------------- options
+    def _ask_brake(
+        self, ego: EgoObs, partner: ObjectObs, sig: Sigmoid, start_s: float
+    ) -> PartnerAsk | None:
+        """ineq_3: the partner behind the CP brakes to v_o*; None if not reachable."""
+        c, v = self.ctx.config, ego.speed_mps
+        rho_lc = 2.0 * (sig.center_m - start_s) / v
+        res = erss.merge_ahead_coop(
+            self._ego_state(ego),
+            self._state(partner),
+            sig.center_m - _COOP_MARGIN_M,
+            c.rho_ct_s,
+            rho_lc,
+        )
+        if not bool(res.feasible):
+            return None
+        v_o = float(res.speed_mps)
+        d_star = float(
+            safe_longitudinal_distance(
+                v_o, v, self.ctx.rss, self.ctx.rss, partner.length_m, ego.length_m
+            )
+        )
+        return PartnerAsk(partner.id, "brake", v_o, d_star, self.ctx.rss.brake_min_mps2)
+
+    def _ask_accelerate(
+        self, ego: EgoObs, partner: ObjectObs, v_e: float, brakes: bool
+    ) -> PartnerAsk | None:
+        """ineq_4: the partner ahead accelerates to v_o*; None if not reachable."""
+        shifted = LongState(ego.s_m + _COOP_MARGIN_M, ego.speed_mps, self.ctx.rss, self._ego_size)
+        res = erss.merge_behind_coop(
+            shifted,
+            self._state(partner),
+            self.ctx.config.rho_ct_s,
+            self._v_limit(),
+            ego_brakes=brakes,
+        )
+        if not bool(res.feasible):
+            return None
+        v_o = float(res.speed_mps)
+        d_star = float(
+            safe_longitudinal_distance(
+                v_e, v_o, self.ctx.rss, self.ctx.rss, ego.length_m, partner.length_m
+            )
+        )
+        return PartnerAsk(partner.id, "accelerate", v_o, d_star, self.ctx.rss.accel_max_mps2)
+
     def _coop_options(
         self, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
     ) -> list[CoopOption]:
@@ -687,9 +746,8 @@ class ERampCooperativePlanner(ERampPlanner):
         v = ego.speed_mps
         if v < 1.0:
             return []
-        rho_ct = c.rho_ct_s
         start = EgoObs(
-            ego.s_m + v * rho_ct,
+            ego.s_m + v * c.rho_ct_s,
             ego.d_m,
             v,
             ego.accel_mps2,
@@ -698,90 +756,90 @@ class ERampCooperativePlanner(ERampPlanner):
             ego.length_m,
             ego.width_m,
         )
-        ego_st = self._ego_state(ego)
-        out: list[CoopOption] = []
         ids = [o.id for o in target]
-        for k, partner in enumerate(target):
-            if not partner.connected:
+        out: list[CoopOption] = []
+
+        def consider(
+            branch: str, rear: ObjectObs | None, front: ObjectObs | None, v_e: float, k_split: int
+        ) -> None:
+            """The gap between target[k_split - 1] and target[k_split]; rear / front are the
+            partners (None: that side is checked by Definition 1)."""
+            behind, ahead = target[:k_split], target[k_split:]
+            shield = set()
+            if rear is not None:
+                shield |= set(ids[:k_split])
+            if front is not None:
+                shield |= set(ids[k_split:])
+            rest = tuple(o for o in objects if o.id not in shield)
+            nc_rear = None if rear is not None or not behind else behind[-1]
+            nc_front = None if front is not None or not ahead else ahead[0]
+            sig, _ = self._select(start, v_e, rest, nc_rear, nc_front)
+            if sig is None:
+                return
+            asks: list[PartnerAsk] = []
+            if rear is not None:
+                ask = self._ask_brake(ego, rear, sig, start.s_m)
+                if ask is None:
+                    return
+                asks.append(ask)
+            if front is not None:
+                ask = self._ask_accelerate(ego, front, v_e, brakes=rear is None)
+                if ask is None:
+                    return
+                asks.append(ask)
+            t_cp = (sig.center_m - ego.s_m) / v_e
+            t_end = (sig.end_m - ego.s_m) / v_e
+            unshielded = [o for o in target if o.id not in shield]
+            if unshielded and self._recheck_split(ego, unshielded, behind, t_cp, t_end):
+                return
+            if self._too_risky(SigmoidPath(sig), ego, v_e, rest, t_end):
+                return
+            change = sum(
+                abs(a.target_speed_mps - next(o.speed_mps for o in target if o.id == a.vehicle))
+                for a in asks
+            )
+            out.append(CoopOption(branch, tuple(asks), frozenset(shield), sig, v_e, change))
+
+        for k, o in enumerate(target):
+            if not o.connected:
                 continue
-            p_st = self._state(partner)
-            if partner.s_m <= ego.s_m + ego.length_m:
-                # 2.1: the ego merges ahead of the partner, which brakes
-                ahead = target[k + 1 :]
-                shielded = frozenset(ids[: k + 1])
-                front = ahead[0] if ahead else None
-                rest = tuple(o for o in objects if o.id not in shielded)
-                sig, _ = self._select(start, v, rest, None, front)
-                if sig is None:
-                    continue
-                rho_lc = 2.0 * (sig.center_m - start.s_m) / v
-                res = erss.merge_ahead_coop(
-                    ego_st, p_st, sig.center_m - _COOP_MARGIN_M, rho_ct, rho_lc
-                )
-                if not bool(res.feasible):
-                    continue
-                t_end = (sig.end_m - ego.s_m) / v
-                if ahead and self._recheck(ego, ahead, t_end, t_end):
-                    continue
-                if self._too_risky(SigmoidPath(sig), ego, v, rest, t_end):
-                    continue
-                v_o = float(res.speed_mps)
-                d_star = float(
-                    safe_longitudinal_distance(
-                        v_o, v, self.ctx.rss, self.ctx.rss, partner.length_m, ego.length_m
-                    )
-                )
-                out.append(
-                    CoopOption(
-                        partner.id,
-                        "brake",
-                        v_o,
-                        d_star,
-                        self.ctx.rss.brake_min_mps2,
-                        sig,
-                        v,
-                        abs(v_o - partner.speed_mps),
-                    )
-                )
+            if o.s_m <= ego.s_m + ego.length_m:
+                consider("ahead_coop", o, None, v, k + 1)  # ego ahead of o
+                nxt = target[k + 1] if k + 1 < len(target) else None
+                if nxt is not None and nxt.connected:
+                    consider("inside_coop", o, nxt, v, k + 1)
             else:
-                # 2.2: the ego merges behind the partner, which accelerates
-                behind = target[:k]
-                rear = behind[-1] if behind else None
-                rest = tuple(o for o in objects if o.id not in ids[k:])
-                v_e = max(v - self.ctx.rss.brake_min_mps2 * rho_ct, 0.5)
-                sig, _ = self._select(start, v_e, rest, rear, None)
-                if sig is None:
-                    continue
-                shifted = LongState(
-                    ego.s_m + _COOP_MARGIN_M, ego.speed_mps, self.ctx.rss, self._ego_size
-                )
-                res = erss.merge_behind_coop(shifted, p_st, rho_ct, self._v_limit())
-                if not bool(res.feasible):
-                    continue
-                t_cp = (sig.center_m - ego.s_m) / v_e
-                if behind and self._recheck(ego, behind, t_cp, t_cp):
-                    continue
-                if self._too_risky(SigmoidPath(sig), ego, v_e, rest, (sig.end_m - ego.s_m) / v_e):
-                    continue
-                v_o = float(res.speed_mps)
-                d_star = float(
-                    safe_longitudinal_distance(
-                        v_e, v_o, self.ctx.rss, self.ctx.rss, ego.length_m, partner.length_m
-                    )
-                )
-                out.append(
-                    CoopOption(
-                        partner.id,
-                        "accelerate",
-                        v_o,
-                        d_star,
-                        self.ctx.rss.accel_max_mps2,
-                        sig,
-                        v_e,
-                        abs(v_o - partner.speed_mps),
-                    )
-                )
+                v_e = max(v - self.ctx.rss.brake_min_mps2 * c.rho_ct_s, 0.5)
+                consider("behind_coop", None, o, v_e, k)  # ego behind o
         return out
+
+    def _recheck_split(
+        self,
+        ego: EgoObs,
+        vehicles: list[ObjectObs],
+        behind: list[ObjectObs],
+        t_cp: float,
+        t_end: float,
+    ) -> str:
+        """Definition 1 for the vehicles no partner shields, each on its side of the gap."""
+        rear_side = {o.id for o in behind}
+        lo_ok = [o for o in vehicles if o.id in rear_side]
+        hi_ok = [o for o in vehicles if o.id not in rear_side]
+        ordered = lo_ok + hi_ok  # _recheck splits at the first vehicle of the front side
+        saved = self.gap
+        self.gap = GapChoice(
+            lo_ok[-1].id if lo_ok else None,
+            hi_ok[0].id if hi_ok else None,
+            0.0,
+            0.0,
+            0.0,
+            True,
+            0.0,
+        )
+        try:
+            return self._recheck(ego, ordered, t_cp, t_end)
+        finally:
+            self.gap = saved
 
     # ----------------------------------------------------------------- phases
     def _approach(
@@ -793,98 +851,110 @@ class ERampCooperativePlanner(ERampPlanner):
         options = self._coop_options(ego, objects, target)
         if not options:
             return base
-        best = min(options, key=lambda o: o.change_mps)
-        req = CooperationRequest(
-            sender=self.ego_id,
-            receiver=best.partner,
-            t_sent_s=t,
-            request_id=self._next_id,
-            p_c_m=best.sigmoid.center_m,
-            d_rss_star_m=best.d_rss_star_m,
-            response="brake" if best.response == "brake" else "accelerate",
-            target_speed_mps=best.target_speed_mps,
-            accel_limit_mps2=best.accel_limit_mps2,
-        )
-        self._next_id += 1
-        self._request, self._option = req, best
+        best = min(options, key=lambda o: (len(o.asks), o.change_mps))
+        reqs = []
+        for ask in best.asks:
+            reqs.append(
+                CooperationRequest(
+                    sender=self.ego_id,
+                    receiver=ask.vehicle,
+                    t_sent_s=t,
+                    request_id=self._next_id,
+                    p_c_m=best.sigmoid.center_m,
+                    d_rss_star_m=ask.d_rss_star_m,
+                    response="brake" if ask.response == "brake" else "accelerate",
+                    target_speed_mps=ask.target_speed_mps,
+                    accel_limit_mps2=ask.accel_limit_mps2,
+                )
+            )
+            self._next_id += 1
+        self._requests, self._accepted, self._active = tuple(reqs), set(), False
+        self._shielded = best.shielded
         self.phase, self.sigmoid, self.v_star_mps = "changing", best.sigmoid, best.ego_speed_mps
         self._from_standstill = False
-        branch = "ahead" if best.response == "brake" else "behind"
-        events = (
+        events = [
             *base.events,
             PlanEvent(
                 t,
                 "lane_change_decision",
                 (
-                    ("branch", f"{branch}_coop"),
-                    ("partner", best.partner),
+                    ("branch", best.branch),
+                    ("partners", [a.vehicle for a in best.asks]),
                     ("v_e_star_mps", round(best.ego_speed_mps, 4)),
                     ("p_c_m", round(best.sigmoid.center_m, 3)),
                     ("kappa_1pm", round(best.sigmoid.slope_1pm, 5)),
                     ("s_m", round(ego.s_m, 3)),
                 ),
             ),
-            PlanEvent(
-                t,
-                "cooperation_request",
-                (
-                    ("partner", best.partner),
-                    ("request_id", req.request_id),
-                    ("response", best.response),
-                    ("v_o_star_mps", round(best.target_speed_mps, 4)),
-                    ("d_rss_star_m", round(best.d_rss_star_m, 3)),
-                ),
-            ),
-        )
+        ]
+        for req in reqs:
+            events.append(
+                PlanEvent(
+                    t,
+                    "cooperation_request",
+                    (
+                        ("partner", req.receiver),
+                        ("request_id", req.request_id),
+                        ("response", req.response),
+                        ("v_o_star_mps", round(req.target_speed_mps, 4)),
+                        ("d_rss_star_m", round(req.d_rss_star_m, 3)),
+                    ),
+                )
+            )
         return Plan(
             SigmoidPath(best.sigmoid),
             ego.speed_mps,
             self.phase,
-            events,
+            tuple(events),
             0.0,
-            (req,),
+            tuple(reqs),
             brake_limit_mps2=self.ctx.rss.brake_min_mps2,
         )
 
     def _changing(
         self, t: float, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
     ) -> Plan:
-        req = self._request
-        if req is not None and self._partner is None:
-            reply = next(
-                (
-                    d.message
-                    for d in self._inbox
-                    if isinstance(d.message, CooperationReply)
-                    and d.message.request_id == req.request_id
-                ),
-                None,
-            )
-            if reply is not None and reply.accepted:
-                self._accept(req, target)
-                accepted = PlanEvent(
-                    t,
-                    "cooperation_accepted",
-                    (("partner", req.receiver), ("request_id", req.request_id)),
+        if self._requests and not self._active:
+            ids = {r.request_id: r for r in self._requests}
+            replies = [
+                d.message
+                for d in self._inbox
+                if isinstance(d.message, CooperationReply) and d.message.request_id in ids
+            ]
+            declined = [r for r in replies if not r.accepted]
+            self._accepted |= {r.request_id for r in replies if r.accepted}
+            if declined:
+                return self._fall_back(t, ego, objects, target, f"declined by {declined[0].sender}")
+            if self._accepted == set(ids):
+                self._active = True
+                accepted = tuple(
+                    PlanEvent(
+                        t,
+                        "cooperation_accepted",
+                        (("partner", r.receiver), ("request_id", r.request_id)),
+                    )
+                    for r in self._requests
                 )
                 plan = super()._changing(t, ego, objects, target)
                 return Plan(
                     plan.path,
                     plan.target_speed_mps,
                     plan.phase,
-                    (accepted, *plan.events),
+                    (*accepted, *plan.events),
                     plan.risk,
                     plan.outbox,
                     self.ctx.rss.brake_min_mps2,
                 )
-            why = ""
-            if reply is not None:
-                why = f"declined by {req.receiver}"
-            elif t - req.t_sent_s > self.ctx.config.rho_ct_s + 1e-9:
-                why = f"no reply from {req.receiver} within rho_ct (lost or non-responsive)"
-            if why:
-                return self._fall_back(t, ego, objects, target, why)
-            # waiting for the reply: keep the lane (the sigmoid starts after rho_ct)
+            if t - self._requests[0].t_sent_s > self.ctx.config.rho_ct_s + 1e-9:
+                missing = [r.receiver for r in self._requests if r.request_id not in self._accepted]
+                return self._fall_back(
+                    t,
+                    ego,
+                    objects,
+                    target,
+                    f"no reply from {', '.join(missing)} within rho_ct (lost or non-responsive)",
+                )
+            # waiting for the replies: keep the lane (the sigmoid starts after rho_ct)
             path = SigmoidPath(self.sigmoid) if self.sigmoid else LaneKeepPath(ego.d_m)
             return Plan(
                 path, self.v_star_mps, self.phase, brake_limit_mps2=self.ctx.rss.brake_min_mps2
@@ -897,18 +967,8 @@ class ERampCooperativePlanner(ERampPlanner):
             plan.events,
             plan.risk,
             plan.outbox,
-            self.ctx.rss.brake_min_mps2 if self._partner else None,
+            self.ctx.rss.brake_min_mps2 if self._active else None,
         )
-
-    def _accept(self, req: CooperationRequest, target: list[ObjectObs]) -> None:
-        self._partner = req.receiver
-        ids = [o.id for o in target]
-        if req.receiver in ids:
-            k = ids.index(req.receiver)
-            shield = ids[: k + 1] if req.response == "brake" else ids[k:]
-        else:
-            shield = [req.receiver]
-        self._shielded = frozenset(shield)
 
     def _fall_back(
         self,
@@ -935,13 +995,12 @@ class ERampCooperativePlanner(ERampPlanner):
         )
 
     def _exempt_ids(self, target: list[ObjectObs]) -> frozenset[str]:
-        return self._shielded if self._partner is not None else frozenset()
+        return self._shielded if self._active else frozenset()
 
     def _release_messages(self, t: float) -> tuple[Message, ...]:
-        req = self._request
-        self._request, self._partner, self._shielded = None, None, frozenset()
+        reqs = self._requests
+        self._requests, self._accepted, self._active = (), set(), False
+        self._shielded = frozenset()
         # after a revoked or finished cooperation, no new request for rho_ct
         self._quiet_until_s = t + self.ctx.config.rho_ct_s
-        if req is None:
-            return ()
-        return (CooperationEnd(self.ego_id, req.receiver, t, req.request_id),)
+        return tuple(CooperationEnd(self.ego_id, r.receiver, t, r.request_id) for r in reqs)

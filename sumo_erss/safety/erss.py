@@ -380,15 +380,25 @@ def merge_ahead_coop(
 
 
 def merge_behind_coop(
-    ego: LongState, front: LongState, rho_ct_s: float, v_limit_mps: float = _SPEED_CAP_MPS
+    ego: LongState,
+    front: LongState,
+    rho_ct_s: float,
+    v_limit_mps: float = _SPEED_CAP_MPS,
+    ego_brakes: bool = True,
 ) -> RuleResult:
     """Definition 2.2.B (`ineq_4`): target speed v_o* of the front main-lane vehicle.
 
     ``X + v_e rho_ct - a_brake^min rho_ct^2/2 <= X_o + (v_o* + v_o)/2 rho_ct - D_long``
     with the ego braking at most a_brake^min (stopping at 0) and c_o
     accelerating at most a_accel^max; ``speed_mps`` is the smallest v_o* >= v_o.
+    The paper's form assumes the ego brakes the full a_brake^min during rho_ct;
+    ``ego_brakes=False`` evaluates the worst case of "at most", an ego that
+    holds its speed (travel ``v_e rho_ct``, D_long at ``v_e``).
     """
     _check_time("rho_ct_s", rho_ct_s)
+    if not ego_brakes:
+        travel = ego.v * rho_ct_s
+        return _coop_accel_target(ego, front, ego.x + travel, ego.v, rho_ct_s, _zero, v_limit_mps)
     b = ego.params.brake_min_mps2
     t_stop = ego.v / b
     travel = np.where(
