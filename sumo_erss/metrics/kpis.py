@@ -164,7 +164,7 @@ def compute_kpis(
         max_abs_sideslip_rad=float(np.max(np.abs(ego["sideslip"]))),
         max_abs_yaw_rate_radps=float(np.max(np.abs(ego["yaw_rate"]))),
         max_abs_heading_rad=float(np.max(np.abs(ego["heading_error"]))),
-        max_decel_mps2=float(max(np.max(-accel), 0.0)),
+        max_decel_mps2=max(float(np.max(-accel)), 0.0) + 0.0,
         max_jerk_mps3=float(np.max(np.abs(np.diff(accel)))) / step_length_s
         if accel.size > 1
         else NAN,
