@@ -119,3 +119,11 @@ def test_twenty_seeds_no_collision(demand: str) -> None:
         assert r.kpis["collisions_sumo"] == 0, (seed, r.events)
         statuses.append(r.status)
     assert "error" not in statuses
+
+
+def test_traci_backend_gives_the_same_run(nc_run: RunResult) -> None:
+    """The TraCI backend (used for sumo-gui) drives the same simulation as libsumo."""
+    r = sumo_erss.run("merge", planner="eramp-nc", seed=1, backend="traci")
+    assert r.status == nc_run.status
+    for col in ("merge_length_m", "merge_time_s", "min_gap_m", "max_abs_steer_deg"):
+        assert r.kpis[col] == pytest.approx(nc_run.kpis[col], rel=1e-9), col
