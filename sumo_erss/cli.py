@@ -95,6 +95,19 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return 0 if result.ok else 1
 
 
+def _cmd_bench(args: argparse.Namespace) -> int:
+    from sumo_erss.study.bench import run_bench
+
+    rows = run_bench(quick=args.quick)
+    print(f"{'measure':<26} {'value':>9}  {'target':<8} {'met':<4} detail")
+    for r in rows:
+        print(
+            f"{r.name:<26} {r.value:>8.2f}{r.unit:<1}  {r.target:<8} "
+            f"{'yes' if r.met else 'no':<4} {r.detail}"
+        )
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="sumo-erss",
@@ -130,6 +143,10 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--gui", action="store_true", help="open sumo-gui (implies --backend traci)")
     r.add_argument("--backend", default="libsumo", choices=("libsumo", "traci"))
     r.set_defaults(func=_cmd_run)
+
+    b = sub.add_parser("bench", help="performance ratios (DESIGN section 6), side by side")
+    b.add_argument("--quick", action="store_true", help="one repetition, fewer runs")
+    b.set_defaults(func=_cmd_bench)
     return parser
 
 

@@ -16,6 +16,9 @@ from numpy.typing import ArrayLike, NDArray
 
 FloatArray = NDArray[np.float64]
 
+#: Stride (in resampled vertices) of the coarse nearest-vertex search.
+_COARSE = 16
+
 
 @dataclass(frozen=True, eq=False)
 class ReferenceLine:
@@ -68,25 +71,37 @@ class ReferenceLine:
     def to_frenet(self, x: ArrayLike, y: ArrayLike) -> tuple[FloatArray, FloatArray]:
         """Project points onto the line: ``(s, d)`` in m (vectorised).
 
-        Points beyond the ends are extrapolated along the end segments.
+        Points beyond the ends are extrapolated along the end segments. The
+        nearest segment is searched coarse to fine: the nearest of every
+        ``_COARSE``-th vertex first, then the segments within two coarse
+        strides of it (exact for lines whose curvature radius exceeds the
+        stride, i.e. every road).
         """
         px = np.asarray(x, dtype=np.float64)
         py = np.asarray(y, dtype=np.float64)
         shape = np.broadcast(px, py).shape
         px, py = np.broadcast_to(px, shape).ravel(), np.broadcast_to(py, shape).ravel()
-        a = self.xy[:-1]
-        rel_x = px[:, None] - a[None, :, 0]
-        rel_y = py[:, None] - a[None, :, 1]
-        t = rel_x * self._seg_dir[None, :, 0] + rel_y * self._seg_dir[None, :, 1]
-        tc = np.clip(t, 0.0, self._seg_len[None, :])
-        cx = rel_x - tc * self._seg_dir[None, :, 0]
-        cy = rel_y - tc * self._seg_dir[None, :, 1]
-        dist2 = cx**2 + cy**2
-        k = np.argmin(dist2, axis=1)
+        n_seg = self._seg_len.size
+        coarse = self.xy[::_COARSE]
+        near = np.argmin(
+            (px[:, None] - coarse[None, :, 0]) ** 2 + (py[:, None] - coarse[None, :, 1]) ** 2,
+            axis=1,
+        )
+        offsets = np.arange(-2 * _COARSE, 2 * _COARSE + 1)
+        cand = np.clip(near[:, None] * _COARSE + offsets[None, :], 0, n_seg - 1)  # (M, W)
+        ax, ay = self.xy[cand, 0], self.xy[cand, 1]
+        ux, uy = self._seg_dir[cand, 0], self._seg_dir[cand, 1]
+        rel_x = px[:, None] - ax
+        rel_y = py[:, None] - ay
+        t = rel_x * ux + rel_y * uy
+        tc = np.clip(t, 0.0, self._seg_len[cand])
+        dist2 = (rel_x - tc * ux) ** 2 + (rel_y - tc * uy) ** 2
+        j = np.argmin(dist2, axis=1)
         rows = np.arange(px.size)
-        tk = t[rows, k]
+        k = cand[rows, j]
+        tk = t[rows, j]
         # extrapolate beyond the ends along the end segments
-        last = self._seg_len.size - 1
+        last = n_seg - 1
         tk = np.where(
             (k == 0) & (tk < 0.0),
             tk,
@@ -95,7 +110,7 @@ class ReferenceLine:
             ),
         )
         s = self.s[k] + tk
-        d = rel_x[rows, k] * -self._seg_dir[k, 1] + rel_y[rows, k] * self._seg_dir[k, 0]
+        d = rel_x[rows, j] * -self._seg_dir[k, 1] + rel_y[rows, j] * self._seg_dir[k, 0]
         return s.reshape(shape), d.reshape(shape)
 
     def heading_at(self, s: ArrayLike) -> FloatArray:

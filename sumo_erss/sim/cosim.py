@@ -195,12 +195,20 @@ class CoSimulation:
         return lead, follow
 
     def _geom_collisions(self, my_id: str, mine: Box, snap: Snapshot) -> set[str]:
-        """Ids of the vehicles whose footprint overlaps ``mine`` (oriented boxes)."""
+        """Ids of the vehicles whose footprint overlaps ``mine`` (oriented boxes).
+
+        Only vehicles within the sum of both half (length + width) in x and y are
+        tested with the SAT (a bound on the half-diagonals, valid for any size).
+        """
+        mine_reach = 0.5 * (mine.length_m + mine.width_m)
         hits = set()
         for vid, v in snap.vehicles.items():
             if vid == my_id:
                 continue
             ox, oy = v.centre
+            reach = mine_reach + 0.5 * (v.length_m + v.width_m)
+            if abs(ox - mine.x_m) > reach or abs(oy - mine.y_m) > reach:
+                continue
             if boxes_overlap(mine, Box(ox, oy, v.heading_rad, v.length_m, v.width_m)):
                 hits.add(vid)
         return hits

@@ -1,1 +1,1 @@
-"""sumo_erss.study"""
+"""Studies: batches of runs in worker processes, and the performance benchmark."""
