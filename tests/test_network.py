@@ -5,6 +5,7 @@ import shutil
 import subprocess
 from pathlib import Path
 
+import pytest
 import sumolib
 
 from sumo_erss.road.merge import merge_geometry
@@ -18,17 +19,20 @@ def _strip_header(text: str) -> str:
     return re.sub(r"<!--.*?-->", "", text, count=1, flags=re.S)
 
 
-def test_rebuild_matches_committed(tmp_path: Path) -> None:
-    for name in ("onramp.nod.xml", "onramp.edg.xml", "onramp.con.xml", "build.netccfg"):
-        shutil.copy(NET_DIR / name, tmp_path / name)
+@pytest.mark.parametrize("name", ["onramp", "highway2", "highway3"])
+def test_rebuild_matches_committed(tmp_path: Path, name: str) -> None:
+    src = NET_DIR.parent / name
+    for f in src.iterdir():
+        if f.name.endswith((".nod.xml", ".edg.xml", ".con.xml", ".netccfg")):
+            shutil.copy(f, tmp_path / f.name)
     subprocess.run(
         [_binary("netconvert"), "-c", "build.netccfg"],
         cwd=tmp_path,
         check=True,
         capture_output=True,
     )
-    built = (tmp_path / "onramp.net.xml").read_text(encoding="utf-8")
-    committed = (NET_DIR / "onramp.net.xml").read_text(encoding="utf-8")
+    built = (tmp_path / f"{name}.net.xml").read_text(encoding="utf-8")
+    committed = (src / f"{name}.net.xml").read_text(encoding="utf-8")
     assert _strip_header(built) == _strip_header(committed)
 
 
@@ -50,7 +54,17 @@ def test_network_has_a_realistic_acceleration_lane() -> None:
     assert geo.merge_lane_d_m == -3.5 and geo.lane_width_m == 3.5
 
 
-def test_sumocfg_points_at_existing_files() -> None:
-    cfg = (NET_DIR / "onramp.sumocfg").read_text(encoding="utf-8")
+@pytest.mark.parametrize("name", ["onramp", "highway2", "highway3"])
+def test_sumocfg_points_at_existing_files(name: str) -> None:
+    folder = NET_DIR.parent / name
+    cfg = (folder / f"{name}.sumocfg").read_text(encoding="utf-8")
     for value in re.findall(r'value="([^"]+\.xml)"', cfg):
-        assert (NET_DIR / value).resolve().is_file(), value
+        assert (folder / value).resolve().is_file(), value
+
+
+@pytest.mark.parametrize(("name", "lanes"), [("highway2", 2), ("highway3", 3)])
+def test_highways(name: str, lanes: int) -> None:
+    net = sumolib.net.readNet(str(NET_DIR.parent / name / f"{name}.net.xml"))
+    for edge in ("h1", "h2"):
+        assert net.getEdge(edge).getLaneNumber() == lanes
+    assert net.getEdge("h1").getLength() + net.getEdge("h2").getLength() >= 1990.0
