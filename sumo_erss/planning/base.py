@@ -79,6 +79,8 @@ class Plan:
         outbox: V2V messages to send (cooperative planners).
         brake_limit_mps2: the hardest braking the tracker may use for this
             target (None: the vehicle's maximum, for safety-critical targets).
+        brake_at_least_mps2: RSS proper response: while above the target, brake
+            at least this hard (None: no floor).
     """
 
     path: LateralPath
@@ -88,6 +90,7 @@ class Plan:
     risk: float = 0.0
     outbox: tuple[Any, ...] = field(default_factory=tuple)
     brake_limit_mps2: float | None = None
+    brake_at_least_mps2: float | None = None
 
 
 @dataclass(frozen=True)

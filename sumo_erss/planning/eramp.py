@@ -66,6 +66,7 @@ _DONE_D_M = 0.2
 _TRACKING_LAG_S = 1.0
 _STOP_BUFFER_M = 3.0
 _CREEP_MPS = 2.0
+_LATERAL_CLEAR_M = 0.3
 _BACK_IN_LANE_M = 0.3
 #: Slack in the cooperative targets (m): v_o* is solved with P_c this much closer, so
 #: step discretisation never leaves the partner inside D_rss^long,* at the CP.
@@ -106,6 +107,7 @@ class ERampPlanner:
         self.gap: GapChoice | None = None
         self._waiting = False
         self._from_standstill = False
+        self._danger = False
         self._ego_size = ctx.ego_size
         self._inbox: tuple[Any, ...] = ()
         self.ego_id = ctx.ego_id
@@ -250,8 +252,18 @@ class ERampPlanner:
         objects: tuple[ObjectObs, ...],
         horizon_s: float,
     ) -> float:
-        """Max obstacle potential along the path over the horizon (constant speeds)."""
-        obs = [o for o in objects if abs(o.s_m - ego.s_m) < self.ctx.config.sensor_range_m]
+        """Max obstacle potential along the path over the horizon (constant speeds).
+
+        Vehicles ahead in the ego's own lane are left to RSS rule 1 (the speed
+        target always respects them): the ego is leaving that lane, and a field
+        around a stopped obstacle just ahead would otherwise forbid every escape.
+        """
+        obs = [
+            o
+            for o in objects
+            if abs(o.s_m - ego.s_m) < self.ctx.config.sensor_range_m
+            and not (o.lane == ego.lane and o.s_m > ego.s_m)
+        ]
         if not obs or horizon_s <= 0.0:
             return 0.0
         tau = np.linspace(0.0, horizon_s, 16)[:, None]  # (k, 1)
@@ -301,8 +313,14 @@ class ERampPlanner:
         kappa: float,
         rear: ObjectObs | None,
         front: ObjectObs | None,
+        lane_front: ObjectObs | None = None,
     ) -> tuple[float, float]:
-        """(P_c min, P_c max): RSS-safe at the predicted CP and ending before the lane drop."""
+        """(P_c min, P_c max): RSS-safe at the predicted CP and ending before the lane drop.
+
+        ``lane_front`` is the vehicle ahead in the lane being left (an obstacle):
+        the ego must be laterally clear of it before reaching it even if it brakes
+        at a_brake^max from now ((10c) with X_o^{j+1} the obstacle).
+        """
         half = SETTLE_LOGIT / kappa
         lo = ego.s_m + half
         hi = self._s_drop() - half
@@ -322,6 +340,20 @@ class ERampPlanner:
                 speed, front.speed_mps, rss_p, rss_p, self._ego_size.length_m, front.length_m
             )
             ok &= cands <= front.s_m + front.speed_mps * t_c - d
+        if lane_front is not None:
+            width = 0.0 - ego.d_m
+            d_clear = lane_front.d_m + 0.5 * (ego.width_m + lane_front.width_m) + _LATERAL_CLEAR_M
+            frac = (d_clear - ego.d_m) / width if width > 0.0 else 1.0
+            if not 0.0 < frac < 1.0:
+                ok &= False
+            else:
+                x_clear = cands + math.log(frac / (1.0 - frac)) / kappa
+                t_cl = np.maximum(x_clear - ego.s_m, 0.0) / speed
+                b = self.ctx.rss.brake_max_mps2
+                v_f = max(lane_front.speed_mps, 0.0)
+                travel = np.where(t_cl < v_f / b, v_f * t_cl - 0.5 * b * t_cl**2, v_f**2 / (2 * b))
+                rear_end = lane_front.s_m + travel - 0.5 * lane_front.length_m - 1.0
+                ok &= x_clear + 0.5 * self._ego_size.length_m <= rear_end
         if not np.any(ok):
             return hi + 1.0, hi  # empty: (10c) untenable
         first = int(np.argmax(ok))
@@ -395,7 +427,9 @@ class ERampPlanner:
             kappa_max_1pm=k_hi,
         )
         kappa = probe.slope_rule()
-        p_lo, p_hi = self._cp_window(ego, speed, kappa, rear, front)
+        own = [o for o in objects if o.lane == ego.lane and o.s_m > ego.s_m]
+        lane_front = min(own, key=lambda o: o.s_m) if own else None
+        p_lo, p_hi = self._cp_window(ego, speed, kappa, rear, front, lane_front)
         cons = dataclasses.replace(probe, p_c_min_m=p_lo, p_c_max_m=p_hi)
         res = select_sigmoid(cons)
         return res.sigmoid, res.reason
@@ -454,6 +488,45 @@ class ERampPlanner:
         return ()
 
     def plan(self, obs: Observation) -> Plan:
+        plan = self._plan(obs)
+        if self.phase != "changing" and self._rss_unsafe_ahead(obs.ego, obs.objects):
+            # RSS rule 1 proper response: brake at least a_brake^min until safe again
+            return dataclasses.replace(
+                plan, brake_limit_mps2=None, brake_at_least_mps2=self.ctx.rss.brake_min_mps2
+            )
+        return plan
+
+    def _escape_speed(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> float:
+        """Speed cap while leaving the acceleration / current lane, m/s.
+
+        Against the nearest vehicle ahead in that lane that the ego still overlaps
+        laterally: the speed from which the ego stops 1 m short of it at
+        a_brake^max. (Holding RSS rule 1 there would freeze an ego that is
+        escaping a stopped obstacle right ahead: it must move to get out.)
+        """
+        ahead = [
+            o
+            for o in objects
+            if o.lane == -1
+            and o.s_m > ego.s_m
+            and abs(ego.d_m - o.d_m) < 0.5 * (ego.width_m + o.width_m) + _LATERAL_CLEAR_M
+        ]
+        if not ahead:
+            return math.inf
+        front = min(ahead, key=lambda o: o.s_m)
+        gap = front.s_m - ego.s_m - 0.5 * (ego.length_m + front.length_m) - 1.0
+        stop = front.speed_mps**2 / (2.0 * self.ctx.rss.brake_max_mps2)
+        return math.sqrt(2.0 * self.ctx.rss.brake_max_mps2 * max(gap + stop, 0.0))
+
+    def _rss_unsafe_ahead(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> bool:
+        """The gap to the vehicle ahead in the ego's lane is below D_rss^long now."""
+        ahead = [o for o in objects if o.lane == ego.lane and o.s_m > ego.s_m]
+        if not ahead:
+            return False
+        front = min(ahead, key=lambda o: o.s_m)
+        return not bool(erss.max_following_speed(self._ego_state(ego), self._state(front)).holds)
+
+    def _plan(self, obs: Observation) -> Plan:
         self._inbox = obs.messages
         ego = obs.ego
         c = self.ctx.config
@@ -461,6 +534,26 @@ class ERampPlanner:
         target = sorted((o for o in objects if o.lane == 0), key=lambda o: o.s_m)
         if self.phase == "approach" and ego.lane == 0 and abs(ego.d_m) < _DONE_D_M:
             self.phase = "merged"
+        if self.phase == "approach" and c.lane_change_trigger == "danger" and not self._danger:
+            if not self._rss_unsafe_ahead(ego, objects):  # RSS rule 1 holds: keep the lane
+                follow = self._follow_speed(ego, ego.lane, objects)
+                return Plan(
+                    LaneKeepPath(self.ctx.geometry.merge_lane_d_m),
+                    min(self._v_limit(), follow),
+                    "cruise",
+                )
+            self._danger = True  # T_DT^long: longitudinally dangerous from now on
+            danger = PlanEvent(obs.time_s, "longitudinal_danger", (("s_m", round(ego.s_m, 3)),))
+            plan = self._approach(obs.time_s, ego, objects, target)
+            return Plan(
+                plan.path,
+                plan.target_speed_mps,
+                plan.phase,
+                (danger, *plan.events),
+                plan.risk,
+                plan.outbox,
+                plan.brake_limit_mps2,
+            )
         if self.phase == "approach":
             return self._approach(obs.time_s, ego, objects, target)
         if self.phase == "changing":
@@ -624,7 +717,21 @@ class ERampPlanner:
             v_hold = max(v_hold, min(self._standstill_speed(), float(np.min(hi_i))))
         elif self._from_standstill:
             v_hold = max(v_hold, self._standstill_speed())
-        v_target = min(v_hold, self._follow_speed(ego, ego.lane, objects), self._v_limit())
+        # the lane being left: never hit its vehicle ahead (able to stop at a_brake^max) until
+        # laterally clear of it; RSS rule 1 governs the lane the ego is in once across
+        escape = self._escape_speed(ego, objects)
+        v_target = min(v_hold, escape, self._v_limit())
+        if ego.lane != -1:
+            v_target = min(v_target, self._follow_speed(ego, ego.lane, objects))
+        if escape < ego.speed_mps:  # about to run out of room behind the obstacle
+            return Plan(
+                path,
+                v_target,
+                self.phase,
+                (),
+                risk,
+                brake_at_least_mps2=self.ctx.rss.brake_max_mps2,
+            )
         if crossed:
             v_target = min(v_target, self._follow_speed(ego, 0, objects))
         return Plan(path, v_target, self.phase, (), risk)
@@ -655,6 +762,9 @@ class CoopOption:
     sigmoid: Sigmoid
     ego_speed_mps: float
     change_mps: float
+    rear: str | None  # the vehicles either side of the gap (target-lane order)
+    front: str | None
+    splits_platoon: bool  # connected vehicles on both sides of the gap
 
 
 class ERampCooperativePlanner(ERampPlanner):
@@ -798,7 +908,20 @@ class ERampCooperativePlanner(ERampPlanner):
                 abs(a.target_speed_mps - next(o.speed_mps for o in target if o.id == a.vehicle))
                 for a in asks
             )
-            out.append(CoopOption(branch, tuple(asks), frozenset(shield), sig, v_e, change))
+            splits = bool(behind and ahead and behind[-1].connected and ahead[0].connected)
+            out.append(
+                CoopOption(
+                    branch,
+                    tuple(asks),
+                    frozenset(shield),
+                    sig,
+                    v_e,
+                    change,
+                    behind[-1].id if behind else None,
+                    ahead[0].id if ahead else None,
+                    splits,
+                )
+            )
 
         for k, o in enumerate(target):
             if not o.connected:
@@ -851,7 +974,10 @@ class ERampCooperativePlanner(ERampPlanner):
         options = self._coop_options(ego, objects, target)
         if not options:
             return base
-        best = min(options, key=lambda o: (len(o.asks), o.change_mps))
+        # fewest partners first, then never cut a platoon in two if avoidable (the paper:
+        # ahead of c_p^1 or behind c_p^n is safer), then the smallest speed change asked
+        best = min(options, key=lambda o: (len(o.asks), o.splits_platoon, o.change_mps))
+        self.gap = GapChoice(best.rear, best.front, 0.0, 0.0, best.ego_speed_mps, True, 0.0)
         reqs = []
         for ask in best.asks:
             reqs.append(

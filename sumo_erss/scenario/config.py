@@ -119,6 +119,10 @@ class VehicleConfig:
     longitudinally (CACC/ACC, V2V cooperation), keeps its lane; otherwise SUMO
     drives it. ``max_speed_mps`` 0 keeps the type's maximum; ``desired_speed_mps``
     0 means the vehicle's insertion speed (connected vehicles cruise at it).
+    An ``obstacle`` is scripted: it holds its insertion speed, brakes at
+    ``brake_decel_mps2`` to a standstill from ``brake_at_s`` (after the warm-up;
+    -1 never; a static obstacle is inserted at 0 m/s) and changes to lane
+    ``swerve_to_lane`` from ``swerve_at_s``.
     """
 
     id: str
@@ -132,6 +136,10 @@ class VehicleConfig:
     depart_s: float = 0.0
     connected: bool = False
     desired_speed_mps: float = 0.0
+    brake_at_s: float = -1.0
+    brake_decel_mps2: float = 8.0
+    swerve_at_s: float = -1.0
+    swerve_to_lane: int = 1
 
     def __post_init__(self) -> None:
         where = f"vehicles.{self.id}"
@@ -145,6 +153,18 @@ class VehicleConfig:
             raise ValueError(f"{where}.route: must list at least one edge id")
         if self.lane < 0:
             raise ValueError(f"{where}.lane: must be >= 0, got {self.lane}")
+        for name in ("brake_at_s", "swerve_at_s"):
+            value = getattr(self, name)
+            if not math.isfinite(value) or (value < 0.0 and value != -1.0):
+                raise ValueError(f"{where}.{name}: must be >= 0 s, or -1 for never, got {value!r}")
+        if (self.brake_at_s >= 0.0 or self.swerve_at_s >= 0.0) and self.role != "obstacle":
+            raise ValueError(f"{where}.role: only an 'obstacle' can brake_at_s / swerve_at_s")
+        if not math.isfinite(self.brake_decel_mps2) or not 0.0 < self.brake_decel_mps2 <= 12.0:
+            raise ValueError(
+                f"{where}.brake_decel_mps2: must be in (0, 12] m/s^2, got {self.brake_decel_mps2!r}"
+            )
+        if self.swerve_to_lane < 0:
+            raise ValueError(f"{where}.swerve_to_lane: must be >= 0, got {self.swerve_to_lane}")
         if self.role == "platoon" and not self.connected:
             raise ValueError(f"{where}.connected: platoon members must be connected")
         for name in ("pos_m", "speed_mps", "max_speed_mps", "depart_s", "desired_speed_mps"):
@@ -153,7 +173,12 @@ class VehicleConfig:
 
 @dataclass(frozen=True)
 class PlannerConfig:
-    """Planner settings shared by the planners (each uses what applies to it)."""
+    """Planner settings shared by the planners (each uses what applies to it).
+
+    ``lane_change_trigger``: ``always`` - the ego must reach the target lane (a
+    merge); ``danger`` - it keeps its lane until RSS rule 1 to the vehicle ahead
+    is violated (T_DT^long of Definitions 4 and 5) and only then changes lanes.
+    """
 
     name: str = "eramp-nc"
     sensor_range_m: float = 150.0
@@ -168,6 +193,7 @@ class PlannerConfig:
     brake_comfort_mps2: float = 3.0
     lane_end_margin_m: float = 5.0
     risk_factor: float = 1.5
+    lane_change_trigger: str = "always"
 
     def __post_init__(self) -> None:
         for name in (
@@ -185,6 +211,11 @@ class PlannerConfig:
         ):
             _positive("planner", name, getattr(self, name))
         _positive("planner", "lane_end_margin_m", self.lane_end_margin_m, allow_zero=True)
+        if self.lane_change_trigger not in ("always", "danger"):
+            raise ValueError(
+                "planner.lane_change_trigger: must be 'always' (merge) or 'danger' "
+                f"(change lanes only once RSS rule 1 is violated), got {self.lane_change_trigger!r}"
+            )
         if self.kappa_standstill_max_1pm < self.kappa_max_1pm:
             raise ValueError(
                 "planner.kappa_standstill_max_1pm: must be >= kappa_max_1pm "

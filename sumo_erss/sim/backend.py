@@ -378,6 +378,10 @@ class SumoBackend:
         """Command a speed for the next step (-1 hands the speed back to SUMO)."""
         self._call("setSpeed", self.api.vehicle.setSpeed, vid, float(speed_mps))
 
+    def change_lane(self, vid: str, lane: int, duration_s: float) -> None:
+        """Ask SUMO to move ``vid`` to lane index ``lane`` over ``duration_s``."""
+        self._call("changeLane", self.api.vehicle.changeLane, vid, int(lane), float(duration_s))
+
     def set_max_speed(self, vid: str, speed_mps: float) -> None:
         self._call("setMaxSpeed", self.api.vehicle.setMaxSpeed, vid, float(speed_mps))
 

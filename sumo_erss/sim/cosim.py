@@ -34,6 +34,7 @@ from sumo_erss.sim.backend import (
 from sumo_erss.sim.fleet import Command, ConnectedFleet
 from sumo_erss.sim.monitor import Box, CollisionLog, PairMeasure, boxes_overlap, measure
 from sumo_erss.sim.recorder import Recorder
+from sumo_erss.sim.scripted import ScriptedObstacles
 from sumo_erss.sim.takeover import Takeovers
 from sumo_erss.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
 from sumo_erss.vehicle.tracking import PathTracker, SpeedTracker, TrackingParams, wrap_angle
@@ -118,6 +119,7 @@ class CoSimulation:
         self.geom_log = CollisionLog()
         self.sumo_log = CollisionLog()
         self.fleet = ConnectedFleet(cfg, V2VBus(cfg.v2v, cfg.seed), cfg.ego.id)
+        self.obstacles = ScriptedObstacles(cfg)
 
     # ------------------------------------------------------------------ perception
     def _frenet(self, vehicles: list[VehicleSnapshot]) -> tuple[np.ndarray, np.ndarray]:
@@ -250,8 +252,11 @@ class CoSimulation:
                             else ("merge_failed", "ego left without merging")
                         )
                         break
-                    if len(self.fleet.adopted) < len(self.fleet.agents):
-                        self.fleet.adopt(sumo, sumo.present(), takeovers)
+                    if len(self.fleet.adopted) < len(self.fleet.agents) or self.obstacles.pending:
+                        present = sumo.present()
+                        self.fleet.adopt(sumo, present, takeovers)
+                        self.obstacles.adopt(sumo, present, takeovers)
+                    self.obstacles.command(sumo, snap)
                     if state is None:
                         taken = self._take_over(sumo, takeovers, ego_cfg)
                         if taken is not None:
@@ -327,6 +332,7 @@ class CoSimulation:
                         state.accel_mps2,
                         cfg.sim.step_length_s,
                         plan.brake_limit_mps2,
+                        plan.brake_at_least_mps2,
                     )
                     state = self.model.step(state, steer, accel, cfg.sim.step_length_s)
                 else:
@@ -346,7 +352,11 @@ class CoSimulation:
         except SumoError as exc:
             status, reason = "error", str(exc)
         events = sorted(
-            self.events + self.fleet.events() + self.geom_log.events + self.sumo_log.events,
+            self.events
+            + self.fleet.events()
+            + self.obstacles.events
+            + self.geom_log.events
+            + self.sumo_log.events,
             key=lambda e: float(e["t"]),  # type: ignore[arg-type]
         )
         return RunOutcome(

@@ -112,13 +112,21 @@ class SpeedTracker:
         last_accel_mps2: float,
         dt_s: float,
         brake_limit_mps2: float | None = None,
+        brake_at_least_mps2: float | None = None,
     ) -> float:
-        """Acceleration command, m/s^2 (negative = braking)."""
+        """Acceleration command, m/s^2 (negative = braking).
+
+        ``brake_at_least_mps2`` is the RSS proper response: while the speed is
+        above the target the command is at least that deceleration, with no jerk
+        delay (a proportional law alone brakes too gently near the target).
+        """
         g = self.params
         brake = g.brake_limit_mps2 if brake_limit_mps2 is None else brake_limit_mps2
         a = min(max(g.speed_gain_1ps * (target_mps - speed_mps), -brake), g.accel_limit_mps2)
         if target_mps <= 0.0 and speed_mps < 0.5:
             a = -brake  # hold at standstill
+        if brake_at_least_mps2 is not None and speed_mps > target_mps + 0.05:
+            return min(a, -min(brake_at_least_mps2, g.brake_limit_mps2))
         dj = g.jerk_limit_mps3 * dt_s
         # braking harder than the jerk limit allows is never delayed by more than one step
         if a < last_accel_mps2 - dj and a > -brake + 1e-9:
