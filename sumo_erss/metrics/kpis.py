@@ -161,7 +161,8 @@ def compute_kpis(
     accel = ego["accel"].to_numpy(dtype=float)
     out.update(
         max_abs_steer_deg=float(np.degrees(np.max(np.abs(ego["steer"])))),
-        max_abs_sideslip_rad=float(np.max(np.abs(ego["sideslip"]))),
+        # sideslip = atan2(vy, vx) is meaningless near standstill: only at >= 1 m/s
+        max_abs_sideslip_rad=float(np.max(np.abs(ego["sideslip"].where(ego["speed"] >= 1.0, 0.0)))),
         max_abs_yaw_rate_radps=float(np.max(np.abs(ego["yaw_rate"]))),
         max_abs_heading_rad=float(np.max(np.abs(ego["heading_error"]))),
         max_decel_mps2=max(float(np.max(-accel)), 0.0) + 0.0,

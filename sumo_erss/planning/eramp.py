@@ -67,6 +67,7 @@ _TRACKING_LAG_S = 1.0
 _STOP_BUFFER_M = 3.0
 _CREEP_MPS = 2.0
 _LATERAL_CLEAR_M = 0.3
+_DANGER_TOLERANCE_M = 1.0
 _BACK_IN_LANE_M = 0.3
 #: Slack in the cooperative targets (m): v_o* is solved with P_c this much closer, so
 #: step discretisation never leaves the partner inside D_rss^long,* at the CP.
@@ -518,13 +519,17 @@ class ERampPlanner:
         stop = front.speed_mps**2 / (2.0 * self.ctx.rss.brake_max_mps2)
         return math.sqrt(2.0 * self.ctx.rss.brake_max_mps2 * max(gap + stop, 0.0))
 
-    def _rss_unsafe_ahead(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> bool:
-        """The gap to the vehicle ahead in the ego's lane is below D_rss^long now."""
+    def _rss_unsafe_ahead(
+        self, ego: EgoObs, objects: tuple[ObjectObs, ...], tolerance_m: float = 0.0
+    ) -> bool:
+        """The gap to the vehicle ahead in the ego's lane is below D_rss^long now (by more
+        than ``tolerance_m``)."""
         ahead = [o for o in objects if o.lane == ego.lane and o.s_m > ego.s_m]
         if not ahead:
             return False
         front = min(ahead, key=lambda o: o.s_m)
-        return not bool(erss.max_following_speed(self._ego_state(ego), self._state(front)).holds)
+        me = LongState(ego.s_m - tolerance_m, max(ego.speed_mps, 0.0), self.ctx.rss, self._ego_size)
+        return not bool(erss.max_following_speed(me, self._state(front)).holds)
 
     def _plan(self, obs: Observation) -> Plan:
         self._inbox = obs.messages
@@ -535,8 +540,26 @@ class ERampPlanner:
         if self.phase == "approach" and ego.lane == 0 and abs(ego.d_m) < _DONE_D_M:
             self.phase = "merged"
         if self.phase == "approach" and c.lane_change_trigger == "danger" and not self._danger:
-            if not self._rss_unsafe_ahead(ego, objects):  # RSS rule 1 holds: keep the lane
-                follow = self._follow_speed(ego, ego.lane, objects)
+            # RSS rule 1 holds (within the tracking tolerance): keep the lane, following
+            # with a small buffer so steady car-following never looks like a danger
+            ahead = [o for o in objects if o.lane == ego.lane and o.s_m > ego.s_m]
+            braking_ahead = bool(ahead) and min(ahead, key=lambda o: o.s_m).accel_mps2 < -1.0
+            unsafe_now = self._rss_unsafe_ahead(ego, objects)
+            if not (
+                self._rss_unsafe_ahead(ego, objects, _DANGER_TOLERANCE_M)
+                or (unsafe_now and braking_ahead)
+            ):
+                shifted = EgoObs(
+                    ego.s_m + _DANGER_TOLERANCE_M,
+                    ego.d_m,
+                    ego.speed_mps,
+                    ego.accel_mps2,
+                    ego.heading_error_rad,
+                    ego.lane,
+                    ego.length_m,
+                    ego.width_m,
+                )
+                follow = self._follow_speed(shifted, ego.lane, objects)
                 return Plan(
                     LaneKeepPath(self.ctx.geometry.merge_lane_d_m),
                     min(self._v_limit(), follow),

@@ -43,7 +43,9 @@ class ScriptedObstacles:
     def adopt(self, sumo: SumoBackend, present: frozenset[str], takeovers: Takeovers) -> None:
         for vid in self._all.keys() - self._adopted:
             if vid in present:
-                takeovers.take(sumo, vid, "obstacle", SpeedMode.controlled(), LaneChangeMode.none())
+                # no SUMO speed checks at all: the script's own deceleration must apply even
+                # where it exceeds the vehicle type's decel (a "brake hard" obstacle)
+                takeovers.take(sumo, vid, "obstacle", SpeedMode(0), LaneChangeMode.none())
                 sumo.watch(vid)
                 self._adopted.add(vid)
 

@@ -1,0 +1,44 @@
+"""The emergency-brake study in real SUMO (groundwork for Definitions 4 / 5)."""
+
+import pytest
+
+import sumo_erss
+
+
+@pytest.mark.parametrize("planner", ["eramp-nc", "eramp-c"])
+def test_emergency_brake_no_collision_and_escape(planner: str) -> None:
+    r = sumo_erss.run("emergency-brake", planner=planner)
+    kinds = [e["kind"] for e in r.events]
+    assert "obstacle_brake" in kinds and "longitudinal_danger" in kinds
+    assert kinds.index("obstacle_brake") < kinds.index("longitudinal_danger")
+    assert r.status == "completed", r.reason
+    assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+    assert r.kpis["max_abs_steer_deg"] <= 10.0
+    ego = r.history[r.history["role"] == "ego"]
+    assert abs(ego["d"].iloc[-1]) < 0.2  # in the platoon's lane, past the stopped obstacle
+    assert r.kpis["platoon_min_gap_m"] >= 2.0
+
+
+def test_no_lane_change_before_the_danger() -> None:
+    r = sumo_erss.run(
+        "emergency-brake",
+        planner="eramp-nc",
+        overrides={"vehicles.fv.brake_at_s": 20.0, "sim.duration_s": 15.0},
+    )
+    ego = r.history[r.history["role"] == "ego"]
+    assert (ego["phase"] == "cruise").all()
+    assert (ego["d"] - ego["d"].iloc[0]).abs().max() < 0.05
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("planner", ["eramp-nc", "eramp-c"])
+def test_emergency_brake_onset_and_decel_variations(planner: str) -> None:
+    for onset in (1.0, 3.0, 5.0, 8.0):
+        for decel in (6.0, 8.0):
+            r = sumo_erss.run(
+                "emergency-brake",
+                planner=planner,
+                overrides={"vehicles.fv.brake_at_s": onset, "vehicles.fv.brake_decel_mps2": decel},
+            )
+            assert r.kpis["collisions_geom"] == 0, (onset, decel)
+            assert r.kpis["collisions_sumo"] == 0, (onset, decel)
