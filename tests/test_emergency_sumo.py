@@ -42,3 +42,12 @@ def test_emergency_brake_onset_and_decel_variations(planner: str) -> None:
             )
             assert r.kpis["collisions_geom"] == 0, (onset, decel)
             assert r.kpis["collisions_sumo"] == 0, (onset, decel)
+
+
+@pytest.mark.parametrize("scenario", ["emergency-swerve", "static-obstacles"])
+@pytest.mark.parametrize("planner", ["eramp-nc", "eramp-c"])
+def test_swerve_and_static_obstacles_no_collision(scenario: str, planner: str) -> None:
+    r = sumo_erss.run(scenario, planner=planner)
+    assert r.status == "completed", r.reason
+    assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+    assert r.kpis["max_abs_steer_deg"] <= 10.0
