@@ -245,3 +245,20 @@ def test_merge_behind_coop_holding_speed_is_the_worst_case() -> None:
     # 20 <= 40 + (16 + v)/2 - D(20, v), D(20, v) = 4 + 21 + 60.5 - v^2/16
     # -> v^2/16 + v/2 - 57.5 >= 0 -> v = -4 + sqrt(16 + 920)
     assert float(holding.speed_mps) == pytest.approx(-4.0 + np.sqrt(936.0), abs=1e-9)
+
+
+def test_coop_brake_target_at_cp_closed_form() -> None:
+    # ego at 40 m, 20 m/s; partner at 0 m, 20 m/s, brakes at 4 m/s^2; CP at 95 m in 3 s.
+    # without braking: x = 60, D(20, 20) = 4 + 21 + 22^2/8 - 25 = 60.5 -> 120.5 > 95
+    ego = veh(40.0, 20.0)
+    r = erss.coop_brake_target_at_cp(ego, veh(0.0, 20.0), 95.0, 3.0)
+    assert bool(r.feasible) and not bool(r.holds)
+    v = float(r.speed_mps)
+    t_b = (20.0 - v) / 4.0  # brake at 4 m/s^2 to v*, then hold it
+    x = 20.0 * min(3.0, t_b) - 2.0 * min(3.0, t_b) ** 2 + v * max(3.0 - t_b, 0.0)
+    assert x + d_long(v, 20.0) == pytest.approx(95.0, abs=1e-6)  # on the boundary
+    assert 0.0 < v < 20.0
+    # far enough behind: no braking needed
+    assert bool(erss.coop_brake_target_at_cp(ego, veh(-60.0, 20.0), 95.0, 3.0).holds)
+    # a partner already close to the CP cannot stop in time
+    assert not bool(erss.coop_brake_target_at_cp(ego, veh(90.0, 20.0), 95.0, 3.0).feasible)

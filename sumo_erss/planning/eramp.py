@@ -831,14 +831,13 @@ class ERampCooperativePlanner(ERampPlanner):
         self, ego: EgoObs, partner: ObjectObs, sig: Sigmoid, start_s: float
     ) -> PartnerAsk | None:
         """ineq_3: the partner behind the CP brakes to v_o*; None if not reachable."""
-        c, v = self.ctx.config, ego.speed_mps
-        rho_lc = 2.0 * (sig.center_m - start_s) / v
-        res = erss.merge_ahead_coop(
-            self._ego_state(ego),
-            self._state(partner),
-            sig.center_m - _COOP_MARGIN_M,
-            c.rho_ct_s,
-            rho_lc,
+        v = ego.speed_mps
+        # ineq_3 at the CP with the partner's real braking profile (a_brake^min down to
+        # v_o*, then constant); the paper's form needs v_o* within rho_ct, which leaves a
+        # partner almost no authority at motorway speeds (see erss.coop_brake_target_at_cp)
+        t_cp = (sig.center_m - ego.s_m) / v
+        res = erss.coop_brake_target_at_cp(
+            self._ego_state(ego), self._state(partner), sig.center_m - _COOP_MARGIN_M, t_cp
         )
         if not bool(res.feasible):
             return None

@@ -587,3 +587,39 @@ def max_following_speed(
     standstill.
     """
     return _max_speed_behind(ego, front, 0.0, v_max_mps)
+
+
+def coop_brake_target_at_cp(
+    ego: LongState,
+    coop: LongState,
+    p_c_m: ArrayLike,
+    t_cp_s: float,
+    extra_m: ArrayLike = 0.0,
+) -> RuleResult:
+    """The braking partner's target v* with its actual braking profile (``ineq_3``/``ineq_9``).
+
+    ``ineq_3`` and ``ineq_9`` assume the partner reaches v* within rho_ct. Here the
+    partner brakes at a_brake^min from v_c down to v* and then holds v*; the
+    condition is checked where it matters, when the ego reaches the sigmoid's
+    centre P_c after ``t_cp_s``:
+    ``X_c(t_cp) + D_long(rear=coop at v*, front=ego at v_e) + extra <= P_c``
+    (``extra``: the CTG spacing of ``ineq_9``, or 0 for ``ineq_3``).
+    ``speed_mps`` is the largest such v* <= v_c; infeasible when even a stop
+    at a_brake^min is not enough. ``holds``: no braking needed.
+    """
+    _check_time("t_cp_s", t_cp_s)
+    b = coop.params.brake_min_mps2
+    p_c = np.asarray(p_c_m, dtype=np.float64)
+    extra = np.asarray(extra_m, dtype=np.float64)
+    v_c = coop.v
+
+    def g(v: FloatArray) -> FloatArray:
+        t_b = np.maximum(v_c - v, 0.0) / b
+        during = np.minimum(t_cp_s, t_b)
+        x = coop.x + v_c * during - 0.5 * b * during**2 + v * np.maximum(t_cp_s - t_b, 0.0)
+        out: FloatArray = p_c - x - _d_long(v, ego.v, coop, ego) - extra
+        return out
+
+    speed, feasible = _boundary(g, 0.0, v_c, increasing=False)
+    holds = np.asarray(g(np.broadcast_to(v_c, speed.shape).astype(np.float64)) >= 0.0)
+    return RuleResult(holds=holds, speed_mps=speed, feasible=feasible)
