@@ -19,6 +19,25 @@ def test_emergency_brake_no_collision_and_escape(planner: str) -> None:
     assert r.kpis["platoon_min_gap_m"] >= 2.0
 
 
+def test_cooperation_keeps_the_ego_fast_and_the_platoon_brakes_gently() -> None:
+    nc = sumo_erss.run("emergency-brake", planner="eramp-nc")
+    c = sumo_erss.run("emergency-brake", planner="eramp-c")
+    assert "cooperation_accepted" in [e["kind"] for e in c.events]
+    # the paper: 16.6 m/s (C) against 4.9 m/s (NC)
+    assert c.kpis["ego_min_speed_mps"] > nc.kpis["ego_min_speed_mps"] + 10.0
+    platoon = c.history[c.history["role"] == "platoon"]
+    dv = platoon.groupby("id")["speed"].diff().dropna() / 0.1
+    assert dv.min() >= -c.config.rss.brake_min_mps2 - 0.3  # type: ignore[union-attr]
+    assert c.kpis["max_abs_sideslip_rad"] <= 0.02 and c.kpis["max_abs_steer_deg"] <= 10.0
+
+
+def test_cooperation_failure_falls_back_without_collision() -> None:
+    r = sumo_erss.run("emergency-brake", planner="eramp-c", overrides={"v2v.loss_prob": 1.0})
+    assert "cooperation_fallback" in [e["kind"] for e in r.events]
+    assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+    assert r.status == "completed"
+
+
 def test_no_lane_change_before_the_danger() -> None:
     r = sumo_erss.run(
         "emergency-brake",
@@ -51,3 +70,16 @@ def test_swerve_and_static_obstacles_no_collision(scenario: str, planner: str) -
     assert r.status == "completed", r.reason
     assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
     assert r.kpis["max_abs_steer_deg"] <= 10.0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("planner", ["eramp-nc", "eramp-c"])
+def test_swerve_and_static_variations(planner: str) -> None:
+    for swerve in (2.0, 4.0, 6.0, 8.0, 10.0):
+        r = sumo_erss.run(
+            "emergency-swerve", planner=planner, overrides={"vehicles.fv.swerve_at_s": swerve}
+        )
+        assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0, swerve
+    for pos in (610.0, 620.0, 630.0, 645.0, 660.0):
+        r = sumo_erss.run("static-obstacles", planner=planner, overrides={"vehicles.o2.pos_m": pos})
+        assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0, pos
