@@ -109,6 +109,7 @@ class ERampPlanner:
         self._waiting = False
         self._from_standstill = False
         self._danger = False
+        self._lane_end_s = ctx.geometry.merge_end_s_m
         self._ego_size = ctx.ego_size
         self._inbox: tuple[Any, ...] = ()
         self.ego_id = ctx.ego_id
@@ -128,18 +129,25 @@ class ERampPlanner:
 
     def _s_drop(self) -> float:
         """The ego's centre must be back in a through lane before this s (lane drop), m."""
-        g, c = self.ctx.geometry, self.ctx.config
-        return g.merge_end_s_m - c.lane_end_margin_m - 0.5 * self._ego_size.length_m
+        return self._end_before(self.ctx.geometry.merge_end_s_m)
+
+    def _end_before(self, end_s: float) -> float:
+        c = self.ctx.config
+        return end_s - c.lane_end_margin_m - 0.5 * self._ego_size.length_m
+
+    def _s_hold(self) -> float:
+        """Like :meth:`_s_drop`, but an obstacle standing in the lane ends it too, m."""
+        return self._end_before(self._lane_end_s)
 
     def _s_stop(self) -> float:
         """Where a waiting ego stops: the shortest lane change (kappa_max) still fits, m."""
-        return self._s_drop() - 2.0 * SETTLE_LOGIT / self.ctx.config.kappa_max_1pm - _STOP_BUFFER_M
+        return self._s_hold() - 2.0 * SETTLE_LOGIT / self.ctx.config.kappa_max_1pm - _STOP_BUFFER_M
 
     def _standstill_kappa(self, s_m: float) -> float:
         """Slope of a re-merge from standstill at ``s_m``: kappa_max, or steeper (up to
         kappa_standstill_max) when less room than the kappa_max change is left, 1/m."""
         c = self.ctx.config
-        room = max(self._s_drop() - s_m, 1e-6)
+        room = max(self._s_hold() - s_m, 1e-6)
         return min(max(c.kappa_max_1pm, 2.0 * SETTLE_LOGIT / room), c.kappa_standstill_max_1pm)
 
     def _standstill_speed(self, s_m: float | None = None) -> float:
@@ -408,7 +416,7 @@ class ERampPlanner:
                 )
             )
         else:
-            x_o = g.merge_end_s_m
+            x_o = self.ctx.geometry.merge_end_s_m
             d_long = float(
                 safe_longitudinal_distance(
                     speed, 0.0, self.ctx.rss, self.ctx.rss, self._ego_size.length_m, 0.0
@@ -531,8 +539,25 @@ class ERampPlanner:
         me = LongState(ego.s_m - tolerance_m, max(ego.speed_mps, 0.0), self.ctx.rss, self._ego_size)
         return not bool(erss.max_following_speed(me, self._state(front)).holds)
 
+    def _update_lane_end(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> None:
+        """Where the ego's lane ends for planning, m: the lane drop, or a vehicle ahead in
+        the lane that is stopped or braking hard (where it will stand), whichever is first.
+
+        This is Definition 1.3 applied to an obstacle: the ego then stops early enough
+        to leave room for a gentle lane change instead of creeping up to the obstacle.
+        """
+        end = self.ctx.geometry.merge_end_s_m
+        ahead = [o for o in objects if o.lane == ego.lane == -1 and o.s_m > ego.s_m]
+        if ahead:
+            f = min(ahead, key=lambda o: o.s_m)
+            if f.speed_mps < 1.0 or f.accel_mps2 < -2.0:
+                decel = max(-f.accel_mps2, 2.0)
+                end = min(end, f.s_m + f.speed_mps**2 / (2.0 * decel) - 0.5 * f.length_m)
+        self._lane_end_s = end
+
     def _plan(self, obs: Observation) -> Plan:
         self._inbox = obs.messages
+        self._update_lane_end(obs.ego, obs.objects)
         ego = obs.ego
         c = self.ctx.config
         objects = tuple(o for o in obs.objects if abs(o.s_m - ego.s_m) <= c.sensor_range_m)
