@@ -127,3 +127,33 @@ def test_traci_backend_gives_the_same_run(nc_run: RunResult) -> None:
     assert r.status == nc_run.status
     for col in ("merge_length_m", "merge_time_s", "min_gap_m", "max_abs_steer_deg"):
         assert r.kpis[col] == pytest.approx(nc_run.kpis[col], rel=1e-9), col
+
+
+def _run_in_worker(seed: int) -> RunResult:
+    return sumo_erss.run("merge", planner="eramp-nc", seed=seed)
+
+
+def test_api_works_from_a_worker_process(nc_run: RunResult) -> None:
+    """Batch studies call run() in spawned worker processes; the result comes back whole."""
+    from concurrent.futures import ProcessPoolExecutor
+    from multiprocessing import get_context
+
+    with ProcessPoolExecutor(max_workers=1, mp_context=get_context("spawn")) as pool:
+        r = pool.submit(_run_in_worker, 1).result()
+    assert r.status == nc_run.status
+    assert r.kpi_row().equals(nc_run.kpi_row())
+    assert r.history.equals(nc_run.history)
+
+
+def test_sumo_error_becomes_a_status(tmp_path: Path, root: Path) -> None:
+    text = (root / "scenarios" / "merge.toml").read_text(encoding="utf-8")
+    text = text.replace('"../', f'"{root}/').replace(
+        'route = ["merge", "taper", "main_out"]\nlane = 1',
+        'route = ["merge", "nowhere"]\nlane = 1',
+    )
+    assert "nowhere" in text
+    toml = tmp_path / "bad_route.toml"
+    toml.write_text(text, encoding="utf-8")
+    r = sumo_erss.run(toml)
+    assert r.status == "error"
+    assert "nowhere" in r.reason

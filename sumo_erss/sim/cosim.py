@@ -8,6 +8,7 @@ from the history alone (``metrics/kpis.py``).
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass, field
@@ -46,10 +47,12 @@ def _pair(a: str, b: str) -> tuple[str, str]:
     return (a, b) if a <= b else (b, a)
 
 
-def _pair_columns(lead: PairMeasure | None, follow: PairMeasure | None) -> dict[str, object]:
+def _pair_columns(
+    lead: PairMeasure | None, follow: PairMeasure | None, prefix: str = ""
+) -> dict[str, object]:
     """The monitor's leader / follower columns of one history row."""
     out: dict[str, object] = {}
-    for name, m in (("lead", lead), ("follow", follow)):
+    for name, m in ((f"{prefix}lead", lead), (f"{prefix}follow", follow)):
         out[f"{name}_id"] = m.other if m else ""
         out[f"{name}_gap_m"] = m.gap_m if m else math.nan
         out[f"{name}_ttc_s"] = m.ttc_s if m else math.nan
@@ -316,8 +319,18 @@ class CoSimulation:
                             raise SumoError(f"vehicle {ego_cfg.id!r} was never inserted")
                         continue
                     lead, follow = self._pairs(ego, ego_cfg.id, tracks)
+                    target = self._pairs(dataclasses.replace(ego, lane=0), ego_cfg.id, tracks)
                     self._record(
-                        snap.time_s, ego_cfg.id, state, ego, plan, lead, follow, hits, sumo_pairs
+                        snap.time_s,
+                        ego_cfg.id,
+                        state,
+                        ego,
+                        plan,
+                        lead,
+                        follow,
+                        hits,
+                        sumo_pairs,
+                        target,
                     )
                     if pairs or sumo_pairs:
                         status, reason = "collision", "collision detected"
@@ -453,6 +466,7 @@ class CoSimulation:
         follow: PairMeasure | None,
         hits: set[str],
         sumo_pairs: set[tuple[str, str]],
+        target: tuple[PairMeasure | None, PairMeasure | None] = (None, None),
     ) -> None:
         cx, cy = st.centre(self.vehicle)
         self.recorder.add(
@@ -475,6 +489,7 @@ class CoSimulation:
             target_speed=plan.target_speed_mps,
             risk=plan.risk,
             **_pair_columns(lead, follow),
+            **_pair_columns(*target, prefix="t"),
             collision_geom=";".join(sorted(hits)),
             collision_sumo=_partners(sumo_pairs, vid),
         )

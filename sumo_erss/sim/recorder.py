@@ -6,7 +6,9 @@ from typing import Any
 
 import pandas as pd
 
-#: Columns of trajectory.csv, in order (DESIGN section 3 first, then monitor columns).
+#: Columns of trajectory.csv, in order (DESIGN section 3 first, then monitor columns:
+#: ``lead_*`` / ``follow_*`` in the vehicle's current lane, ``tlead_*`` / ``tfollow_*``
+#: in the target lane - for the ego; empty for connected vehicles).
 TRAJECTORY_COLUMNS: tuple[str, ...] = (
     "t",
     "id",
@@ -34,6 +36,14 @@ TRAJECTORY_COLUMNS: tuple[str, ...] = (
     "follow_gap_m",
     "follow_ttc_s",
     "follow_rss_margin_m",
+    "tlead_id",
+    "tlead_gap_m",
+    "tlead_ttc_s",
+    "tlead_rss_margin_m",
+    "tfollow_id",
+    "tfollow_gap_m",
+    "tfollow_ttc_s",
+    "tfollow_rss_margin_m",
     "collision_geom",
     "collision_sumo",
 )
