@@ -83,3 +83,31 @@ def test_swerve_and_static_variations(planner: str) -> None:
     for pos in (610.0, 620.0, 630.0, 645.0, 660.0):
         r = sumo_erss.run("static-obstacles", planner=planner, overrides={"vehicles.o2.pos_m": pos})
         assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0, pos
+
+
+@pytest.mark.parametrize("spacing", [30.0, 40.0])
+def test_staggered_static_obstacles_are_passed_between(spacing: float) -> None:
+    """o1 parked in the adjacent lane, o2 parked `spacing` m further in the ego's lane: the
+    ego slows to below the Definition 3 speed and changes lanes between them."""
+    from sumo_erss.safety import erss
+    from sumo_erss.safety.erss import LongState
+    from sumo_erss.safety.params import RssParams, VehicleSize
+
+    r = sumo_erss.run(
+        "static-obstacles",
+        planner="eramp-nc",
+        overrides={"vehicles.o1.lane": 1, "vehicles.o2.pos_m": 600.0 + spacing},
+    )
+    assert r.status == "completed", r.reason
+    assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+    assert r.kpis["path_oscillation"] is False
+    ego = r.history[r.history["role"] == "ego"]
+    between = ego[(ego["s"] > 600.0) & (ego["s"] < 600.0 + spacing - 5.0)]
+    size = VehicleSize(4.6, 1.8)
+    limit = erss.static_obstacles_max_speed(
+        LongState(0.0, 0.0, RssParams(), VehicleSize(4.8, 1.8)),
+        LongState(600.0 - 2.3, 0.0, RssParams(), size),
+        LongState(600.0 + spacing - 2.3, 0.0, RssParams(), size),
+    )
+    assert float(between["speed"].max()) <= float(limit.speed_mps) + 1.0
+    assert abs(ego["d"].iloc[-1]) < 0.2

@@ -68,6 +68,7 @@ _STOP_BUFFER_M = 3.0
 _CREEP_MPS = 2.0
 _LATERAL_CLEAR_M = 0.3
 _DANGER_TOLERANCE_M = 1.0
+_STATIC_SPEED_MPS = 0.1
 _BACK_IN_LANE_M = 0.3
 #: Slack in the cooperative targets (m): v_o* is solved with P_c this much closer, so
 #: step discretisation never leaves the partner inside D_rss^long,* at the CP.
@@ -208,9 +209,24 @@ class ERampPlanner:
         v_lim = self._v_limit()
         ahead = erss.merge_ahead_noncoop(ego_st, col, rho_ahead_s, v_lim)
         behind = erss.merge_behind_noncoop(ego_st, col, rho_behind_s, v_lim)
+        lo, lo_ok = np.atleast_1d(ahead.speed_mps).copy(), np.atleast_1d(ahead.feasible).copy()
+        static = np.array([o.speed_mps < _STATIC_SPEED_MPS for o in target])
+        if static.any():
+            # Definition 3's static objects do not accelerate behind the ego: ineq_1 without
+            # the rear's worst-case acceleration (a parked car cannot close a gap)
+            parked = LongState(
+                col.x[static],
+                col.v[static],
+                self.ctx.rss.with_(accel_max_mps2=0.0),
+                self._ego_size,
+                length_m=col.length[static],
+            )
+            still = erss.merge_ahead_noncoop(ego_st, parked, rho_ahead_s, v_lim)
+            lo[static] = np.atleast_1d(still.speed_mps)
+            lo_ok[static] = np.atleast_1d(still.feasible)
         return (
-            np.atleast_1d(ahead.speed_mps),
-            np.atleast_1d(ahead.feasible),
+            lo,
+            lo_ok,
             np.atleast_1d(behind.speed_mps),
             np.atleast_1d(behind.feasible),
         )
@@ -236,8 +252,10 @@ class ERampPlanner:
             v_star = min(max(v, lo), hi) if ok else (lo if i > 0 else hi)
             cost = abs(v_star - v)
             need = abs(v_star**2 - v**2) / (2.0 * c.accel_mps2) + v_star * c.rho_lc_s * 0.5
-            # a waiting ego re-merges from standstill behind a vehicle (checked in _select)
-            reachable = need <= room or (i == 0 and v < self._standstill_speed())
+            # a waiting ego re-merges from standstill behind a vehicle or ahead of a parked
+            # one (checked in _select)
+            parked_rear = i > 0 and target[i - 1].speed_mps < _STATIC_SPEED_MPS
+            reachable = need <= room or ((i == 0 or parked_rear) and v < self._standstill_speed())
             if not ok or not reachable:
                 cost += _INFEASIBLE_COST
             out.append(
@@ -335,6 +353,7 @@ class ERampPlanner:
         hi = self._s_drop() - half
         if hi < lo or speed <= 0.0:
             return lo, hi
+        # about 1 m apart: an obstacle ahead can leave a window of a few metres only
         cands = np.linspace(lo, hi, 64)
         t_c = (cands - ego.s_m) / speed
         ok = np.ones_like(cands, dtype=bool)
@@ -379,6 +398,7 @@ class ERampPlanner:
         rear: ObjectObs | None,
         front: ObjectObs | None,
         standstill: bool = False,
+        fit_before_obstacle: bool = False,
     ) -> tuple[Sigmoid | None, str]:
         """The sigmoid for a change at ``speed`` or the reason there is none.
 
@@ -389,7 +409,10 @@ class ERampPlanner:
         """
         g, c = self.ctx.geometry, self.ctx.config
         width = 0.0 - ego.d_m
-        room = max(self._s_drop() - ego.s_m, 1e-6)  # the whole change must fit before the drop
+        # the whole change must fit before the lane drop - and, from standstill, before an
+        # obstacle that ends the lane (moving, the (10c) window checks the obstacle itself)
+        end = self._s_hold() if fit_before_obstacle else self._s_drop()
+        room = max(end - ego.s_m, 1e-6)
         k_lo = max(
             c.kappa_min_1pm,
             0.0 if standstill else 2.0 * SETTLE_LOGIT / max(speed * c.rho_lc_s, 1e-6),
@@ -626,16 +649,19 @@ class ERampPlanner:
         v_go: float | None = None
         slow = v < self._standstill_speed()
         standstill = False
-        if holds and slow and best.rear is None:
-            # Definition 1.3 re-merge from (near) standstill: only behind a vehicle or into a
-            # free lane, where a slower ego is always the safer one; the ego accelerates to
-            # v_go (<= v_max, so the rules hold at every speed on the way)
+        rear_parked = rear is not None and rear.speed_mps < _STATIC_SPEED_MPS
+        if holds and slow and (best.rear is None or rear_parked):
+            # Definition 1.3 re-merge from (near) standstill: only behind a vehicle, ahead of a
+            # parked one, or into a free lane, where a slower ego is never the less safe; the
+            # ego accelerates to v_go (<= v_max, so the rules hold at every speed on the way)
             v_go = min(best.v_max_mps, self._standstill_speed(ego.s_m))
             standstill = True
         elif holds and v > 0.5:
             v_go = v
         if v_go is not None and v_go > 0.5:
-            sig, reason = self._select(ego, v_go, objects, rear, front, standstill)
+            sig, reason = self._select(
+                ego, v_go, objects, rear, front, standstill, fit_before_obstacle=rear_parked
+            )
             if sig is not None:
                 path = SigmoidPath(sig)
                 horizon = (sig.end_m - ego.s_m) / v_go
