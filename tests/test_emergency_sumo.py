@@ -75,14 +75,19 @@ def test_swerve_and_static_obstacles_no_collision(scenario: str, planner: str) -
 @pytest.mark.slow
 @pytest.mark.parametrize("planner", ["eramp-nc", "eramp-c"])
 def test_swerve_and_static_variations(planner: str) -> None:
-    for swerve in (2.0, 4.0, 6.0, 8.0, 10.0):
+    for swerve in (1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0):
         r = sumo_erss.run(
             "emergency-swerve", planner=planner, overrides={"vehicles.fv.swerve_at_s": swerve}
         )
         assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0, swerve
-    for pos in (610.0, 620.0, 630.0, 645.0, 660.0):
-        r = sumo_erss.run("static-obstacles", planner=planner, overrides={"vehicles.o2.pos_m": pos})
-        assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0, pos
+    for lane in (0, 1):  # both in the ego's lane, or staggered
+        for pos in (615.0, 630.0, 645.0, 660.0, 680.0):
+            r = sumo_erss.run(
+                "static-obstacles",
+                planner=planner,
+                overrides={"vehicles.o2.pos_m": pos, "vehicles.o1.lane": lane},
+            )
+            assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0, (lane, pos)
 
 
 @pytest.mark.parametrize("spacing", [30.0, 40.0])
