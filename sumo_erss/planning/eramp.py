@@ -735,9 +735,11 @@ class ERampPlanner:
         self, t: float, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
     ) -> Plan:
         g, c = self.ctx.geometry, self.ctx.config
+        if self.sigmoid is None:  # nothing committed (cannot happen): plan afresh
+            self.phase = "approach"
+            return self._approach(t, ego, objects, target)
         sig = self.sigmoid
-        assert_sig = sig if sig is not None else Sigmoid(1.0, 1.0, ego.s_m, ego.d_m)
-        path = SigmoidPath(assert_sig)
+        path = SigmoidPath(sig)
         v = max(ego.speed_mps, 0.1)
         if abs(ego.d_m) < _DONE_D_M and abs(ego.heading_error_rad) < _DONE_HEADING_RAD:
             self.phase = "merged"
@@ -752,15 +754,15 @@ class ERampPlanner:
                 self._release_messages(t),
             )
         crossed = ego.d_m > g.marking_d_m
-        horizon = max((assert_sig.end_m - ego.s_m) / v, 0.0)
+        horizon = max((sig.end_m - ego.s_m) / v, 0.0)
         exempt = self._exempt_ids(target)
         checked = [o for o in target if o.id not in exempt]
         risk = self._risk(path, ego, v, tuple(o for o in objects if o.id not in exempt), horizon)
         if not crossed:
-            t_cp = max((assert_sig.center_m - ego.s_m) / v, 0.0)
-            t_end = max((assert_sig.end_m - ego.s_m) / v, 0.0)
+            t_cp = max((sig.center_m - ego.s_m) / v, 0.0)
+            t_end = max((sig.end_m - ego.s_m) / v, 0.0)
             bad = self._recheck(ego, checked, t_cp, t_end)
-            if assert_sig.end_m > self._s_drop() + 1e-6:
+            if sig.end_m > self._s_drop() + 1e-6:
                 bad = "(10c) untenable: the change would end after the lane drop"
             if risk > c.risk_factor * self.fields.eps:
                 bad = f"path enters an RSS ellipse (field {risk:.3f})"
