@@ -157,3 +157,19 @@ def test_sumo_error_becomes_a_status(tmp_path: Path, root: Path) -> None:
     r = sumo_erss.run(toml)
     assert r.status == "error"
     assert "nowhere" in r.reason
+
+
+@pytest.mark.parametrize("lateral_resolution", [0.0, 0.8])
+def test_sumo_baseline_same_kpis(lateral_resolution: float) -> None:
+    """The ``sumo`` planner: SUMO drives the ego (no takeover), the KPIs still apply."""
+    r = sumo_erss.run(
+        "merge", planner="sumo", overrides={"sim.lateral_resolution_m": lateral_resolution}
+    )
+    assert r.status == "completed", r.reason
+    kinds = [e["kind"] for e in r.events]
+    assert "takeover" not in kinds and "observed" in kinds
+    k = r.kpis
+    assert k["merge_length_m"] > 0 and k["merge_time_s"] > 0
+    assert math.isnan(k["max_abs_steer_deg"])  # SUMO has no steering: does not apply
+    if lateral_resolution > 0:  # the sublane model moves the ego gradually
+        assert k["merge_time_s"] >= 1.0

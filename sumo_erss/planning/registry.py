@@ -14,6 +14,7 @@ class PlannerEntry:
     name: str
     summary: str
     factory: Callable[[PlannerContext], Planner]
+    drives_ego: bool = True  # False: SUMO's own models drive the ego (the "sumo" baseline)
 
 
 def _eramp_nc(ctx: PlannerContext) -> Planner:
@@ -26,6 +27,12 @@ def _eramp_c(ctx: PlannerContext) -> Planner:
     from sumo_erss.planning.eramp import ERampCooperativePlanner
 
     return ERampCooperativePlanner(ctx)
+
+
+def _sumo(ctx: PlannerContext) -> Planner:
+    from sumo_erss.planning.sumo_native import SumoNativePlanner
+
+    return SumoNativePlanner(ctx)
 
 
 def planner_entries() -> tuple[PlannerEntry, ...]:
@@ -43,11 +50,25 @@ def planner_entries() -> tuple[PlannerEntry, ...]:
             "partner, Definition 1 fallback on decline / timeout / loss",
             _eramp_c,
         ),
+        PlannerEntry(
+            "sumo",
+            "baseline: SUMO's own models drive the ego (Krauss + LC2013, or SL2015 with "
+            "sim.lateral_resolution_m > 0), same KPIs",
+            _sumo,
+            drives_ego=False,
+        ),
     )
 
 
 def planner_names() -> tuple[str, ...]:
     return tuple(e.name for e in planner_entries())
+
+
+def planner_entry(name: str) -> PlannerEntry:
+    for entry in planner_entries():
+        if entry.name == name:
+            return entry
+    raise InputError(f"planner: unknown name {name!r}; allowed: {', '.join(planner_names())}")
 
 
 def make_planner(name: str, ctx: PlannerContext) -> Planner:

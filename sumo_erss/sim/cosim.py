@@ -19,7 +19,7 @@ import pandas as pd
 
 from sumo_erss.comm.v2v import Delivered, V2VBus
 from sumo_erss.planning.base import EgoObs, ObjectObs, Observation, Plan, PlannerContext
-from sumo_erss.planning.registry import make_planner
+from sumo_erss.planning.registry import make_planner, planner_entry
 from sumo_erss.road.merge import MergeGeometry, merge_geometry
 from sumo_erss.safety.params import VehicleSize
 from sumo_erss.scenario.config import ScenarioConfig, VehicleConfig
@@ -110,6 +110,7 @@ class CoSimulation:
             self.geometry, cfg.planner, rss, self.ego_size, cfg.sim.step_length_s, cfg.ego.id
         )
         self.planner = make_planner(planner_name, ctx)
+        self.native = not planner_entry(planner_name).drives_ego  # SUMO drives the ego
         self.options = sumo_options(cfg, backend, gui)
         tp = TrackingParams(
             accel_limit_mps2=cfg.planner.accel_mps2, brake_limit_mps2=cfg.rss.brake_max_mps2
@@ -241,7 +242,7 @@ class CoSimulation:
                 for k in range(cfg.sim.steps):
                     t = k * cfg.sim.step_length_s
                     pending = self._insert_due(sumo, pending, t)
-                    if state is not None:
+                    if state is not None and not self.native:
                         cx, cy = state.front_bumper(self.vehicle)
                         sumo.move_to_xy(ego_cfg.id, cx, cy, state.yaw_rad)
                     t0 = time.perf_counter()
@@ -264,6 +265,8 @@ class CoSimulation:
                         taken = self._take_over(sumo, takeovers, ego_cfg)
                         if taken is not None:
                             state, snap = taken
+                    elif self.native and ego_cfg.id in snap.vehicles:
+                        state = self._observed_state(snap.vehicles[ego_cfg.id], state)
                     # perception of everything around: lane coordinates of every vehicle
                     objects = self._objects(snap, ego_cfg.id, self.fleet.ids)
                     tracks = {o.id: o for o in objects}
@@ -338,6 +341,8 @@ class CoSimulation:
                     if merged_at is not None and snap.time_s - merged_at >= cfg.sim.post_merge_s:
                         status, reason = "completed", "merged"
                         break
+                    if self.native:
+                        continue  # SUMO moves the ego itself
                     steer = self.tracker.steer(state, plan.path)
                     accel = self.speed.accel(
                         state.vx_mps,
@@ -406,20 +411,38 @@ class CoSimulation:
                 if v.max_speed_mps > 0.0:
                     sumo.set_max_speed(v.id, v.max_speed_mps)
                 sumo.watch(v.id)
-        takeovers.take(sumo, ego_cfg.id, "ego", SpeedMode(0), LaneChangeMode.none())
+        if not self.native:
+            takeovers.take(sumo, ego_cfg.id, "ego", SpeedMode(0), LaneChangeMode.none())
         sumo.observe(ego_cfg.id, self.cfg.sim.observe_radius_m)
         sumo.watch(ego_cfg.id)
         snap2 = sumo.step()  # read the ego once through its new subscription
         me = snap2.vehicles[ego_cfg.id]
-        self.events.append({"t": round(snap2.time_s, 6), "kind": "takeover", "vehicle": ego_cfg.id})
+        kind = "observed" if self.native else "takeover"
+        self.events.append({"t": round(snap2.time_s, 6), "kind": kind, "vehicle": ego_cfg.id})
         c = self.vehicle.cg_to_front_bumper_m
         state = BicycleState(
             x_m=me.x_m - c * math.cos(me.heading_rad),
             y_m=me.y_m - c * math.sin(me.heading_rad),
             yaw_rad=me.heading_rad,
             vx_mps=me.speed_mps,
+            steer_rad=math.nan if self.native else 0.0,
         )
         return state, snap2
+
+    def _observed_state(self, me: VehicleSnapshot, last: BicycleState) -> BicycleState:
+        """The ego as SUMO moved it (the ``sumo`` baseline): pose, speed, acceleration;
+        the yaw rate from the heading change; no steering or sideslip (SUMO has none)."""
+        c = self.vehicle.cg_to_front_bumper_m
+        dt = self.cfg.sim.step_length_s
+        return BicycleState(
+            x_m=me.x_m - c * math.cos(me.heading_rad),
+            y_m=me.y_m - c * math.sin(me.heading_rad),
+            yaw_rad=me.heading_rad,
+            vx_mps=me.speed_mps,
+            yaw_rate_radps=wrap_angle(me.heading_rad - last.yaw_rad) / dt,
+            steer_rad=math.nan,
+            accel_mps2=me.accel_mps2,
+        )
 
     def _record_connected(
         self,
@@ -480,7 +503,7 @@ class CoSimulation:
             accel=st.accel_mps2,
             heading=st.yaw_rad,
             yaw_rate=st.yaw_rate_radps,
-            sideslip=st.sideslip_rad,
+            sideslip=math.nan if self.native else st.sideslip_rad,
             steer=st.steer_rad,
             role="ego",
             heading_error=ego.heading_error_rad,
