@@ -95,6 +95,14 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return 0 if result.ok else 1
 
 
+def _cmd_plot(args: argparse.Namespace) -> int:
+    from sumo_erss.viz.figures import plot_run
+
+    for path in plot_run(Path(args.run_dir)):
+        print(f"wrote {path}")
+    return 0
+
+
 def _cmd_bench(args: argparse.Namespace) -> int:
     from sumo_erss.study.bench import run_bench
 
@@ -143,6 +151,10 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--gui", action="store_true", help="open sumo-gui (implies --backend traci)")
     r.add_argument("--backend", default="libsumo", choices=("libsumo", "traci"))
     r.set_defaults(func=_cmd_run)
+
+    pt = sub.add_parser("plot", help="draw the paper's figures for a run folder (viz extra)")
+    pt.add_argument("run_dir", help="a folder written by 'run --out'")
+    pt.set_defaults(func=_cmd_plot)
 
     b = sub.add_parser("bench", help="performance ratios (DESIGN section 6), side by side")
     b.add_argument("--quick", action="store_true", help="one repetition, fewer runs")

@@ -32,7 +32,7 @@ from sumo_erss.sim.backend import (
     SumoOptions,
     VehicleSnapshot,
 )
-from sumo_erss.sim.fleet import Command, ConnectedFleet
+from sumo_erss.sim.fleet import ConnectedFleet
 from sumo_erss.sim.monitor import Box, CollisionLog, PairMeasure, boxes_overlap, measure
 from sumo_erss.sim.recorder import Recorder
 from sumo_erss.sim.scripted import ScriptedObstacles
@@ -260,7 +260,7 @@ class CoSimulation:
                         present = sumo.present()
                         self.fleet.adopt(sumo, present, takeovers)
                         self.obstacles.adopt(sumo, present, takeovers)
-                    self.obstacles.command(sumo, snap)
+                    scripted = self.obstacles.command(sumo, snap)
                     if state is None:
                         taken = self._take_over(sumo, takeovers, ego_cfg)
                         if taken is not None:
@@ -312,7 +312,29 @@ class CoSimulation:
                     sumo_pairs = {_pair(c.collider, c.victim) for c in snap.collisions}
                     self.sumo_log.update(snap.time_s, sumo_pairs, "sumo")
                     for vid, cmd in commands.items():
-                        self._record_connected(snap, tracks[vid], cmd, tracks, pairs, sumo_pairs)
+                        phase = "cooperating" if cmd.cooperating else "cacc"
+                        self._record_other(
+                            snap,
+                            tracks[vid],
+                            self.fleet.roles[vid],
+                            phase,
+                            cmd.speed_mps,
+                            tracks,
+                            pairs,
+                            sumo_pairs,
+                        )
+                    for vid, speed in scripted.items():
+                        if vid in tracks and vid in snap.vehicles:
+                            self._record_other(
+                                snap,
+                                tracks[vid],
+                                "obstacle",
+                                "scripted",
+                                speed,
+                                tracks,
+                                pairs,
+                                sumo_pairs,
+                            )
                     if state is None or ego is None or plan is None:
                         if pairs or sumo_pairs:
                             status, reason = "collision", "collision before the ego entered"
@@ -444,15 +466,18 @@ class CoSimulation:
             accel_mps2=me.accel_mps2,
         )
 
-    def _record_connected(
+    def _record_other(
         self,
         snap: Snapshot,
         me: ObjectObs,
-        cmd: Command,
+        role: str,
+        phase: str,
+        target_speed_mps: float,
         tracks: dict[str, ObjectObs],
         geom_pairs: set[tuple[str, str]],
         sumo_pairs: set[tuple[str, str]],
     ) -> None:
+        """A history row for a vehicle we command but do not steer (connected, obstacle)."""
         v = snap.vehicles[me.id]
         lead, follow = self._pairs(me, me.id, tracks)
         cx, cy = v.centre
@@ -468,11 +493,11 @@ class CoSimulation:
             speed=v.speed_mps,
             accel=v.accel_mps2,
             heading=v.heading_rad,
-            role=self.fleet.roles[me.id],
+            role=role,
             heading_error=heading_err,
             lane=me.lane,
-            phase="cooperating" if cmd.cooperating else "cacc",
-            target_speed=cmd.speed_mps,
+            phase=phase,
+            target_speed=target_speed_mps,
             **_pair_columns(lead, follow),
             collision_geom=_partners(geom_pairs, me.id),
             collision_sumo=_partners(sumo_pairs, me.id),

@@ -49,8 +49,10 @@ class ScriptedObstacles:
                 sumo.watch(vid)
                 self._adopted.add(vid)
 
-    def command(self, sumo: SumoBackend, snap: Snapshot) -> None:
+    def command(self, sumo: SumoBackend, snap: Snapshot) -> dict[str, float]:
+        """Set every obstacle's speed for the next step; returns them by id, m/s."""
         t = snap.time_s - self.warmup_s
+        out: dict[str, float] = {}
         for vid in sorted(self._adopted):
             ob = self._all[vid]
             c = ob.cfg
@@ -79,3 +81,5 @@ class ScriptedObstacles:
                 )
             if vid in snap.vehicles:
                 sumo.set_speed(vid, ob.speed_mps)
+                out[vid] = ob.speed_mps
+        return out

@@ -1,1 +1,1 @@
-"""sumo_erss.viz"""
+"""Figures (matplotlib, the optional ``viz`` extra). The core never imports this package."""

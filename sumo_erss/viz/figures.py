@@ -1,0 +1,139 @@
+"""The paper's figure set for one run, drawn from its output folder alone.
+
+``paths.png``: the paths of the ego and the connected vehicles over the lane
+geometry, the merge zone (the acceleration lane) shaded; ``motion.png``: the
+ego's sideslip, heading error, front steering angle and heading rate over
+time; ``speeds.png``: longitudinal speeds of the ego and the connected
+vehicles. Units on every axis, a legend on every figure.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from sumo_erss.errors import InputError
+
+
+def _pyplot() -> Any:
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        raise InputError("plot: matplotlib is missing; install the 'viz' extra") from None
+    return plt
+
+
+def _lanes(meta: dict[str, Any]) -> tuple[list[np.ndarray], list[np.ndarray], float]:
+    """(all lane polylines, merge-lane polylines, lane width) from the run's network."""
+    import sumolib
+
+    cfg = meta.get("config") or {}
+    net_file = Path(str(cfg.get("network", "")))
+    if not net_file.is_file():
+        return [], [], 3.5
+    net = sumolib.net.readNet(str(net_file))
+    merge_ids = set((cfg.get("road") or {}).get("merge_lanes", ()))
+    lanes, merge = [], []
+    width = 3.5
+    for edge in net.getEdges():
+        for lane in edge.getLanes():
+            shape = np.asarray(lane.getShape(), dtype=float)
+            lanes.append(shape)
+            width = float(lane.getWidth())
+            if lane.getID() in merge_ids:
+                merge.append(shape)
+    return lanes, merge, width
+
+
+def _read(run_dir: Path) -> tuple[pd.DataFrame, dict[str, Any]]:
+    traj, meta = run_dir / "trajectory.csv", run_dir / "run.json"
+    if not traj.is_file() or not meta.is_file():
+        raise InputError(f"plot: {run_dir} holds no trajectory.csv / run.json (run with --out)")
+    return pd.read_csv(traj), json.loads(meta.read_text(encoding="utf-8"))
+
+
+def plot_run(run_dir: Path) -> list[Path]:
+    """Draw the three figures into ``run_dir``; returns their paths."""
+    plt = _pyplot()
+    hist, meta = _read(run_dir)
+    title = f"{meta.get('scenario')} / {meta.get('planner')} / seed {meta.get('seed')}"
+    ego = hist[hist["role"] == "ego"]
+    others = hist[hist["role"] != "ego"]
+    out: list[Path] = []
+
+    lanes, merge, width = _lanes(meta)
+    fig, ax = plt.subplots(figsize=(12, 3.5))
+    for k, shape in enumerate(merge):
+        ax.fill_between(
+            shape[:, 0],
+            shape[:, 1] - width / 2,
+            shape[:, 1] + width / 2,
+            color="0.85",
+            label="merge zone" if k == 0 else None,
+        )
+    for k, shape in enumerate(lanes):
+        ax.plot(
+            shape[:, 0],
+            shape[:, 1],
+            color="0.6",
+            lw=0.6,
+            ls="--",
+            label="lane centres" if k == 0 else None,
+        )
+    for vid, rows in others.groupby("id"):
+        ax.plot(rows["x"], rows["y"], lw=1.2, label=f"{vid} ({rows['role'].iloc[0]})")
+    ax.plot(ego["x"], ego["y"], color="black", lw=2.0, label="ego")
+    if not ego.empty:
+        x0, x1 = ego["x"].min() - 30.0, ego["x"].max() + 30.0
+        ax.set_xlim(x0, x1)
+        ys = np.concatenate([ego["y"].to_numpy(), others["y"].to_numpy()])
+        ax.set_ylim(float(np.min(ys)) - 4.0, float(np.max(ys)) + 4.0)
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.set_title(f"Paths - {title}")
+    ax.legend(loc="upper left", fontsize=7, ncol=3)
+    fig.tight_layout()
+    out.append(run_dir / "paths.png")
+    fig.savefig(out[-1], dpi=120)
+    plt.close(fig)
+
+    fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
+    series = (
+        ("sideslip", "sideslip [rad]", 1.0),
+        ("heading_error", "heading (to lane) [rad]", 1.0),
+        ("steer", "front steering [deg]", float(np.degrees(1.0))),
+        ("yaw_rate", "heading rate [rad/s]", 1.0),
+    )
+    for ax, (col, label, scale) in zip(axes, series, strict=True):
+        ax.plot(ego["t"], ego[col] * scale, color="black", label="ego")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8)
+    axes[-1].set_xlabel("time [s]")
+    axes[0].set_title(f"Ego motion states - {title}")
+    fig.tight_layout()
+    out.append(run_dir / "motion.png")
+    fig.savefig(out[-1], dpi=120)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(9, 4))
+    ax.plot(ego["t"], ego["speed"], color="black", lw=2.0, label="ego")
+    for vid, rows in others.groupby("id"):
+        ax.plot(rows["t"], rows["speed"], lw=1.0, label=f"{vid} ({rows['role'].iloc[0]})")
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("longitudinal speed [m/s]")
+    ax.set_title(f"Speeds - {title}")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right", fontsize=8, ncol=2)
+    fig.tight_layout()
+    out.append(run_dir / "speeds.png")
+    fig.savefig(out[-1], dpi=120)
+    plt.close(fig)
+    return out
