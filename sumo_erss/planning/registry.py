@@ -29,6 +29,18 @@ def _eramp_c(ctx: PlannerContext) -> Planner:
     return ERampCooperativePlanner(ctx)
 
 
+def _cmp(ctx: PlannerContext) -> Planner:
+    from sumo_erss.planning.cmp import CmpPlanner
+
+    return CmpPlanner(ctx)
+
+
+def _gmp(ctx: PlannerContext) -> Planner:
+    from sumo_erss.planning.gmp import GmpPlanner
+
+    return GmpPlanner(ctx)
+
+
 def _sumo(ctx: PlannerContext) -> Planner:
     from sumo_erss.planning.sumo_native import SumoNativePlanner
 
@@ -49,6 +61,18 @@ def planner_entries() -> tuple[PlannerEntry, ...]:
             "eRSS-RAMP, cooperative (Definitions 2, 5): V2V requests for v_o* to a connected "
             "partner, Definition 1 fallback on decline / timeout / loss",
             _eramp_c,
+        ),
+        PlannerEntry(
+            "cmp",
+            "baseline: conventional potential field at constant speed (fixed elliptic "
+            "obstacles, lane Gaussians, boundary barriers, target-lane attraction)",
+            _cmp,
+        ),
+        PlannerEntry(
+            "gmp",
+            "baseline: Gaussian potential field with relative-speed-stretched obstacles and "
+            "field-based speed planning (TriPField family)",
+            _gmp,
         ),
         PlannerEntry(
             "sumo",

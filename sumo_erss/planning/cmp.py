@@ -1,0 +1,151 @@
+"""``cmp``: a conventional potential-field motion planner at constant speed (baseline).
+
+Of the family of Rasekhipour et al. 2017 and Li et al. 2022. The potential is
+
+``U(x, y) = sum_b 0.5 eta / (y - y_b)^2``  (road-boundary barriers)
+``       + sum_l A_lane exp(-(y - y_l)^2 / (2 sigma^2))``  (lane markings)
+``       + sum_j A exp(-(dx^2 / (2 sx^2) + dy^2 / (2 sy^2)))``  (obstacles, FIXED widths)
+``       + w(s) 0.5 (y - y_target)^2``  (attraction to the target lane, growing from zero
+at ``attract_from_m`` before the end of the acceleration lane to ``attract_gain`` at it).
+
+The path follows the potential's negative lateral gradient at a look-ahead point
+``x_la = s + v T_la``: the commanded lateral offset is
+``d_cmd = d - clip(alpha dU/dy(x_la, d), +-step_max)``, tracked by the same Stanley
+controller as eRAMP. The speed is held constant (the initial speed). Whether it
+oscillates or collides is an outcome to report, not something arranged.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from sumo_erss.planning.base import Observation, Plan, PlanEvent, PlannerContext
+from sumo_erss.planning.fields import (
+    FieldParams,
+    Obstacles,
+    RoadProfile,
+    obstacle_field,
+    road_field,
+)
+from sumo_erss.planning.paths import LaneKeepPath
+
+
+@dataclass(frozen=True, slots=True)
+class CmpParams:
+    """Parameters a reasonable author would pick (units in the names)."""
+
+    obstacle_amplitude: float = 10.0
+    obstacle_sx_m: float = 12.0
+    obstacle_sy_m: float = 1.6
+    lane_amplitude: float = 1.0
+    lane_sigma_m: float = 0.7
+    barrier_eta: float = 1.0
+    attract_gain_1pm2: float = 2.0
+    attract_from_m: float = 200.0
+    lookahead_s: float = 1.5
+    descent_gain_m2: float = 0.5
+    step_max_m: float = 0.35
+
+
+class PotentialFieldBase:
+    """Shared machinery of the potential-field baselines (field, descent, phases)."""
+
+    name = "pf"
+    drives_ego = True
+
+    def __init__(self, ctx: PlannerContext, params: CmpParams | None = None) -> None:
+        self.ctx = ctx
+        self.p = params or CmpParams()
+        g = ctx.geometry
+        self.road = RoadProfile(
+            (g.marking_d_m, *self._upper_markings()), g.road_low_d_m, g.road_high_d_m
+        )
+        self.fields = FieldParams(
+            amplitude=self.p.obstacle_amplitude,
+            eps=0.05,
+            lane_amplitude=self.p.lane_amplitude,
+            lane_sigma_m=self.p.lane_sigma_m,
+            barrier_eta=self.p.barrier_eta,
+        )
+        self.phase = "approach"
+        self.speed_mps: float | None = None
+
+    def _upper_markings(self) -> tuple[float, ...]:
+        g = self.ctx.geometry
+        out = []
+        k = 0
+        while (k + 0.5) * g.lane_width_m < g.road_high_d_m - 1e-6:
+            out.append((k + 0.5) * g.lane_width_m)
+            k += 1
+        return tuple(out)
+
+    def _obstacle_extents(self, ego_v: float, obs_v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        n = obs_v.size
+        return np.full(n, self.p.obstacle_sx_m), np.full(n, self.p.obstacle_sx_m)
+
+    def _grad_y(self, x: float, y: float, obs: Observation) -> float:
+        ego = obs.ego
+        near = [o for o in obs.objects if abs(o.s_m - ego.s_m) < self.ctx.config.sensor_range_m]
+        gy = float(road_field(y, self.road, self.fields)[1])
+        if near:
+            v = np.array([o.speed_mps for o in near])
+            behind, ahead = self._obstacle_extents(ego.speed_mps, v)
+            k = np.sqrt(2.0 * self.fields.log_ratio)
+            t_la = self.p.lookahead_s
+            field = Obstacles(
+                x_m=np.array([o.s_m for o in near]) + v * t_la,
+                y_m=np.array([o.d_m for o in near]),
+                yaw_rad=np.zeros(len(near)),
+                # FieldParams turns D into sigma via sqrt(2 ln(A/eps)): pass sigma * k
+                d_long_behind_m=behind * k,
+                d_long_ahead_m=ahead * k,
+                d_lat_m=np.full(len(near), self.p.obstacle_sy_m) * k,
+            )
+            gy += float(obstacle_field(x, y, field, self.fields)[2])
+        g = self.ctx.geometry
+        to_end = g.merge_end_s_m - obs.ego.s_m
+        w = self.p.attract_gain_1pm2 * min(max(1.0 - to_end / self.p.attract_from_m, 0.0), 1.0)
+        if obs.ego.lane >= 0 or self.phase != "approach":
+            w = max(w, self.p.attract_gain_1pm2)
+        return gy + w * (y - 0.0)
+
+    def _lateral(self, obs: Observation) -> float:
+        ego = obs.ego
+        x_la = ego.s_m + ego.speed_mps * self.p.lookahead_s
+        gy = self._grad_y(x_la, ego.d_m, obs)
+        step = float(np.clip(self.p.descent_gain_m2 * gy, -self.p.step_max_m, self.p.step_max_m))
+        return ego.d_m - step
+
+    def _phase(self, obs: Observation) -> tuple[PlanEvent, ...]:
+        ego = obs.ego
+        merge_d = self.ctx.geometry.merge_lane_d_m
+        if self.phase == "approach" and abs(ego.d_m - merge_d) > 0.2:
+            self.phase = "changing"
+            return (
+                PlanEvent(
+                    obs.time_s,
+                    "lane_change_decision",
+                    (("branch", self.name), ("s_m", round(ego.s_m, 3))),
+                ),
+            )
+        if self.phase == "changing" and abs(ego.d_m) < 0.2 and abs(ego.heading_error_rad) < 0.0175:
+            self.phase = "merged"
+            return (PlanEvent(obs.time_s, "merge_complete", (("s_m", round(ego.s_m, 3)),)),)
+        return ()
+
+    def _speed(self, obs: Observation) -> float:
+        if self.speed_mps is None:
+            self.speed_mps = obs.ego.speed_mps
+        return self.speed_mps
+
+    def plan(self, obs: Observation) -> Plan:
+        events = self._phase(obs)
+        return Plan(LaneKeepPath(self._lateral(obs)), self._speed(obs), self.phase, events)
+
+
+class CmpPlanner(PotentialFieldBase):
+    """CMP: fixed elliptic obstacle potentials, constant speed (see the module docstring)."""
+
+    name = "cmp"

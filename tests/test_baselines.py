@@ -1,0 +1,31 @@
+"""The potential-field baselines run through the same loop and produce the same KPIs."""
+
+import math
+
+import pytest
+
+import sumo_erss
+from sumo_erss.planning.registry import planner_names
+
+
+def test_all_planners_registered() -> None:
+    assert set(planner_names()) == {"eramp-nc", "eramp-c", "cmp", "gmp", "sumo"}
+
+
+@pytest.mark.parametrize("planner", ["cmp", "gmp"])
+def test_baseline_merges_on_merge(planner: str) -> None:
+    r = sumo_erss.run("merge", planner=planner)
+    assert r.status in ("completed", "collision", "merge_failed", "timeout")
+    assert r.status != "error", r.reason
+    k = r.kpis
+    if r.status == "completed":
+        assert math.isfinite(k["merge_length_m"]) and k["merge_length_m"] > 0
+        assert k["avg_merge_speed_mps"] == pytest.approx(k["merge_length_m"] / k["merge_time_s"])
+    assert math.isfinite(k["max_abs_steer_deg"]) and k["max_abs_steer_deg"] <= 10.0 + 1e-9
+
+
+def test_gmp_slows_down_in_front_of_a_field_cmp_does_not() -> None:
+    cmp = sumo_erss.run("emergency-brake", planner="cmp")
+    gmp = sumo_erss.run("emergency-brake", planner="gmp")
+    assert cmp.kpis["ego_min_speed_mps"] > 20.0  # constant speed
+    assert gmp.kpis["ego_min_speed_mps"] < cmp.kpis["ego_min_speed_mps"] - 5.0
