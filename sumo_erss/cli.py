@@ -103,6 +103,17 @@ def _cmd_plot(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_reproduce(args: argparse.Namespace) -> int:
+    from sumo_erss.study.reproduce import reproduce
+
+    seeds = list(range(1, args.seeds + 1))
+    files = reproduce(Path(args.out), seeds=seeds, figures=not args.no_figures)
+    for path in files.values():
+        print(f"wrote {path}")
+    print((Path(args.out) / "table1.md").read_text(encoding="utf-8"))
+    return 0
+
+
 def _cmd_bench(args: argparse.Namespace) -> int:
     from sumo_erss.study.bench import run_bench
 
@@ -155,6 +166,12 @@ def build_parser() -> argparse.ArgumentParser:
     pt = sub.add_parser("plot", help="draw the paper's figures for a run folder (viz extra)")
     pt.add_argument("run_dir", help="a folder written by 'run --out'")
     pt.set_defaults(func=_cmd_plot)
+
+    rp = sub.add_parser("reproduce", help="the paper's merge and emergency studies + tables")
+    rp.add_argument("--out", default="out/reproduce", help="output folder")
+    rp.add_argument("--seeds", type=int, default=1, help="seeds per planner (mean over them)")
+    rp.add_argument("--no-figures", action="store_true", help="tables only")
+    rp.set_defaults(func=_cmd_reproduce)
 
     b = sub.add_parser("bench", help="performance ratios (DESIGN section 6), side by side")
     b.add_argument("--quick", action="store_true", help="one repetition, fewer runs")

@@ -137,3 +137,89 @@ def plot_run(run_dir: Path) -> list[Path]:
     fig.savefig(out[-1], dpi=120)
     plt.close(fig)
     return out
+
+
+def plot_study(out: Path, study: str, kpis: pd.DataFrame) -> list[Path]:
+    """Figures across planners (first seed of each): paths (one panel per planner),
+    ego motion states, and speeds of the ego and the other controlled vehicles."""
+    plt = _pyplot()
+    first = kpis.drop_duplicates("planner")
+    runs = [(str(r["planner"]), *_read(Path(str(r["run_dir"])))) for _, r in first.iterrows()]
+    if not runs:
+        return []
+    written: list[Path] = []
+    lanes, merge, width = _lanes(runs[0][2])
+
+    fig, axes = plt.subplots(
+        len(runs), 1, figsize=(12, 2.4 * len(runs)), sharex=True, squeeze=False
+    )
+    for ax, (planner, hist, _) in zip(axes[:, 0], runs, strict=True):
+        for k, shape in enumerate(merge):
+            ax.fill_between(
+                shape[:, 0],
+                shape[:, 1] - width / 2,
+                shape[:, 1] + width / 2,
+                color="0.85",
+                label="merge zone" if k == 0 else None,
+            )
+        for shape in lanes:
+            ax.plot(shape[:, 0], shape[:, 1], color="0.6", lw=0.5, ls="--")
+        ego = hist[hist["role"] == "ego"]
+        for vid, rows in hist[hist["role"] != "ego"].groupby("id"):
+            ax.plot(rows["x"], rows["y"], lw=1.0, label=f"{vid}")
+        ax.plot(ego["x"], ego["y"], color="black", lw=2.0, label="ego")
+        ax.set_ylim(float(hist["y"].min()) - 4.0, float(hist["y"].max()) + 4.0)
+        ax.set_ylabel("y [m]")
+        ax.set_title(planner, fontsize=9)
+        ax.legend(loc="upper right", fontsize=6, ncol=4)
+    ego_x = pd.concat([h[h["role"] == "ego"]["x"] for _, h, _ in runs])
+    axes[-1, 0].set_xlim(float(ego_x.min()) - 30.0, float(ego_x.max()) + 30.0)
+    axes[-1, 0].set_xlabel("x [m]")
+    fig.suptitle(f"{study}: paths per planner")
+    fig.tight_layout()
+    written.append(out / f"{study}_paths.png")
+    fig.savefig(written[-1], dpi=110)
+    plt.close(fig)
+
+    fig, axs = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
+    series = (
+        ("sideslip", "sideslip [rad]", 1.0),
+        ("heading_error", "heading (to lane) [rad]", 1.0),
+        ("steer", "front steering [deg]", float(np.degrees(1.0))),
+        ("yaw_rate", "heading rate [rad/s]", 1.0),
+    )
+    for ax, (col, label, scale) in zip(axs, series, strict=True):
+        for planner, hist, _ in runs:
+            ego = hist[hist["role"] == "ego"]
+            ax.plot(ego["t"], ego[col] * scale, lw=1.2, label=planner)
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=7, ncol=3)
+    axs[-1].set_xlabel("time [s]")
+    axs[0].set_title(f"{study}: ego motion states")
+    fig.tight_layout()
+    written.append(out / f"{study}_motion.png")
+    fig.savefig(written[-1], dpi=110)
+    plt.close(fig)
+
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+    for planner, hist, _ in runs:
+        ego = hist[hist["role"] == "ego"]
+        a1.plot(ego["t"], ego["speed"], lw=1.5, label=planner)
+        others = hist[hist["role"] != "ego"]
+        if not others.empty:
+            first_id = sorted(others["id"].unique())[0]
+            o = others[others["id"] == first_id]
+            a2.plot(o["t"], o["speed"], lw=1.2, label=f"{planner}: {first_id}")
+    a1.set_ylabel("ego speed [m/s]")
+    a2.set_ylabel("obstacle / platoon speed [m/s]")
+    a2.set_xlabel("time [s]")
+    for ax in (a1, a2):
+        ax.grid(alpha=0.3)
+        ax.legend(loc="lower right", fontsize=7, ncol=2)
+    a1.set_title(f"{study}: longitudinal speeds")
+    fig.tight_layout()
+    written.append(out / f"{study}_speeds.png")
+    fig.savefig(written[-1], dpi=110)
+    plt.close(fig)
+    return written

@@ -1,0 +1,220 @@
+"""``sumo-erss reproduce``: the paper's two studies in SUMO, next to the paper's numbers.
+
+The merge study runs the bundled ``merge`` scenario and the emergency study
+``emergency-brake`` with ``cmp``, ``gmp``, ``eramp-nc``, ``eramp-c`` and ``sumo``
+(the SUMO baseline uses the sublane model so that its lane change is gradual).
+Every run is written to ``DIR/runs/<study>/<planner>/seed<N>/``; the tables
+(``table1.csv/.md``, ``emergency.csv/.md``) are built from those per-run
+``kpis.csv`` files, and the figures from their trajectories.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from sumo_erss.api import run
+from sumo_erss.metrics.export import ensure_writable
+
+PLANNERS: tuple[str, ...] = ("cmp", "gmp", "eramp-nc", "eramp-c", "sumo")
+
+#: The paper's Table I (ML m, MT s, AMS m/s, C 1/m, PO).
+PAPER_TABLE1: dict[str, tuple[float, float, float, float, bool]] = {
+    "cmp": (300.49, 13.52, 22.22, 2.2e-2, True),
+    "gmp": (160.23, 12.81, 12.50, 0.8e-2, True),
+    "eramp-nc": (128.25, 4.80, 26.72, 0.2e-2, False),
+    "eramp-c": (75.24, 3.39, 22.22, 0.4e-2, False),
+}
+
+TABLE1_COLUMNS: tuple[str, ...] = (
+    "planner",
+    "seeds",
+    "completed",
+    "merge_length_m",
+    "merge_time_s",
+    "avg_merge_speed_mps",
+    "max_curvature_1pm",
+    "path_oscillation",
+    "collisions_geom",
+    "collisions_sumo",
+    "min_ttc_s",
+    "min_rss_margin_m",
+    "max_abs_steer_deg",
+    "max_abs_sideslip_rad",
+)
+EMERGENCY_COLUMNS: tuple[str, ...] = (
+    "planner",
+    "seeds",
+    "completed",
+    "collisions_geom",
+    "collisions_sumo",
+    "ego_min_speed_mps",
+    "platoon_max_speed_drop_mps",
+    "max_abs_sideslip_rad",
+    "max_abs_heading_rad",
+    "max_abs_steer_deg",
+)
+
+
+def _overrides(planner: str) -> dict[str, Any]:
+    return {"sim.lateral_resolution_m": 0.8} if planner == "sumo" else {}
+
+
+def _run_all(
+    scenario: str, study: str, planners: Sequence[str], seeds: Sequence[int], out: Path
+) -> pd.DataFrame:
+    rows = []
+    for planner in planners:
+        for seed in seeds:
+            r = run(scenario, planner=planner, seed=seed, overrides=_overrides(planner))
+            folder = out / "runs" / study / planner / f"seed{seed}"
+            r.write(folder)
+            rows.append(pd.read_csv(folder / "kpis.csv").assign(run_dir=str(folder)))
+    return pd.concat(rows, ignore_index=True)
+
+
+def _summarise(kpis: pd.DataFrame, columns: Sequence[str]) -> pd.DataFrame:
+    out = []
+    for planner, g in kpis.groupby("planner", sort=False):
+        row: dict[str, Any] = {
+            "planner": planner,
+            "seeds": len(g),
+            "completed": int((g["status"] == "completed").sum()),
+        }
+        for col in columns:
+            if col in row:
+                continue
+            if col == "path_oscillation":
+                po = g[col].dropna()
+                row[col] = bool(po.astype(bool).any()) if len(po) else None
+            elif col.startswith("collisions"):
+                row[col] = int(g[col].sum())
+            else:
+                row[col] = float(pd.to_numeric(g[col], errors="coerce").mean())
+        out.append(row)
+    return pd.DataFrame(out, columns=list(columns))
+
+
+def _pct(ours: float, paper: float) -> str:
+    if ours != ours or paper == 0:  # NaN
+        return "n/a"
+    return f"{100.0 * (ours - paper) / paper:+.1f} %"
+
+
+def _fmt(v: Any, digits: int = 2) -> str:
+    if v is None or (isinstance(v, float) and v != v):
+        return "-"
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, float):
+        return f"{v:.{digits}f}" if abs(v) >= 0.01 or v == 0 else f"{v:.2e}"
+    return str(v)
+
+
+def _table1_md(t: pd.DataFrame) -> str:
+    lines = [
+        "# Table I - lane merge (`merge`), ours next to the paper",
+        "",
+        "| planner | ML ours | ML paper | diff | MT ours | MT paper | diff | AMS ours | AMS paper "
+        "| C ours | C paper | PO ours | PO paper | completed | collisions |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    for _, r in t.iterrows():
+        paper = PAPER_TABLE1.get(str(r["planner"]))
+        ml, mt, ams, c, po = paper if paper else (float("nan"),) * 4 + (None,)  # type: ignore[assignment]
+        lines.append(
+            f"| {r['planner']} | {_fmt(r['merge_length_m'])} | {_fmt(ml)} | "
+            f"{_pct(r['merge_length_m'], ml) if paper else 'n/a'} | {_fmt(r['merge_time_s'])} | "
+            f"{_fmt(mt)} | {_pct(r['merge_time_s'], mt) if paper else 'n/a'} | "
+            f"{_fmt(r['avg_merge_speed_mps'])} | {_fmt(ams)} | "
+            f"{_fmt(r['max_curvature_1pm'], 4)} | {_fmt(c, 4)} | "
+            f"{_fmt(r['path_oscillation'])} | {_fmt(po)} | {r['completed']}/{r['seeds']} | "
+            f"{r['collisions_geom']} geom / {r['collisions_sumo']} sumo |"
+        )
+    ml_of = {str(p): float(v) for p, v in zip(t["planner"], t["merge_length_m"], strict=True)}
+    mt_of = {str(p): float(v) for p, v in zip(t["planner"], t["merge_time_s"], strict=True)}
+    lines += ["", "## Headline"]
+    if "eramp-c" in ml_of and "gmp" in ml_of:
+        dl = 100.0 * (1.0 - ml_of["eramp-c"] / ml_of["gmp"])
+        dt = 100.0 * (1.0 - mt_of["eramp-c"] / mt_of["gmp"])
+        lines.append(
+            f"eRAMP-C vs GMP: {dl:.1f} % shorter merge length and {dt:.1f} % less merge time "
+            "(the paper: 53.0 % and 73.5 %)."
+        )
+    pf = [p for p in ("cmp", "gmp", "eramp-nc", "eramp-c") if p in ml_of]
+    if pf:
+        best_ml = min(pf, key=lambda p: ml_of[p] if ml_of[p] == ml_of[p] else float("inf"))
+        best_mt = min(pf, key=lambda p: mt_of[p] if mt_of[p] == mt_of[p] else float("inf"))
+        verdict = "agrees" if best_ml == best_mt == "eramp-c" else "DIFFERS from the paper"
+        lines.append(
+            f"Shortest ML among the four potential-field planners: {best_ml}; shortest MT: "
+            f"{best_mt} - this {verdict} (the paper: eRAMP-C for both)."
+        )
+    return "\n".join(lines) + "\n"
+
+
+def _emergency_md(t: pd.DataFrame) -> str:
+    lines = [
+        "# Emergency study (`emergency-brake`)",
+        "",
+        "The paper: the platoon drops from 22.22 to 8.31 m/s under CMP; GMP stops the ego;",
+        "eRAMP-NC slows the ego to 4.92 m/s, eRAMP-C only to 16.59 m/s; eRAMP sideslip within",
+        "+/-0.012 rad, heading within 0.08 rad.",
+        "",
+        "| planner | completed | collisions | ego min speed m/s | platoon drop m/s | "
+        "max sideslip rad | max heading rad | max steer deg |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for _, r in t.iterrows():
+        lines.append(
+            f"| {r['planner']} | {r['completed']}/{r['seeds']} | "
+            f"{r['collisions_geom']} geom / {r['collisions_sumo']} sumo | "
+            f"{_fmt(r['ego_min_speed_mps'])} | {_fmt(r['platoon_max_speed_drop_mps'])} | "
+            f"{_fmt(r['max_abs_sideslip_rad'], 3)} | {_fmt(r['max_abs_heading_rad'], 3)} | "
+            f"{_fmt(r['max_abs_steer_deg'])} |"
+        )
+    crashed = [
+        str(r["planner"])
+        for _, r in t.iterrows()
+        if int(r["collisions_geom"]) + int(r["collisions_sumo"]) > 0
+    ]
+    if crashed:
+        lines += [
+            "",
+            f"Differs from the paper: {', '.join(crashed)} collided in our SUMO "
+            "reproduction (the paper shows no collision for any planner).",
+        ]
+    return "\n".join(lines) + "\n"
+
+
+def reproduce(
+    out: Path, seeds: Sequence[int] = (1,), planners: Sequence[str] = PLANNERS, figures: bool = True
+) -> dict[str, Path]:
+    """Run both studies, write the tables (and the figures); returns the files written."""
+    ensure_writable(out)
+    merge = _run_all("merge", "merge", planners, seeds, out)
+    emergency = _run_all("emergency-brake", "emergency", planners, seeds, out)
+    merge.to_csv(out / "merge_runs.csv", index=False)
+    emergency.to_csv(out / "emergency_runs.csv", index=False)
+    t1 = _summarise(merge, TABLE1_COLUMNS)
+    te = _summarise(emergency, EMERGENCY_COLUMNS)
+    files = {
+        "table1.csv": out / "table1.csv",
+        "table1.md": out / "table1.md",
+        "emergency.csv": out / "emergency.csv",
+        "emergency.md": out / "emergency.md",
+    }
+    t1.to_csv(files["table1.csv"], index=False, float_format="%.6g")
+    te.to_csv(files["emergency.csv"], index=False, float_format="%.6g")
+    files["table1.md"].write_text(_table1_md(t1), encoding="utf-8")
+    files["emergency.md"].write_text(_emergency_md(te), encoding="utf-8")
+    if figures:
+        from sumo_erss.viz.figures import plot_study
+
+        for study, kpis in (("merge", merge), ("emergency", emergency)):
+            for path in plot_study(out, study, kpis):
+                files[path.name] = path
+    return files

@@ -1,0 +1,41 @@
+"""A short `sumo-erss reproduce`: files, complete columns, numbers equal to the per-run KPIs."""
+
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from sumo_erss.study.reproduce import EMERGENCY_COLUMNS, TABLE1_COLUMNS, reproduce
+
+
+def test_short_reproduce(tmp_path: Path) -> None:
+    files = reproduce(tmp_path, seeds=(1,), planners=("eramp-nc", "eramp-c"), figures=True)
+    for name in (
+        "table1.csv",
+        "table1.md",
+        "emergency.csv",
+        "emergency.md",
+        "merge_paths.png",
+        "merge_motion.png",
+        "merge_speeds.png",
+        "emergency_paths.png",
+        "emergency_motion.png",
+        "emergency_speeds.png",
+    ):
+        assert files[name].is_file() and files[name].stat().st_size > 0, name
+    t1 = pd.read_csv(tmp_path / "table1.csv")
+    te = pd.read_csv(tmp_path / "emergency.csv")
+    assert list(t1.columns) == list(TABLE1_COLUMNS)
+    assert list(te.columns) == list(EMERGENCY_COLUMNS)
+    for planner in ("eramp-nc", "eramp-c"):
+        run = pd.read_csv(tmp_path / "runs" / "merge" / planner / "seed1" / "kpis.csv").iloc[0]
+        row = t1[t1["planner"] == planner].iloc[0]
+        for col in ("merge_length_m", "merge_time_s", "avg_merge_speed_mps", "min_ttc_s"):
+            assert row[col] == pytest.approx(run[col], rel=1e-5), (planner, col)
+        run_e = pd.read_csv(tmp_path / "runs" / "emergency" / planner / "seed1" / "kpis.csv")
+        row_e = te[te["planner"] == planner].iloc[0]
+        assert row_e["ego_min_speed_mps"] == pytest.approx(
+            run_e.iloc[0]["ego_min_speed_mps"], rel=1e-5
+        )
+    md = (tmp_path / "table1.md").read_text(encoding="utf-8")
+    assert "75.24" in md and "128.25" in md  # the paper's values stand next to ours
