@@ -202,21 +202,32 @@ def plot_study(out: Path, study: str, kpis: pd.DataFrame) -> list[Path]:
     fig.savefig(written[-1], dpi=110)
     plt.close(fig)
 
-    fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 7), sharex=True)
+    fig, (a1, a2, a3) = plt.subplots(3, 1, figsize=(9, 9), sharex=True)
     for planner, hist, _ in runs:
         ego = hist[hist["role"] == "ego"]
         a1.plot(ego["t"], ego["speed"], lw=1.5, label=planner)
-        others = hist[hist["role"] != "ego"]
-        if not others.empty:
-            first_id = sorted(others["id"].unique())[0]
-            o = others[others["id"] == first_id]
-            a2.plot(o["t"], o["speed"], lw=1.2, label=f"{planner}: {first_id}")
+        for role, ax in (("obstacle", a2), ("main", a2), ("platoon", a3)):
+            group = hist[hist["role"] == role]
+            for vid, rows in group.groupby("id"):
+                ax.plot(rows["t"], rows["speed"], lw=1.0, label=f"{planner}: {vid}")
     a1.set_ylabel("ego speed [m/s]")
-    a2.set_ylabel("obstacle / platoon speed [m/s]")
-    a2.set_xlabel("time [s]")
-    for ax in (a1, a2):
+    a2.set_ylabel("obstacle / main-lane speed [m/s]")
+    a3.set_ylabel("platoon speeds [m/s]")
+    a3.set_xlabel("time [s]")
+    for ax in (a1, a2, a3):
         ax.grid(alpha=0.3)
-        ax.legend(loc="lower right", fontsize=7, ncol=2)
+        if ax.lines:
+            ax.legend(loc="lower right", fontsize=6, ncol=3)
+        else:
+            ax.text(
+                0.5,
+                0.5,
+                "no such vehicles in this study",
+                ha="center",
+                va="center",
+                transform=ax.transAxes,
+                color="grey",
+            )
     a1.set_title(f"{study}: longitudinal speeds")
     fig.tight_layout()
     written.append(out / f"{study}_speeds.png")
