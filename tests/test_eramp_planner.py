@@ -126,3 +126,72 @@ def test_inside_a_platoon_needs_two_partners(ctx: PlannerContext) -> None:
     assert inside, options
     kinds = {a.vehicle: a.response for a in inside[0].asks}
     assert kinds == {"p2": "brake", "p1": "accelerate"}
+
+
+def emergency_ctx(ctx: PlannerContext) -> PlannerContext:
+    """Definitions 4 / 5: the danger trigger, next to a CTG platoon (tau 0.6 s, 2 m)."""
+    import dataclasses
+
+    from sumo_erss.safety.erss import PlatoonSpacing
+
+    return dataclasses.replace(
+        ctx,
+        config=dataclasses.replace(ctx.config, lane_change_trigger="danger"),
+        platoon_spacing=PlatoonSpacing(0.6, 2.0),
+    )
+
+
+def _brake_floor(planner: ERampPlanner, platoon_head_s: float) -> float | None:
+    stopped = ObjectObs("fv", 790.0, -3.5, 0.0, -8.0, 4.6, 1.8, -1)
+    head = member("p1", platoon_head_s, 22.0)
+    tail = member("p2", platoon_head_s - 22.0, 22.0)
+    plan = planner.plan(Observation(0.0, ego(760.0, 22.0), (stopped, head, tail)))
+    return plan.brake_at_least_mps2
+
+
+@pytest.mark.parametrize(
+    ("head_s", "floor"),
+    [(762.0, "max"), (790.0, "max"), (700.0, "min")],
+    ids=["alongside-p1", "behind-p1", "ahead-of-p1"],
+)
+def test_definition_4_1_braking_floor_depends_on_the_platoon_head(
+    ctx: PlannerContext, head_s: float, floor: str
+) -> None:
+    """4.1.A: ego ahead of c_p^1 brakes (at most) a_brake^min; 4.1.B: behind or alongside
+    c_p^1 it brakes at least a_brake^max while RSS rule 1 is violated."""
+    ectx = emergency_ctx(ctx)
+    expected = ectx.rss.brake_max_mps2 if floor == "max" else ectx.rss.brake_min_mps2
+    assert _brake_floor(ERampPlanner(ectx), head_s) == expected
+
+
+def test_definition_4_1_b_floor_needs_a_platoon_and_not_cooperation(ctx: PlannerContext) -> None:
+    from sumo_erss.planning.eramp import ERampCooperativePlanner
+
+    ectx = emergency_ctx(ctx)
+    no_platoon = emergency_ctx(ctx).__class__(**{**ectx.__dict__, "platoon_spacing": None})
+    assert _brake_floor(ERampPlanner(no_platoon), 762.0) == ctx.rss.brake_min_mps2
+    # Definition 5.1: a cooperating ego keeps a_brake^min next to the platoon
+    assert _brake_floor(ERampCooperativePlanner(ectx), 762.0) == ctx.rss.brake_min_mps2
+
+
+def test_definition_5_adds_the_ctg_spacing_to_the_cooperative_targets(
+    ctx: PlannerContext,
+) -> None:
+    """ineq_9 adds v_p tau + D_p,safe^min + (l_e + l_p)/2 to D_rss^long,*: the member
+    behind must brake to a lower v_p^* than Definition 2 (a merge) asks for the same
+    geometry (the accelerate side, ineq_11 / ineq_12, is checked in test_erss)."""
+    from sumo_erss.planning.eramp import ERampCooperativePlanner
+
+    def targets(c: PlannerContext) -> dict[str, float]:
+        p = ERampCooperativePlanner(coop_ctx(c, 3.0))
+        behind = member("pb", 745.0, 22.0)
+        out: dict[str, float] = {}
+        for o in p._coop_options(ego(760.0, 22.0), (behind,), [behind]):
+            for a in o.asks:
+                out[a.vehicle] = a.target_speed_mps
+        return out
+
+    def2, def5 = targets(ctx), targets(emergency_ctx(ctx))
+    assert set(def2) == {"pb"}, def2
+    # 22 m/s: the CTG spacing is 0.6 * 22 + 2 + 4.8 = 20 m more room to open
+    assert def5.get("pb", -1.0) < def2["pb"] - 1.0

@@ -123,6 +123,26 @@ def test_merge_behind_coop_target_speed() -> None:
     assert bool(far.feasible)
 
 
+@pytest.mark.parametrize("ego_brakes", [True, False])
+def test_merge_behind_coop_ctg_extra_is_a_shorter_gap(ego_brakes: bool) -> None:
+    """ineq_11 / ineq_12: the CTG term adds to D_long, i.e. the partner counts as that
+    much closer. Hand-worked for ego_brakes: 18 + 10 <= 48 + v/2 - 61.5 + v^2/16
+    -> v^2 + 8 v - 664 >= 0 -> v = -4 + sqrt(680)."""
+    with_extra = erss.merge_behind_coop(
+        veh(0.0, 20.0), veh(40.0, 16.0), 1.0, 40.0, ego_brakes=ego_brakes, extra_m=10.0
+    )
+    closer = erss.merge_behind_coop(
+        veh(0.0, 20.0), veh(30.0, 16.0), 1.0, 40.0, ego_brakes=ego_brakes
+    )
+    assert float(with_extra.speed_mps) == pytest.approx(float(closer.speed_mps), abs=1e-9)
+    plain = erss.merge_behind_coop(
+        veh(0.0, 20.0), veh(40.0, 16.0), 1.0, 40.0, ego_brakes=ego_brakes
+    )
+    assert float(with_extra.speed_mps) > float(plain.speed_mps)
+    if ego_brakes:
+        assert float(with_extra.speed_mps) == pytest.approx(-4.0 + np.sqrt(680.0), abs=1e-9)
+
+
 def test_merge_behind_coop_speed_limit_caps() -> None:
     r = erss.merge_behind_coop(veh(0.0, 20.0), veh(40.0, 16.0), rho_ct_s=1.0, v_limit_mps=25.0)
     assert not bool(r.feasible)

@@ -11,6 +11,7 @@ from typing import Any, Protocol
 
 from sumo_erss.planning.paths import LateralPath
 from sumo_erss.road.merge import MergeGeometry
+from sumo_erss.safety.erss import PlatoonSpacing
 from sumo_erss.safety.params import RssParams, VehicleSize
 from sumo_erss.scenario.config import PlannerConfig
 
@@ -103,6 +104,10 @@ class PlannerContext:
     ego_size: VehicleSize
     step_length_s: float
     ego_id: str = "ego"
+    # the connected platoon's constant-time-gap policy (tau, D_p,safe^min); None: no
+    # platoon. Definition 5's cooperative rules (ineq_9, ineq_11, ineq_12) add its
+    # spacing to D_rss^long,* when the partner is a platoon member.
+    platoon_spacing: PlatoonSpacing | None = None
 
 
 class Planner(Protocol):

@@ -524,9 +524,44 @@ class ERampPlanner:
         if self.phase != "changing" and self._rss_unsafe_ahead(obs.ego, obs.objects):
             # RSS rule 1 proper response: brake at least a_brake^min until safe again
             return dataclasses.replace(
-                plan, brake_limit_mps2=None, brake_at_least_mps2=self.ctx.rss.brake_min_mps2
+                plan,
+                brake_limit_mps2=None,
+                brake_at_least_mps2=self._proper_response_mps2(obs.ego, obs.objects),
             )
         return plan
+
+    def _cooperating(self) -> bool:
+        """Definition 5 governs the emergency response (cooperative planner, no fallback)."""
+        return False
+
+    def _proper_response_mps2(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> float:
+        """The braking floor while RSS rule 1 is violated, m/s^2.
+
+        a_brake^min, except Definition 4.1.B: in an emergency (``danger`` trigger) next
+        to a platoon, an ego behind or alongside c_p^1 (its rear not past c_p^1's
+        front) brakes at least a_brake^max, "even a complete stop if necessary" -
+        it can only leave behind c_p^n. Definition 5 (cooperation) keeps a_brake^min.
+        """
+        rss = self.ctx.rss
+        if (
+            self.ctx.platoon_spacing is None
+            or self.ctx.config.lane_change_trigger != "danger"
+            or self._cooperating()
+        ):
+            return rss.brake_min_mps2
+        members = [
+            o
+            for o in objects
+            if o.connected
+            and o.lane != ego.lane
+            and abs(o.s_m - ego.s_m) <= self.ctx.config.sensor_range_m
+        ]
+        if not members:
+            return rss.brake_min_mps2
+        head = max(members, key=lambda o: o.s_m)
+        if ego.s_m - 0.5 * ego.length_m <= head.s_m + 0.5 * head.length_m:
+            return rss.brake_max_mps2
+        return rss.brake_min_mps2
 
     def _escape_speed(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> float:
         """Speed cap while leaving the acceleration / current lane, m/s.
@@ -880,6 +915,21 @@ class ERampCooperativePlanner(ERampPlanner):
         self._quiet_until_s = -math.inf
 
     # ----------------------------------------------------------------- options
+    def _platoon_gap_m(self, v_mps: float, ego: EgoObs, partner: ObjectObs) -> float:
+        """Definition 5's extra spacing to a platoon partner, m: the CTG term
+        ``v tau + D_p,safe^min + (l_e + l_p)/2`` of ``ineq_9`` (v = v_p) and ``ineq_11`` /
+        ``ineq_12`` (v = v_e). 0 under Definition 2 (a merge, or no platoon)."""
+        spacing = self.ctx.platoon_spacing
+        if spacing is None or self.ctx.config.lane_change_trigger != "danger":
+            return 0.0
+        if not partner.connected:
+            return 0.0
+        return float(
+            erss.ctg_spacing_m(
+                v_mps, spacing.time_gap_s, spacing.d_min_m, ego.length_m, partner.length_m
+            )
+        )
+
     def _ask_brake(
         self, ego: EgoObs, partner: ObjectObs, sig: Sigmoid, start_s: float
     ) -> PartnerAsk | None:
@@ -890,7 +940,11 @@ class ERampCooperativePlanner(ERampPlanner):
         # partner almost no authority at motorway speeds (see erss.coop_brake_target_at_cp)
         t_cp = (sig.center_m - ego.s_m) / v
         res = erss.coop_brake_target_at_cp(
-            self._ego_state(ego), self._state(partner), sig.center_m - _COOP_MARGIN_M, t_cp
+            self._ego_state(ego),
+            self._state(partner),
+            sig.center_m - _COOP_MARGIN_M,
+            t_cp,
+            extra_m=self._platoon_gap_m(partner.speed_mps, ego, partner),
         )
         if not bool(res.feasible):
             return None
@@ -913,6 +967,7 @@ class ERampCooperativePlanner(ERampPlanner):
             self.ctx.config.rho_ct_s,
             self._v_limit(),
             ego_brakes=brakes,
+            extra_m=self._platoon_gap_m(v_e, ego, partner),
         )
         if not bool(res.feasible):
             return None
@@ -1197,6 +1252,9 @@ class ERampCooperativePlanner(ERampPlanner):
 
     def _exempt_ids(self, target: list[ObjectObs]) -> frozenset[str]:
         return self._shielded if self._active else frozenset()
+
+    def _cooperating(self) -> bool:
+        return not self._fallback
 
     def _release_messages(self, t: float) -> tuple[Message, ...]:
         reqs = self._requests

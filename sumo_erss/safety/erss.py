@@ -385,6 +385,7 @@ def merge_behind_coop(
     rho_ct_s: float,
     v_limit_mps: float = _SPEED_CAP_MPS,
     ego_brakes: bool = True,
+    extra_m: ArrayLike = 0.0,
 ) -> RuleResult:
     """Definition 2.2.B (`ineq_4`): target speed v_o* of the front main-lane vehicle.
 
@@ -394,18 +395,26 @@ def merge_behind_coop(
     The paper's form assumes the ego brakes the full a_brake^min during rho_ct;
     ``ego_brakes=False`` evaluates the worst case of "at most", an ego that
     holds its speed (travel ``v_e rho_ct``, D_long at ``v_e``).
+    ``extra_m``: spacing added to D_long, the CTG term ``v_e tau + D_p,safe^min +
+    (l_e + l_p)/2`` of ``ineq_11`` / ``ineq_12`` when the partner is a platoon
+    member (Definition 5.1.B / 5.1.C); 0 for Definition 2.
     """
     _check_time("rho_ct_s", rho_ct_s)
+    extra_arr = np.asarray(extra_m, dtype=np.float64)
+
+    def extra(v: FloatArray) -> FloatArray:
+        return np.broadcast_to(extra_arr, np.shape(v)).astype(np.float64)
+
     if not ego_brakes:
         travel = ego.v * rho_ct_s
-        return _coop_accel_target(ego, front, ego.x + travel, ego.v, rho_ct_s, _zero, v_limit_mps)
+        return _coop_accel_target(ego, front, ego.x + travel, ego.v, rho_ct_s, extra, v_limit_mps)
     b = ego.params.brake_min_mps2
     t_stop = ego.v / b
     travel = np.where(
         t_stop >= rho_ct_s, ego.v * rho_ct_s - 0.5 * b * rho_ct_s**2, ego.v**2 / (2.0 * b)
     )
     v_after = np.maximum(ego.v - b * rho_ct_s, 0.0)
-    return _coop_accel_target(ego, front, ego.x + travel, v_after, rho_ct_s, _zero, v_limit_mps)
+    return _coop_accel_target(ego, front, ego.x + travel, v_after, rho_ct_s, extra, v_limit_mps)
 
 
 # --------------------------------------------------------------------------

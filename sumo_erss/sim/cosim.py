@@ -21,6 +21,7 @@ from sumo_erss.comm.v2v import Delivered, V2VBus
 from sumo_erss.planning.base import EgoObs, ObjectObs, Observation, Plan, PlannerContext
 from sumo_erss.planning.registry import make_planner, planner_entry
 from sumo_erss.road.merge import MergeGeometry, merge_geometry
+from sumo_erss.safety.erss import PlatoonSpacing
 from sumo_erss.safety.params import VehicleSize
 from sumo_erss.scenario.config import ScenarioConfig, VehicleConfig
 from sumo_erss.sim.backend import (
@@ -106,8 +107,18 @@ class CoSimulation:
         self.ego_size = VehicleSize(self.vehicle.length_m, self.vehicle.width_m)
         # the planner never assumes less V2V delay (rho_cd in Lemma 1) than the link has
         rss = cfg.rss.with_(comm_delay_s=max(cfg.rss.comm_delay_s, cfg.v2v.delay_s))
+        has_platoon = any(v.role == "platoon" for v in cfg.vehicles)
+        spacing = (
+            PlatoonSpacing(cfg.platoon.time_gap_s, cfg.platoon.d_min_m) if has_platoon else None
+        )
         ctx = PlannerContext(
-            self.geometry, cfg.planner, rss, self.ego_size, cfg.sim.step_length_s, cfg.ego.id
+            self.geometry,
+            cfg.planner,
+            rss,
+            self.ego_size,
+            cfg.sim.step_length_s,
+            cfg.ego.id,
+            platoon_spacing=spacing,
         )
         self.planner = make_planner(planner_name, ctx)
         self.native = not planner_entry(planner_name).drives_ego  # SUMO drives the ego
