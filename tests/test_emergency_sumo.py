@@ -116,3 +116,20 @@ def test_staggered_static_obstacles_are_passed_between(spacing: float) -> None:
     )
     assert float(between["speed"].max()) <= float(limit.speed_mps) + 1.0
     assert abs(ego["d"].iloc[-1]) < 0.2
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("planner", ["eramp-nc", "eramp-c"])
+def test_platoon_position_variations(planner: str) -> None:
+    """The platoon 70 m behind, 30 m behind (the paper), alongside, and 30 / 90 m ahead of
+    the ego (p1 offsets -40 ... +120 m): no collision, steer and sideslip in bounds."""
+    for offset in (-40.0, 0.0, 30.0, 60.0, 120.0):
+        overrides = {
+            f"vehicles.p{i + 1}.pos_m": round(272.4 - 20.13 * i + offset, 2) for i in range(4)
+        }
+        r = sumo_erss.run("emergency-brake", planner=planner, overrides=overrides)
+        assert r.status == "completed", (offset, r.reason)
+        assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0, offset
+        assert r.kpis["max_abs_sideslip_rad"] <= 0.02, offset
+        assert r.kpis["max_abs_steer_deg"] <= 10.0, offset
+        assert r.kpis["platoon_min_gap_m"] >= 2.0, offset
