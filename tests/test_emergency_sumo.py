@@ -133,3 +133,16 @@ def test_platoon_position_variations(planner: str) -> None:
         assert r.kpis["max_abs_sideslip_rad"] <= 0.02, offset
         assert r.kpis["max_abs_steer_deg"] <= 10.0, offset
         assert r.kpis["platoon_min_gap_m"] >= 2.0, offset
+
+
+@pytest.mark.parametrize("planner", ["eramp-nc", "eramp-c"])
+def test_three_lane_emergency_stays_out_of_the_far_lane(planner: str) -> None:
+    """highway3: ego right, platoon middle, steady cars left; the ego escapes into the
+    middle lane and never crosses into the left one."""
+    r = sumo_erss.run("emergency-brake-3lane", planner=planner)
+    assert r.status == "completed", r.reason
+    assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+    ego = r.history[r.history["role"] == "ego"]
+    assert abs(ego["d"].iloc[-1]) < 0.2  # settled in the platoon's (middle) lane
+    assert ego["d"].max() < 1.75  # never past the middle lane's left marking
+    assert r.kpis["max_abs_sideslip_rad"] <= 0.02 and r.kpis["max_abs_steer_deg"] <= 10.0

@@ -19,6 +19,14 @@ def test_bundled_merge_loads(merge_toml: Path) -> None:
     assert "merge" in bundled()
 
 
+@pytest.mark.parametrize("name", sorted(bundled()))
+def test_every_bundled_scenario_loads_with_its_files(name: str) -> None:
+    cfg = load_scenario(resolve(name))
+    assert cfg.name == name  # the file name is the scenario's name
+    assert cfg.network.is_file() and cfg.background.route_file.is_file()
+    assert all(p.is_file() for p in cfg.additional)
+
+
 def test_overrides_apply_with_types(merge_toml: Path) -> None:
     cfg = load_scenario(
         merge_toml,
