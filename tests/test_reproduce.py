@@ -39,3 +39,18 @@ def test_short_reproduce(tmp_path: Path) -> None:
         )
     md = (tmp_path / "table1.md").read_text(encoding="utf-8")
     assert "75.24" in md and "128.25" in md  # the paper's values stand next to ours
+
+
+def test_eramp_c_merges_shortest_and_eramp_does_not_oscillate(tmp_path: Path) -> None:
+    """Issue 6's claim on our reproduction: of the four potential-field planners eRAMP-C
+    has the shortest ML and MT; the eRAMP planners show no path oscillation."""
+    pf = ("cmp", "gmp", "eramp-nc", "eramp-c")
+    reproduce(tmp_path, seeds=(1,), planners=pf, figures=False)
+    t1 = pd.read_csv(tmp_path / "table1.csv").set_index("planner")
+    assert set(t1.index) == set(pf)
+    assert t1["merge_length_m"].idxmin() == "eramp-c", t1["merge_length_m"]
+    assert t1["merge_time_s"].idxmin() == "eramp-c", t1["merge_time_s"]
+    for planner in ("eramp-nc", "eramp-c"):
+        assert not bool(t1.loc[planner, "path_oscillation"]), planner
+    md = (tmp_path / "table1.md").read_text(encoding="utf-8")
+    assert "eRAMP-C vs GMP" in md and "53.0" in md and "73.5" in md
