@@ -195,3 +195,56 @@ def test_definition_5_adds_the_ctg_spacing_to_the_cooperative_targets(
     assert set(def2) == {"pb"}, def2
     # 22 m/s: the CTG spacing is 0.6 * 22 + 2 + 4.8 = 20 m more room to open
     assert def5.get("pb", -1.0) < def2["pb"] - 1.0
+
+
+def _floor_after_swerve(planner: ERampPlanner, head_s: float) -> float | None:
+    """Step 1: c_fv ahead in the ego's lane; step 2: c_fv has moved into the target lane and
+    a stopped car is revealed close ahead (RSS rule 1 violated)."""
+    head, tail = member("p1", head_s, 22.0), member("p2", head_s - 22.0, 22.0)
+    fv_in_lane = ObjectObs("fv", 840.0, -3.5, 20.0, 0.0, 4.6, 1.8, -1)
+    planner.plan(Observation(0.0, ego(760.0, 22.0), (fv_in_lane, head, tail)))
+    fv_swerved = ObjectObs("fv", 842.0, 0.0, 20.0, 0.0, 4.6, 1.8, 0)
+    stopped = ObjectObs("stop", 800.0, -3.5, 0.0, 0.0, 4.6, 1.8, -1)
+    plan = planner.plan(Observation(0.1, ego(762.0, 22.0), (fv_swerved, stopped, head, tail)))
+    return plan.brake_at_least_mps2
+
+
+@pytest.mark.parametrize(
+    ("planner_name", "head_s", "floor"),
+    [
+        ("eramp-nc", 700.0, "max"),  # 4.2.A: ahead of c_p^1, c_fv swerved
+        ("eramp-nc", 765.0, "max"),  # 4.2.B -> 4.1.B
+        ("eramp-c", 700.0, "min"),  # 5.2.A -> 5.1.A
+        ("eramp-c", 765.0, "max"),  # 5.2.B -> 4.1.B
+    ],
+)
+def test_definition_4_2_and_5_2_braking_floor_after_a_swerve(
+    ctx: PlannerContext, planner_name: str, head_s: float, floor: str
+) -> None:
+    from sumo_erss.planning.eramp import ERampCooperativePlanner
+
+    ectx = emergency_ctx(ctx)
+    cls = ERampPlanner if planner_name == "eramp-nc" else ERampCooperativePlanner
+    expected = ectx.rss.brake_max_mps2 if floor == "max" else ectx.rss.brake_min_mps2
+    assert _floor_after_swerve(cls(ectx), head_s) == expected
+
+
+def test_a_stop_behind_a_standing_vehicle_triggers_the_avoidance(ctx: PlannerContext) -> None:
+    """With the danger trigger, a standing car ahead (RSS rule 1 still holds) ends the
+    cruise at once; with a parked car in the target lane near it (staggered) only once the
+    ego has stopped behind it; a car that is only slow never does."""
+    far = ObjectObs("stop", 900.0, -3.5, 0.0, 0.0, 4.6, 1.8, -1)
+    p = ERampPlanner(emergency_ctx(ctx))
+    plan = p.plan(Observation(0.0, ego(760.0, 22.0), (far,)))
+    assert plan.phase != "cruise"
+    assert "longitudinal_danger" in [e.kind for e in plan.events]
+    other = ObjectObs("other", 870.0, 0.0, 0.0, 0.0, 4.6, 1.8, 0)
+    q = ERampPlanner(emergency_ctx(ctx))
+    assert q.plan(Observation(0.0, ego(760.0, 22.0), (far, other))).phase == "cruise"
+    near = ObjectObs("stop", 772.0, -3.5, 0.0, 0.0, 4.6, 1.8, -1)
+    other_near = ObjectObs("other", 766.0, 0.0, 0.0, 0.0, 4.6, 1.8, 0)
+    q2 = ERampPlanner(emergency_ctx(ctx))
+    assert q2.plan(Observation(0.0, ego(760.0, 0.0), (near, other_near))).phase != "cruise"
+    slow = ObjectObs("slow", 772.0, -3.5, 0.3, 0.0, 4.6, 1.8, -1)
+    r = ERampPlanner(emergency_ctx(ctx))
+    assert r.plan(Observation(0.0, ego(760.0, 0.0), (slow,))).phase == "cruise"

@@ -69,6 +69,8 @@ _CREEP_MPS = 2.0
 _LATERAL_CLEAR_M = 0.3
 _DANGER_TOLERANCE_M = 1.0
 _STATIC_SPEED_MPS = 0.1
+_BLOCKED_STOP_MPS = 0.5  # the ego has (nearly) stopped behind a standing vehicle, m/s
+_STAGGER_WINDOW_M = 50.0  # a parked car in the target lane this close counts as staggered, m
 _BACK_IN_LANE_M = 0.3
 #: Slack in the cooperative targets (m): v_o* is solved with P_c this much closer, so
 #: step discretisation never leaves the partner inside D_rss^long,* at the CP.
@@ -110,6 +112,8 @@ class ERampPlanner:
         self._waiting = False
         self._from_standstill = False
         self._danger = False
+        self._front_ids: set[str] = set()  # vehicles seen ahead in the ego's lane
+        self._swerved: set[str] = set()  # of those, the ones now in the target lane
         self._lane_end_s = ctx.geometry.merge_end_s_m
         self._ego_size = ctx.ego_size
         self._inbox: tuple[Any, ...] = ()
@@ -519,7 +523,21 @@ class ERampPlanner:
         """Messages to send when a change is revoked or completed."""
         return ()
 
+    def _track_swerves(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> None:
+        """Definitions 4.2 / 5.2: a vehicle once ahead in the ego's lane that is now ahead
+        in the target lane has switched lanes for steering avoidance (c_fv swerves)."""
+        if ego.lane != -1:
+            return
+        for o in objects:
+            if o.s_m <= ego.s_m:
+                continue
+            if o.lane == -1:
+                self._front_ids.add(o.id)
+            elif o.lane == 0 and o.id in self._front_ids:
+                self._swerved.add(o.id)
+
     def plan(self, obs: Observation) -> Plan:
+        self._track_swerves(obs.ego, obs.objects)
         plan = self._plan(obs)
         if self.phase != "changing" and self._rss_unsafe_ahead(obs.ego, obs.objects):
             # RSS rule 1 proper response: brake at least a_brake^min until safe again
@@ -534,21 +552,9 @@ class ERampPlanner:
         """Definition 5 governs the emergency response (cooperative planner, no fallback)."""
         return False
 
-    def _proper_response_mps2(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> float:
-        """The braking floor while RSS rule 1 is violated, m/s^2.
-
-        a_brake^min, except Definition 4.1.B: in an emergency (``danger`` trigger) next
-        to a platoon, an ego behind or alongside c_p^1 (its rear not past c_p^1's
-        front) brakes at least a_brake^max, "even a complete stop if necessary" -
-        it can only leave behind c_p^n. Definition 5 (cooperation) keeps a_brake^min.
-        """
-        rss = self.ctx.rss
-        if (
-            self.ctx.platoon_spacing is None
-            or self.ctx.config.lane_change_trigger != "danger"
-            or self._cooperating()
-        ):
-            return rss.brake_min_mps2
+    def _behind_platoon_head(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> bool | None:
+        """The ego is behind or alongside c_p^1 (its rear not past c_p^1's front); None
+        when no platoon member is in sensor range."""
         members = [
             o
             for o in objects
@@ -557,11 +563,32 @@ class ERampPlanner:
             and abs(o.s_m - ego.s_m) <= self.ctx.config.sensor_range_m
         ]
         if not members:
-            return rss.brake_min_mps2
+            return None
         head = max(members, key=lambda o: o.s_m)
-        if ego.s_m - 0.5 * ego.length_m <= head.s_m + 0.5 * head.length_m:
-            return rss.brake_max_mps2
-        return rss.brake_min_mps2
+        return ego.s_m - 0.5 * ego.length_m <= head.s_m + 0.5 * head.length_m
+
+    def _proper_response_mps2(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> float:
+        """The braking floor while RSS rule 1 is violated, m/s^2.
+
+        a_brake^min, except in an emergency (``danger`` trigger) next to a platoon:
+
+        * Definition 4.1.B: c_fv brakes in lane and the ego is behind or alongside
+          c_p^1 -> at least a_brake^max, "even a complete stop if necessary" (it can
+          only leave behind c_p^n); 4.1.A (ego ahead of c_p^1) keeps a_brake^min;
+        * Definition 4.2.A / 4.2.B: c_fv has swerved into the adjacent lane -> at
+          least a_brake^max wherever the ego is;
+        * Definition 5 (cooperating): 5.1 keeps a_brake^min; 5.2.B (c_fv swerved,
+          ego behind or alongside c_p^1) follows 4.1.B, a_brake^max.
+        """
+        rss = self.ctx.rss
+        if self.ctx.platoon_spacing is None or self.ctx.config.lane_change_trigger != "danger":
+            return rss.brake_min_mps2
+        behind = self._behind_platoon_head(ego, objects)
+        if behind is None:
+            return rss.brake_min_mps2
+        swerved = bool(self._swerved)
+        hard = (swerved and behind) if self._cooperating() else (swerved or behind)
+        return rss.brake_max_mps2 if hard else rss.brake_min_mps2
 
     def _escape_speed(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> float:
         """Speed cap while leaving the acceleration / current lane, m/s.
@@ -626,11 +653,28 @@ class ERampPlanner:
             # RSS rule 1 holds (within the tracking tolerance): keep the lane, following
             # with a small buffer so steady car-following never looks like a danger
             ahead = [o for o in objects if o.lane == ego.lane and o.s_m > ego.s_m]
-            braking_ahead = bool(ahead) and min(ahead, key=lambda o: o.s_m).accel_mps2 < -1.0
+            front = min(ahead, key=lambda o: o.s_m) if ahead else None
+            braking_ahead = front is not None and front.accel_mps2 < -1.0
+            # a vehicle standing in the lane blocks it for good (Definition 3's static
+            # objects): following it would end in a stop behind it, never in a violation.
+            # The danger starts when it is seen - unless a parked car also stands in the
+            # target lane near it (staggered obstacles): starting then makes the ego wait
+            # before that car and it never gets between them, so the danger starts when
+            # the ego has stopped behind the standing vehicle.
+            blocked = False
+            if front is not None and front.speed_mps < _STATIC_SPEED_MPS:
+                staggered = any(
+                    o.lane == 0
+                    and o.speed_mps < _STATIC_SPEED_MPS
+                    and ego.s_m < o.s_m < front.s_m + _STAGGER_WINDOW_M
+                    for o in objects
+                )
+                blocked = not staggered or ego.speed_mps < _BLOCKED_STOP_MPS
             unsafe_now = self._rss_unsafe_ahead(ego, objects)
             if not (
                 self._rss_unsafe_ahead(ego, objects, _DANGER_TOLERANCE_M)
                 or (unsafe_now and braking_ahead)
+                or blocked
             ):
                 shifted = EgoObs(
                     ego.s_m + _DANGER_TOLERANCE_M,
