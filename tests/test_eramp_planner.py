@@ -248,3 +248,39 @@ def test_a_stop_behind_a_standing_vehicle_triggers_the_avoidance(ctx: PlannerCon
     slow = ObjectObs("slow", 772.0, -3.5, 0.3, 0.0, 4.6, 1.8, -1)
     r = ERampPlanner(emergency_ctx(ctx))
     assert r.plan(Observation(0.0, ego(760.0, 0.0), (slow,))).phase == "cruise"
+
+
+def test_ineq_13_keeps_a_cooperating_ego_behind_the_swerved_front_vehicle(
+    ctx: PlannerContext,
+) -> None:
+    """Definition 5.2.A: the ego ahead of c_p^1, c_fv has swerved into the target lane 38 m
+    ahead at 15 m/s: the ego's target speed is capped by ineq_13 (and not without a swerve)."""
+    from sumo_erss.planning.eramp import ERampCooperativePlanner
+    from sumo_erss.safety import erss
+    from sumo_erss.safety.erss import LongState
+
+    ectx = emergency_ctx(ctx)
+    head, tail = member("p1", 700.0, 22.0), member("p2", 678.0, 22.0)
+    p = ERampCooperativePlanner(ectx)
+    p.plan(
+        Observation(
+            0.0,
+            ego(760.0, 22.0),
+            (ObjectObs("fv", 840.0, -3.5, 20.0, 0.0, 4.6, 1.8, -1), head, tail),
+        )
+    )
+    fv = ObjectObs("fv", 800.0, 0.0, 15.0, 0.0, 4.6, 1.8, 0)
+    plan = p.plan(Observation(0.1, ego(762.0, 22.0), (fv, head, tail)))
+    expected = erss.emergency_swerve_ahead_coop(
+        LongState(762.0, 22.0, ectx.rss, ectx.ego_size),
+        LongState(800.0, 15.0, ectx.rss, VehicleSize(4.6, 1.8)),
+        ectx.config.rho_ct_s,
+        ectx.config.rho_lc_s,
+    )
+    assert bool(expected.feasible) and float(expected.speed_mps) < 22.0
+    assert plan.target_speed_mps <= float(expected.speed_mps) + 1e-9
+    # the same fv seen only in the target lane (no swerve observed): no ineq_13 cap
+    q = ERampCooperativePlanner(ectx)
+    free = q.plan(Observation(0.1, ego(762.0, 22.0), (fv, head, tail)))
+    assert q._swerve_cap_mps(ego(762.0, 22.0), (fv, head, tail)) == float("inf")
+    assert free.target_speed_mps >= plan.target_speed_mps

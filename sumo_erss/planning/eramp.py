@@ -539,6 +539,9 @@ class ERampPlanner:
     def plan(self, obs: Observation) -> Plan:
         self._track_swerves(obs.ego, obs.objects)
         plan = self._plan(obs)
+        cap = self._swerve_cap_mps(obs.ego, obs.objects)
+        if cap < plan.target_speed_mps:
+            plan = dataclasses.replace(plan, target_speed_mps=cap)
         if self.phase != "changing" and self._rss_unsafe_ahead(obs.ego, obs.objects):
             # RSS rule 1 proper response: brake at least a_brake^min until safe again
             return dataclasses.replace(
@@ -551,6 +554,26 @@ class ERampPlanner:
     def _cooperating(self) -> bool:
         """Definition 5 governs the emergency response (cooperative planner, no fallback)."""
         return False
+
+    def _swerve_cap_mps(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> float:
+        """Definition 5.2.A (``ineq_13``): a cooperating ego ahead of c_p^1 stays behind the
+        swerved c_fv until the CP, ``X + v_e (rho_ct + rho_lc/2) <= X_fv + v_fv (rho_ct +
+        rho_lc/2) - D_long^fv``; inf when it does not apply or cannot be met (then the
+        Definition 1 check against c_fv as a target-lane vehicle governs), m/s."""
+        if not self._swerved or not self._cooperating() or self.phase == "merged":
+            return math.inf
+        if self._behind_platoon_head(ego, objects) is not False:
+            return math.inf
+        c = self.ctx.config
+        cap = math.inf
+        for o in objects:
+            if o.id in self._swerved and o.lane == 0 and o.s_m > ego.s_m:
+                r = erss.emergency_swerve_ahead_coop(
+                    self._ego_state(ego), self._state(o), c.rho_ct_s, c.rho_lc_s, self._v_limit()
+                )
+                if bool(r.feasible):
+                    cap = min(cap, float(r.speed_mps))
+        return cap
 
     def _behind_platoon_head(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> bool | None:
         """The ego is behind or alongside c_p^1 (its rear not past c_p^1's front); None
