@@ -284,3 +284,27 @@ def test_ineq_13_keeps_a_cooperating_ego_behind_the_swerved_front_vehicle(
     free = q.plan(Observation(0.1, ego(762.0, 22.0), (fv, head, tail)))
     assert q._swerve_cap_mps(ego(762.0, 22.0), (fv, head, tail)) == float("inf")
     assert free.target_speed_mps >= plan.target_speed_mps
+
+
+def test_a_ramp_car_merging_ahead_is_not_a_swerve_in_a_merge(ctx: PlannerContext) -> None:
+    """Only the emergency (danger) mode tracks swerves: in a merge, a ramp car ahead that
+    merges first must not trigger Definition 4.2 / 5.2."""
+    import dataclasses
+
+    from sumo_erss.planning.eramp import ERampCooperativePlanner
+    from sumo_erss.safety.erss import PlatoonSpacing
+
+    mctx = dataclasses.replace(ctx, platoon_spacing=PlatoonSpacing(0.6, 2.0))
+    for c, swerves in ((mctx, False), (emergency_ctx(ctx), True)):
+        p = ERampCooperativePlanner(c)
+        p.plan(
+            Observation(
+                0.0, ego(700.0, 20.0), (ObjectObs("r", 740.0, -3.5, 20.0, 0.0, 4.6, 1.8, -1),)
+            )
+        )
+        p.plan(
+            Observation(
+                0.1, ego(702.0, 20.0), (ObjectObs("r", 742.0, 0.0, 20.0, 0.0, 4.6, 1.8, 0),)
+            )
+        )
+        assert bool(p._swerved) is swerves

@@ -526,8 +526,8 @@ class ERampPlanner:
     def _track_swerves(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> None:
         """Definitions 4.2 / 5.2: a vehicle once ahead in the ego's lane that is now ahead
         in the target lane has switched lanes for steering avoidance (c_fv swerves)."""
-        if ego.lane != -1:
-            return
+        if ego.lane != -1 or self.ctx.config.lane_change_trigger != "danger":
+            return  # a merge: ramp cars ahead that merge first are not swerving c_fv
         for o in objects:
             if o.s_m <= ego.s_m:
                 continue
