@@ -85,24 +85,30 @@ class PotentialFieldBase:
         n = obs_v.size
         return np.full(n, self.p.obstacle_sx_m), np.full(n, self.p.obstacle_sx_m)
 
-    def _grad_y(self, x: float, y: float, obs: Observation) -> float:
+    def _lookahead_field(self, obs: Observation) -> Obstacles | None:
+        """The obstacles within sensor range, predicted ``lookahead_s`` ahead at constant
+        speed, with this planner's Gaussian widths; None when there are none."""
         ego = obs.ego
         near = [o for o in obs.objects if abs(o.s_m - ego.s_m) < self.ctx.config.sensor_range_m]
+        if not near:
+            return None
+        v = np.array([o.speed_mps for o in near])
+        behind, ahead = self._obstacle_extents(ego.speed_mps, v)
+        k = np.sqrt(2.0 * self.fields.log_ratio)
+        return Obstacles(
+            x_m=np.array([o.s_m for o in near]) + v * self.p.lookahead_s,
+            y_m=np.array([o.d_m for o in near]),
+            yaw_rad=np.zeros(len(near)),
+            # FieldParams turns D into sigma via sqrt(2 ln(A/eps)): pass sigma * k
+            d_long_behind_m=behind * k,
+            d_long_ahead_m=ahead * k,
+            d_lat_m=np.full(len(near), self.p.obstacle_sy_m) * k,
+        )
+
+    def _grad_y(self, x: float, y: float, obs: Observation) -> float:
         gy = float(road_field(y, self.road, self.fields)[1])
-        if near:
-            v = np.array([o.speed_mps for o in near])
-            behind, ahead = self._obstacle_extents(ego.speed_mps, v)
-            k = np.sqrt(2.0 * self.fields.log_ratio)
-            t_la = self.p.lookahead_s
-            field = Obstacles(
-                x_m=np.array([o.s_m for o in near]) + v * t_la,
-                y_m=np.array([o.d_m for o in near]),
-                yaw_rad=np.zeros(len(near)),
-                # FieldParams turns D into sigma via sqrt(2 ln(A/eps)): pass sigma * k
-                d_long_behind_m=behind * k,
-                d_long_ahead_m=ahead * k,
-                d_lat_m=np.full(len(near), self.p.obstacle_sy_m) * k,
-            )
+        field = self._lookahead_field(obs)
+        if field is not None:
             gy += float(obstacle_field(x, y, field, self.fields)[2])
         g = self.ctx.geometry
         to_end = g.merge_end_s_m - obs.ego.s_m

@@ -21,7 +21,7 @@ import numpy as np
 
 from sumo_erss.planning.base import Observation, Plan, PlannerContext
 from sumo_erss.planning.cmp import CmpParams, PotentialFieldBase
-from sumo_erss.planning.fields import Obstacles, obstacle_field
+from sumo_erss.planning.fields import obstacle_field
 from sumo_erss.planning.paths import LaneKeepPath
 
 
@@ -52,22 +52,10 @@ class GmpPlanner(PotentialFieldBase):
     def _speed(self, obs: Observation) -> float:
         ego = obs.ego
         v_des = min(self.ctx.config.desired_speed_mps, self.ctx.geometry.speed_limit_mps)
-        near = [o for o in obs.objects if abs(o.s_m - ego.s_m) < self.ctx.config.sensor_range_m]
-        if not near:
+        field = self._lookahead_field(obs)
+        if field is None:
             return v_des
-        v = np.array([o.speed_mps for o in near])
-        behind, ahead = self._obstacle_extents(ego.speed_mps, v)
-        k = np.sqrt(2.0 * self.fields.log_ratio)
-        t_la = self.p.lookahead_s
-        field = Obstacles(
-            x_m=np.array([o.s_m for o in near]) + v * t_la,
-            y_m=np.array([o.d_m for o in near]),
-            yaw_rad=np.zeros(len(near)),
-            d_long_behind_m=behind * k,
-            d_long_ahead_m=ahead * k,
-            d_lat_m=np.full(len(near), self.p.obstacle_sy_m) * k,
-        )
-        x_la = ego.s_m + ego.speed_mps * t_la
+        x_la = ego.s_m + ego.speed_mps * self.p.lookahead_s
         p_la = float(obstacle_field(x_la, ego.d_m, field, self.fields)[0])
         slow = self.g.slow_gain * min(p_la / self.fields.amplitude, 1.0)
         return max(v_des * (1.0 - slow), self.g.v_min_mps)

@@ -59,17 +59,23 @@ def _read(run_dir: Path) -> tuple[pd.DataFrame, dict[str, Any]]:
     return pd.read_csv(traj), json.loads(meta.read_text(encoding="utf-8"))
 
 
-def plot_run(run_dir: Path) -> list[Path]:
-    """Draw the three figures into ``run_dir``; returns their paths."""
-    plt = _pyplot()
-    hist, meta = _read(run_dir)
-    title = f"{meta.get('scenario')} / {meta.get('planner')} / seed {meta.get('seed')}"
-    ego = hist[hist["role"] == "ego"]
-    others = hist[hist["role"] != "ego"]
-    out: list[Path] = []
+# (trajectory column, axis label, scale): the paper's ego motion-state panels
+_MOTION_SERIES: tuple[tuple[str, str, float], ...] = (
+    ("sideslip", "sideslip [rad]", 1.0),
+    ("heading_error", "heading (to lane) [rad]", 1.0),
+    ("steer", "front steering [deg]", float(np.degrees(1.0))),
+    ("yaw_rate", "heading rate [rad/s]", 1.0),
+)
 
-    lanes, merge, width = _lanes(meta)
-    fig, ax = plt.subplots(figsize=(12, 3.5))
+
+def _draw_road(
+    ax: Any,
+    lanes: list[np.ndarray],
+    merge: list[np.ndarray],
+    width: float,
+    lane_label: str | None = None,
+) -> None:
+    """The merge zone shaded (one lane width around its centre line) and the lane centres."""
     for k, shape in enumerate(merge):
         ax.fill_between(
             shape[:, 0],
@@ -85,8 +91,22 @@ def plot_run(run_dir: Path) -> list[Path]:
             color="0.6",
             lw=0.6,
             ls="--",
-            label="lane centres" if k == 0 else None,
+            label=lane_label if k == 0 else None,
         )
+
+
+def plot_run(run_dir: Path) -> list[Path]:
+    """Draw the three figures into ``run_dir``; returns their paths."""
+    plt = _pyplot()
+    hist, meta = _read(run_dir)
+    title = f"{meta.get('scenario')} / {meta.get('planner')} / seed {meta.get('seed')}"
+    ego = hist[hist["role"] == "ego"]
+    others = hist[hist["role"] != "ego"]
+    out: list[Path] = []
+
+    road = _lanes(meta)
+    fig, ax = plt.subplots(figsize=(12, 3.5))
+    _draw_road(ax, *road, lane_label="lane centres")
     for vid, rows in others.groupby("id"):
         ax.plot(rows["x"], rows["y"], lw=1.2, label=f"{vid} ({rows['role'].iloc[0]})")
     ax.plot(ego["x"], ego["y"], color="black", lw=2.0, label="ego")
@@ -105,13 +125,7 @@ def plot_run(run_dir: Path) -> list[Path]:
     plt.close(fig)
 
     fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
-    series = (
-        ("sideslip", "sideslip [rad]", 1.0),
-        ("heading_error", "heading (to lane) [rad]", 1.0),
-        ("steer", "front steering [deg]", float(np.degrees(1.0))),
-        ("yaw_rate", "heading rate [rad/s]", 1.0),
-    )
-    for ax, (col, label, scale) in zip(axes, series, strict=True):
+    for ax, (col, label, scale) in zip(axes, _MOTION_SERIES, strict=True):
         ax.plot(ego["t"], ego[col] * scale, color="black", label="ego")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
@@ -148,22 +162,13 @@ def plot_study(out: Path, study: str, kpis: pd.DataFrame) -> list[Path]:
     if not runs:
         return []
     written: list[Path] = []
-    lanes, merge, width = _lanes(runs[0][2])
+    road = _lanes(runs[0][2])
 
     fig, axes = plt.subplots(
         len(runs), 1, figsize=(12, 2.4 * len(runs)), sharex=True, squeeze=False
     )
     for ax, (planner, hist, _) in zip(axes[:, 0], runs, strict=True):
-        for k, shape in enumerate(merge):
-            ax.fill_between(
-                shape[:, 0],
-                shape[:, 1] - width / 2,
-                shape[:, 1] + width / 2,
-                color="0.85",
-                label="merge zone" if k == 0 else None,
-            )
-        for shape in lanes:
-            ax.plot(shape[:, 0], shape[:, 1], color="0.6", lw=0.5, ls="--")
+        _draw_road(ax, *road)
         ego = hist[hist["role"] == "ego"]
         for vid, rows in hist[hist["role"] != "ego"].groupby("id"):
             ax.plot(rows["x"], rows["y"], lw=1.0, label=f"{vid}")
@@ -182,13 +187,7 @@ def plot_study(out: Path, study: str, kpis: pd.DataFrame) -> list[Path]:
     plt.close(fig)
 
     fig, axs = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
-    series = (
-        ("sideslip", "sideslip [rad]", 1.0),
-        ("heading_error", "heading (to lane) [rad]", 1.0),
-        ("steer", "front steering [deg]", float(np.degrees(1.0))),
-        ("yaw_rate", "heading rate [rad/s]", 1.0),
-    )
-    for ax, (col, label, scale) in zip(axs, series, strict=True):
+    for ax, (col, label, scale) in zip(axs, _MOTION_SERIES, strict=True):
         for planner, hist, _ in runs:
             ego = hist[hist["role"] == "ego"]
             ax.plot(ego["t"], ego[col] * scale, lw=1.2, label=planner)
