@@ -1,5 +1,7 @@
 """The emergency-brake study in real SUMO (groundwork for Definitions 4 / 5)."""
 
+import math
+
 import pytest
 
 import sumo_erss
@@ -146,3 +148,32 @@ def test_three_lane_emergency_stays_out_of_the_far_lane(planner: str) -> None:
     assert abs(ego["d"].iloc[-1]) < 0.2  # settled in the platoon's (middle) lane
     assert ego["d"].max() < 1.75  # never past the middle lane's left marking
     assert r.kpis["max_abs_sideslip_rad"] <= 0.02 and r.kpis["max_abs_steer_deg"] <= 10.0
+
+
+def test_free_adjacent_lane_escape_without_stopping() -> None:
+    """The platoon 230 m behind (out of sensor range at the danger): the adjacent lane is
+    free, so eRAMP must change lanes early instead of stopping behind the braked front
+    vehicle (the slope rule takes the standing vehicle that ends the ego's lane as X_o)."""
+    overrides = {f"vehicles.p{i + 1}.pos_m": round(72.4 - 20.13 * i, 2) for i in range(4)}
+    r = sumo_erss.run("emergency-brake", planner="eramp-nc", overrides=overrides)
+    assert r.status == "completed", r.reason
+    assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+    decisions = [e for e in r.events if e["kind"] == "lane_change_decision"]
+    assert [e["branch"] for e in decisions] == ["free"]
+    assert r.kpis["ego_min_speed_mps"] > 10.0  # was a full stop, waiting for the platoon
+
+
+@pytest.mark.parametrize("offset", [0.0, 30.0])
+def test_platoon_braking_kpis_cooperative_gentle_noncooperative_none(offset: float) -> None:
+    """Under eRAMP-C the platoon starts braking within 0.5 s of the V2V request and never harder
+    than a_brake^min = 4 m/s^2 (Definition 5.1; alongside the ego the CTG term used to brake
+    a member at 8 m/s^2); under eRAMP-NC it is never made to brake at all."""
+    overrides = {f"vehicles.p{i + 1}.pos_m": round(272.4 - 20.13 * i + offset, 2) for i in range(4)}
+    c = sumo_erss.run("emergency-brake", planner="eramp-c", overrides=overrides)
+    nc = sumo_erss.run("emergency-brake", planner="eramp-nc", overrides=overrides)
+    danger = next(e["t"] for e in c.events if e["kind"] == "longitudinal_danger")
+    asked = next(e["t"] for e in c.events if e["kind"] == "cooperation_request")
+    assert danger <= asked <= c.kpis["platoon_first_brake_s"] <= asked + 0.5
+    assert 3.0 < c.kpis["platoon_max_decel_mps2"] <= 4.0 + 1e-6
+    assert math.isnan(nc.kpis["platoon_first_brake_s"])
+    assert nc.kpis["platoon_max_decel_mps2"] < 0.5

@@ -8,6 +8,8 @@ b_max = 8, and vehicles are 4 m long, so (l_r + l_f)/2 = 4 m and
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from sumo_erss.safety import erss
 from sumo_erss.safety.erss import LongState, PlatoonSpacing
@@ -282,3 +284,42 @@ def test_coop_brake_target_at_cp_closed_form() -> None:
     assert bool(erss.coop_brake_target_at_cp(ego, veh(-60.0, 20.0), 95.0, 3.0).holds)
     # a partner already close to the CP cannot stop in time
     assert not bool(erss.coop_brake_target_at_cp(ego, veh(90.0, 20.0), 95.0, 3.0).feasible)
+
+
+def test_coop_brake_target_at_cp_uses_the_speed_the_partner_has_at_the_cp() -> None:
+    # merge-dense seed 9: the partner 8.6 m behind at 25 m/s, the ego at 18 m/s, CP in 3 s.
+    # At a_brake^min = 4 the partner cannot get down to a low v* by the CP; D_long must be
+    # taken at its speed there (the old check used v* and let the ego cut in: a collision).
+    ego = veh(0.0, 18.0)
+    partner = veh(-8.6, 25.0)
+    p_c, t_cp = 54.0, 3.0
+    r = erss.coop_brake_target_at_cp(ego, partner, p_c, t_cp)
+    v_cp_floor = 25.0 - 4.0 * t_cp  # 13 m/s: the lowest speed it can have at the CP
+    x_floor = -8.6 + 25.0 * t_cp - 2.0 * t_cp**2  # 48.4 m
+    assert x_floor + d_long(v_cp_floor, 18.0) > p_c  # even full braking is not enough
+    assert not bool(r.feasible)
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    gap=st.floats(-60.0, 5.0),
+    v_e=st.floats(5.0, 30.0),
+    v_c=st.floats(0.5, 35.0),
+    t_cp=st.floats(0.2, 6.0),
+)
+def test_coop_brake_target_at_cp_is_safe_at_the_cp(
+    gap: float, v_e: float, v_c: float, t_cp: float
+) -> None:
+    """Whatever v* it returns, the partner braking at a_brake^min to v* is D_long behind
+    the ego's CP when the ego gets there."""
+    ego = veh(0.0, v_e)
+    p_c = v_e * t_cp
+    r = erss.coop_brake_target_at_cp(ego, veh(gap, v_c), p_c, t_cp)
+    if not bool(r.feasible):
+        return
+    v = float(r.speed_mps)
+    t_b = (v_c - v) / 4.0
+    during = min(t_cp, t_b)
+    x = gap + v_c * during - 2.0 * during**2 + v * max(t_cp - t_b, 0.0)
+    v_at_cp = max(v, v_c - 4.0 * t_cp)
+    assert x + d_long(v_at_cp, v_e) <= p_c + 1e-3

@@ -74,6 +74,28 @@ def test_agent_cooperates_brakes_within_bound_and_releases() -> None:
     assert agent.accel(12.0, 14.0, 4.8, None, 0.0, None, 4.8) > 0.0  # back to cruising
 
 
+def test_cooperating_platoon_member_brakes_within_bound_behind_a_far_predecessor() -> None:
+    """A platoon member asked for a big drop (22 -> 5 m/s) keeps to a_brake^min = 4 m/s^2
+    when its predecessor is far ahead (the CTG term must not brake it at a_brake^max), but
+    still brakes harder when the predecessor really closes in."""
+    agent = ConnectedAgent("c1", P, 22.0, response_delay_s=0.0, responsive=True)
+    req = CooperationRequest("ego", "c1", 1.0, 3, 100.0, 30.0, "brake", 5.0, 4.0)
+    agent.receive(1.0, [Delivered(req, 1.0)], decide=lambda: True)
+    agent.outbox(1.0)
+    v, x, x_pred, amin = 22.0, 0.0, 200.0, 0.0
+    for k in range(80):
+        a = agent.accel(1.0 + 0.1 * k, v, 4.8, x_pred - x, 22.0, 0.0, 4.8)
+        amin = min(amin, a)
+        v = max(v + a * 0.1, 0.0)
+        x += v * 0.1
+        x_pred += 22.0 * 0.1
+    assert v == pytest.approx(5.0, abs=0.3)
+    assert amin >= -4.0 - 1e-9 and amin < -3.9
+    # predecessor 8 m ahead (centres) and stopping hard: the spacing term brakes harder
+    a_close = agent.accel(10.0, 15.0, 4.8, 8.0, 5.0, -8.0, 4.8)
+    assert a_close < -4.0
+
+
 def test_non_responsive_agent_never_replies() -> None:
     agent = ConnectedAgent("c1", P, 22.0, response_delay_s=0.1, responsive=False)
     req = CooperationRequest("ego", "c1", 1.0, 1, 100.0, 30.0, "brake", 14.0, 4.0)

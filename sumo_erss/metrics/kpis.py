@@ -50,8 +50,14 @@ KPI_COLUMNS: tuple[str, ...] = (
     "max_jerk_mps3",
     "platoon_max_speed_drop_mps",
     "platoon_min_gap_m",
+    "platoon_first_brake_s",
+    "platoon_max_decel_mps2",
     "ego_min_speed_mps",
 )
+
+#: A connected vehicle counts as braking below this acceleration, m/s^2 (CACC settling
+#: and rounding stay above it).
+PLATOON_BRAKE_MPS2 = -0.5
 
 NAN = float("nan")
 
@@ -176,4 +182,9 @@ def compute_kpis(
         drops = platoon.groupby("id")["speed"].agg(lambda v: float(v.iloc[0] - v.min()))
         out["platoon_max_speed_drop_mps"] = float(drops.max())
         out["platoon_min_gap_m"] = _finite_min(platoon["lead_gap_m"])
+        accel_p = platoon["accel"].to_numpy(dtype=float)
+        braking = accel_p < PLATOON_BRAKE_MPS2
+        if braking.any():
+            out["platoon_first_brake_s"] = float(platoon["t"].to_numpy(dtype=float)[braking].min())
+        out["platoon_max_decel_mps2"] = max(float(np.max(-accel_p)), 0.0) + 0.0
     return out

@@ -241,7 +241,8 @@ class ERampPlanner:
         c = self.ctx.config
         v = ego.speed_mps
         v_lim = self._v_limit()
-        room = self._s_stop() - ego.s_m
+        width = abs(self.ctx.geometry.merge_lane_d_m)
+        room = self._s_hold() - _STOP_BUFFER_M - ego.s_m
         n = len(target)
         if n:
             lo_i, lo_ok, hi_i, hi_ok = self._thresholds(
@@ -255,7 +256,13 @@ class ERampPlanner:
             ok = ok and lo <= hi
             v_star = min(max(v, lo), hi) if ok else (lo if i > 0 else hi)
             cost = abs(v_star - v)
-            need = abs(v_star**2 - v**2) / (2.0 * c.accel_mps2) + v_star * c.rho_lc_s * 0.5
+            # reaching v_e*, then the shortest change allowed at v_e* must fit before the
+            # lane ends (the lane drop, or a vehicle standing in the lane); _select checks
+            # the chosen sigmoid exactly
+            k_hi = min(
+                c.kappa_max_1pm, kappa_for_lateral_accel(width, v_star, c.lat_accel_max_mps2)
+            )
+            need = abs(v_star**2 - v**2) / (2.0 * c.accel_mps2) + 2.0 * SETTLE_LOGIT / k_hi
             # a waiting ego re-merges from standstill behind a vehicle or ahead of a parked
             # one (checked in _select)
             parked_rear = i > 0 and target[i - 1].speed_mps < _STATIC_SPEED_MPS
@@ -429,26 +436,26 @@ class ERampPlanner:
                 f"no slope meets rho_lc and the lateral-acceleration bound "
                 f"({k_lo:.3f} > {k_hi:.3f} 1/m)"
             )
-        # the obstacle ahead for the slope rule: the target-lane front vehicle, else the lane end
+        # the obstacle ahead for the slope rule: the target-lane front vehicle, else the lane
+        # end; a vehicle standing (or braking to a stand) in the ego's own lane ends that lane
+        # earlier and binds when its ratio D_long / (X_o - X) is the larger one
+        rss_p, ego_len = self.ctx.rss, self._ego_size.length_m
         if front is not None:
             x_o = front.s_m
             d_long = float(
                 safe_longitudinal_distance(
-                    speed,
-                    front.speed_mps,
-                    self.ctx.rss,
-                    self.ctx.rss,
-                    self._ego_size.length_m,
-                    front.length_m,
+                    speed, front.speed_mps, rss_p, rss_p, ego_len, front.length_m
                 )
             )
         else:
             x_o = self.ctx.geometry.merge_end_s_m
-            d_long = float(
-                safe_longitudinal_distance(
-                    speed, 0.0, self.ctx.rss, self.ctx.rss, self._ego_size.length_m, 0.0
-                )
-            )
+            d_long = float(safe_longitudinal_distance(speed, 0.0, rss_p, rss_p, ego_len, 0.0))
+        if self._lane_end_s < self.ctx.geometry.merge_end_s_m - 1e-6:
+            d_end = float(safe_longitudinal_distance(speed, 0.0, rss_p, rss_p, ego_len, 0.0))
+            gap_now = max(x_o - ego.s_m, 1e-6)
+            gap_end = max(self._lane_end_s - ego.s_m, 1e-6)
+            if d_end / gap_end > d_long / gap_now:
+                x_o, d_long = self._lane_end_s, d_end
         probe = SigmoidConstraints(
             x_start_m=ego.s_m,
             y_start_m=ego.d_m,

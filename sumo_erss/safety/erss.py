@@ -611,8 +611,10 @@ def coop_brake_target_at_cp(
     partner brakes at a_brake^min from v_c down to v* and then holds v*; the
     condition is checked where it matters, when the ego reaches the sigmoid's
     centre P_c after ``t_cp_s``:
-    ``X_c(t_cp) + D_long(rear=coop at v*, front=ego at v_e) + extra <= P_c``
-    (``extra``: the CTG spacing of ``ineq_9``, or 0 for ``ineq_3``).
+    ``X_c(t_cp) + D_long(rear=coop at v_c(t_cp), front=ego at v_e) + extra <= P_c``
+    with ``v_c(t_cp) = max(v*, v_c - a_brake^min t_cp)``, the speed the partner really
+    has at the CP (v* only once it has got there; ``extra``: the CTG spacing of
+    ``ineq_9``, or 0 for ``ineq_3``).
     ``speed_mps`` is the largest such v* <= v_c; infeasible when even a stop
     at a_brake^min is not enough. ``holds``: no braking needed.
     """
@@ -626,7 +628,8 @@ def coop_brake_target_at_cp(
         t_b = np.maximum(v_c - v, 0.0) / b
         during = np.minimum(t_cp_s, t_b)
         x = coop.x + v_c * during - 0.5 * b * during**2 + v * np.maximum(t_cp_s - t_b, 0.0)
-        out: FloatArray = p_c - x - _d_long(v, ego.v, coop, ego) - extra
+        v_at_cp = np.maximum(v, v_c - b * t_cp_s)
+        out: FloatArray = p_c - x - _d_long(v_at_cp, ego.v, coop, ego) - extra
         return out
 
     speed, feasible = _boundary(g, 0.0, v_c, increasing=False)

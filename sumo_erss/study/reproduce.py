@@ -53,6 +53,8 @@ EMERGENCY_COLUMNS: tuple[str, ...] = (
     "collisions_sumo",
     "ego_min_speed_mps",
     "platoon_max_speed_drop_mps",
+    "platoon_first_brake_s",
+    "platoon_max_decel_mps2",
     "max_abs_sideslip_rad",
     "max_abs_heading_rad",
     "max_abs_steer_deg",
@@ -187,14 +189,16 @@ def _emergency_md(t: pd.DataFrame) -> str:
         "+/-0.012 rad, heading within 0.08 rad.",
         "",
         "| planner | completed | collisions | ego min speed m/s | platoon drop m/s | "
+        "platoon first braking s | platoon max decel m/s^2 | "
         "max sideslip rad | max heading rad | max steer deg |",
-        "|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for _, r in t.iterrows():
         lines.append(
             f"| {r['planner']} | {r['completed']}/{r['seeds']} | "
             f"{r['collisions_geom']} geom / {r['collisions_sumo']} sumo | "
             f"{_fmt(r['ego_min_speed_mps'])} | {_fmt(r['platoon_max_speed_drop_mps'])} | "
+            f"{_fmt(r['platoon_first_brake_s'])} | {_fmt(r['platoon_max_decel_mps2'])} | "
             f"{_fmt(r['max_abs_sideslip_rad'], 3)} | {_fmt(r['max_abs_heading_rad'], 3)} | "
             f"{_fmt(r['max_abs_steer_deg'])} |"
         )

@@ -168,11 +168,13 @@ class ConnectedAgent:
             toward = min(max(toward, -coop.accel_limit_mps2), 0.0)
         else:
             toward = max(min(toward, coop.accel_limit_mps2), 0.0)
-        # ... but never closer to its own predecessor than the CTG policy allows
+        # ... but never closer to its own predecessor than the CTG policy allows (only the
+        # gap binds here: a braking partner's cruise term must not pull it down to v_o*
+        # harder than the stated bound, so it cruises at no less than its own speed)
         spacing = cacc_accel(
             p,
             v_mps,
-            coop.target_speed_mps,
+            max(coop.target_speed_mps, v_mps) if coop.braking else coop.target_speed_mps,
             centre_gap_m,
             v_pred_mps,
             a_pred_mps2,
