@@ -90,24 +90,37 @@ def test_swerve_and_static_variations(planner: str) -> None:
                 overrides={"vehicles.o2.pos_m": pos, "vehicles.o1.lane": lane},
             )
             assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0, (lane, pos)
+            if lane == 1 and pos == 615.0:
+                # 10 m between the bumpers, staggered: no gentle pass exists; the ego waits
+                assert r.status in ("completed", "merge_failed"), r.reason
+                continue
+            assert r.status == "completed", (lane, pos, r.reason)
+            assert r.kpis["max_abs_sideslip_rad"] <= 0.02, (lane, pos)
+            assert r.kpis["path_oscillation"] is False, (lane, pos)
 
 
+@pytest.mark.parametrize("planner", ["eramp-nc", "eramp-c"])
 @pytest.mark.parametrize("spacing", [30.0, 40.0])
-def test_staggered_static_obstacles_are_passed_between(spacing: float) -> None:
+def test_staggered_static_obstacles_are_passed_between(spacing: float, planner: str) -> None:
     """o1 parked in the adjacent lane, o2 parked `spacing` m further in the ego's lane: the
-    ego slows to below the Definition 3 speed and changes lanes between them."""
+    ego slows to the Definition 3 speed and changes lanes between them on one gentle
+    sigmoid that starts before o1 (|sideslip| <= 0.02 rad, no oscillation)."""
     from sumo_erss.safety import erss
     from sumo_erss.safety.erss import LongState
     from sumo_erss.safety.params import RssParams, VehicleSize
 
     r = sumo_erss.run(
         "static-obstacles",
-        planner="eramp-nc",
+        planner=planner,
         overrides={"vehicles.o1.lane": 1, "vehicles.o2.pos_m": 600.0 + spacing},
     )
     assert r.status == "completed", r.reason
     assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
     assert r.kpis["path_oscillation"] is False
+    assert r.kpis["max_abs_sideslip_rad"] <= 0.02
+    assert r.kpis["max_abs_steer_deg"] <= 10.0
+    decisions = [e for e in r.events if e["kind"] == "lane_change_decision"]
+    assert len(decisions) == 1 and decisions[0]["s_m"] < 600.0 - 2.3  # begun before o1
     ego = r.history[r.history["role"] == "ego"]
     between = ego[(ego["s"] > 600.0) & (ego["s"] < 600.0 + spacing - 5.0)]
     size = VehicleSize(4.6, 1.8)

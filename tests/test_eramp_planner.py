@@ -1,5 +1,6 @@
 """eRAMP-NC on hand-made observations (no SUMO): the decision, the branch, the stop."""
 
+import math
 from pathlib import Path
 
 import pytest
@@ -231,8 +232,8 @@ def test_definition_4_2_and_5_2_braking_floor_after_a_swerve(
 
 def test_a_stop_behind_a_standing_vehicle_triggers_the_avoidance(ctx: PlannerContext) -> None:
     """With the danger trigger, a standing car ahead (RSS rule 1 still holds) ends the
-    cruise at once; with a parked car in the target lane near it (staggered) only once the
-    ego has stopped behind it; a car that is only slow never does."""
+    cruise at once, also with a parked car in the target lane near it (staggered: the ego
+    passes that one and changes lanes between them); a car that is only slow never does."""
     far = ObjectObs("stop", 900.0, -3.5, 0.0, 0.0, 4.6, 1.8, -1)
     p = ERampPlanner(emergency_ctx(ctx))
     plan = p.plan(Observation(0.0, ego(760.0, 22.0), (far,)))
@@ -240,7 +241,7 @@ def test_a_stop_behind_a_standing_vehicle_triggers_the_avoidance(ctx: PlannerCon
     assert "longitudinal_danger" in [e.kind for e in plan.events]
     other = ObjectObs("other", 870.0, 0.0, 0.0, 0.0, 4.6, 1.8, 0)
     q = ERampPlanner(emergency_ctx(ctx))
-    assert q.plan(Observation(0.0, ego(760.0, 22.0), (far, other))).phase == "cruise"
+    assert q.plan(Observation(0.0, ego(760.0, 22.0), (far, other))).phase != "cruise"
     near = ObjectObs("stop", 772.0, -3.5, 0.0, 0.0, 4.6, 1.8, -1)
     other_near = ObjectObs("other", 766.0, 0.0, 0.0, 0.0, 4.6, 1.8, 0)
     q2 = ERampPlanner(emergency_ctx(ctx))
@@ -308,3 +309,32 @@ def test_a_ramp_car_merging_ahead_is_not_a_swerve_in_a_merge(ctx: PlannerContext
             )
         )
         assert bool(p._swerved) is swerves
+
+
+def test_definition_3_caps_the_speed_toward_a_pair_of_standing_cars(ctx: PlannerContext) -> None:
+    """Two parked cars 30 m apart ahead: the target speed when the ego reaches the first is
+    at most the ineq_5 speed (D_long^{j+1} <= half their spacing); far away it is higher
+    (a comfortable slow-down toward it); once both are passed there is no cap."""
+    from sumo_erss.safety import erss
+    from sumo_erss.safety.erss import LongState
+    from sumo_erss.safety.params import VehicleSize
+
+    ectx = emergency_ctx(ctx)
+    o1 = ObjectObs("o1", 900.0, 0.0, 0.0, 0.0, 4.6, 1.8, 0)
+    o2 = ObjectObs("o2", 930.0, -3.5, 0.0, 0.0, 4.6, 1.8, -1)
+    size = VehicleSize(4.6, 1.8)
+    v3 = float(
+        erss.static_obstacles_max_speed(
+            LongState(0.0, 0.0, ectx.rss, ectx.ego_size),
+            LongState(900.0, 0.0, ectx.rss, size),
+            LongState(930.0, 0.0, ectx.rss, size),
+        ).speed_mps
+    )
+    assert 1.0 < v3 < 6.0
+    p = ERampPlanner(ectx)
+    at_first = p._static_pair_cap_mps(ego(895.3, 0.0), (o1, o2))
+    assert at_first == pytest.approx(v3, abs=1e-6)
+    assert p._static_pair_cap_mps(ego(700.0, 20.0), (o1, o2)) > 15.0
+    assert p._static_pair_cap_mps(ego(900.0, 4.0), (o1, o2)) == pytest.approx(v3, abs=1e-6)
+    assert p._static_pair_cap_mps(ego(945.0, 4.0), (o1, o2)) == math.inf
+    assert p._static_pair_cap_mps(ego(895.0, 4.0), (o1,)) == math.inf  # a single car: none

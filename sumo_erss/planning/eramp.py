@@ -32,6 +32,7 @@ Non-cooperative mode (``eramp-nc``, Definition 1) for the lane merge:
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 from dataclasses import dataclass
 from typing import Any
@@ -69,9 +70,10 @@ _CREEP_MPS = 2.0
 _LATERAL_CLEAR_M = 0.3
 _DANGER_TOLERANCE_M = 1.0
 _STATIC_SPEED_MPS = 0.1
-_BLOCKED_STOP_MPS = 0.5  # the ego has (nearly) stopped behind a standing vehicle, m/s
-_STAGGER_WINDOW_M = 50.0  # a parked car in the target lane this close counts as staggered, m
 _BACK_IN_LANE_M = 0.3
+_PASS_MARGIN_M = 3.0  # (10c): laterally clear this far before _escape_speed's stop point
+_CP_SEARCH_STEPS = 13  # CPs tried across the (10c) window when the earliest is risky
+_BEHIND_STANDING_COST = 50.0  # m/s-equivalent penalty of a gap behind a standing vehicle
 #: Slack in the cooperative targets (m): v_o* is solved with P_c this much closer, so
 #: step discretisation never leaves the partner inside D_rss^long,* at the CP.
 _COOP_MARGIN_M = 2.0
@@ -248,6 +250,12 @@ class ERampPlanner:
             lo_i, lo_ok, hi_i, hi_ok = self._thresholds(
                 self._ego_state(ego), target, c.rho_lc_s, c.rho_lc_s
             )
+            # a standing vehicle the ego has still to pass: ineq_1's fixed rho_lc/2 to the
+            # CP does not apply (the ego may reach the CP later); the CP window in _select
+            # (P_c >= X_o + D_long) and the re-check at the planned timing enforce it
+            passing = np.array([self._to_pass(o, ego) for o in target])
+            lo_i = np.where(passing, 0.0, lo_i)
+            lo_ok = lo_ok | passing
         out = []
         for i in range(n + 1):
             lo = float(np.max(lo_i[:i])) if i > 0 else 0.0
@@ -269,6 +277,8 @@ class ERampPlanner:
             reachable = need <= room or ((i == 0 or parked_rear) and v < self._standstill_speed())
             if not ok or not reachable:
                 cost += _INFEASIBLE_COST
+            if i < n and self._to_pass(target[i], ego):
+                cost += _BEHIND_STANDING_COST  # into a lane a parked car blocks: last resort
             out.append(
                 GapChoice(
                     target[i - 1].id if i > 0 else None,
@@ -364,8 +374,10 @@ class ERampPlanner:
         hi = self._s_drop() - half
         if hi < lo or speed <= 0.0:
             return lo, hi
-        # about 1 m apart: an obstacle ahead can leave a window of a few metres only
-        cands = np.linspace(lo, hi, 64)
+        # 0.5 m apart within the sensor range (a CP beyond it is never needed): a pair of
+        # parked cars can leave a window of a few metres only
+        hi_seen = min(hi, ego.s_m + self.ctx.config.sensor_range_m + half)
+        cands = np.linspace(lo, hi_seen, max(math.ceil((hi_seen - lo) / 0.5) + 1, 2))
         t_c = (cands - ego.s_m) / speed
         ok = np.ones_like(cands, dtype=bool)
         rss_p = self.ctx.rss
@@ -391,7 +403,10 @@ class ERampPlanner:
                 b = self.ctx.rss.brake_max_mps2
                 v_f = max(lane_front.speed_mps, 0.0)
                 travel = np.where(t_cl < v_f / b, v_f * t_cl - 0.5 * b * t_cl**2, v_f**2 / (2 * b))
+                # clear _PASS_MARGIN_M before the point where _escape_speed would stop the
+                # ego (1 m short of the obstacle): it passes without braking to a halt
                 rear_end = lane_front.s_m + travel - 0.5 * lane_front.length_m - 1.0
+                rear_end -= _PASS_MARGIN_M
                 ok &= x_clear + 0.5 * self._ego_size.length_m <= rear_end
         if not np.any(ok):
             return hi + 1.0, hi  # empty: (10c) untenable
@@ -475,7 +490,37 @@ class ERampPlanner:
         p_lo, p_hi = self._cp_window(ego, speed, kappa, rear, front, lane_front)
         cons = dataclasses.replace(probe, p_c_min_m=p_lo, p_c_max_m=p_hi)
         res = select_sigmoid(cons)
-        return res.sigmoid, res.reason
+        sig = res.sigmoid
+        if (
+            sig is not None
+            and self.ctx.config.lane_change_trigger == "danger"
+            and p_hi - sig.center_m > 0.5
+            and self._path_risk(sig, ego, speed, objects) > self.fields.eps
+        ):
+            # the earliest CP runs through some vehicle's RSS ellipse (e.g. alongside a car
+            # parked in the target lane): of the later CPs in the window that do not, take
+            # the middle one (margin to the ellipse behind and to (10c) ahead). Only with
+            # the danger trigger: at a ramp a later CP means merging in further down an
+            # acceleration lane that SUMO traffic keeps filling (measured on merge-dense:
+            # eramp-nc completed 5 of 20 with the search, 9 without)
+            clear = []
+            for p_c in np.linspace(sig.center_m, p_hi, _CP_SEARCH_STEPS)[1:]:
+                later = select_sigmoid(dataclasses.replace(cons, p_c_preferred_m=float(p_c)))
+                if later.sigmoid is not None and (
+                    self._path_risk(later.sigmoid, ego, speed, objects) <= self.fields.eps
+                ):
+                    clear.append(later.sigmoid)
+            if clear:
+                return clear[len(clear) // 2], ""
+        return sig, res.reason
+
+    def _path_risk(
+        self, sig: Sigmoid, ego: EgoObs, speed: float, objects: tuple[ObjectObs, ...]
+    ) -> float:
+        """:meth:`_risk` of the sigmoid over its whole length at ``speed``."""
+        return self._risk(
+            SigmoidPath(sig), ego, speed, objects, (sig.end_m - ego.s_m) / max(speed, 1e-6)
+        )
 
     def _neighbours(
         self, ego: EgoObs, target: list[ObjectObs]
@@ -513,6 +558,8 @@ class ERampPlanner:
         )
         v = ego.speed_mps
         for k in range(split):
+            if self._to_pass(target[k], ego):
+                continue  # still to be passed: the sigmoid's CP lies D_long beyond it
             if not (lo_ok[k] and v >= lo_i[k] - 1e-6):
                 return f"rule ineq_1 fails against {target[k].id}"
         for k in range(split, len(target)):
@@ -546,7 +593,10 @@ class ERampPlanner:
     def plan(self, obs: Observation) -> Plan:
         self._track_swerves(obs.ego, obs.objects)
         plan = self._plan(obs)
-        cap = self._swerve_cap_mps(obs.ego, obs.objects)
+        cap = min(
+            self._swerve_cap_mps(obs.ego, obs.objects),
+            self._static_pair_cap_mps(obs.ego, obs.objects),
+        )
         if cap < plan.target_speed_mps:
             plan = dataclasses.replace(plan, target_speed_mps=cap)
         if self.phase != "changing" and self._rss_unsafe_ahead(obs.ego, obs.objects):
@@ -561,6 +611,52 @@ class ERampPlanner:
     def _cooperating(self) -> bool:
         """Definition 5 governs the emergency response (cooperative planner, no fallback)."""
         return False
+
+    def _to_pass(self, o: ObjectObs, ego: EgoObs) -> bool:
+        """A standing vehicle ahead that the ego will drive past (Definition 3's static
+        objects). Only with the ``danger`` trigger (obstacles on a highway): at an on-ramp
+        a standing main-lane car is a queue the ego merges into, not an object to pass."""
+        return (
+            self.ctx.config.lane_change_trigger == "danger"
+            and o.speed_mps < _STATIC_SPEED_MPS
+            and o.s_m > ego.s_m
+        )
+
+    def _static_pair_cap_mps(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> float:
+        """Definition 3 (``ineq_5``): passing two closely spaced standing vehicles, m/s.
+
+        For each pair of consecutive standing vehicles ahead (any lane) the ego may
+        pass at most the speed with ``D_long^{j+1} <= (X_o^{j+1} - X_o^j) / 2``; it
+        brakes comfortably toward that speed so it has it when it reaches the first
+        of them. inf when no such pair is in sensor range (or ineq_5 cannot be met
+        even at a crawl: then RSS rule 1 and the stop before the lane end govern), and
+        without the ``danger`` trigger.
+        """
+        c = self.ctx.config
+        if c.lane_change_trigger != "danger":
+            return math.inf  # see _to_pass: queues at a ramp are not static objects
+        standing = sorted(
+            (
+                o
+                for o in objects
+                if o.speed_mps < _STATIC_SPEED_MPS and abs(o.s_m - ego.s_m) <= c.sensor_range_m
+            ),
+            key=lambda o: o.s_m,
+        )
+        cap = math.inf
+        for first, second in itertools.pairwise(standing):
+            if second.s_m + 0.5 * (second.length_m + ego.length_m) < ego.s_m:
+                continue  # both passed
+            r = erss.static_obstacles_max_speed(
+                self._ego_state(ego), self._state(first), self._state(second), self._v_limit()
+            )
+            if not bool(r.feasible):
+                continue
+            v3 = max(float(r.speed_mps), _CREEP_MPS)
+            room = first.s_m - 0.5 * (first.length_m + ego.length_m) - ego.s_m
+            room = max(room - ego.speed_mps * _TRACKING_LAG_S, 0.0)  # the tracker's lag
+            cap = min(cap, math.sqrt(v3**2 + 2.0 * c.brake_comfort_mps2 * room))
+        return cap
 
     def _swerve_cap_mps(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> float:
         """Definition 5.2.A (``ineq_13``): a cooperating ego ahead of c_p^1 stays behind the
@@ -686,20 +782,9 @@ class ERampPlanner:
             front = min(ahead, key=lambda o: o.s_m) if ahead else None
             braking_ahead = front is not None and front.accel_mps2 < -1.0
             # a vehicle standing in the lane blocks it for good (Definition 3's static
-            # objects): following it would end in a stop behind it, never in a violation.
-            # The danger starts when it is seen - unless a parked car also stands in the
-            # target lane near it (staggered obstacles): starting then makes the ego wait
-            # before that car and it never gets between them, so the danger starts when
-            # the ego has stopped behind the standing vehicle.
-            blocked = False
-            if front is not None and front.speed_mps < _STATIC_SPEED_MPS:
-                staggered = any(
-                    o.lane == 0
-                    and o.speed_mps < _STATIC_SPEED_MPS
-                    and ego.s_m < o.s_m < front.s_m + _STAGGER_WINDOW_M
-                    for o in objects
-                )
-                blocked = not staggered or ego.speed_mps < _BLOCKED_STOP_MPS
+            # objects): following it would end in a stop behind it, never in a violation,
+            # so the danger starts as soon as it is seen
+            blocked = front is not None and front.speed_mps < _STATIC_SPEED_MPS
             unsafe_now = self._rss_unsafe_ahead(ego, objects)
             if not (
                 self._rss_unsafe_ahead(ego, objects, _DANGER_TOLERANCE_M)
