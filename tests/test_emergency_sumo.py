@@ -16,6 +16,8 @@ def test_emergency_brake_no_collision_and_escape(planner: str) -> None:
     assert r.status == "completed", r.reason
     assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
     assert r.kpis["max_abs_steer_deg"] <= 10.0
+    assert r.kpis["max_abs_sideslip_rad"] <= 0.02
+    assert r.kpis["steer_sign_changes"] == 1  # no steering oscillation
     ego = r.history[r.history["role"] == "ego"]
     assert abs(ego["d"].iloc[-1]) < 0.2  # in the platoon's lane, past the stopped obstacle
     assert r.kpis["platoon_min_gap_m"] >= 2.0
@@ -54,7 +56,7 @@ def test_no_lane_change_before_the_danger() -> None:
 @pytest.mark.slow
 @pytest.mark.parametrize("planner", ["eramp-nc", "eramp-c"])
 def test_emergency_brake_onset_and_decel_variations(planner: str) -> None:
-    for onset in (1.0, 3.0, 5.0, 8.0):
+    for onset in (1.0, 2.0, 3.0, 5.0, 8.0, 10.0):
         for decel in (6.0, 8.0):
             r = sumo_erss.run(
                 "emergency-brake",
@@ -63,6 +65,9 @@ def test_emergency_brake_onset_and_decel_variations(planner: str) -> None:
             )
             assert r.kpis["collisions_geom"] == 0, (onset, decel)
             assert r.kpis["collisions_sumo"] == 0, (onset, decel)
+            assert r.status == "completed", (onset, decel, r.reason)
+            assert r.kpis["max_abs_sideslip_rad"] <= 0.02, (onset, decel)
+            assert r.kpis["steer_sign_changes"] == 1, (onset, decel)
 
 
 @pytest.mark.parametrize("scenario", ["emergency-swerve", "static-obstacles"])
@@ -72,6 +77,8 @@ def test_swerve_and_static_obstacles_no_collision(scenario: str, planner: str) -
     assert r.status == "completed", r.reason
     assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
     assert r.kpis["max_abs_steer_deg"] <= 10.0
+    assert r.kpis["max_abs_sideslip_rad"] <= 0.02
+    assert r.kpis["steer_sign_changes"] == 1  # one lane change, no steering oscillation
 
 
 @pytest.mark.slow

@@ -138,3 +138,16 @@ def test_follower_margin_counts_only_during_the_cut_in() -> None:
     h["follow_rss_margin_m"] = margin
     k = compute_kpis(h, DT)
     assert k["min_rss_margin_m"] == -1.0 and k["rss_violation_s"] == pytest.approx(DT)
+
+
+def test_steer_sign_changes_counts_oscillation_not_one_lane_change() -> None:
+    from sumo_erss.metrics.kpis import steer_sign_changes
+
+    t = np.linspace(0.0, 6.0, 61)
+    one_change = 0.02 * np.sin(2.0 * np.pi * t / 6.0)  # left, then back: one sign change
+    assert steer_sign_changes(one_change) == 1
+    weave = 0.02 * np.sin(2.0 * np.pi * t / 1.5)  # four periods: seven sign changes
+    assert steer_sign_changes(weave) == 7
+    jitter = np.radians(0.05) * np.sign(np.sin(7.0 * t))  # below the 0.1 deg deadband
+    assert steer_sign_changes(jitter) == 0
+    assert steer_sign_changes(np.zeros(5)) == 0

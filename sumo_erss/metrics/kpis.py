@@ -25,6 +25,7 @@ MERGE_TOL_HEADING_RAD = math.radians(1.0)
 PO_OVERSHOOT_M = 0.1
 PO_VLAT_DEADBAND_MPS = 0.05
 PO_AFTER_S = 5.0
+STEER_DEADBAND_RAD = math.radians(0.1)  # steering below this counts as straight
 
 #: The KPI columns, in order (kpis.csv adds scenario, planner, seed, status first).
 KPI_COLUMNS: tuple[str, ...] = (
@@ -43,6 +44,7 @@ KPI_COLUMNS: tuple[str, ...] = (
     "collisions_sumo",
     "collisions_geom",
     "max_abs_steer_deg",
+    "steer_sign_changes",
     "max_abs_sideslip_rad",
     "max_abs_yaw_rate_radps",
     "max_abs_heading_rad",
@@ -71,6 +73,17 @@ def _contact_events(column: pd.Series) -> int:
         count += len(now - active)
         active = now
     return count
+
+
+def steer_sign_changes(steer_rad: np.ndarray, deadband_rad: float = STEER_DEADBAND_RAD) -> int:
+    """How often the steering angle changes sign, ignoring |steer| < ``deadband_rad``.
+
+    One lane change steers one way and then back: 1. More means steering
+    oscillation (the paper's CMP / GMP traces).
+    """
+    signs = np.sign(np.where(np.abs(steer_rad) < deadband_rad, 0.0, steer_rad))
+    signs = signs[signs != 0.0]
+    return int(np.count_nonzero(np.diff(signs)))
 
 
 def merge_interval(ego: pd.DataFrame, d_target_m: float = 0.0) -> tuple[int, int] | None:
@@ -167,6 +180,7 @@ def compute_kpis(
     accel = ego["accel"].to_numpy(dtype=float)
     out.update(
         max_abs_steer_deg=float(np.degrees(np.max(np.abs(ego["steer"])))),
+        steer_sign_changes=steer_sign_changes(ego["steer"].to_numpy(dtype=float)),
         # sideslip = atan2(vy, vx) is meaningless near standstill: only at >= 1 m/s
         max_abs_sideslip_rad=float(np.max(np.abs(ego["sideslip"].where(ego["speed"] >= 1.0, 0.0)))),
         max_abs_yaw_rate_radps=float(np.max(np.abs(ego["yaw_rate"]))),
