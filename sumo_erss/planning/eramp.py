@@ -305,12 +305,17 @@ class ERampPlanner:
         Vehicles ahead in the ego's own lane are left to RSS rule 1 (the speed
         target always respects them): the ego is leaving that lane, and a field
         around a stopped obstacle just ahead would otherwise forbid every escape.
+        Vehicles behind the ego in the lane it is leaving are left out too: by
+        RSS responsibility the follower keeps its distance to the vehicle ahead in
+        its lane (the ego does not cut in front of it), and a fast follower on the
+        acceleration lane would otherwise forbid every merge ahead of it.
         """
         obs = [
             o
             for o in objects
             if abs(o.s_m - ego.s_m) < self.ctx.config.sensor_range_m
             and not (o.lane == ego.lane and o.s_m > ego.s_m)
+            and not (o.lane == -1 and ego.lane == -1 and o.s_m < ego.s_m)
         ]
         if not obs or horizon_s <= 0.0:
             return 0.0
@@ -1215,8 +1220,11 @@ class ERampCooperativePlanner(ERampPlanner):
         for k, o in enumerate(target):
             if not o.connected:
                 continue
+            # ego ahead of o: o brakes; also when o is still a little ahead of the ego
+            # (alongside a platoon's leader): ineq_3 / the CP check then asks o to fall
+            # behind by D_rss^long,* before the CP
+            consider("ahead_coop", o, None, v, k + 1)
             if o.s_m <= ego.s_m + ego.length_m:
-                consider("ahead_coop", o, None, v, k + 1)  # ego ahead of o
                 nxt = target[k + 1] if k + 1 < len(target) else None
                 if nxt is not None and nxt.connected:
                     consider("inside_coop", o, nxt, v, k + 1)
