@@ -1418,7 +1418,23 @@ class ERampCooperativePlanner(ERampPlanner):
         )
 
     def _exempt_ids(self, target: list[ObjectObs]) -> frozenset[str]:
-        return self._shielded if self._active else frozenset()
+        """The partners and the vehicles they shield: every target-lane vehicle behind a
+        braking partner or ahead of an accelerating one *now* (also those that came
+        into sensor range after the decision: a car behind the braking partner cannot
+        reach the ego without passing it)."""
+        if not self._active:
+            return frozenset()
+        pos = {o.id: o.s_m for o in target}
+        shielded = set(self._shielded)
+        for r in self._requests:
+            s_p = pos.get(r.receiver)
+            if s_p is None:
+                continue
+            if r.response == "brake":
+                shielded |= {o.id for o in target if o.s_m <= s_p}
+            else:
+                shielded |= {o.id for o in target if o.s_m >= s_p}
+        return frozenset(shielded)
 
     def _cooperating(self) -> bool:
         return not self._fallback
