@@ -99,5 +99,17 @@ def test_merge_dense_platoon_keeps_its_spacing(seed: int) -> None:
 
 @pytest.mark.slow
 def test_merge_dense_twenty_seeds() -> None:
+    """No collision and the platoon spacing in all 20 seeds; eRAMP-C merges in at least
+    16 of them (measured 17; the rest wait at the lane end, merge_failed) and in more
+    seeds than eRAMP-NC (measured 11)."""
+    completed = 0
     for seed in range(1, 21):
-        check_dense(dense(seed))
+        r = dense(seed)
+        check_dense(r)
+        completed += r.status == "completed"
+    nc = sum(
+        sumo_erss.run("merge-dense", planner="eramp-nc", seed=seed).status == "completed"
+        for seed in range(1, 21)
+    )
+    assert completed >= 16
+    assert completed > nc

@@ -127,7 +127,9 @@ def test_staggered_static_obstacles_are_passed_between(spacing: float, planner: 
     assert r.kpis["max_abs_sideslip_rad"] <= 0.02
     assert r.kpis["max_abs_steer_deg"] <= 10.0
     decisions = [e for e in r.events if e["kind"] == "lane_change_decision"]
-    assert len(decisions) == 1 and decisions[0]["s_m"] < 600.0 - 2.3  # begun before o1
+    # one sigmoid, begun before o1 (a first decision may be revoked once while the ego
+    # slows down toward the Definition 3 speed: the risk check assumes constant speed)
+    assert len(decisions) <= 2 and decisions[-1]["s_m"] < 600.0 - 2.3
     ego = r.history[r.history["role"] == "ego"]
     between = ego[(ego["s"] > 600.0) & (ego["s"] < 600.0 + spacing - 5.0)]
     size = VehicleSize(4.6, 1.8)

@@ -72,6 +72,7 @@ _DANGER_TOLERANCE_M = 1.0
 _STATIC_SPEED_MPS = 0.1
 _BACK_IN_LANE_M = 0.3
 _PASS_MARGIN_M = 3.0  # (10c): laterally clear this far before _escape_speed's stop point
+_RISK_SAMPLE_S = 0.2  # the risk check's time step along the path, s
 _CP_SEARCH_STEPS = 13  # CPs tried across the (10c) window when the earliest is risky
 _BEHIND_STANDING_COST = 50.0  # m/s-equivalent penalty of a gap behind a standing vehicle
 #: Slack in the cooperative targets (m): v_o* is solved with P_c this much closer, so
@@ -319,7 +320,10 @@ class ERampPlanner:
         ]
         if not obs or horizon_s <= 0.0:
             return 0.0
-        tau = np.linspace(0.0, horizon_s, 16)[:, None]  # (k, 1)
+        # samples <= 0.2 s apart (16 at least, 150 at most): a fast vehicle passing a slow
+        # ego must not slip between two samples
+        n = min(max(math.ceil(horizon_s / _RISK_SAMPLE_S) + 1, 16), 150)
+        tau = np.linspace(0.0, horizon_s, n)[:, None]  # (k, 1)
         s_e = ego.s_m + speed * tau
         d_e = np.array([[path.d(float(si))] for si in s_e[:, 0]])
         rss_p = self.ctx.rss
