@@ -338,3 +338,43 @@ def test_definition_3_caps_the_speed_toward_a_pair_of_standing_cars(ctx: Planner
     assert p._static_pair_cap_mps(ego(900.0, 4.0), (o1, o2)) == pytest.approx(v3, abs=1e-6)
     assert p._static_pair_cap_mps(ego(945.0, 4.0), (o1, o2)) == math.inf
     assert p._static_pair_cap_mps(ego(895.0, 4.0), (o1,)) == math.inf  # a single car: none
+
+
+def test_cooperative_re_merge_from_standstill_asks_the_connected_car_behind(
+    ctx: PlannerContext,
+) -> None:
+    """An ego waiting at the lane end (Definition 1.3) with a connected car approaching
+    in the target lane: eRAMP-NC keeps waiting, eRAMP-C asks that car to brake (Definition
+    2.1 with an ego that accelerates from standstill) and the asked target speed keeps
+    the car D_rss^long behind the ego at the CP and at the end of the change."""
+    from sumo_erss.comm.v2v import CooperationRequest
+    from sumo_erss.planning.eramp import ERampCooperativePlanner
+    from sumo_erss.safety import erss
+
+    s_wait = ctx.geometry.merge_end_s_m - 30.0  # where a waiting ego stands
+    partner = ObjectObs("c1", s_wait - 100.0, 0.0, 24.0, 0.0, 4.6, 1.8, 0, connected=True)
+    obs = Observation(10.0, ego(s_wait, 0.0), (partner,))
+    nc = ERampPlanner(ctx)
+    nc._waiting = True
+    assert nc.plan(obs).phase == "approach"
+    p = ERampCooperativePlanner(ctx)
+    plan = p.plan(obs)
+    (req,) = [m for m in plan.outbox if isinstance(m, CooperationRequest)]
+    assert req.receiver == "c1" and req.response == "brake"
+    assert 0.0 < req.target_speed_mps < 24.0
+    assert plan.target_speed_mps == pytest.approx(0.0, abs=0.2)  # waits for the reply
+    # the same check by hand at the CP: partner braking at 4 m/s^2 to v*, then holding it
+    sig = p.sigmoid
+    assert sig is not None
+    v_go = p.v_star_mps
+    for point in (sig.center_m, sig.end_m):
+        dist = point - s_wait
+        t = ctx.config.rho_ct_s + p._accel_time_s(dist, v_go)
+        v_e = min((2.0 * ctx.config.accel_mps2 * dist) ** 0.5, v_go)
+        t_b = (24.0 - req.target_speed_mps) / 4.0
+        during = min(t, t_b)
+        x = partner.s_m + 24.0 * during - 2.0 * during**2
+        x += req.target_speed_mps * max(t - t_b, 0.0)
+        v_p = max(req.target_speed_mps, 24.0 - 4.0 * t)
+        d = erss.safe_longitudinal_distance(v_p, v_e, ctx.rss, ctx.rss, 4.6, 4.8)
+        assert x + float(d) <= point + 1e-6

@@ -73,6 +73,7 @@ _STATIC_SPEED_MPS = 0.1
 _BACK_IN_LANE_M = 0.3
 _PASS_MARGIN_M = 3.0  # (10c): laterally clear this far before _escape_speed's stop point
 _RISK_SAMPLE_S = 0.2  # the risk check's time step along the path, s
+_STANDSTILL_COOP_MIN_MPS = 2.0  # a cooperative re-merge from standstill aims at least this fast
 _CP_SEARCH_STEPS = 13  # CPs tried across the (10c) window when the earliest is risky
 _BEHIND_STANDING_COST = 50.0  # m/s-equivalent penalty of a gap behind a standing vehicle
 #: Slack in the cooperative targets (m): v_o* is solved with P_c this much closer, so
@@ -991,8 +992,9 @@ class ERampPlanner:
         # far as RSS rule 1 to the vehicles it merges behind allows now (that speed only
         # grows as they pull away, and it keeps the ego outside their RSS ellipses).
         v_hold = self.v_star_mps
-        if self._from_standstill and target:
-            _, _, hi_i, _ = self._thresholds(self._ego_state(ego), target, 0.0, 0.0)
+        if self._from_standstill and checked:
+            # (a cooperating partner and the vehicles it shields are exempt)
+            _, _, hi_i, _ = self._thresholds(self._ego_state(ego), checked, 0.0, 0.0)
             v_hold = max(v_hold, min(self._standstill_speed(), float(np.min(hi_i))))
         elif self._from_standstill:
             v_hold = max(v_hold, self._standstill_speed())
@@ -1044,6 +1046,7 @@ class CoopOption:
     rear: str | None  # the vehicles either side of the gap (target-lane order)
     front: str | None
     splits_platoon: bool  # connected vehicles on both sides of the gap
+    standstill: bool = False  # the ego starts from (near) standstill and accelerates
 
 
 class ERampCooperativePlanner(ERampPlanner):
@@ -1153,7 +1156,7 @@ class ERampCooperativePlanner(ERampPlanner):
         c = self.ctx.config
         v = ego.speed_mps
         if v < 1.0:
-            return []
+            return self._standstill_coop_options(ego, objects, target)
         start = EgoObs(
             ego.s_m + v * c.rho_ct_s,
             ego.d_m,
@@ -1237,6 +1240,105 @@ class ERampCooperativePlanner(ERampPlanner):
                 consider("behind_coop", None, o, v_e, k)  # ego behind o
         return out
 
+    def _standstill_coop_options(
+        self, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
+    ) -> list[CoopOption]:
+        """Definition 2.1 for an ego waiting at (nearly) standstill (Definition 1.3).
+
+        The ego asks a connected vehicle approaching in the target lane to brake so
+        that it can merge ahead of it: it waits for the reply (rho_ct), then
+        accelerates at ``accel_mps2`` toward the standstill re-merge speed along a
+        standstill sigmoid. The partner's target speed keeps it D_rss^long behind
+        the ego at the CP and at the end of the change with the ego's real (slow)
+        speeds there (:meth:`_ask_brake_standstill`); the vehicles ahead bound the
+        ego's speed by ``ineq_2`` as in the non-cooperative re-merge.
+        """
+        c = self.ctx.config
+        ids = [o.id for o in target]
+        out: list[CoopOption] = []
+        for k, o in enumerate(target):
+            if not o.connected or o.s_m > ego.s_m + ego.length_m:
+                continue
+            shield = frozenset(ids[: k + 1])
+            ahead = target[k + 1 :]
+            rest = tuple(x for x in objects if x.id not in shield)
+            v_go = self._standstill_speed(ego.s_m)
+            if ahead:
+                _, _, hi_i, hi_ok = self._thresholds(
+                    self._ego_state(ego, v_go), ahead, c.rho_lc_s, c.rho_lc_s
+                )
+                if not bool(np.all(hi_ok)):
+                    continue
+                v_go = min(v_go, float(np.min(hi_i)))
+            if v_go < _STANDSTILL_COOP_MIN_MPS:
+                continue
+            sig, _ = self._select(ego, v_go, rest, None, ahead[0] if ahead else None, True)
+            if sig is None:
+                continue
+            ask = self._ask_brake_standstill(ego, o, sig, v_go)
+            if ask is None:
+                continue
+            t_end = c.rho_ct_s + self._accel_time_s(sig.end_m - ego.s_m, v_go)
+            if self._too_risky(SigmoidPath(sig), ego, v_go, rest, t_end):
+                continue
+            out.append(
+                CoopOption(
+                    "ahead_coop",
+                    (ask,),
+                    shield,
+                    sig,
+                    v_go,
+                    abs(o.speed_mps - ask.target_speed_mps),
+                    o.id,
+                    ahead[0].id if ahead else None,
+                    bool(ahead and ahead[0].connected),
+                    standstill=True,
+                )
+            )
+        return out
+
+    def _accel_time_s(self, dist_m: float, v_top_mps: float) -> float:
+        """Time to cover ``dist_m`` from standstill at ``accel_mps2`` up to ``v_top_mps``, s."""
+        a = self.ctx.config.accel_mps2
+        d_acc = v_top_mps**2 / (2.0 * a)
+        if dist_m <= d_acc:
+            return math.sqrt(2.0 * max(dist_m, 0.0) / a)
+        return v_top_mps / a + (dist_m - d_acc) / v_top_mps
+
+    def _ask_brake_standstill(
+        self, ego: EgoObs, partner: ObjectObs, sig: Sigmoid, v_go: float
+    ) -> PartnerAsk | None:
+        """The braking partner's v_o* for a merge from standstill; None if not reachable.
+
+        ``erss.coop_brake_target_at_cp`` at the CP and at the end of the change, each
+        with the ego's speed there (after rho_ct of waiting and accelerating at
+        ``accel_mps2`` toward ``v_go``); the lower target of the two.
+        """
+        c = self.ctx.config
+        a = c.accel_mps2
+        targets = []
+        for point in (sig.center_m, sig.end_m):
+            dist = point - ego.s_m
+            t = c.rho_ct_s + self._accel_time_s(dist, v_go)
+            v_there = min(math.sqrt(2.0 * a * max(dist, 0.0)), v_go)
+            res = erss.coop_brake_target_at_cp(
+                self._ego_state(ego, v_there),
+                self._state(partner),
+                point - _COOP_MARGIN_M,
+                t,
+                extra_m=self._platoon_gap_m(partner.speed_mps, ego, partner),
+            )
+            if not bool(res.feasible):
+                return None
+            targets.append(float(res.speed_mps))
+        v_o = min(targets)
+        d_star = float(
+            safe_longitudinal_distance(
+                v_o, v_go, self.ctx.rss, self.ctx.rss, partner.length_m, ego.length_m
+            )
+        )
+        return PartnerAsk(partner.id, "brake", v_o, d_star, self.ctx.rss.brake_min_mps2)
+
     def _recheck_split(
         self,
         ego: EgoObs,
@@ -1298,7 +1400,7 @@ class ERampCooperativePlanner(ERampPlanner):
         self._requests, self._accepted, self._active = tuple(reqs), set(), False
         self._shielded = best.shielded
         self.phase, self.sigmoid, self.v_star_mps = "changing", best.sigmoid, best.ego_speed_mps
-        self._from_standstill = False
+        self._from_standstill = best.standstill
         events = [
             *base.events,
             PlanEvent(
@@ -1381,11 +1483,11 @@ class ERampCooperativePlanner(ERampPlanner):
                     target,
                     f"no reply from {', '.join(missing)} within rho_ct (lost or non-responsive)",
                 )
-            # waiting for the replies: keep the lane (the sigmoid starts after rho_ct)
+            # waiting for the replies: keep the lane (the sigmoid starts after rho_ct); from
+            # standstill the ego stays put until the partner has agreed
             path = SigmoidPath(self.sigmoid) if self.sigmoid else LaneKeepPath(ego.d_m)
-            return Plan(
-                path, self.v_star_mps, self.phase, brake_limit_mps2=self.ctx.rss.brake_min_mps2
-            )
+            v_wait = 0.0 if self._from_standstill else self.v_star_mps
+            return Plan(path, v_wait, self.phase, brake_limit_mps2=self.ctx.rss.brake_min_mps2)
         plan = super()._changing(t, ego, objects, target)
         return Plan(
             plan.path,
