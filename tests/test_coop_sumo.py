@@ -113,3 +113,20 @@ def test_merge_dense_twenty_seeds() -> None:
     )
     assert completed >= 16
     assert completed > nc
+
+
+def test_cooperative_re_merge_from_standstill_in_sumo() -> None:
+    """merge-dense seed 26: the ego waits at the lane end, asks the platoon member p4
+    approaching behind it to brake, and merges ahead of it from standstill (no collision,
+    the platoon keeps D_p,safe^min and brakes at a_brake^min)."""
+    r = dense(26)
+    check_dense(r)
+    assert r.status == "completed", r.reason
+    ego_events = [e for e in r.events if e.get("vehicle") == "ego"]
+    last = [e for e in ego_events if e["kind"] == "lane_change_decision"][-1]
+    assert last["branch"] == "ahead_coop" and last["partners"] == ["p4"]
+    assert last["v_e_star_mps"] < 5.0  # a re-merge from (near) standstill
+    waits = [e for e in ego_events if e["kind"] == "waiting_for_gap"]
+    assert waits and waits[-1]["t"] <= last["t"]  # it had stopped at the lane end
+    assert "cooperation_accepted" in [e["kind"] for e in ego_events]
+    assert r.kpis["platoon_max_decel_mps2"] <= 4.0 + 1e-6
