@@ -199,3 +199,19 @@ def test_platoon_braking_kpis_cooperative_gentle_noncooperative_none(offset: flo
     assert 3.0 < c.kpis["platoon_max_decel_mps2"] <= 4.0 + 1e-6
     assert math.isnan(nc.kpis["platoon_first_brake_s"])
     assert nc.kpis["platoon_max_decel_mps2"] < 0.5
+
+
+def test_cooperative_platoon_braking_is_earlier_and_gentler_than_a_forced_one() -> None:
+    """The platoon braking a non-cooperative cut-in forces on it (the ego driven by SUMO's
+    own models changes lanes in front of c_p^1) against the braking eRAMP-C asks for over
+    V2V: eRAMP-C's starts earlier and peaks lower; eRAMP-NC forces none (it yields)."""
+    sumo = sumo_erss.run(
+        "emergency-brake", planner="sumo", overrides={"sim.lateral_resolution_m": 0.8}
+    )
+    c = sumo_erss.run("emergency-brake", planner="eramp-c")
+    nc = sumo_erss.run("emergency-brake", planner="eramp-nc")
+    forced_t, forced_a = sumo.kpis["platoon_first_brake_s"], sumo.kpis["platoon_max_decel_mps2"]
+    assert math.isfinite(forced_t) and forced_a > 4.0  # a real forced braking
+    assert c.kpis["platoon_first_brake_s"] < forced_t - 1.0
+    assert c.kpis["platoon_max_decel_mps2"] < forced_a - 1.0
+    assert math.isnan(nc.kpis["platoon_first_brake_s"])

@@ -58,6 +58,7 @@ EMERGENCY_COLUMNS: tuple[str, ...] = (
     "max_abs_sideslip_rad",
     "max_abs_heading_rad",
     "max_abs_steer_deg",
+    "steer_sign_changes",
 )
 
 
@@ -190,8 +191,8 @@ def _emergency_md(t: pd.DataFrame) -> str:
         "",
         "| planner | completed | collisions | ego min speed m/s | platoon drop m/s | "
         "platoon first braking s | platoon max decel m/s^2 | "
-        "max sideslip rad | max heading rad | max steer deg |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "max sideslip rad | max heading rad | max steer deg | steer sign changes |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for _, r in t.iterrows():
         lines.append(
@@ -200,7 +201,7 @@ def _emergency_md(t: pd.DataFrame) -> str:
             f"{_fmt(r['ego_min_speed_mps'])} | {_fmt(r['platoon_max_speed_drop_mps'])} | "
             f"{_fmt(r['platoon_first_brake_s'])} | {_fmt(r['platoon_max_decel_mps2'])} | "
             f"{_fmt(r['max_abs_sideslip_rad'], 3)} | {_fmt(r['max_abs_heading_rad'], 3)} | "
-            f"{_fmt(r['max_abs_steer_deg'])} |"
+            f"{_fmt(r['max_abs_steer_deg'])} | {_fmt(r['steer_sign_changes'], 1)} |"
         )
     crashed = [
         str(r["planner"])
