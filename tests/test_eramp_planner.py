@@ -378,3 +378,17 @@ def test_cooperative_re_merge_from_standstill_asks_the_connected_car_behind(
         v_p = max(req.target_speed_mps, 24.0 - 4.0 * t)
         d = erss.safe_longitudinal_distance(v_p, v_e, ctx.rss, ctx.rss, 4.6, 4.8)
         assert x + float(d) <= point + 1e-6
+
+
+def test_a_revoked_change_rolls_back_only_while_the_body_reaches_the_target_lane(
+    ctx: PlannerContext,
+) -> None:
+    """After a revoke the ego creeps on (to steer back) only while its body still reaches
+    over the lane marking; slightly off its lane centre but clear of the target lane it
+    stands, and keeps the room a re-merge from standstill needs."""
+    p = ERampPlanner(ctx)
+    s = ctx.geometry.merge_end_s_m - 30.0
+    into = EgoObs(s, -2.4, 0.0, 0.0, 0.0, -1, 4.8, 1.8)  # left edge at -1.5 m > marking
+    clear = EgoObs(s, -3.1, 0.0, 0.0, 0.0, -1, 4.8, 1.8)  # left edge at -2.2 m
+    assert p._return_speed(into) > 0.5
+    assert p._return_speed(clear) == 0.0

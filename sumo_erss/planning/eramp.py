@@ -184,6 +184,11 @@ class ERampPlanner:
         back, and never more than lets it stop before the lane drop."""
         if abs(ego.d_m - self.ctx.geometry.merge_lane_d_m) <= _BACK_IN_LANE_M:
             return 0.0
+        # still clear of the target lane (its body does not reach the marking): it may
+        # stand where it is; creeping on would only eat up the lane a re-merge needs
+        g = self.ctx.geometry
+        if ego.d_m + 0.5 * ego.width_m <= g.marking_d_m - _LATERAL_CLEAR_M:
+            return 0.0
         # up to the physical end of the lane (the margin before the drop is for merging)
         end = self.ctx.geometry.merge_end_s_m - 0.5 * self._ego_size.length_m - 0.5
         room = max(end - ego.s_m, 0.0)
