@@ -100,7 +100,7 @@ def member(vid: str, s: float, v: float) -> ObjectObs:
 
 def test_cooperative_planner_asks_the_member_behind_to_brake(ctx: PlannerContext) -> None:
     from sumo_erss.comm.v2v import CooperationRequest
-    from sumo_erss.planning.eramp import ERampCooperativePlanner
+    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
 
     p = ERampCooperativePlanner(ctx)
     plan = p.plan(Observation(0.0, ego(760.0, 20.0), (member("m", 757.0, 16.0),)))
@@ -116,7 +116,7 @@ def test_inside_a_platoon_needs_two_partners(ctx: PlannerContext) -> None:
     """Alongside p2 with p1 70 m ahead (both 25 m/s): D_rss^long behind p1 is ~85 m, so no
     single partner is enough; with rho_ct = 3 s p2 brakes and p1 accelerates (rho_ct = 1 s:
     p1 cannot pull away far enough)."""
-    from sumo_erss.planning.eramp import ERampCooperativePlanner
+    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
 
     pair = (member("p2", 759.0, 25.0), member("p1", 830.0, 25.0))
     p = ERampCooperativePlanner(ctx)
@@ -166,7 +166,7 @@ def test_definition_4_1_braking_floor_depends_on_the_platoon_head(
 
 
 def test_definition_4_1_b_floor_needs_a_platoon_and_not_cooperation(ctx: PlannerContext) -> None:
-    from sumo_erss.planning.eramp import ERampCooperativePlanner
+    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
 
     ectx = emergency_ctx(ctx)
     no_platoon = emergency_ctx(ctx).__class__(**{**ectx.__dict__, "platoon_spacing": None})
@@ -181,7 +181,7 @@ def test_definition_5_adds_the_ctg_spacing_to_the_cooperative_targets(
     """ineq_9 adds v_p tau + D_p,safe^min + (l_e + l_p)/2 to D_rss^long,*: the member
     behind must brake to a lower v_p^* than Definition 2 (a merge) asks for the same
     geometry (the accelerate side, ineq_11 / ineq_12, is checked in test_erss)."""
-    from sumo_erss.planning.eramp import ERampCooperativePlanner
+    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
 
     def targets(c: PlannerContext) -> dict[str, float]:
         p = ERampCooperativePlanner(coop_ctx(c, 3.0))
@@ -222,7 +222,7 @@ def _floor_after_swerve(planner: ERampPlanner, head_s: float) -> float | None:
 def test_definition_4_2_and_5_2_braking_floor_after_a_swerve(
     ctx: PlannerContext, planner_name: str, head_s: float, floor: str
 ) -> None:
-    from sumo_erss.planning.eramp import ERampCooperativePlanner
+    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
 
     ectx = emergency_ctx(ctx)
     cls = ERampPlanner if planner_name == "eramp-nc" else ERampCooperativePlanner
@@ -256,7 +256,7 @@ def test_ineq_13_keeps_a_cooperating_ego_behind_the_swerved_front_vehicle(
 ) -> None:
     """Definition 5.2.A: the ego ahead of c_p^1, c_fv has swerved into the target lane 38 m
     ahead at 15 m/s: the ego's target speed is capped by ineq_13 (and not without a swerve)."""
-    from sumo_erss.planning.eramp import ERampCooperativePlanner
+    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
     from sumo_erss.safety import erss
     from sumo_erss.safety.erss import LongState
 
@@ -292,7 +292,7 @@ def test_a_ramp_car_merging_ahead_is_not_a_swerve_in_a_merge(ctx: PlannerContext
     merges first must not trigger Definition 4.2 / 5.2."""
     import dataclasses
 
-    from sumo_erss.planning.eramp import ERampCooperativePlanner
+    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
     from sumo_erss.safety.erss import PlatoonSpacing
 
     mctx = dataclasses.replace(ctx, platoon_spacing=PlatoonSpacing(0.6, 2.0))
@@ -348,7 +348,7 @@ def test_cooperative_re_merge_from_standstill_asks_the_connected_car_behind(
     2.1 with an ego that accelerates from standstill) and the asked target speed keeps
     the car D_rss^long behind the ego at the CP and at the end of the change."""
     from sumo_erss.comm.v2v import CooperationRequest
-    from sumo_erss.planning.eramp import ERampCooperativePlanner
+    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
     from sumo_erss.safety import erss
 
     s_wait = ctx.geometry.merge_end_s_m - 30.0  # where a waiting ego stands

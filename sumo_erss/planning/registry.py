@@ -24,7 +24,7 @@ def _eramp_nc(ctx: PlannerContext) -> Planner:
 
 
 def _eramp_c(ctx: PlannerContext) -> Planner:
-    from sumo_erss.planning.eramp import ERampCooperativePlanner
+    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
 
     return ERampCooperativePlanner(ctx)
 
