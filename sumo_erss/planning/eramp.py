@@ -639,9 +639,10 @@ class ERampPlanner:
         For each pair of consecutive standing vehicles ahead (any lane) the ego may
         pass at most the speed with ``D_long^{j+1} <= (X_o^{j+1} - X_o^j) / 2``; it
         brakes comfortably toward that speed so it has it when it reaches the first
-        of them. inf when no such pair is in sensor range (or ineq_5 cannot be met
-        even at a crawl: then RSS rule 1 and the stop before the lane end govern), and
-        without the ``danger`` trigger.
+        of them (never below the 2 m/s creep speed: RSS rule 1 and the (10c)
+        clearance still govern a tighter pair). inf when no such pair is in sensor
+        range (or ineq_5 cannot be met even at a crawl: then RSS rule 1 and the stop
+        before the lane end govern), and without the ``danger`` trigger.
         """
         c = self.ctx.config
         if c.lane_change_trigger != "danger":
