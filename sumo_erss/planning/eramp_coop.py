@@ -126,6 +126,32 @@ class ERampCooperativePlanner(ERampPlanner):
             )
         )
 
+    def _brake_target_mps(
+        self, ego: EgoObs, partner: ObjectObs, point_m: float, t_s: float, v_ego_mps: float
+    ) -> float | None:
+        """The braking partner's v_o* that keeps it D_rss^long (plus Definition 5's CTG
+        term) behind the ego at ``point_m`` after ``t_s``, the ego then at ``v_ego_mps``;
+        None if not reachable at a_brake^min (``erss.coop_brake_target_at_cp``)."""
+        res = erss.coop_brake_target_at_cp(
+            self._ego_state(ego, v_ego_mps),
+            self._state(partner),
+            point_m - _COOP_MARGIN_M,
+            t_s,
+            extra_m=self._platoon_gap_m(partner.speed_mps, ego, partner),
+        )
+        return float(res.speed_mps) if bool(res.feasible) else None
+
+    def _brake_ask(
+        self, ego: EgoObs, partner: ObjectObs, v_o: float, v_ego_mps: float
+    ) -> PartnerAsk:
+        """The request to brake to ``v_o`` with the D_rss^long,* it stands for."""
+        d_star = float(
+            safe_longitudinal_distance(
+                v_o, v_ego_mps, self.ctx.rss, self.ctx.rss, partner.length_m, ego.length_m
+            )
+        )
+        return PartnerAsk(partner.id, "brake", v_o, d_star, self.ctx.rss.brake_min_mps2)
+
     def _ask_brake(
         self, ego: EgoObs, partner: ObjectObs, sig: Sigmoid, start_s: float
     ) -> PartnerAsk | None:
@@ -135,22 +161,8 @@ class ERampCooperativePlanner(ERampPlanner):
         # v_o*, then constant); the paper's form needs v_o* within rho_ct, which leaves a
         # partner almost no authority at motorway speeds (see erss.coop_brake_target_at_cp)
         t_cp = (sig.center_m - ego.s_m) / v
-        res = erss.coop_brake_target_at_cp(
-            self._ego_state(ego),
-            self._state(partner),
-            sig.center_m - _COOP_MARGIN_M,
-            t_cp,
-            extra_m=self._platoon_gap_m(partner.speed_mps, ego, partner),
-        )
-        if not bool(res.feasible):
-            return None
-        v_o = float(res.speed_mps)
-        d_star = float(
-            safe_longitudinal_distance(
-                v_o, v, self.ctx.rss, self.ctx.rss, partner.length_m, ego.length_m
-            )
-        )
-        return PartnerAsk(partner.id, "brake", v_o, d_star, self.ctx.rss.brake_min_mps2)
+        v_o = self._brake_target_mps(ego, partner, sig.center_m, t_cp, v)
+        return None if v_o is None else self._brake_ask(ego, partner, v_o, v)
 
     def _ask_accelerate(
         self, ego: EgoObs, partner: ObjectObs, v_e: float, brakes: bool
@@ -340,29 +352,16 @@ class ERampCooperativePlanner(ERampPlanner):
         ``accel_mps2`` toward ``v_go``); the lower target of the two.
         """
         c = self.ctx.config
-        a = c.accel_mps2
         targets = []
         for point in (sig.center_m, sig.end_m):
             dist = point - ego.s_m
             t = c.rho_ct_s + self._accel_time_s(dist, v_go)
-            v_there = min(math.sqrt(2.0 * a * max(dist, 0.0)), v_go)
-            res = erss.coop_brake_target_at_cp(
-                self._ego_state(ego, v_there),
-                self._state(partner),
-                point - _COOP_MARGIN_M,
-                t,
-                extra_m=self._platoon_gap_m(partner.speed_mps, ego, partner),
-            )
-            if not bool(res.feasible):
+            v_there = min(math.sqrt(2.0 * c.accel_mps2 * max(dist, 0.0)), v_go)
+            v_o = self._brake_target_mps(ego, partner, point, t, v_there)
+            if v_o is None:
                 return None
-            targets.append(float(res.speed_mps))
-        v_o = min(targets)
-        d_star = float(
-            safe_longitudinal_distance(
-                v_o, v_go, self.ctx.rss, self.ctx.rss, partner.length_m, ego.length_m
-            )
-        )
-        return PartnerAsk(partner.id, "brake", v_o, d_star, self.ctx.rss.brake_min_mps2)
+            targets.append(v_o)
+        return self._brake_ask(ego, partner, min(targets), v_go)
 
     def _recheck_split(
         self,
