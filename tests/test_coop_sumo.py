@@ -99,20 +99,34 @@ def test_merge_dense_platoon_keeps_its_spacing(seed: int) -> None:
 
 @pytest.mark.slow
 def test_merge_dense_twenty_seeds() -> None:
-    """No collision and the platoon spacing in all 20 seeds; eRAMP-C merges in at least
-    16 of them (measured 17; the rest wait at the lane end, merge_failed) and in more
-    seeds than eRAMP-NC (measured 11)."""
+    """eRAMP-C merges in all 20 seeds with no collision and the platoon spacing kept;
+    eRAMP-NC has no collision either and merges in fewer seeds (measured 15: the rest wait
+    at the lane end beside 20-30 m/s traffic)."""
     completed = 0
     for seed in range(1, 21):
         r = dense(seed)
         check_dense(r)
         completed += r.status == "completed"
-    nc = sum(
-        sumo_erss.run("merge-dense", planner="eramp-nc", seed=seed).status == "completed"
-        for seed in range(1, 21)
-    )
-    assert completed >= 16
-    assert completed > nc
+    nc = 0
+    for seed in range(1, 21):
+        r = sumo_erss.run("merge-dense", planner="eramp-nc", seed=seed)
+        check_dense(r)
+        nc += r.status == "completed"
+    assert completed == 20
+    assert nc < completed
+
+
+def test_merge_dense_late_revoke_is_kept_in_sumo() -> None:
+    """merge-dense seed 15, eRAMP-NC: a re-merge from standstill meets a car entering the
+    sensor range at 28 m/s while the ego heads 0.33 rad toward the target lane 0.04 m short
+    of the marking. Abandoning it left the ego across the lane at creep speed and a main
+    lane car hit it 5 s later; now the change is kept and completes with no collision."""
+    r = sumo_erss.run("merge-dense", planner="eramp-nc", seed=15)
+    check_dense(r)
+    assert r.status == "completed", r.reason
+    kinds = [e["kind"] for e in r.events if e.get("vehicle") == "ego"]
+    assert kinds.count("lane_change_kept") == 1
+    assert kinds.index("lane_change_kept") < kinds.index("merge_complete")
 
 
 def test_cooperative_re_merge_from_standstill_in_sumo() -> None:

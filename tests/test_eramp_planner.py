@@ -68,12 +68,77 @@ def test_left_lane_vehicles_do_not_form_gaps(ctx: PlannerContext) -> None:
     assert dict(plan.events[0].details)["branch"] == "free"
 
 
-def test_left_lane_car_alongside_is_inside_the_lateral_rss_distance(ctx: PlannerContext) -> None:
-    """Lemma 2 with the ego's lateral speed (about 1.7 m/s at the CP) asks for ~5.7 m
-    centre to centre; a car alongside in the far lane is 5.25 m away then: no merge yet."""
+def test_far_lane_car_alongside_does_not_block_the_merge(ctx: PlannerContext) -> None:
+    """A car alongside in the lane beyond the target lane (3.5 m past the path's end): the
+    sigmoid stops the ego's lateral motion at the target centre, so Lemma 2 is taken from
+    there with no lateral speed toward it (2.0 m needed, 3.5 m there). With the ego's peak
+    lateral speed at the CP (~1.7 m/s) it would ask ~5.7 m and block every such merge."""
     p = ERampPlanner(ctx)
     plan = p.plan(Observation(0.0, ego(760.0, 20.0), (car("left", 760.0, 20.0, lane=1),)))
-    assert p.phase == "approach" and plan.risk == 0.0
+    assert p.phase == "changing" and plan.risk <= p.fields.eps
+    assert isinstance(plan.path, SigmoidPath)
+    assert plan.path.target_d_m == pytest.approx(0.0)
+
+
+def test_car_straddling_into_the_target_lane_still_blocks_the_merge(ctx: PlannerContext) -> None:
+    """Less than half a lane beyond the path's end the envelope rule does not apply: a car
+    drifting over the far marking (d = 1.5 m) alongside keeps the ego in its lane."""
+    p = ERampPlanner(ctx)
+    drift = ObjectObs("drift", 760.0, 1.5, 20.0, 0.0, 4.6, 1.8, 0)
+    plan = p.plan(Observation(0.0, ego(760.0, 20.0), (drift,)))
+    assert p.phase == "approach"
+    assert isinstance(plan.path, LaneKeepPath)
+
+
+def test_far_lane_risk_counts_from_the_envelope_edge(ctx: PlannerContext) -> None:
+    """The far-lane car's field along the change equals the field it has on an ego that
+    keeps its lane at the change's outermost point within the horizon (no lateral speed),
+    and stays below eps; lateral speed toward it no longer counts."""
+    p = ERampPlanner(ctx)
+    sig_plan = p.plan(Observation(0.0, ego(760.0, 20.0), ()))
+    assert isinstance(sig_plan.path, SigmoidPath)
+    edge = sig_plan.path.d(760.0 + 20.0 * 5.0)  # the sigmoid is monotone: its last sample
+    fast = (car("fast", 700.0, 32.0, lane=1),)
+    at_edge = EgoObs(760.0, edge, 20.0, 0.0, 0.0, 0, 4.8, 1.8)
+    changing = p._risk(sig_plan.path, ego(760.0, 20.0), 20.0, fast, 5.0)
+    keeping = p._risk(LaneKeepPath(edge), at_edge, 20.0, fast, 5.0)
+    assert changing == pytest.approx(keeping, rel=1e-9)
+    assert changing <= p.fields.eps
+    # while the same car in the target lane is deep inside its RSS ellipse
+    assert p._risk(sig_plan.path, ego(760.0, 20.0), 20.0, (car("fast", 700.0, 32.0),), 5.0) > 1.0
+
+
+def _start_change(ctx: PlannerContext) -> ERampPlanner:
+    p = ERampPlanner(ctx)
+    p.plan(Observation(0.0, ego(760.0, 20.0), ()))
+    assert p.phase == "changing"
+    return p
+
+
+def test_a_change_past_its_point_of_no_return_is_kept(ctx: PlannerContext) -> None:
+    """A fast car appears behind in the target lane (field far above risk_factor * eps)
+    while the ego, centre 0.25 m short of the marking, heads 0.1 rad toward it at 20 m/s:
+    steering back would still carry it ~1.4 m over the marking, so the change is kept
+    (one event) instead of being abandoned across the lane."""
+    p = _start_change(ctx)
+    late = EgoObs(800.0, -2.0, 20.0, 0.0, 0.1, -1, 4.8, 1.8)
+    threat = (car("fast", 720.0, 35.0),)
+    plan = p.plan(Observation(2.0, late, threat))
+    assert p.phase == "changing" and isinstance(plan.path, SigmoidPath)
+    assert [e.kind for e in plan.events] == ["lane_change_kept"]
+    assert "RSS ellipse" in dict(plan.events[0].details)["reason"]
+    again = p.plan(Observation(2.1, EgoObs(802.0, -1.85, 20.0, 0.0, 0.1, -1, 4.8, 1.8), threat))
+    assert p.phase == "changing" and again.events == ()
+
+
+def test_a_change_that_can_still_steer_back_is_revoked(ctx: PlannerContext) -> None:
+    """The same threat with the ego nearly parallel to its lane (0.01 rad): it can steer
+    back without crossing the marking, so the change is revoked."""
+    p = _start_change(ctx)
+    early = EgoObs(800.0, -2.0, 20.0, 0.0, 0.01, -1, 4.8, 1.8)
+    plan = p.plan(Observation(2.0, early, (car("fast", 720.0, 35.0),)))
+    assert p.phase == "approach" and isinstance(plan.path, LaneKeepPath)
+    assert [e.kind for e in plan.events] == ["lane_change_revoked"]
 
 
 def test_stop_profile_never_overshoots_the_lane_end(ctx: PlannerContext) -> None:

@@ -6,6 +6,7 @@ All positions are lane coordinates of the merge geometry's reference line
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -94,6 +95,22 @@ class Plan:
     brake_at_least_mps2: float | None = None
 
 
+@dataclass(frozen=True, slots=True)
+class SteeringLimits:
+    """How hard the ego can steer back: the tightest turn its steering allows (1/m) and
+    the time to swing the wheels from one stop to the other (s). The defaults are those
+    of the default vehicle model (10 deg on a 2.8 m wheelbase, 30 deg/s)."""
+
+    turn_curvature_max_1pm: float = 0.063
+    steer_reversal_s: float = 0.667
+
+    def __post_init__(self) -> None:
+        for name in ("turn_curvature_max_1pm", "steer_reversal_s"):
+            value = getattr(self, name)
+            if not math.isfinite(value) or value <= 0.0:
+                raise ValueError(f"SteeringLimits.{name}: must be finite and > 0, got {value!r}")
+
+
 @dataclass(frozen=True)
 class PlannerContext:
     """Static things a planner is built with (road, parameters, the ego's size)."""
@@ -108,6 +125,7 @@ class PlannerContext:
     # platoon. Definition 5's cooperative rules (ineq_9, ineq_11, ineq_12) add its
     # spacing to D_rss^long,* when the partner is a platoon member.
     platoon_spacing: PlatoonSpacing | None = None
+    steering: SteeringLimits = field(default_factory=SteeringLimits)
 
 
 class Planner(Protocol):

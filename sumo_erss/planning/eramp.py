@@ -111,6 +111,7 @@ class ERampPlanner:
         self.gap: GapChoice | None = None
         self._waiting = False
         self._from_standstill = False
+        self._kept: Sigmoid | None = None  # the change kept past its point of no return
         self._danger = False
         self._front_ids: set[str] = set()  # vehicles seen ahead in the ego's lane
         self._swerved: set[str] = set()  # of those, the ones now in the target lane
@@ -189,6 +190,15 @@ class ERampPlanner:
         end = self.ctx.geometry.merge_end_s_m - 0.5 * self._ego_size.length_m - 0.5
         room = max(end - ego.s_m, 0.0)
         return min(_CREEP_MPS, math.sqrt(2.0 * self.ctx.config.brake_comfort_mps2 * room))
+
+    def _return_excursion_m(self, ego: EgoObs) -> float:
+        """How much further the ego's centre moves toward the target lane if it steers back
+        now, m: the wheels swing over (steer_reversal_s at the current heading), then the
+        tightest turn takes the heading back to the lane's."""
+        psi = max(ego.heading_error_rad, 0.0)
+        st = self.ctx.steering
+        swing = max(ego.speed_mps, 0.0) * st.steer_reversal_s * math.sin(psi)
+        return swing + (1.0 - math.cos(psi)) / st.turn_curvature_max_1pm
 
     def _follow_speed(self, ego: EgoObs, lane: int, objects: tuple[ObjectObs, ...]) -> float:
         ahead = [o for o in objects if o.lane == lane and o.s_m > ego.s_m]
@@ -338,6 +348,22 @@ class ERampPlanner:
         v_lat = np.array([[path.dd_ds(float(si))] for si in s_e[:, 0]]) * speed  # (k, 1)
         d_o = np.array([o.d_m for o in obs])
         toward = np.where(d_o[None, :] >= d_e, v_lat, -v_lat)  # (k, m)
+        # A vehicle beyond the path's lateral envelope by half a lane or more (e.g. in the
+        # lane beyond the target lane) is never approached past that envelope: the path
+        # itself brakes the ego's lateral motion to zero at the envelope edge (its own plan,
+        # not a worst case), so Lemma 2 is taken from the edge with no lateral speed toward
+        # that vehicle. Without this, RSS's worst-case lateral response (accelerate for rho,
+        # then brake at lat_brake_min) with the ego's peak lateral speed asks ~5 m of a car
+        # 3.5 m beyond the target lane centre, and fast cars there revoke merges.
+        d_hi, d_lo = float(np.max(d_e)), float(np.min(d_e))
+        half_lane = 0.5 * self.ctx.geometry.lane_width_m
+        beyond_hi = d_o >= d_hi + half_lane
+        beyond_lo = d_o <= d_lo - half_lane
+        beyond = beyond_hi | beyond_lo
+        toward = np.where(beyond[None, :], 0.0, toward)
+        d_e_rel = np.where(
+            beyond_hi[None, :], d_hi, np.where(beyond_lo[None, :], d_lo, d_e)
+        )  # (k, m): the ego's lateral position, or the envelope edge, per obstacle
         d_lat = safe_lateral_distance(toward, 0.0, rss_p, rss_p, self._ego_size.width_m, widths)
         field = Obstacles(
             x_m=np.array([o.s_m for o in obs]),
@@ -349,7 +375,7 @@ class ERampPlanner:
         )
         # the ego at time tau seen against each obstacle predicted to tau (shift by -v_o tau)
         x_rel = s_e - v_o[None, :] * tau
-        y_rel = np.broadcast_to(d_e, x_rel.shape)
+        y_rel = np.broadcast_to(d_e_rel, x_rel.shape)
         p, _, _ = obstacle_field(x_rel, y_rel, field, self.fields, per_obstacle=True, d_lat_m=d_lat)
         return float(np.max(p))
 
@@ -960,6 +986,7 @@ class ERampPlanner:
                 self._release_messages(t),
             )
         crossed = ego.d_m > g.marking_d_m
+        kept: tuple[PlanEvent, ...] = ()
         horizon = max((sig.end_m - ego.s_m) / v, 0.0)
         exempt = self._exempt_ids(target)
         checked = [o for o in target if o.id not in exempt]
@@ -972,6 +999,20 @@ class ERampPlanner:
                 bad = "(10c) untenable: the change would end after the lane drop"
             if risk > c.risk_factor * self.fields.eps:
                 bad = f"path enters an RSS ellipse (field {risk:.3f})"
+            if bad and ego.d_m + self._return_excursion_m(ego) > g.marking_d_m:
+                # past the point of no return: steering back now would still carry the
+                # ego's centre over the marking, and a change abandoned half-way leaves it
+                # across the lane at creep speed; it completes the change instead
+                if self._kept is not sig:
+                    self._kept = sig
+                    kept = (
+                        PlanEvent(
+                            t,
+                            "lane_change_kept",
+                            (("reason", bad), ("s_m", round(ego.s_m, 3))),
+                        ),
+                    )
+                bad = ""
             if bad:
                 self.phase, self.sigmoid = "approach", None
                 outbox = self._release_messages(t)
@@ -1011,13 +1052,13 @@ class ERampPlanner:
                 path,
                 v_target,
                 self.phase,
-                (),
+                kept,
                 risk,
                 brake_at_least_mps2=self.ctx.rss.brake_max_mps2,
             )
         if crossed:
             v_target = min(v_target, self._follow_speed(ego, 0, objects))
-        return Plan(path, v_target, self.phase, (), risk)
+        return Plan(path, v_target, self.phase, kept, risk)
 
     def _merged(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> Plan:
         v_target = min(self._v_limit(), self._follow_speed(ego, 0, objects))

@@ -18,7 +18,14 @@ import numpy as np
 import pandas as pd
 
 from sumo_erss.comm.v2v import Delivered, V2VBus
-from sumo_erss.planning.base import EgoObs, ObjectObs, Observation, Plan, PlannerContext
+from sumo_erss.planning.base import (
+    EgoObs,
+    ObjectObs,
+    Observation,
+    Plan,
+    PlannerContext,
+    SteeringLimits,
+)
 from sumo_erss.planning.registry import make_planner, planner_entry
 from sumo_erss.road.merge import MergeGeometry, merge_geometry
 from sumo_erss.safety.erss import PlatoonSpacing
@@ -119,6 +126,10 @@ class CoSimulation:
             cfg.sim.step_length_s,
             cfg.ego.id,
             platoon_spacing=spacing,
+            steering=SteeringLimits(
+                math.tan(self.vehicle.max_steer_rad) / self.vehicle.wheelbase_m,
+                2.0 * self.vehicle.max_steer_rad / self.vehicle.max_steer_rate_radps,
+            ),
         )
         self.planner = make_planner(planner_name, ctx)
         self.native = not planner_entry(planner_name).drives_ego  # SUMO drives the ego
