@@ -97,6 +97,15 @@ def test_merge_dense_platoon_keeps_its_spacing(seed: int) -> None:
     check_dense(dense(seed))
 
 
+@pytest.mark.parametrize("seed", [31, 55])
+def test_merge_dense_partner_reaction_is_allowed_for(seed: int) -> None:
+    """Seeds where a partner asked to brake at once, but braking 0.3 s after the request
+    (link, response delay, two control periods), let the ego touch it (31: SUMO counted a
+    collision with p1) or the platoon close to 1.43 m (55). The request now allows for
+    that reaction time (PlannerContext.coop_reaction_s)."""
+    check_dense(dense(seed))
+
+
 @pytest.mark.slow
 def test_merge_dense_twenty_seeds() -> None:
     """eRAMP-C merges in all 20 seeds with no collision and the platoon spacing kept;

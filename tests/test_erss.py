@@ -306,20 +306,50 @@ def test_coop_brake_target_at_cp_uses_the_speed_the_partner_has_at_the_cp() -> N
     v_e=st.floats(5.0, 30.0),
     v_c=st.floats(0.5, 35.0),
     t_cp=st.floats(0.2, 6.0),
+    delay=st.floats(0.0, 1.0),
 )
 def test_coop_brake_target_at_cp_is_safe_at_the_cp(
-    gap: float, v_e: float, v_c: float, t_cp: float
+    gap: float, v_e: float, v_c: float, t_cp: float, delay: float
 ) -> None:
-    """Whatever v* it returns, the partner braking at a_brake^min to v* is D_long behind
-    the ego's CP when the ego gets there."""
+    """Whatever v* it returns, the partner holding its speed for ``delay`` and then braking
+    at a_brake^min to v* is D_long behind the ego's CP when the ego gets there."""
     ego = veh(0.0, v_e)
     p_c = v_e * t_cp
-    r = erss.coop_brake_target_at_cp(ego, veh(gap, v_c), p_c, t_cp)
+    r = erss.coop_brake_target_at_cp(ego, veh(gap, v_c), p_c, t_cp, delay_s=delay)
     if not bool(r.feasible):
         return
     v = float(r.speed_mps)
+    hold = min(delay, t_cp)
     t_b = (v_c - v) / 4.0
-    during = min(t_cp, t_b)
-    x = gap + v_c * during - 2.0 * during**2 + v * max(t_cp - t_b, 0.0)
-    v_at_cp = max(v, v_c - 4.0 * t_cp)
+    during = min(t_cp - hold, t_b)
+    x = gap + v_c * (hold + during) - 2.0 * during**2 + v * max(t_cp - hold - t_b, 0.0)
+    v_at_cp = max(v, v_c - 4.0 * (t_cp - hold))
     assert x + d_long(v_at_cp, v_e) <= p_c + 1e-3
+
+
+def test_coop_brake_target_at_cp_allows_for_the_partners_reaction() -> None:
+    """merge-dense seed 31: the partner 13.3 m ahead of the ego, both at ~25 m/s, CP 78.3 m
+    on (P_c less the 2 m margin) in 3.18 s. Braking at once, v* = 12.9 m/s would do; but it
+    started braking 0.3 s after the request (link, response delay, two control periods),
+    was ~1.8 m further on at the CP and SUMO saw the two touch. With the delay no v* is
+    enough: even a full a_brake^min stop leaves it short of D_long behind the CP."""
+    ego = veh(0.0, 25.28)
+    partner = veh(13.26, 25.08)
+    p_c, t_cp, delay = 78.32, 3.18, 0.3
+    at_once = erss.coop_brake_target_at_cp(ego, partner, p_c, t_cp)
+    assert bool(at_once.feasible) and float(at_once.speed_mps) == pytest.approx(12.856, abs=1e-3)
+    late = erss.coop_brake_target_at_cp(ego, partner, p_c, t_cp, delay_s=delay)
+    x_floor = 13.26 + 25.08 * t_cp - 2.0 * (t_cp - delay) ** 2
+    v_floor = 25.08 - 4.0 * (t_cp - delay)
+    assert x_floor + d_long(v_floor, 25.28) > p_c
+    assert not bool(late.feasible)
+    # a partner 10 m further back can still make room, on the delayed boundary
+    r = erss.coop_brake_target_at_cp(ego, veh(3.26, 25.08), p_c, t_cp, delay_s=delay)
+    assert bool(r.feasible)
+    v = float(r.speed_mps)
+    t_b = (25.08 - v) / 4.0
+    during = min(t_cp - delay, t_b)
+    x = 3.26 + 25.08 * (delay + during) - 2.0 * during**2 + v * max(t_cp - delay - t_b, 0.0)
+    assert x + d_long(max(v, 25.08 - 4.0 * (t_cp - delay)), 25.28) == pytest.approx(p_c, abs=1e-6)
+    with pytest.raises(ValueError, match="delay_s"):
+        erss.coop_brake_target_at_cp(ego, partner, p_c, t_cp, delay_s=-0.1)

@@ -126,6 +126,9 @@ class PlannerContext:
     # spacing to D_rss^long,* when the partner is a platoon member.
     platoon_spacing: PlatoonSpacing | None = None
     steering: SteeringLimits = field(default_factory=SteeringLimits)
+    # from a cooperation request to the partner's first braking: the V2V delay, its
+    # response delay and two control periods (the reply's and the command's), s
+    coop_reaction_s: float = 0.0
 
 
 class Planner(Protocol):

@@ -138,6 +138,7 @@ class ERampCooperativePlanner(ERampPlanner):
             point_m - _COOP_MARGIN_M,
             t_s,
             extra_m=self._platoon_gap_m(partner.speed_mps, ego, partner),
+            delay_s=self.ctx.coop_reaction_s,
         )
         return float(res.speed_mps) if bool(res.feasible) else None
 

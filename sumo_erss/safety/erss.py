@@ -604,6 +604,7 @@ def coop_brake_target_at_cp(
     p_c_m: ArrayLike,
     t_cp_s: float,
     extra_m: ArrayLike = 0.0,
+    delay_s: float = 0.0,
 ) -> RuleResult:
     """The braking partner's target v* with its actual braking profile (``ineq_3``/``ineq_9``).
 
@@ -612,23 +613,33 @@ def coop_brake_target_at_cp(
     condition is checked where it matters, when the ego reaches the sigmoid's
     centre P_c after ``t_cp_s``:
     ``X_c(t_cp) + D_long(rear=coop at v_c(t_cp), front=ego at v_e) + extra <= P_c``
-    with ``v_c(t_cp) = max(v*, v_c - a_brake^min t_cp)``, the speed the partner really
-    has at the CP (v* only once it has got there; ``extra``: the CTG spacing of
-    ``ineq_9``, or 0 for ``ineq_3``).
+    with ``v_c(t_cp) = max(v*, v_c - a_brake^min (t_cp - delay))``, the speed the partner
+    really has at the CP (v* only once it has got there; ``extra``: the CTG spacing of
+    ``ineq_9``, or 0 for ``ineq_3``). The partner holds v_c for ``delay_s`` before it
+    starts braking (the request's way over the link, its response delay, the control
+    period), s.
     ``speed_mps`` is the largest such v* <= v_c; infeasible when even a stop
     at a_brake^min is not enough. ``holds``: no braking needed.
     """
     _check_time("t_cp_s", t_cp_s)
+    _check_time("delay_s", delay_s)
     b = coop.params.brake_min_mps2
     p_c = np.asarray(p_c_m, dtype=np.float64)
     extra = np.asarray(extra_m, dtype=np.float64)
     v_c = coop.v
+    hold = min(delay_s, t_cp_s)
+    t_brake = t_cp_s - hold  # time left for braking before the CP
 
     def g(v: FloatArray) -> FloatArray:
         t_b = np.maximum(v_c - v, 0.0) / b
-        during = np.minimum(t_cp_s, t_b)
-        x = coop.x + v_c * during - 0.5 * b * during**2 + v * np.maximum(t_cp_s - t_b, 0.0)
-        v_at_cp = np.maximum(v, v_c - b * t_cp_s)
+        during = np.minimum(t_brake, t_b)
+        x = (
+            coop.x
+            + v_c * (hold + during)
+            - 0.5 * b * during**2
+            + v * np.maximum(t_brake - t_b, 0.0)
+        )
+        v_at_cp = np.maximum(v, v_c - b * t_brake)
         out: FloatArray = p_c - x - _d_long(v_at_cp, ego.v, coop, ego) - extra
         return out
 

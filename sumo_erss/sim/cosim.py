@@ -130,6 +130,9 @@ class CoSimulation:
                 math.tan(self.vehicle.max_steer_rad) / self.vehicle.wheelbase_m,
                 2.0 * self.vehicle.max_steer_rad / self.vehicle.max_steer_rate_radps,
             ),
+            coop_reaction_s=(
+                cfg.v2v.delay_s + cfg.v2v.response_delay_s + 2.0 * cfg.sim.control_period_s
+            ),
         )
         self.planner = make_planner(planner_name, ctx)
         self.native = not planner_entry(planner_name).drives_ego  # SUMO drives the ego
