@@ -106,6 +106,13 @@ def test_merge_dense_partner_reaction_is_allowed_for(seed: int) -> None:
     check_dense(dense(seed))
 
 
+def test_merge_dense_yawed_re_merge_has_no_collision() -> None:
+    """merge-dense seed 21, eRAMP-NC: a steep re-merge from standstill (yaw ~0.29 rad)
+    while a car passes at 29 m/s; the risk check now takes the yawed outline."""
+    r = sumo_erss.run("merge-dense", planner="eramp-nc", seed=21)
+    check_dense(r)
+
+
 @pytest.mark.slow
 def test_merge_dense_twenty_seeds() -> None:
     """eRAMP-C merges in all 20 seeds with no collision and the platoon spacing kept;

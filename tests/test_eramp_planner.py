@@ -108,6 +108,37 @@ def test_far_lane_risk_counts_from_the_envelope_edge(ctx: PlannerContext) -> Non
     assert p._risk(sig_plan.path, ego(760.0, 20.0), 20.0, (car("fast", 700.0, 32.0),), 5.0) > 1.0
 
 
+class _Ramp:
+    """A straight lateral path from (s0, d0) at slope k that levels off at d_end."""
+
+    def __init__(self, s0: float, d0: float, k: float, d_end: float) -> None:
+        self.s0, self.d0, self.k, self.d_end = s0, d0, k, d_end
+
+    def d(self, s: float) -> float:
+        return min(self.d0 + self.k * (s - self.s0), self.d_end)
+
+    def dd_ds(self, s: float) -> float:
+        return self.k if self.d0 + self.k * (s - self.s0) < self.d_end else 0.0
+
+    def d2d_ds2(self, s: float) -> float:
+        return 0.0
+
+
+def test_a_yawed_ego_reaches_further_sideways(ctx: PlannerContext) -> None:
+    """merge-dense seed 21 (eRAMP-NC): a re-merge from standstill yaws the ego ~0.29 rad;
+    its front corner then reaches 0.69 m further toward the target lane than its centre
+    and half width say, and a car passing at 29 m/s with 0.5 m between centre-based
+    outlines hit it. The risk check takes the yawed outline: Lemma 2 asks ~2.8 m of it
+    (2.15 m with the body straight), the car is 2.32 m away."""
+    p = ERampPlanner(ctx)
+    me = EgoObs(988.8, -2.32, 0.5, 0.0, 0.29, -1, 4.8, 1.8)
+    passing = (car("fast", 986.0, 29.3),)
+    path = _Ramp(988.8, -2.32, math.tan(0.29), -0.5)
+    assert p._risk(path, me, 0.5, passing, 12.0) > p.fields.eps
+    # standing straight at the same spot, the passing car is outside every ellipse
+    assert p._risk(LaneKeepPath(-2.32), me, 0.5, passing, 12.0) <= p.fields.eps
+
+
 def _start_change(ctx: PlannerContext) -> ERampPlanner:
     p = ERampPlanner(ctx)
     p.plan(Observation(0.0, ego(760.0, 20.0), ()))

@@ -345,7 +345,12 @@ class ERampPlanner:
         ego_len = self._ego_size.length_m
         # lateral RSS distance (Lemma 2) with the ego's lateral speed at each sample,
         # signed toward each obstacle; the obstacles are assumed to hold their lanes
-        v_lat = np.array([[path.dd_ds(float(si))] for si in s_e[:, 0]]) * speed  # (k, 1)
+        slope = np.array([[path.dd_ds(float(si))] for si in s_e[:, 0]])  # (k, 1)
+        v_lat = slope * speed
+        # the yawed ego's lateral extent: its corners reach (L |sin psi| + W cos psi) / 2 from
+        # the centre (a steep re-merge from standstill yaws ~0.3 rad: +0.7 m at the front)
+        psi = np.arctan(slope)
+        ego_w = ego_len * np.abs(np.sin(psi)) + self._ego_size.width_m * np.cos(psi)
         d_o = np.array([o.d_m for o in obs])
         toward = np.where(d_o[None, :] >= d_e, v_lat, -v_lat)  # (k, m)
         # A vehicle beyond the path's lateral envelope by half a lane or more (e.g. in the
@@ -364,7 +369,9 @@ class ERampPlanner:
         d_e_rel = np.where(
             beyond_hi[None, :], d_hi, np.where(beyond_lo[None, :], d_lo, d_e)
         )  # (k, m): the ego's lateral position, or the envelope edge, per obstacle
-        d_lat = safe_lateral_distance(toward, 0.0, rss_p, rss_p, self._ego_size.width_m, widths)
+        # (from the envelope edge, where the path runs straight again, the plain width)
+        ego_w = np.where(beyond[None, :], self._ego_size.width_m, ego_w)  # (k, m)
+        d_lat = safe_lateral_distance(toward, 0.0, rss_p, rss_p, ego_w, widths)
         field = Obstacles(
             x_m=np.array([o.s_m for o in obs]),
             y_m=np.array([o.d_m for o in obs]),
