@@ -113,6 +113,20 @@ def test_merge_dense_yawed_re_merge_has_no_collision() -> None:
     check_dense(r)
 
 
+def test_merge_dense_late_ego_insertion_still_runs() -> None:
+    """merge-dense seed 35: a slower ramp car ahead of the ego's start keeps SUMO from
+    inserting it at 24 m/s for 6.1 s (the run used to stop with an error after 5 s); SUMO
+    retries every step for up to 20 s, and the run goes on from where the ego enters."""
+    r = dense(35)
+    check_dense(r)
+    takeover = next(e for e in r.events if e["kind"] == "takeover")
+    requested = next(
+        e for e in r.events if e["kind"] == "insert_requested" and e["vehicle"] == "ego"
+    )
+    assert takeover["t"] - requested["t"] > 5.0
+    assert r.status == "completed", r.reason
+
+
 @pytest.mark.slow
 def test_merge_dense_twenty_seeds() -> None:
     """eRAMP-C merges in all 20 seeds with no collision and the platoon spacing kept;

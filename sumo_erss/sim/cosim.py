@@ -48,7 +48,7 @@ from sumo_erss.sim.takeover import Takeovers
 from sumo_erss.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
 from sumo_erss.vehicle.tracking import PathTracker, SpeedTracker, TrackingParams, wrap_angle
 
-_INSERT_TIMEOUT_S = 5.0
+_INSERT_TIMEOUT_S = 20.0  # SUMO retries an insertion every step while traffic blocks the spot
 
 
 def _pair(a: str, b: str) -> tuple[str, str]:
@@ -442,7 +442,7 @@ class CoSimulation:
         for v in pending:
             if self.cfg.sim.warmup_s + v.depart_s <= t + 1e-9:
                 sumo.add_vehicle(v.id, v.route, v.type_id, v.lane, v.pos_m, v.speed_mps)
-                self.events.append({"t": round(t, 6), "kind": "inserted", "vehicle": v.id})
+                self.events.append({"t": round(t, 6), "kind": "insert_requested", "vehicle": v.id})
             else:
                 rest.append(v)
         return rest
