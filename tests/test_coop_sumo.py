@@ -146,6 +146,21 @@ def test_merge_dense_twenty_seeds() -> None:
     assert nc < completed
 
 
+@pytest.mark.slow
+@pytest.mark.parametrize("delay", [0.05, 0.3])
+def test_merge_dense_v2v_delay_never_causes_a_collision(delay: float) -> None:
+    """20 seeds of merge-dense with a slow link: no collision, the platoon spacing kept and
+    eRAMP-C still merges in every seed (measured at 0.3 s: 20/20, the partner's reply
+    0.7 s after the request instead of 0.2 s, the first v_o* asked 14.9 m/s instead of
+    16.2 m/s, the platoon's speed drop 10.2 m/s instead of 9.0 m/s)."""
+    for seed in range(1, 21):
+        r = sumo_erss.run(
+            "merge-dense", planner="eramp-c", seed=seed, overrides={"v2v.delay_s": delay}
+        )
+        check_dense(r)
+        assert r.status == "completed", (seed, r.reason)
+
+
 def test_merge_dense_late_revoke_is_kept_in_sumo() -> None:
     """merge-dense seed 15, eRAMP-NC: a re-merge from standstill meets a car entering the
     sensor range at 28 m/s while the ego heads 0.33 rad toward the target lane 0.04 m short
