@@ -48,7 +48,7 @@ from sumo_erss.planning.base import (
     PlanEvent,
     PlannerContext,
 )
-from sumo_erss.planning.fields import FieldParams, Obstacles, obstacle_field
+from sumo_erss.planning.fields import FieldParams, FloatArray, Obstacles, obstacle_field
 from sumo_erss.planning.paths import LaneKeepPath, LateralPath, SigmoidPath
 from sumo_erss.planning.sigmoid import (
     SETTLE_LOGIT,
@@ -76,6 +76,17 @@ _RISK_SAMPLE_S = 0.2  # the risk check's time step along the path, s
 _CP_SEARCH_STEPS = 13  # CPs tried across the (10c) window when the earliest is risky
 _BEHIND_STANDING_COST = 50.0  # m/s-equivalent penalty of a gap behind a standing vehicle
 _DONE_HEADING_RAD = math.radians(1.0)
+
+
+def _sample(path: LateralPath, s_m: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """d(s) and dd/ds of a path at the points ``s_m`` (same shape), vectorised for the
+    planner's own path types."""
+    if isinstance(path, SigmoidPath):
+        return path.sigmoid.lateral(s_m), path.sigmoid.slope(s_m)
+    if isinstance(path, LaneKeepPath):
+        return np.full_like(s_m, path.d_m), np.zeros_like(s_m)
+    d = np.vectorize(path.d, otypes=[np.float64])(s_m)
+    return d, np.vectorize(path.dd_ds, otypes=[np.float64])(s_m)
 
 
 @dataclass(frozen=True, slots=True)
@@ -337,7 +348,7 @@ class ERampPlanner:
         n = min(max(math.ceil(horizon_s / _RISK_SAMPLE_S) + 1, 16), 150)
         tau = np.linspace(0.0, horizon_s, n)[:, None]  # (k, 1)
         s_e = ego.s_m + speed * tau
-        d_e = np.array([[path.d(float(si))] for si in s_e[:, 0]])
+        d_e, slope = _sample(path, s_e)  # (k, 1) each
         rss_p = self.ctx.rss
         v_o = np.array([max(o.speed_mps, 0.0) for o in obs])
         lengths = np.array([o.length_m for o in obs])
@@ -345,7 +356,6 @@ class ERampPlanner:
         ego_len = self._ego_size.length_m
         # lateral RSS distance (Lemma 2) with the ego's lateral speed at each sample,
         # signed toward each obstacle; the obstacles are assumed to hold their lanes
-        slope = np.array([[path.dd_ds(float(si))] for si in s_e[:, 0]])  # (k, 1)
         v_lat = slope * speed
         # the yawed ego's lateral extent: its corners reach (L |sin psi| + W cos psi) / 2 from
         # the centre (a steep re-merge from standstill yaws ~0.3 rad: +0.7 m at the front)
