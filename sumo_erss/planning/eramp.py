@@ -374,13 +374,12 @@ class ERampPlanner:
         half_lane = 0.5 * self.ctx.geometry.lane_width_m
         beyond_hi = d_o >= d_hi + half_lane
         beyond_lo = d_o <= d_lo - half_lane
-        beyond = beyond_hi | beyond_lo
-        toward = np.where(beyond[None, :], 0.0, toward)
-        d_e_rel = np.where(
-            beyond_hi[None, :], d_hi, np.where(beyond_lo[None, :], d_lo, d_e)
-        )  # (k, m): the ego's lateral position, or the envelope edge, per obstacle
+        beyond = (beyond_hi | beyond_lo)[None, :]
+        edge = np.where(beyond_hi, d_hi, d_lo)[None, :]
+        toward = np.where(beyond, 0.0, toward)
+        d_e_rel = np.where(beyond, edge, d_e)  # (k, m): the ego's d, or the envelope edge
         # (from the envelope edge, where the path runs straight again, the plain width)
-        ego_w = np.where(beyond[None, :], self._ego_size.width_m, ego_w)  # (k, m)
+        ego_w = np.where(beyond, self._ego_size.width_m, ego_w)  # (k, m)
         d_lat = safe_lateral_distance(toward, 0.0, rss_p, rss_p, ego_w, widths)
         field = Obstacles(
             x_m=np.array([o.s_m for o in obs]),
