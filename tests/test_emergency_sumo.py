@@ -215,3 +215,25 @@ def test_cooperative_platoon_braking_is_earlier_and_gentler_than_a_forced_one() 
     assert c.kpis["platoon_first_brake_s"] < forced_t - 1.0
     assert c.kpis["platoon_max_decel_mps2"] < forced_a - 1.0
     assert math.isnan(nc.kpis["platoon_first_brake_s"])
+
+
+@pytest.mark.parametrize(
+    "scenario", ["emergency-brake", "emergency-swerve", "emergency-brake-3lane"]
+)
+def test_cooperative_escape_keeps_the_a_brake_max_floor(scenario: str) -> None:
+    """Definitions 4/5: while the escape runs out of room behind the obstacle the plan asks
+    for at least a_brake^max; eRAMP-C's cooperative wrapper must pass that floor on (it
+    used to rebuild the plan and drop it, braking at most a_brake^min)."""
+    r = sumo_erss.run(scenario, planner="eramp-c")
+    assert r.status == "completed", r.reason
+    ego = r.history[r.history["role"] == "ego"].reset_index(drop=True)
+    a_max = r.config.rss.brake_max_mps2  # type: ignore[union-attr]
+    floor = ego["brake_floor_mps2"]
+    changing = floor.notna() & (ego["phase"] == "changing")
+    assert changing.sum() >= 1
+    assert (floor[changing] == a_max).all()
+    # the tracker honours the floor: the next step's acceleration is at least that braking
+    above = floor.notna() & (ego["speed"] > ego["target_speed"] + 0.05)
+    next_accel = ego["accel"].shift(-1)[above].dropna()
+    assert len(next_accel) >= 1
+    assert (next_accel <= -floor[next_accel.index] + 1e-6).all()

@@ -864,15 +864,7 @@ class ERampPlanner:
             self._danger = True  # T_DT^long: longitudinally dangerous from now on
             danger = PlanEvent(obs.time_s, "longitudinal_danger", (("s_m", round(ego.s_m, 3)),))
             plan = self._approach(obs.time_s, ego, objects, target)
-            return Plan(
-                plan.path,
-                plan.target_speed_mps,
-                plan.phase,
-                (danger, *plan.events),
-                plan.risk,
-                plan.outbox,
-                plan.brake_limit_mps2,
-            )
+            return dataclasses.replace(plan, events=(danger, *plan.events))
         if self.phase == "approach":
             return self._approach(obs.time_s, ego, objects, target)
         if self.phase == "changing":
@@ -993,13 +985,8 @@ class ERampPlanner:
             self.phase = "merged"
             ev = PlanEvent(t, "merge_complete", (("s_m", round(ego.s_m, 3)),))
             plan = self._merged(ego, objects)
-            return Plan(
-                plan.path,
-                plan.target_speed_mps,
-                plan.phase,
-                (ev,),
-                plan.risk,
-                self._release_messages(t),
+            return dataclasses.replace(
+                plan, events=(ev, *plan.events), outbox=self._release_messages(t)
             )
         crossed = ego.d_m > g.marking_d_m
         kept: tuple[PlanEvent, ...] = ()

@@ -16,6 +16,7 @@ may ask the connected car behind it to brake for a re-merge from standstill.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
 
@@ -489,16 +490,8 @@ class ERampCooperativePlanner(ERampPlanner):
                     )
                     for r in self._requests
                 )
-                plan = super()._changing(t, ego, objects, target)
-                return Plan(
-                    plan.path,
-                    plan.target_speed_mps,
-                    plan.phase,
-                    (*accepted, *plan.events),
-                    plan.risk,
-                    plan.outbox,
-                    self.ctx.rss.brake_min_mps2,
-                )
+                plan = self._cooperative_brakes(super()._changing(t, ego, objects, target))
+                return dataclasses.replace(plan, events=(*accepted, *plan.events))
             if t - self._requests[0].t_sent_s > self.ctx.config.rho_ct_s + 1e-9:
                 missing = [r.receiver for r in self._requests if r.request_id not in self._accepted]
                 return self._fall_back(
@@ -513,16 +506,15 @@ class ERampCooperativePlanner(ERampPlanner):
             path = SigmoidPath(self.sigmoid) if self.sigmoid else LaneKeepPath(ego.d_m)
             v_wait = 0.0 if self._from_standstill else self.v_star_mps
             return Plan(path, v_wait, self.phase, brake_limit_mps2=self.ctx.rss.brake_min_mps2)
-        plan = super()._changing(t, ego, objects, target)
-        return Plan(
-            plan.path,
-            plan.target_speed_mps,
-            plan.phase,
-            plan.events,
-            plan.risk,
-            plan.outbox,
-            self.ctx.rss.brake_min_mps2 if self._active else None,
-        )
+        return self._cooperative_brakes(super()._changing(t, ego, objects, target))
+
+    def _cooperative_brakes(self, plan: Plan) -> Plan:
+        """While the partner cooperates the ego brakes at most a_brake^min for a comfort
+        target, but a safety floor of the base plan (the a_brake^max escape of Definitions
+        4/5, brake_at_least_mps2) is kept as it is, with the vehicle's own brake limit."""
+        if not self._active or plan.brake_at_least_mps2 is not None:
+            return plan
+        return dataclasses.replace(plan, brake_limit_mps2=self.ctx.rss.brake_min_mps2)
 
     def _fall_back(
         self,
@@ -538,15 +530,7 @@ class ERampCooperativePlanner(ERampPlanner):
         self.phase, self.sigmoid = "approach", None
         ev = PlanEvent(t, "cooperation_fallback", (("reason", why),))
         plan = super()._approach(t, ego, objects, target)
-        return Plan(
-            plan.path,
-            plan.target_speed_mps,
-            plan.phase,
-            (ev, *plan.events),
-            plan.risk,
-            outbox + plan.outbox,
-            plan.brake_limit_mps2,
-        )
+        return dataclasses.replace(plan, events=(ev, *plan.events), outbox=outbox + plan.outbox)
 
     def _exempt_ids(self, target: list[ObjectObs]) -> frozenset[str]:
         """The partners and the vehicles they shield: every target-lane vehicle behind a

@@ -561,6 +561,9 @@ class CoSimulation:
             phase=plan.phase,
             target_speed=plan.target_speed_mps,
             risk=plan.risk,
+            brake_floor_mps2=(
+                math.nan if plan.brake_at_least_mps2 is None else plan.brake_at_least_mps2
+            ),
             **_pair_columns(lead, follow),
             **_pair_columns(*target, prefix="t"),
             collision_geom=";".join(sorted(hits)),

@@ -28,6 +28,7 @@ TRAJECTORY_COLUMNS: tuple[str, ...] = (
     "phase",
     "target_speed",
     "risk",
+    "brake_floor_mps2",
     "lead_id",
     "lead_gap_m",
     "lead_ttc_s",
