@@ -104,7 +104,7 @@ def _cmd_plot(args: argparse.Namespace) -> int:
 
 
 def _cmd_reproduce(args: argparse.Namespace) -> int:
-    from sumo_erss.study.reproduce import reproduce
+    from sumo_erss.studies.reproduce import reproduce
 
     seeds = list(range(1, args.seeds + 1))
     files = reproduce(Path(args.out), seeds=seeds, figures=not args.no_figures)
@@ -115,7 +115,7 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
-    from sumo_erss.study.bench import run_bench
+    from sumo_erss.studies.bench import run_bench
 
     rows = run_bench(quick=args.quick)
     print(f"{'measure':<26} {'value':>9}  {'target':<8} {'met':<4} detail")

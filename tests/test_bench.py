@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from sumo_erss.study.bench import planner_cycle_ms, run_bench
+from sumo_erss.studies.bench import planner_cycle_ms, run_bench
 
 
 def test_planner_cycle_is_measured() -> None:

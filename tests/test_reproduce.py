@@ -5,7 +5,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from sumo_erss.study.reproduce import EMERGENCY_COLUMNS, TABLE1_COLUMNS, reproduce
+from sumo_erss.studies.reproduce import EMERGENCY_COLUMNS, TABLE1_COLUMNS, reproduce
 
 
 def test_short_reproduce(tmp_path: Path) -> None:
