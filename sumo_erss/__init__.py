@@ -8,10 +8,11 @@ layout and the errata we apply are described in DESIGN.md.
     result = sumo_erss.run("merge", planner="eramp-nc", seed=1)
     result.kpi_row()      # one-row DataFrame
     result.history        # per-step DataFrame
+    table = sumo_erss.study("studies/merge-demand.toml", out="out/study")  # runs.csv
 """
 
 __version__ = "0.1.0"
 
-from sumo_erss.api import RunResult, run
+from sumo_erss.api import RunResult, run, study
 
-__all__ = ["RunResult", "__version__", "run"]
+__all__ = ["RunResult", "__version__", "run", "study"]

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import platform
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
@@ -20,7 +20,7 @@ from sumo_erss import __version__
 from sumo_erss.errors import InputError
 from sumo_erss.metrics.export import kpi_frame, write_run
 from sumo_erss.metrics.kpis import compute_kpis
-from sumo_erss.planning.registry import planner_names
+from sumo_erss.planning.registry import planner_entry
 from sumo_erss.scenario.catalogue import resolve
 from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.scenario.load import load_scenario
@@ -128,10 +128,7 @@ def run(
     its status (collision, merge_failed, timeout, error) and reason say why.
     """
     cfg = load(scenario, planner=planner, seed=seed, overrides=overrides)
-    if cfg.planner.name not in planner_names():
-        raise InputError(
-            f"planner: unknown name {cfg.planner.name!r}; allowed: {', '.join(planner_names())}"
-        )
+    planner_entry(cfg.planner.name)  # InputError on an unknown planner, before SUMO starts
     if backend not in ("libsumo", "traci"):
         raise InputError(f"--backend: must be libsumo or traci, got {backend!r}")
     if gui and backend != "traci":
@@ -157,3 +154,90 @@ def run(
             "sim_s_per_wall_s": outcome.sim_time_s / wall if wall > 0 else float("nan"),
         },
     )
+
+
+def study(
+    spec: str | Path | None = None,
+    *,
+    scenarios: str | Sequence[str] | None = None,
+    planners: str | Sequence[str] | None = None,
+    seeds: str | int | Sequence[int] | None = None,
+    grid: Mapping[str, Sequence[Any] | Any] | None = None,
+    overrides: Mapping[str, Any] | None = None,
+    out: Path | str | None = None,
+    workers: int | None = None,
+    dask: str | None = None,
+    run_timeout_s: float | None = None,
+    keep_runs: bool = False,
+    quiet: bool = True,
+) -> pd.DataFrame:
+    """Run a study and return its tidy table (one row per run, ``runs.csv``).
+
+    Either ``spec``, a study TOML (``studies/*.toml``), or the grid itself: ``scenarios``,
+    ``planners``, ``seeds`` ("1-20", a list or an int) and ``grid`` (scenario key ->
+    values). ``overrides`` fix keys for every cell (a study TOML's ``[set]``). With
+    ``out`` the study is durable and resumable there; without, it runs in a temporary
+    folder. ``dask``: None (local processes, ``workers`` of them, default the cores),
+    ``"local"`` (a Dask LocalCluster) or a scheduler address ``"tcp://host:port"``.
+    Bad input raises InputError before any run starts.
+    """
+    import tempfile
+
+    from sumo_erss.studies.batch import run_study
+    from sumo_erss.studies.grid import StudySpec, load_study, parse_seeds
+    from sumo_erss.studies.table import read_runs
+
+    def names(value: str | Sequence[str] | None, what: str) -> tuple[str, ...]:
+        if value is None:
+            return ()
+        if isinstance(value, str):
+            return tuple(v.strip() for v in value.split(",") if v.strip())
+        if not all(isinstance(v, str) for v in value):
+            raise InputError(f"study: {what} must be names, got {value!r}")
+        return tuple(value)
+
+    if spec is not None:
+        if not isinstance(spec, str | Path):
+            raise InputError(f"study: spec must be a path to a study TOML, got {spec!r}")
+        s = load_study(Path(spec))
+        replace: dict[str, Any] = {}
+        if scenarios is not None:
+            replace["scenarios"] = names(scenarios, "scenarios")
+        if planners is not None:
+            replace["planners"] = names(planners, "planners")
+        if seeds is not None:
+            replace["seeds"] = parse_seeds(seeds, "study: seeds")
+        if grid:
+            replace["axes"] = (*s.axes, *_axes(grid))
+        if overrides:
+            replace["fixed"] = (*s.fixed, *overrides.items())
+        if run_timeout_s is not None:
+            replace["run_timeout_s"] = float(run_timeout_s)
+        s = dataclasses.replace(s, **replace)
+    else:
+        s = StudySpec(
+            scenarios=names(scenarios, "scenarios"),
+            planners=names(planners, "planners"),
+            seeds=parse_seeds(1 if seeds is None else seeds, "study: seeds"),
+            axes=_axes(grid or {}),
+            fixed=tuple((overrides or {}).items()),
+            run_timeout_s=run_timeout_s,
+        )
+    if out is None:
+        with tempfile.TemporaryDirectory(prefix="sumo-erss-study-") as tmp:
+            run_study(s, Path(tmp), workers=workers, dask=dask, keep_runs=False, quiet=quiet)
+            frame: pd.DataFrame = read_runs(Path(tmp))
+            return frame
+    run_study(s, Path(out), workers=workers, dask=dask, keep_runs=keep_runs, quiet=quiet)
+    table: pd.DataFrame = read_runs(Path(out))
+    return table
+
+
+def _axes(grid: Mapping[str, Sequence[Any] | Any]) -> tuple[Any, ...]:
+    from sumo_erss.studies.grid import Axis
+
+    out = []
+    for key, values in grid.items():
+        vals = tuple(values) if isinstance(values, list | tuple) else (values,)
+        out.append(Axis(str(key), vals))
+    return tuple(out)

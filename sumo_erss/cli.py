@@ -127,6 +127,125 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def _study_spec(args: argparse.Namespace) -> object:
+    import dataclasses
+
+    from sumo_erss.scenario.load import parse_overrides
+    from sumo_erss.studies.grid import StudySpec, load_study, parse_grid_args, parse_seeds
+
+    def names(items: list[str] | None) -> tuple[str, ...]:
+        return tuple(n.strip() for item in items or [] for n in item.split(",") if n.strip())
+
+    axes = parse_grid_args(args.grid or [])
+    fixed = tuple(parse_overrides(args.set or []).items())
+    if args.study is not None:
+        spec = load_study(Path(args.study))
+        replace: dict[str, object] = {}
+        if args.scenario:
+            replace["scenarios"] = names(args.scenario)
+        if args.planner:
+            replace["planners"] = names(args.planner)
+        if args.seeds is not None:
+            replace["seeds"] = parse_seeds(args.seeds)
+        if axes:
+            replace["axes"] = (*spec.axes, *axes)
+        if fixed:
+            replace["fixed"] = (*spec.fixed, *fixed)
+        if args.run_timeout is not None:
+            replace["run_timeout_s"] = args.run_timeout
+        return dataclasses.replace(spec, **replace)  # type: ignore[arg-type]
+    if not args.scenario or not args.planner:
+        raise InputError(
+            "study run: give a study TOML, or --scenario and --planner (and --seeds, --grid)"
+        )
+    return StudySpec(
+        scenarios=names(args.scenario),
+        planners=names(args.planner),
+        seeds=parse_seeds(args.seeds if args.seeds is not None else "1"),
+        axes=axes,
+        fixed=fixed,
+        run_timeout_s=args.run_timeout,
+    )
+
+
+def _cmd_study_run(args: argparse.Namespace) -> int:
+    from sumo_erss.studies.batch import StudyInterrupted, run_study
+    from sumo_erss.studies.grid import StudySpec
+
+    spec = _study_spec(args)
+    assert isinstance(spec, StudySpec)
+    if args.jobs is not None and args.jobs < 1:
+        raise InputError(f"-j: must be >= 1, got {args.jobs}")
+    out = Path(args.out)
+    try:
+        res = run_study(
+            spec,
+            out,
+            workers=args.jobs,
+            dask=args.dask,
+            keep_runs=args.keep_runs,
+            quiet=args.quiet,
+        )
+    except StudyInterrupted as exc:
+        again = " ".join(sys.argv) if sys.argv and sys.argv[0] else "the same command"
+        print(
+            f"sumo-erss: interrupted: {exc.done} of {exc.total} runs done in {exc.out}; "
+            f"resume with: {again}",
+            file=sys.stderr,
+        )
+        return 130
+    if not args.quiet:
+        print(
+            f"{spec.name}: {res.total} runs ({res.skipped} already done, {res.ran} run on "
+            f"{res.engine}, {res.failed} failed); wrote {res.runs_csv} and {res.summary_csv}"
+        )
+    return 1 if res.failed else 0
+
+
+def _cmd_study_report(args: argparse.Namespace) -> int:
+    from sumo_erss.studies.report import write_report
+
+    for path in write_report(Path(args.out_dir), formats=tuple(args.format.split(","))):
+        print(f"wrote {path}")
+    return 0
+
+
+def _add_study_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) -> None:
+    st = sub.add_parser("study", help="batch studies: sweeps over scenarios, planners, seeds")
+    ss = st.add_subparsers(dest="study_command", required=True)
+    r = ss.add_parser("run", help="run (or resume) a study into --out")
+    r.add_argument("study", nargs="?", default=None, help="a study TOML (see studies/)")
+    r.add_argument("--scenario", action="append", help="scenario name(s) or TOML path(s)")
+    r.add_argument("--planner", action="append", help="planner name(s), comma separated")
+    r.add_argument("--seeds", default=None, help="seeds, e.g. 1-20 or 1,3,5 (default 1)")
+    r.add_argument(
+        "--grid",
+        action="append",
+        metavar="KEY=V1,V2",
+        help="sweep a scenario key, e.g. background.demand=light,medium",
+    )
+    r.add_argument("--set", action="append", metavar="KEY=VALUE", help="fix a key in every run")
+    r.add_argument("--out", required=True, help="study folder (runs.csv, summary.csv)")
+    r.add_argument("-j", "--jobs", type=int, default=None, help="worker processes (the cores)")
+    r.add_argument(
+        "--dask", default=None, metavar="local|tcp://HOST:PORT", help="run on a Dask cluster"
+    )
+    r.add_argument(
+        "--run-timeout",
+        type=float,
+        default=None,
+        metavar="S",
+        help="wall-time limit per run (default 60 s + 2 s per simulated s)",
+    )
+    r.add_argument("--keep-runs", action="store_true", help="also write each run's folder")
+    r.add_argument("--quiet", action="store_true", help="no progress output")
+    r.set_defaults(func=_cmd_study_run)
+    rp = ss.add_parser("report", help="report.md and figures of a study folder (viz extra)")
+    rp.add_argument("out_dir", help="a folder written by 'study run --out'")
+    rp.add_argument("--format", default="png", help="figure formats: png,pdf,svg")
+    rp.set_defaults(func=_cmd_study_report)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="sumo-erss",
@@ -172,6 +291,8 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("--seeds", type=int, default=1, help="seeds per planner (mean over them)")
     rp.add_argument("--no-figures", action="store_true", help="tables only")
     rp.set_defaults(func=_cmd_reproduce)
+
+    _add_study_parser(sub)
 
     b = sub.add_parser("bench", help="performance ratios (DESIGN section 6), side by side")
     b.add_argument("--quick", action="store_true", help="one repetition, fewer runs")

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import importlib
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 from sumo_erss.errors import InputError
 from sumo_erss.planning.base import Planner, PlannerContext
@@ -84,19 +86,63 @@ def planner_entries() -> tuple[PlannerEntry, ...]:
     )
 
 
+def _external_entries() -> tuple[PlannerEntry, ...]:
+    """Planners other packages register under the entry-point group ``sumo_erss.planners``
+    (``name = "package.module:Class"``; the class is called with the PlannerContext)."""
+    from importlib.metadata import entry_points
+
+    out = []
+    for ep in entry_points(group="sumo_erss.planners"):
+        out.append(PlannerEntry(ep.name, f"plugin planner {ep.value}", _lazy_factory(ep.value)))
+    return tuple(out)
+
+
+def _load_object(ref: str) -> Any:
+    """``"package.module:Class"`` -> the object (InputError naming what is missing)."""
+    module_name, _, attr = ref.partition(":")
+    if not module_name or not attr:
+        raise InputError(f"planner: {ref!r} is not package.module:Class")
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError as exc:
+        raise InputError(f"planner: cannot import {module_name!r} for {ref!r} ({exc})") from None
+    obj: Any = module
+    for part in attr.split("."):
+        if not hasattr(obj, part):
+            raise InputError(f"planner: {module_name!r} has no {attr!r} (from {ref!r})")
+        obj = getattr(obj, part)
+    if not callable(obj):
+        raise InputError(f"planner: {ref!r} is not a class or factory")
+    return obj
+
+
+def _lazy_factory(ref: str) -> Callable[[PlannerContext], Planner]:
+    def factory(ctx: PlannerContext) -> Planner:
+        planner: Planner = _load_object(ref)(ctx)
+        return planner
+
+    return factory
+
+
 def planner_names() -> tuple[str, ...]:
-    return tuple(e.name for e in planner_entries())
+    """The built-in and entry-point planners' names (``module:Class`` works too)."""
+    return tuple(e.name for e in (*planner_entries(), *_external_entries()))
 
 
 def planner_entry(name: str) -> PlannerEntry:
-    for entry in planner_entries():
+    """The planner called ``name``: a registered name or ``package.module:Class``."""
+    for entry in (*planner_entries(), *_external_entries()):
         if entry.name == name:
             return entry
-    raise InputError(f"planner: unknown name {name!r}; allowed: {', '.join(planner_names())}")
+    if ":" in name:
+        obj = _load_object(name)
+        summary = (getattr(obj, "__doc__", None) or name).strip().splitlines()[0]
+        return PlannerEntry(name, summary, obj, drives_ego=bool(getattr(obj, "drives_ego", True)))
+    raise InputError(
+        f"planner: unknown name {name!r}; allowed: {', '.join(planner_names())} "
+        "or package.module:Class"
+    )
 
 
 def make_planner(name: str, ctx: PlannerContext) -> Planner:
-    for entry in planner_entries():
-        if entry.name == name:
-            return entry.factory(ctx)
-    raise InputError(f"planner: unknown name {name!r}; allowed: {', '.join(planner_names())}")
+    return planner_entry(name).factory(ctx)

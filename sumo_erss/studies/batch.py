@@ -1,0 +1,206 @@
+"""Run a study: validate the grid, skip what is done, run the rest, keep every row.
+
+Read top to bottom: resolve every cell (bad input stops here, before any run), open the
+study folder (lock, resume), hand the missing cells to an engine, record each answer as
+it arrives, and at the end write the table in grid order and ``summary.csv``. An
+interrupt (SIGINT, SIGTERM) stops the runs in flight, keeps every finished row, and
+raises :class:`StudyInterrupted` saying how to resume. docs/studies.md.
+"""
+
+from __future__ import annotations
+
+import signal
+import sys
+import threading
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, TextIO
+
+from sumo_erss import __version__
+from sumo_erss.studies.engines import DaskEngine, Engine, LocalEngine, default_workers
+from sumo_erss.studies.grid import StudySpec, resolve_cells
+from sumo_erss.studies.rows import FAILED_STATUSES, columns
+from sumo_erss.studies.table import RUNS_CSV, StudyFolder, read_runs
+
+SUMMARY_CSV = "summary.csv"
+
+
+class StudyInterrupted(Exception):
+    """The study was stopped by SIGINT / SIGTERM; the finished rows are kept."""
+
+    def __init__(self, done: int, total: int, out: Path) -> None:
+        super().__init__(f"interrupted: {done} of {total} runs done in {out}")
+        self.done, self.total, self.out = done, total, out
+
+
+@dataclass(frozen=True)
+class StudyOutcome:
+    """What a finished study did: counts, and the paths it wrote."""
+
+    total: int
+    skipped: int
+    ran: int
+    failed: int
+    runs_csv: Path
+    summary_csv: Path
+    engine: str
+
+
+class Progress:
+    """Runs done / total with completed and failed counts and an ETA: a tqdm bar on a
+    terminal, one plain line per run otherwise, nothing when quiet."""
+
+    def __init__(self, total: int, done: int, quiet: bool, stream: TextIO | None = None) -> None:
+        self.total, self.done = total, done
+        self.completed = self.failed = 0
+        self.stream = stream if stream is not None else sys.stderr
+        self.quiet = quiet
+        self._t0 = time.perf_counter()
+        self._start_done = done
+        self._bar: Any = None
+        if not quiet and self.stream.isatty():
+            try:
+                from tqdm import tqdm
+
+                self._bar = tqdm(total=total, initial=done, file=self.stream, unit="run")
+            except ImportError:
+                self._bar = None
+
+    def _eta(self) -> str:
+        ran = self.done - self._start_done
+        if ran <= 0:
+            return "?"
+        left = (time.perf_counter() - self._t0) / ran * (self.total - self.done)
+        return f"{int(left // 60)}m{int(left % 60):02d}s"
+
+    def update(self, label: str, status: str, wall_s: float) -> None:
+        self.done += 1
+        if status in FAILED_STATUSES:
+            self.failed += 1
+        elif status == "completed":
+            self.completed += 1
+        if self.quiet:
+            return
+        if self._bar is not None:
+            self._bar.set_postfix(completed=self.completed, failed=self.failed, refresh=False)
+            self._bar.update(1)
+            return
+        width = len(str(self.total))
+        print(
+            f"[{self.done:>{width}}/{self.total}] {status:<12} {label} ({wall_s:.1f} s) "
+            f"completed {self.completed} failed {self.failed} ETA {self._eta()}",
+            file=self.stream,
+            flush=True,
+        )
+
+    def close(self) -> None:
+        if self._bar is not None:
+            self._bar.close()
+
+
+@contextmanager
+def _sigterm_as_interrupt() -> Iterator[None]:
+    """SIGTERM stops a study the way Ctrl-C does (in the main thread only)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum: int, frame: object) -> None:
+        raise KeyboardInterrupt
+
+    old = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, old)
+
+
+def make_engine(
+    workers: int | None, dask: str | None, keep_dir: Path | None, log_dir: Path
+) -> Engine:
+    n = default_workers() if workers is None else workers
+    if dask is None:
+        return LocalEngine(n, keep_dir, log_dir)
+    return DaskEngine(dask, n, keep_dir)
+
+
+def run_study(
+    spec: StudySpec,
+    out: Path,
+    *,
+    workers: int | None = None,
+    dask: str | None = None,
+    keep_runs: bool = False,
+    quiet: bool = False,
+    stream: TextIO | None = None,
+) -> StudyOutcome:
+    """Run (or resume) ``spec`` into ``out``; raises InputError before any run on bad
+    input and StudyInterrupted on SIGINT / SIGTERM."""
+    out = Path(out)
+    cells = resolve_cells(spec)
+    cols = columns(spec.param_columns)
+    meta = {
+        "name": spec.name,
+        "description": spec.description,
+        "scenarios": list(spec.scenarios),
+        "planners": list(spec.planners),
+        "seeds": list(spec.seeds),
+        "grid": {a.key: list(a.values) for a in spec.axes},
+        "set": dict(spec.fixed),
+        "cells": len(cells),
+        "sumo_erss_version": __version__,
+    }
+    order = [c.run_id for c in cells]
+    with StudyFolder(out, cols, meta) as folder:
+        todo = [c for c in cells if c.run_id not in folder.done]
+        skipped = len(cells) - len(todo)
+        progress = Progress(len(cells), skipped, quiet, stream)
+        failed = 0
+        engine: Engine | None = None
+        try:
+            with _sigterm_as_interrupt():
+                try:
+                    if todo:
+                        engine = make_engine(
+                            workers, dask, out / "runs" if keep_runs else None, out / "logs"
+                        )
+                        for cell, answer in engine.results(todo):
+                            row = answer["row"]
+                            folder.record(row, answer.get("events", []))
+                            failed += row["status"] in FAILED_STATUSES
+                            progress.update(cell.cell.label(), row["status"], row["wall_s"])
+                except KeyboardInterrupt:
+                    if engine is not None:
+                        engine.stop()
+                    raise StudyInterrupted(progress.done, len(cells), out) from None
+                finally:
+                    progress.close()
+                    if engine is not None:
+                        engine.close()
+        finally:
+            folder.finalize(order)
+        description = engine.description if engine is not None else "nothing to run"
+    summary = write_summary(out, spec)
+    return StudyOutcome(
+        total=len(cells),
+        skipped=skipped,
+        ran=len(todo),
+        failed=failed,
+        runs_csv=out / RUNS_CSV,
+        summary_csv=summary,
+        engine=description,
+    )
+
+
+def write_summary(out: Path, spec: StudySpec) -> Path:
+    from sumo_erss.studies.summary import summarise
+
+    runs = read_runs(out)
+    path = out / SUMMARY_CSV
+    tmp = out / f".{SUMMARY_CSV}.tmp"
+    summarise(runs, spec.param_columns).to_csv(tmp, index=False)
+    tmp.replace(path)
+    return path

@@ -1,0 +1,234 @@
+"""Where a study's runs execute: a local pool of worker processes, or a Dask cluster.
+
+Both engines hand each cell to a :class:`RunnerProcess` (one SUMO per worker process,
+reused from run to run, replaced after a crash or a timeout) and yield the answers as the
+runs end, so the study writes each row at once. Both give the same rows for the same
+cells (the tests compare them).
+
+- :class:`LocalEngine`: ``workers`` threads in this process, each driving its own worker
+  process; the threads only wait on pipes.
+- :class:`DaskEngine`: ``"local"`` starts a ``LocalCluster`` (one single-threaded Dask
+  worker per requested worker); ``"tcp://host:port"`` uses an existing scheduler. Each
+  Dask worker thread drives its own worker process through :class:`RunnerPlugin`.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import threading
+from collections.abc import Iterator, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
+from pathlib import Path
+from typing import Any, Protocol
+
+from sumo_erss.errors import InputError
+from sumo_erss.studies.grid import ResolvedCell
+from sumo_erss.studies.rows import make_row, versions
+from sumo_erss.studies.runner import RunnerProcess
+
+Answer = dict[str, Any]
+
+
+class Engine(Protocol):
+    """Runs cells and yields ``(cell, answer)`` as each run ends."""
+
+    description: str
+
+    def results(self, cells: Sequence[ResolvedCell]) -> Iterator[tuple[ResolvedCell, Answer]]: ...
+
+    def stop(self) -> None:
+        """Interrupt: kill the runs in flight and start no new ones."""
+
+    def close(self) -> None:
+        """Release the workers."""
+
+
+def default_workers() -> int:
+    """The cores this process may use."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+class LocalEngine:
+    """A pool of ``workers`` worker processes on this machine."""
+
+    def __init__(self, workers: int, keep_dir: Path | None, log_dir: Path | None) -> None:
+        if workers < 1:
+            raise InputError(f"-j: must be >= 1, got {workers}")
+        self.workers = workers
+        self.keep_dir = keep_dir
+        self.log_dir = log_dir
+        self.description = f"local process pool, {workers} worker(s)"
+        self._stopping = threading.Event()
+        self._local = threading.local()
+        self._runners: list[RunnerProcess] = []
+        self._lock = threading.Lock()
+        self._pool: ThreadPoolExecutor | None = None
+
+    def _runner(self) -> RunnerProcess:
+        runner: RunnerProcess | None = getattr(self._local, "runner", None)
+        if runner is None:
+            with self._lock:
+                index = len(self._runners)
+                log = None if self.log_dir is None else self.log_dir / f"worker-{index}.log"
+                runner = RunnerProcess(log)
+                self._runners.append(runner)
+            self._local.runner = runner
+        return runner
+
+    def _run_one(self, cell: ResolvedCell) -> Answer | None:
+        if self._stopping.is_set():
+            return None
+        answer = self._runner().run(cell.payload(), cell.run_timeout_s, self.keep_dir)
+        return None if self._stopping.is_set() else answer
+
+    def results(self, cells: Sequence[ResolvedCell]) -> Iterator[tuple[ResolvedCell, Answer]]:
+        self._pool = ThreadPoolExecutor(self.workers, thread_name_prefix="sumo-erss-study")
+        pending: dict[Future[Answer | None], ResolvedCell] = {
+            self._pool.submit(self._run_one, c): c for c in cells
+        }
+        while pending:
+            done, _ = wait(pending, timeout=0.5, return_when=FIRST_COMPLETED)
+            for fut in done:
+                cell = pending.pop(fut)
+                answer = fut.result()
+                if answer is not None:
+                    yield cell, answer
+
+    def stop(self) -> None:
+        self._stopping.set()
+        with self._lock:
+            for r in self._runners:
+                r.interrupt()
+
+    def close(self) -> None:
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
+            self._pool = None
+        with self._lock:
+            for r in self._runners:
+                r.close()
+
+
+# ----------------------------------------------------------------------------- Dask
+
+_PLUGIN_NAME = "sumo-erss-runners"
+
+
+class RunnerPlugin:
+    """A Dask worker plugin: one RunnerProcess per Dask worker thread, stopped with the
+    worker. (Duck-typed WorkerPlugin: Dask calls ``setup`` and ``teardown``.)"""
+
+    name = _PLUGIN_NAME
+
+    def __init__(self) -> None:
+        self._runners: dict[int, RunnerProcess] = {}
+        self._lock = threading.Lock()
+
+    def setup(self, worker: Any) -> None:
+        self._runners = {}
+
+    def teardown(self, worker: Any) -> None:
+        with self._lock:
+            for r in self._runners.values():
+                r.close()
+            self._runners = {}
+
+    def runner(self) -> RunnerProcess:
+        key = threading.get_ident()
+        with self._lock:
+            if key not in self._runners:
+                self._runners[key] = RunnerProcess()
+            return self._runners[key]
+
+
+def run_on_dask_worker(payload: dict[str, Any], timeout_s: float, keep_dir: str | None) -> Answer:
+    """The Dask task: run one cell in this Dask worker's own worker process."""
+    from distributed import get_worker
+
+    plugin: RunnerPlugin = get_worker().plugins[_PLUGIN_NAME]
+    keep = None if keep_dir is None else Path(keep_dir)
+    return plugin.runner().run(payload, timeout_s, keep)
+
+
+class DaskEngine:
+    """Runs on a Dask cluster: ``"local"`` (a LocalCluster) or a scheduler address."""
+
+    def __init__(self, address: str, workers: int, keep_dir: Path | None) -> None:
+        try:
+            from distributed import Client, LocalCluster
+        except ImportError:
+            raise InputError(
+                "--dask: needs the dask extra (pip install 'sumo-erss[dask]')"
+            ) from None
+        self.keep_dir = keep_dir
+        self._cluster: Any = None
+        if address == "local":
+            if workers < 1:
+                raise InputError(f"-j: must be >= 1, got {workers}")
+            self._cluster = LocalCluster(
+                n_workers=workers,
+                threads_per_worker=1,
+                processes=True,
+                dashboard_address=None,
+                silence_logs=40,
+            )
+            self.client: Any = Client(self._cluster)
+            self.description = f"Dask LocalCluster, {workers} worker(s)"
+        else:
+            if not address.startswith(("tcp://", "tls://", "ucx://", "inproc://")):
+                raise InputError(
+                    f"--dask: {address!r} is neither 'local' nor a scheduler address "
+                    "such as tcp://HOST:8786"
+                )
+            try:
+                self.client = Client(address, timeout="10s")
+            except OSError as exc:
+                raise InputError(f"--dask {address}: cannot reach the scheduler ({exc})") from None
+            n = len(self.client.scheduler_info().get("workers", {}))
+            self.description = f"Dask scheduler {address}, {n} worker(s)"
+        self.client.register_plugin(RunnerPlugin(), name=_PLUGIN_NAME)
+        self._futures: list[Any] = []
+        self._env = versions()
+
+    def results(self, cells: Sequence[ResolvedCell]) -> Iterator[tuple[ResolvedCell, Answer]]:
+        from distributed import as_completed
+
+        keep = None if self.keep_dir is None else str(self.keep_dir)
+        by_key: dict[str, ResolvedCell] = {}
+        for c in cells:
+            fut = self.client.submit(
+                run_on_dask_worker,
+                c.payload(),
+                c.run_timeout_s,
+                keep,
+                key=f"sumo-erss-run-{c.run_id}",
+                pure=False,
+                retries=0,
+            )
+            by_key[fut.key] = c
+            self._futures.append(fut)
+        for fut in as_completed(self._futures):
+            cell = by_key[fut.key]
+            try:
+                answer: Answer = fut.result()
+            except Exception as exc:  # the cluster lost the task: a row, not a stop
+                reason = f"Dask task failed: {type(exc).__name__}: {exc}"
+                row = make_row(cell.payload(), "error", reason, None, 0.0, math.nan, self._env)
+                answer = {
+                    "row": row,
+                    "events": [{"t": None, "kind": "run_error", "reason": reason}],
+                }
+            yield cell, answer
+
+    def stop(self) -> None:
+        if self._futures:
+            self.client.cancel(self._futures, force=True)
+
+    def close(self) -> None:
+        self.client.close()
+        if self._cluster is not None:
+            self._cluster.close()

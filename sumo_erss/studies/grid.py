@@ -1,0 +1,391 @@
+"""A study is a grid: scenarios x planners x seeds x swept parameter values.
+
+A :class:`StudySpec` comes from a study TOML (``studies/*.toml``), from the CLI
+(``--scenario``, ``--planner``, ``--seeds``, ``--grid key=v1,v2``) or from Python. It
+expands into :class:`Cell` s, one per run, each with its overrides. Every cell's scenario
+config is resolved and validated before the first run starts (:func:`resolve_cells`), and
+each gets a stable run id: a hash of its resolved config (file contents, not paths) and
+its seed, so the same cell has the same id on any machine (docs/studies.md).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import itertools
+import json
+import math
+import re
+import tomllib
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from sumo_erss.errors import InputError
+
+#: Values an axis may take: what a TOML scalar can be.
+Scalar = str | int | float | bool
+
+_SEEDS_RE = re.compile(r"^\s*(\d+)\s*(?:-\s*(\d+))?\s*$")
+_MAX_SEED = 2**31 - 1
+
+
+def parse_seeds(text: str | int | Sequence[int], where: str = "--seeds") -> tuple[int, ...]:
+    """``"1-20"``, ``"1,3,5"``, ``"1-10,20"``, an int or a list of ints -> sorted unique seeds."""
+    if isinstance(text, bool):
+        raise InputError(f"{where}: expected seeds such as 1-20 or 1,3,5, got {text!r}")
+    if isinstance(text, int):
+        items: list[int] = [text]
+    elif isinstance(text, str):
+        items = []
+        if not text.strip():
+            raise InputError(f"{where}: empty; expected seeds such as 1-20 or 1,3,5")
+        for part in text.split(","):
+            m = _SEEDS_RE.match(part)
+            if m is None:
+                raise InputError(
+                    f"{where}: {part.strip()!r} is not a seed or a range a-b (e.g. 1-20 or 1,3,5)"
+                )
+            lo = int(m.group(1))
+            hi = int(m.group(2)) if m.group(2) is not None else lo
+            if hi < lo:
+                raise InputError(f"{where}: range {part.strip()!r} runs backwards")
+            if hi - lo > 1_000_000:
+                raise InputError(f"{where}: range {part.strip()!r} is longer than 1e6 seeds")
+            items.extend(range(lo, hi + 1))
+    else:
+        items = []
+        for v in text:
+            if isinstance(v, bool) or not isinstance(v, int):
+                raise InputError(f"{where}: {v!r} is not an integer seed")
+            items.append(v)
+    if not items:
+        raise InputError(f"{where}: no seeds given")
+    for s in items:
+        if not 0 <= s <= _MAX_SEED:
+            raise InputError(f"{where}: seed {s} outside 0..{_MAX_SEED}")
+    return tuple(sorted(set(items)))
+
+
+def _check_value(value: Any, where: str) -> Scalar:
+    if isinstance(value, bool | str | int):
+        return value
+    if isinstance(value, float):
+        if not math.isfinite(value):
+            raise InputError(f"{where}: {value!r} is not a finite number")
+        return value
+    raise InputError(f"{where}: {value!r} must be a string, number or true/false")
+
+
+@dataclass(frozen=True)
+class Axis:
+    """One swept scenario key (any ``--set`` key) and the values it takes, in order."""
+
+    key: str
+    values: tuple[Scalar, ...]
+
+    def __post_init__(self) -> None:
+        if not self.key or "=" in self.key or self.key != self.key.strip():
+            raise InputError(f"grid: {self.key!r} is not a scenario key such as v2v.loss_prob")
+        if self.key in ("seed", "planner.name"):
+            raise InputError(
+                f"grid.{self.key}: sweep seeds with 'seeds' and planners with 'planners'"
+            )
+        if not self.values:
+            raise InputError(f"grid.{self.key}: the axis has no values")
+        for v in self.values:
+            _check_value(v, f"grid.{self.key}")
+        if len({str(v) for v in self.values}) != len(self.values):
+            raise InputError(f"grid.{self.key}: a value is listed twice in {list(self.values)}")
+
+
+@dataclass(frozen=True)
+class StudySpec:
+    """What to run: every scenario x planner x seed x combination of the axes' values.
+
+    ``fixed`` are overrides applied to every cell (``[set]`` in a study TOML, ``--set`` on
+    the CLI). ``run_timeout_s`` None: a default from each scenario's duration.
+    """
+
+    scenarios: tuple[str, ...]
+    planners: tuple[str, ...]
+    seeds: tuple[int, ...]
+    axes: tuple[Axis, ...] = ()
+    fixed: tuple[tuple[str, Scalar], ...] = ()
+    name: str = "study"
+    description: str = ""
+    run_timeout_s: float | None = None
+
+    def __post_init__(self) -> None:
+        for label, items in (("scenarios", self.scenarios), ("planners", self.planners)):
+            if not items:
+                raise InputError(f"study.{label}: empty; give at least one")
+            if len(set(items)) != len(items):
+                raise InputError(f"study.{label}: an entry is listed twice in {list(items)}")
+        if not self.seeds:
+            raise InputError("study.seeds: empty; give seeds such as 1-20")
+        keys = [a.key for a in self.axes]
+        if len(set(keys)) != len(keys):
+            raise InputError(f"study.grid: a key is swept twice in {keys}")
+        clash = sorted(set(keys) & {k for k, _ in self.fixed})
+        if clash:
+            raise InputError(f"study: {clash[0]!r} is both swept (grid) and fixed (set)")
+        if self.run_timeout_s is not None and not (
+            math.isfinite(self.run_timeout_s) and 1.0 <= self.run_timeout_s <= 86400.0
+        ):
+            raise InputError(
+                f"study.run_timeout_s: must be in 1 .. 86400 s, got {self.run_timeout_s!r}"
+            )
+
+    @property
+    def param_columns(self) -> tuple[str, ...]:
+        """One table column per swept key, named after the key."""
+        return tuple(a.key for a in self.axes)
+
+    def size(self) -> int:
+        n = len(self.scenarios) * len(self.planners) * len(self.seeds)
+        for a in self.axes:
+            n *= len(a.values)
+        return n
+
+    def cells(self) -> Iterable[Cell]:
+        """The grid in a fixed order: scenario, then the axes, then planner, then seed."""
+        combos = list(itertools.product(*(a.values for a in self.axes)))
+        for scenario in self.scenarios:
+            for combo in combos:
+                params = tuple(zip(self.param_columns, combo, strict=True))
+                for planner in self.planners:
+                    for seed in self.seeds:
+                        yield Cell(scenario, planner, seed, params, self.fixed)
+
+
+@dataclass(frozen=True)
+class Cell:
+    """One run of a study, before its config is resolved."""
+
+    scenario: str
+    planner: str
+    seed: int
+    params: tuple[tuple[str, Scalar], ...] = ()
+    fixed: tuple[tuple[str, Scalar], ...] = ()
+
+    def overrides(self) -> dict[str, str]:
+        return {k: _as_text(v) for k, v in (*self.fixed, *self.params)}
+
+    def label(self) -> str:
+        parts = [self.scenario, self.planner, f"seed {self.seed}"]
+        parts += [f"{k}={_as_text(v)}" for k, v in self.params]
+        return " / ".join(parts)
+
+
+def _as_text(v: Scalar) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    return str(v)
+
+
+@dataclass(frozen=True)
+class ResolvedCell:
+    """A validated cell: what the worker runs, with its ids and its time limit."""
+
+    cell: Cell
+    run_id: str
+    config_hash: str
+    run_timeout_s: float
+    scenario_name: str
+
+    def payload(self) -> dict[str, Any]:
+        """A JSON-safe description a worker process can run."""
+        return {
+            "run_id": self.run_id,
+            "config_hash": self.config_hash,
+            "scenario": self.cell.scenario,
+            "scenario_name": self.scenario_name,
+            "planner": self.cell.planner,
+            "seed": self.cell.seed,
+            "params": [[k, v] for k, v in self.cell.params],
+            "overrides": self.cell.overrides(),
+        }
+
+
+def _file_digest(path: Path, cache: dict[Path, str]) -> dict[str, str]:
+    if path not in cache:
+        try:
+            cache[path] = hashlib.sha256(path.read_bytes()).hexdigest()
+        except OSError as exc:
+            raise InputError(f"{path}: cannot be read ({exc.strerror})") from None
+    return {"file": path.name, "sha256": cache[path]}
+
+
+def _canonical(value: Any, cache: dict[Path, str]) -> Any:
+    if isinstance(value, Path):
+        return _file_digest(value, cache)
+    if isinstance(value, Mapping):
+        return {str(k): _canonical(v, cache) for k, v in sorted(value.items())}
+    if isinstance(value, list | tuple):
+        return [_canonical(v, cache) for v in value]
+    if isinstance(value, float):
+        return repr(value)
+    return value
+
+
+def config_fingerprint(config: Any, cache: dict[Path, str] | None = None) -> dict[str, Any]:
+    """The resolved config as plain data, file paths replaced by name and content hash
+    (the scenario file's own path is left out: its content is the config)."""
+    data = dataclasses.asdict(config)
+    data.pop("source", None)
+    data.pop("seed", None)
+    out: dict[str, Any] = _canonical(data, {} if cache is None else cache)
+    return out
+
+
+def _digest(data: Any) -> str:
+    text = json.dumps(data, sort_keys=True, separators=(",", ":"))
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
+
+
+def default_timeout_s(warmup_s: float, duration_s: float) -> float:
+    """Wall-time limit for one run: 60 s plus 2 wall-s per simulated s (closed-loop runs
+    here take 0.01-0.05 wall-s per simulated s; a hung run is cut long before a study
+    notices)."""
+    return 60.0 + 2.0 * (warmup_s + duration_s)
+
+
+def resolve_cells(spec: StudySpec) -> list[ResolvedCell]:
+    """Resolve and validate every cell's config; the first bad cell raises InputError
+    naming it (no run has started)."""
+    from sumo_erss.api import load
+    from sumo_erss.planning.registry import planner_entry
+
+    for p in spec.planners:
+        try:
+            planner_entry(p)
+        except InputError as exc:
+            raise InputError(f"study.planners: {exc}") from None
+    cache: dict[Path, str] = {}
+    out: list[ResolvedCell] = []
+    base_hash: dict[tuple[str, str, tuple[tuple[str, Scalar], ...]], tuple[str, float, str]] = {}
+    for cell in spec.cells():
+        key = (cell.scenario, cell.planner, cell.params)
+        if key not in base_hash:
+            try:
+                cfg = load(cell.scenario, planner=cell.planner, overrides=cell.overrides())
+            except InputError as exc:
+                raise InputError(f"study cell [{cell.label()}]: {exc}") from None
+            fp = config_fingerprint(cfg, cache)
+            timeout = spec.run_timeout_s or default_timeout_s(cfg.sim.warmup_s, cfg.sim.duration_s)
+            base_hash[key] = (_digest(fp), timeout, cfg.name)
+        config_hash, timeout, name = base_hash[key]
+        run_id = _digest({"config": config_hash, "seed": cell.seed})
+        out.append(ResolvedCell(cell, run_id, config_hash, timeout, name))
+    return out
+
+
+# ---------------------------------------------------------------- parsing a spec
+
+
+def _split_values(text: str) -> tuple[Scalar, ...]:
+    """``"light,medium"`` -> ("light", "medium"); ``"0,0.3"`` -> (0, 0.3)."""
+    out: list[Scalar] = []
+    for part in text.split(","):
+        part = part.strip()
+        if not part:
+            continue
+        try:
+            out.append(int(part))
+            continue
+        except ValueError:
+            pass
+        try:
+            number = float(part)
+            out.append(number if math.isfinite(number) else part)
+        except ValueError:
+            out.append(part)
+    return tuple(out)
+
+
+def parse_grid_args(items: Sequence[str]) -> tuple[Axis, ...]:
+    """``["background.demand=light,medium", ...]`` -> axes (InputError on bad syntax)."""
+    axes = []
+    for item in items:
+        key, sep, values = item.partition("=")
+        if not sep or not key.strip():
+            raise InputError(f"--grid {item!r}: expected key=v1,v2,..., e.g. v2v.loss_prob=0,0.3")
+        axes.append(Axis(key.strip(), _split_values(values)))
+    return tuple(axes)
+
+
+def _names(value: Any, where: str, file: Path) -> tuple[str, ...]:
+    if isinstance(value, str):
+        value = [value]
+    if not isinstance(value, list) or not all(isinstance(v, str) and v for v in value):
+        raise InputError(f"{file}: {where}: must be a list of names, got {value!r}")
+    return tuple(value)
+
+
+_STUDY_KEYS = (
+    "name",
+    "description",
+    "scenarios",
+    "planners",
+    "seeds",
+    "run_timeout_s",
+    "set",
+    "grid",
+)
+
+
+def load_study(path: Path) -> StudySpec:
+    """Read a study TOML (see ``studies/*.toml`` and docs/studies.md)."""
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"{path}: study file not found")
+    try:
+        raw = tomllib.loads(path.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(f"{path}: malformed TOML ({exc})") from None
+    except UnicodeDecodeError:
+        raise InputError(f"{path}: not a UTF-8 text file") from None
+    unknown = sorted(set(raw) - set(_STUDY_KEYS))
+    if unknown:
+        raise InputError(f"{path}: unknown key {unknown[0]!r}; allowed: {', '.join(_STUDY_KEYS)}")
+    for req in ("scenarios", "planners", "seeds"):
+        if req not in raw:
+            raise InputError(f"{path}: missing required key {req!r}")
+    scenarios = tuple(_scenario_ref(s, path) for s in _names(raw["scenarios"], "scenarios", path))
+    grid = raw.get("grid", {})
+    fixed = raw.get("set", {})
+    if not isinstance(grid, Mapping) or not isinstance(fixed, Mapping):
+        raise InputError(f"{path}: [grid] and [set] must be tables of key = value(s)")
+    axes = []
+    for key, values in grid.items():
+        vals = values if isinstance(values, list) else [values]
+        axes.append(Axis(str(key), tuple(_check_value(v, f"{path}: grid.{key}") for v in vals)))
+    timeout = raw.get("run_timeout_s")
+    if timeout is not None and (isinstance(timeout, bool) or not isinstance(timeout, int | float)):
+        raise InputError(f"{path}: run_timeout_s: must be a number of seconds, got {timeout!r}")
+    name = raw.get("name", path.stem)
+    if not isinstance(name, str) or not name:
+        raise InputError(f"{path}: name: must be a non-empty string, got {name!r}")
+    try:
+        return StudySpec(
+            scenarios=scenarios,
+            planners=_names(raw["planners"], "planners", path),
+            seeds=parse_seeds(raw["seeds"], f"{path}: seeds"),
+            axes=tuple(axes),
+            fixed=tuple((str(k), _check_value(v, f"{path}: set.{k}")) for k, v in fixed.items()),
+            name=name,
+            description=str(raw.get("description", "")),
+            run_timeout_s=None if timeout is None else float(timeout),
+        )
+    except InputError as exc:
+        raise InputError(f"{path}: {exc}") from None
+
+
+def _scenario_ref(name: str, study_file: Path) -> str:
+    """A bundled scenario's name stays a name; a path is taken relative to the study file."""
+    if name.endswith(".toml") or "/" in name:
+        p = Path(name)
+        return str(p if p.is_absolute() else (study_file.parent / p).resolve())
+    return name
