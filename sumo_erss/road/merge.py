@@ -119,3 +119,19 @@ def merge_geometry(
         target_lanes=tuple(target_lanes),
         merge_lanes=tuple(merge_lanes),
     )
+
+
+def fill_time_s(net_file: Path, lanes: Sequence[str]) -> float:
+    """Time a car at the speed limit needs to drive the chain of ``lanes`` (s): how long
+    background traffic inserted at the upstream end takes to fill the road."""
+    net = _read_net(net_file)
+    total = 0.0
+    for lid in lanes:
+        try:
+            ln = net.getLane(lid)  # type: ignore[attr-defined]
+        except Exception:
+            raise InputError(
+                f"{net_file}: road.target_lanes names lane {lid!r}, which the network lacks"
+            ) from None
+        total += float(ln.getLength()) / max(float(ln.getSpeed()), 1.0)
+    return total

@@ -10,6 +10,7 @@ with the type of the field it sets.
 from __future__ import annotations
 
 import dataclasses
+import math
 import tomllib
 import types
 import typing
@@ -191,6 +192,16 @@ def _path(base: Path, value: Any, where: str, file: Path, *, must_exist: bool = 
     return p
 
 
+def default_warmup_s(network: Path, road: RoadConfig) -> float:
+    """The warm-up of a scenario with background traffic that sets none: the time a car at
+    the speed limit needs to drive the whole target-lane chain, rounded up to 10 s, so the
+    traffic has reached the merge before the ego enters (without it, every demand level
+    gives the same run: the ego merges before the first background car arrives)."""
+    from sumo_erss.road.merge import fill_time_s
+
+    return 10.0 * math.ceil(fill_time_s(network, road.target_lanes) / 10.0)
+
+
 def load_scenario(path: Path, overrides: Mapping[str, str] | None = None) -> ScenarioConfig:
     """Read ``path`` (TOML), apply overrides, validate, and resolve file paths."""
     path = Path(path)
@@ -245,6 +256,14 @@ def load_scenario(path: Path, overrides: Mapping[str, str] | None = None) -> Sce
         background = BackgroundConfig(demand=str(bg.get("demand", "none")), routes=routes)
     except ValueError as exc:
         raise InputError(f"{path}: {exc}") from None
+    sim_raw = data.get("sim", {})
+    if background.demand != "none" and "warmup_s" not in sim_raw:
+        sections["sim"] = dataclasses.replace(
+            sections["sim"],
+            warmup_s=default_warmup_s(
+                _path(base, data["network"], "network", path), sections["road"]
+            ),
+        )
     vehicles_raw = data["vehicles"]
     if not isinstance(vehicles_raw, list):
         raise InputError(f"{path}: vehicles must be an array of tables ([[vehicles]])")

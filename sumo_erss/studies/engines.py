@@ -9,7 +9,7 @@ cells (the tests compare them).
   process; the threads only wait on pipes.
 - :class:`DaskEngine`: ``"local"`` starts a ``LocalCluster`` (one single-threaded Dask
   worker per requested worker); ``"tcp://host:port"`` uses an existing scheduler. Each
-  Dask worker thread drives its own worker process through :class:`RunnerPlugin`.
+  Dask worker thread drives its own worker process (:mod:`sumo_erss.studies.dask_worker`).
 """
 
 from __future__ import annotations
@@ -115,44 +115,6 @@ class LocalEngine:
 
 # ----------------------------------------------------------------------------- Dask
 
-_PLUGIN_NAME = "sumo-erss-runners"
-
-
-class RunnerPlugin:
-    """A Dask worker plugin: one RunnerProcess per Dask worker thread, stopped with the
-    worker. (Duck-typed WorkerPlugin: Dask calls ``setup`` and ``teardown``.)"""
-
-    name = _PLUGIN_NAME
-
-    def __init__(self) -> None:
-        self._runners: dict[int, RunnerProcess] = {}
-        self._lock = threading.Lock()
-
-    def setup(self, worker: Any) -> None:
-        self._runners = {}
-
-    def teardown(self, worker: Any) -> None:
-        with self._lock:
-            for r in self._runners.values():
-                r.close()
-            self._runners = {}
-
-    def runner(self) -> RunnerProcess:
-        key = threading.get_ident()
-        with self._lock:
-            if key not in self._runners:
-                self._runners[key] = RunnerProcess()
-            return self._runners[key]
-
-
-def run_on_dask_worker(payload: dict[str, Any], timeout_s: float, keep_dir: str | None) -> Answer:
-    """The Dask task: run one cell in this Dask worker's own worker process."""
-    from distributed import get_worker
-
-    plugin: RunnerPlugin = get_worker().plugins[_PLUGIN_NAME]
-    keep = None if keep_dir is None else Path(keep_dir)
-    return plugin.runner().run(payload, timeout_s, keep)
-
 
 class DaskEngine:
     """Runs on a Dask cluster: ``"local"`` (a LocalCluster) or a scheduler address."""
@@ -190,12 +152,16 @@ class DaskEngine:
                 raise InputError(f"--dask {address}: cannot reach the scheduler ({exc})") from None
             n = len(self.client.scheduler_info().get("workers", {}))
             self.description = f"Dask scheduler {address}, {n} worker(s)"
-        self.client.register_plugin(RunnerPlugin(), name=_PLUGIN_NAME)
+        from sumo_erss.studies.dask_worker import PLUGIN_NAME, RunnerPlugin
+
+        self.client.register_plugin(RunnerPlugin(), name=PLUGIN_NAME)
         self._futures: list[Any] = []
         self._env = versions()
 
     def results(self, cells: Sequence[ResolvedCell]) -> Iterator[tuple[ResolvedCell, Answer]]:
         from distributed import as_completed
+
+        from sumo_erss.studies.dask_worker import run_on_dask_worker
 
         keep = None if self.keep_dir is None else str(self.keep_dir)
         by_key: dict[str, ResolvedCell] = {}

@@ -93,7 +93,13 @@ class RunnerProcess:
             answer: dict[str, Any] = json.loads(line)
             return answer
         wall = time.perf_counter() - t0
-        if proc.poll() is None:  # still running: past its time limit
+        timed_out = wall >= timeout_s
+        if not timed_out:  # end of file: the worker is exiting; reap it
+            try:
+                proc.wait(timeout=10.0)
+            except subprocess.TimeoutExpired:
+                timed_out = True
+        if timed_out:  # still running: past its time limit
             self.kill()
             reason = f"run exceeded its time limit of {timeout_s:.0f} s (worker killed)"
             status = "timeout"
