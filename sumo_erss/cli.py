@@ -187,7 +187,11 @@ def _cmd_study_run(args: argparse.Namespace) -> int:
             quiet=args.quiet,
         )
     except StudyInterrupted as exc:
-        again = " ".join(sys.argv) if sys.argv and sys.argv[0] else "the same command"
+        import shlex
+
+        again = (
+            shlex.join(["sumo-erss", *sys.argv[1:]]) if sys.argv[1:] else "the same command"
+        )
         print(
             f"sumo-erss: interrupted: {exc.done} of {exc.total} runs done in {exc.out}; "
             f"resume with: {again}",
