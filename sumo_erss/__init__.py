@@ -9,10 +9,26 @@ layout and the errata we apply are described in DESIGN.md.
     result.kpi_row()      # one-row DataFrame
     result.history        # per-step DataFrame
     table = sumo_erss.study("studies/merge-demand.toml", out="out/study")  # runs.csv
+
+The API is imported on first use, so ``import sumo_erss.safety.rss`` (or a study
+worker) loads neither pandas nor SUMO until it needs them.
 """
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
 
 __version__ = "0.1.0"
 
-from sumo_erss.api import RunResult, run, study
+if TYPE_CHECKING:
+    from sumo_erss.api import RunResult, run, study
 
 __all__ = ["RunResult", "__version__", "run", "study"]
+
+
+def __getattr__(name: str) -> Any:
+    if name in ("RunResult", "run", "study"):
+        from sumo_erss import api
+
+        return getattr(api, name)
+    raise AttributeError(f"module 'sumo_erss' has no attribute {name!r}")

@@ -189,9 +189,7 @@ def _cmd_study_run(args: argparse.Namespace) -> int:
     except StudyInterrupted as exc:
         import shlex
 
-        again = (
-            shlex.join(["sumo-erss", *sys.argv[1:]]) if sys.argv[1:] else "the same command"
-        )
+        again = shlex.join(["sumo-erss", *sys.argv[1:]]) if sys.argv[1:] else "the same command"
         print(
             f"sumo-erss: interrupted: {exc.done} of {exc.total} runs done in {exc.out}; "
             f"resume with: {again}",

@@ -19,6 +19,8 @@ def test_bench_quick_reports_all_ratios() -> None:
         "closed loop / bare SUMO",
         "traci / libsumo",
         "planner cycle",
-        "batch 2 workers / 1",
+        "study 2 workers / ceiling",
+        "dask local / pool",
+        "study / serial run()",
     ]
     assert all(math.isfinite(r.value) and r.value > 0 for r in rows)

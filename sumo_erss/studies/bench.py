@@ -4,7 +4,8 @@
    scenario with SUMO driving everything (target <= 1.5x);
 2. the same closed loop over TraCI vs libsumo (target: libsumo >= 4x faster);
 3. planner cycle (decision + path + fields) median with 20 neighbours (target <= 1 ms);
-4. batch throughput, 2 worker processes vs 1 (target >= 1.8x).
+4. studies: 2 workers against 1 relative to the machine's ceiling, Dask against the
+   local pool, and the study machinery's cost per run (studies/bench_study.py).
 
 Wall times are medians of repeated runs; each simulation runs in a fresh
 worker process (one SUMO per process), so the runs do not share state.
@@ -114,14 +115,6 @@ def planner_cycle_ms(samples: int = 300) -> float:
     return float(np.median(times) * 1e3)
 
 
-def _batch_throughput(workers: int, runs: int) -> float:
-    args = [("merge", "eramp-nc", "libsumo", seed) for seed in range(1, runs + 1)]
-    t0 = time.perf_counter()
-    with ProcessPoolExecutor(max_workers=workers, mp_context=get_context("spawn")) as pool:
-        list(pool.map(_closed_loop, args))
-    return runs / (time.perf_counter() - t0)
-
-
 def run_bench(quick: bool = False) -> list[BenchRow]:
     """Measure the four ratios (``quick``: fewer repetitions)."""
     reps = 1 if quick else 3
@@ -129,9 +122,7 @@ def run_bench(quick: bool = False) -> list[BenchRow]:
     bare = _median_of(_bare, ("merge-dense", 1), reps)
     traci = _median_of(_closed_loop, ("merge-dense", "eramp-c", "traci", 1), reps)
     cycle = planner_cycle_ms(100 if quick else 300)
-    runs = 6 if quick else 12
-    one = _batch_throughput(1, runs)
-    two = _batch_throughput(2, runs)
+    study = _study_rows(runs=10 if quick else 20, repeats=1 if quick else 3)
     return [
         BenchRow(
             "closed loop / bare SUMO",
@@ -152,12 +143,55 @@ def run_bench(quick: bool = False) -> list[BenchRow]:
         BenchRow(
             "planner cycle", cycle, "ms", "<= 1", cycle <= 1.0, "median, eramp-nc, 20 neighbours"
         ),
+        *study,
+    ]
+
+
+def _study_rows(runs: int, repeats: int) -> list[BenchRow]:
+    """Study scaling, Dask against the pool, and the study machinery's cost per run
+    (ratios per repeat, median and min over the interleaved repeats)."""
+    from sumo_erss.studies.bench_study import measure
+
+    m = measure(runs, repeats)
+
+    def per_repeat(fn: Callable[[int], float]) -> tuple[float, float]:
+        vals = [fn(i) for i in range(repeats)]
+        return statistics.median(vals), min(vals)
+
+    def v(key: str, i: int) -> float:
+        return m[key].values[i]
+
+    scale, scale_min = per_repeat(lambda i: (v("study_1", i) / v("study_2", i))
+                                  / (v("cpu_1", i) / v("cpu_2", i)))  # fmt: skip
+    dask, dask_min = per_repeat(lambda i: v("dask_2", i) / v("study_2", i))
+    cost, cost_min = per_repeat(lambda i: v("study_1", i) / v("serial", i))
+    s1, s2, c1, c2 = (m[k].median for k in ("study_1", "study_2", "cpu_1", "cpu_2"))
+    return [
         BenchRow(
-            "batch 2 workers / 1",
-            two / one,
+            "study 2 workers / ceiling",
+            scale,
             "x",
-            ">= 1.8",
-            two / one >= 1.8,
-            f"{runs} merge runs: {one:.2f} vs {two:.2f} runs/s",
+            ">= 0.95",
+            scale >= 0.95,
+            f"{runs} merge-dense runs: 1 worker {s1:.2f} s, 2 workers {s2:.2f} s "
+            f"({s1 / s2:.2f}x); pure-Python job {c1 / c2:.2f}x; min {scale_min:.2f}",
+        ),
+        BenchRow(
+            "dask local / pool",
+            dask,
+            "x",
+            "<= 1.10",
+            dask <= 1.10,
+            f"LocalCluster 2 workers {m['dask_2'].median:.2f} s vs pool {s2:.2f} s; "
+            f"min {dask_min:.2f}",
+        ),
+        BenchRow(
+            "study / serial run()",
+            cost,
+            "x",
+            "<= 1.05",
+            cost <= 1.05,
+            f"1-worker study {s1:.2f} s vs sumo_erss.run loop {m['serial'].median:.2f} s; "
+            f"min {cost_min:.2f}",
         ),
     ]

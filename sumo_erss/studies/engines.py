@@ -8,7 +8,10 @@ cells (the tests compare them).
 - :class:`LocalEngine`: ``workers`` threads in this process, each driving its own worker
   process; the threads only wait on pipes.
 - :class:`DaskEngine`: ``"local"`` starts a ``LocalCluster`` (one single-threaded Dask
-  worker per requested worker); ``"tcp://host:port"`` uses an existing scheduler. Each
+  worker per requested worker, as threads of this process: the simulations run in the
+  worker processes each Dask worker drives, so Dask worker processes would only add
+  start-up and a core's share of overhead); ``"tcp://host:port"`` uses an existing
+  scheduler, whose Dask workers are processes on any machines. Each
   Dask worker thread drives its own worker process (:mod:`sumo_erss.studies.dask_worker`).
 """
 
@@ -128,13 +131,26 @@ class DaskEngine:
             ) from None
         self.keep_dir = keep_dir
         self._cluster: Any = None
+        self._config: Any = None
         if address == "local":
             if workers < 1:
                 raise InputError(f"-j: must be >= 1, got {workers}")
+            import dask
+
+            # the tasks only wait on a pipe: the workers' 10 ms statistical profiler, the
+            # 20 ms event-loop tick and the 100 ms memory poll would take CPU from the
+            # simulations themselves (the cluster lives in this process)
+            self._config = dask.config.set(
+                {
+                    "distributed.worker.profile.enabled": False,
+                    "distributed.admin.tick.interval": "500ms",
+                    "distributed.worker.memory.monitor-interval": "1s",
+                }
+            )
             self._cluster = LocalCluster(
                 n_workers=workers,
                 threads_per_worker=1,
-                processes=True,
+                processes=False,
                 dashboard_address=None,
                 silence_logs=40,
             )
@@ -198,3 +214,5 @@ class DaskEngine:
         self.client.close()
         if self._cluster is not None:
             self._cluster.close()
+        if self._config is not None:
+            self._config.__exit__(None, None, None)

@@ -13,8 +13,6 @@ from collections.abc import Mapping, Sequence
 from importlib import metadata
 from typing import Any
 
-from sumo_erss.metrics.kpis import KPI_COLUMNS
-
 ID_COLUMNS: tuple[str, ...] = ("run_id", "config_hash", "scenario", "planner", "seed")
 STATUS_COLUMNS: tuple[str, ...] = ("status", "reason")
 COST_COLUMNS: tuple[str, ...] = (
@@ -34,6 +32,8 @@ FAILED_STATUSES: frozenset[str] = frozenset({"error", "timeout"})
 
 def columns(param_columns: Sequence[str]) -> tuple[str, ...]:
     """The table's columns, in order, for a study sweeping ``param_columns``."""
+    from sumo_erss.metrics.kpis import KPI_COLUMNS
+
     return (*ID_COLUMNS, *param_columns, *STATUS_COLUMNS, *KPI_COLUMNS, *COST_COLUMNS)
 
 
@@ -80,6 +80,8 @@ def make_row(
         row[key] = value
     row["status"] = status
     row["reason"] = one_line(reason)
+    from sumo_erss.metrics.kpis import KPI_COLUMNS
+
     for col in KPI_COLUMNS:
         value = (kpis or {}).get(col, math.nan)
         row[col] = value.item() if hasattr(value, "item") else value
