@@ -420,3 +420,29 @@ def test_background_demand_changes_the_traffic_around_the_ego() -> None:
     assert not _neighbours(cold)  # the traffic had not arrived: the case the default fixes
     none = sumo_erss.run("merge", planner="eramp-nc")
     assert none.config.sim.warmup_s == 0.0  # type: ignore[union-attr]
+
+
+class _Terminal(io.StringIO):
+    def isatty(self) -> bool:
+        return True
+
+
+def test_progress_bar_on_a_terminal_plain_lines_otherwise_nothing_when_quiet() -> None:
+    from sumo_erss.studies.batch import Progress
+
+    tty = _Terminal()
+    bar = Progress(total=3, done=1, quiet=False, stream=tty)
+    bar.update("merge / eramp-nc / seed 2", "completed", 0.4)
+    bar.update("merge / eramp-nc / seed 3", "error", 0.1)
+    bar.close()
+    text = tty.getvalue()
+    assert "3/3" in text and "completed=1" in text and "failed=1" in text
+    plain = io.StringIO()
+    lines = Progress(total=2, done=0, quiet=False, stream=plain)
+    lines.update("a", "timeout", 1.0)
+    assert plain.getvalue().startswith("[1/2] timeout") and "failed 1" in plain.getvalue()
+    quiet = io.StringIO()
+    silent = Progress(total=2, done=0, quiet=True, stream=quiet)
+    silent.update("a", "completed", 1.0)
+    silent.close()
+    assert quiet.getvalue() == ""

@@ -5,7 +5,7 @@ Started by :class:`sumo_erss.studies.runner.RunnerProcess` as
 answers one JSON line per job on its protocol pipe (the original stdout; everything the
 simulation prints goes to stderr). Imports and the first SUMO start are paid once per
 worker, not once per run; libsumo is restarted in the same process between runs (the
-co-simulation steps once more before it closes, docs/architecture.md).
+co-simulation steps once more before it closes; docs/studies.md).
 
 A Python exception in a run becomes a row with status ``error``; a crash of the process
 itself (a segfault in SUMO) or a run past its time limit is turned into a row by the
