@@ -162,11 +162,13 @@ def test_merge_dense_v2v_delay_never_causes_a_collision(delay: float) -> None:
 
 
 def test_merge_dense_late_revoke_is_kept_in_sumo() -> None:
-    """merge-dense seed 15, eRAMP-NC: a re-merge from standstill meets a car entering the
-    sensor range at 28 m/s while the ego heads 0.33 rad toward the target lane 0.04 m short
-    of the marking. Abandoning it left the ego across the lane at creep speed and a main
-    lane car hit it 5 s later; now the change is kept and completes with no collision."""
-    r = sumo_erss.run("merge-dense", planner="eramp-nc", seed=15)
+    """merge-dense seed 3, eRAMP-NC: a re-merge from standstill behind bg_main.37 finds a
+    car's RSS ellipse on its path while the ego, creeping at 3.5 m/s, already heads 0.22 rad
+    toward the target lane (d = -2.43 m, past the point of no return). Abandoning such a
+    change left the ego across the lane at creep speed (a collision before the point of no
+    return existed); the change is kept and completes with no collision. (Until the
+    platoon's start positions were fixed this case was seed 15.)"""
+    r = sumo_erss.run("merge-dense", planner="eramp-nc", seed=3)
     check_dense(r)
     assert r.status == "completed", r.reason
     kinds = [e["kind"] for e in r.events if e.get("vehicle") == "ego"]
