@@ -24,6 +24,7 @@ from sumo_erss.planning.registry import planner_entry
 from sumo_erss.scenario.catalogue import resolve
 from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.scenario.load import load_scenario
+from sumo_erss.scenario.preflight import preflight
 from sumo_erss.sim.cosim import CoSimulation
 
 
@@ -87,6 +88,39 @@ class RunResult:
         return out
 
 
+def _check_arguments(scenario: object, planner: object, seed: object, overrides: object) -> None:
+    """Wrong types from Python become InputError naming the argument (not a TypeError)."""
+    if not isinstance(scenario, str | Path | ScenarioConfig) or scenario == "":
+        raise InputError(
+            f"scenario: must be a bundled name, a path to a .toml or a ScenarioConfig, "
+            f"got {scenario!r}"
+        )
+    if planner is not None and (not isinstance(planner, str) or not planner):
+        raise InputError(f"planner: must be a planner name, got {planner!r}")
+    if seed is not None and (
+        isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**31
+    ):
+        raise InputError(f"seed: must be an integer in [0, 2^31), got {seed!r}")
+    if overrides is None:
+        return
+    if not isinstance(overrides, Mapping):
+        raise InputError(
+            f"overrides: must be a mapping of scenario keys to values, got {overrides!r}"
+        )
+    for key, value in overrides.items():
+        if not isinstance(key, str) or not key:
+            raise InputError(
+                f"overrides: keys must be scenario keys such as sim.duration_s, got {key!r}"
+            )
+        if isinstance(value, list | tuple) and all(isinstance(v, str) for v in value):
+            continue  # a list field (road.target_lanes, v2v.non_responsive, ...)
+        if not isinstance(value, str | int | float | bool):
+            raise InputError(
+                f"overrides[{key!r}]: must be a string, number or true/false, got {value!r} "
+                "(a list field takes a comma-separated string)"
+            )
+
+
 def load(
     scenario: str | Path | ScenarioConfig,
     *,
@@ -95,12 +129,16 @@ def load(
     overrides: Mapping[str, Any] | None = None,
 ) -> ScenarioConfig:
     """Resolve a scenario (bundled name, TOML path or config) with overrides applied."""
+    _check_arguments(scenario, planner, seed, overrides)
     if isinstance(scenario, ScenarioConfig):
         if overrides:
             raise InputError("overrides: apply them when loading the TOML, not to a config")
         cfg = scenario
     else:
-        ov = {k: str(v) for k, v in (overrides or {}).items()}
+        ov = {
+            k: ",".join(v) if isinstance(v, list | tuple) else str(v)
+            for k, v in (overrides or {}).items()
+        }
         if planner is not None:
             ov["planner.name"] = planner
         if seed is not None:
@@ -129,6 +167,9 @@ def run(
     """
     cfg = load(scenario, planner=planner, seed=seed, overrides=overrides)
     planner_entry(cfg.planner.name)  # InputError on an unknown planner, before SUMO starts
+    preflight(cfg)  # the scenario against its network, vTypes and route files
+    if not isinstance(gui, bool):
+        raise InputError(f"gui: must be True or False, got {gui!r}")
     if backend not in ("libsumo", "traci"):
         raise InputError(f"--backend: must be libsumo or traci, got {backend!r}")
     if gui and backend != "traci":

@@ -6,6 +6,7 @@ Exit codes: 0 ok, 1 a run failed (its status says why), 2 bad input.
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -17,6 +18,11 @@ def _cmd_rss(args: argparse.Namespace) -> int:
     from sumo_erss.safety.params import VehicleSize, rss_preset
     from sumo_erss.safety.rss import safe_lateral_distance, safe_longitudinal_distance
 
+    for flag, value in (("--v-rear", args.v_rear), ("--v-front", args.v_front)):
+        if not math.isfinite(value) or not 0.0 <= value <= 70.0:
+            raise InputError(f"rss {flag}: must be a speed in [0, 70] m/s, got {value}")
+    if not math.isfinite(args.v_lat) or not 0.0 <= args.v_lat <= 10.0:
+        raise InputError(f"rss --v-lat: must be a lateral speed in [0, 10] m/s, got {args.v_lat}")
     p = rss_preset(args.preset)
     if args.response_time is not None:
         p = p.with_(response_time_s=args.response_time)

@@ -74,7 +74,10 @@ def test_malformed_toml(tmp_path: Path) -> None:
     ("content", "needle"),
     [
         ("<net><edge id=", "broken.net.xml: not a readable SUMO network"),
-        ('<net version="1.20">\n</net>\n', "road.target_lanes names lane 'main_in_0'"),
+        (
+            '<net version="1.20">\n</net>\n',
+            "road.target_lanes: the network has no lane 'main_in_0'",
+        ),
         # a truncated <net> crashes SUMO 1.28 itself: it must never reach SUMO
         ("<net>", "broken.net.xml: not a readable SUMO network"),
     ],

@@ -8,6 +8,7 @@ import pytest
 
 import sumo_erss
 from sumo_erss.api import RunResult
+from sumo_erss.errors import InputError
 
 
 @pytest.fixture(scope="module")
@@ -145,7 +146,9 @@ def test_api_works_from_a_worker_process(nc_run: RunResult) -> None:
     assert r.history.equals(nc_run.history)
 
 
-def test_sumo_error_becomes_a_status(tmp_path: Path, root: Path) -> None:
+def test_a_route_that_leaves_the_network_is_bad_input_before_sumo(
+    tmp_path: Path, root: Path
+) -> None:
     text = (root / "scenarios" / "merge.toml").read_text(encoding="utf-8")
     text = text.replace('"../', f'"{root}/').replace(
         'route = ["merge", "taper", "main_out"]\nlane = 1',
@@ -154,9 +157,24 @@ def test_sumo_error_becomes_a_status(tmp_path: Path, root: Path) -> None:
     assert "nowhere" in text
     toml = tmp_path / "bad_route.toml"
     toml.write_text(text, encoding="utf-8")
+    with pytest.raises(InputError, match=r"vehicles.main.route: edge 'nowhere' is not in"):
+        sumo_erss.run(toml)
+
+
+def test_sumo_error_becomes_a_status(tmp_path: Path, root: Path) -> None:
+    """What SUMO alone rejects (here a vType attribute it cannot parse) ends the run with
+    status error and SUMO's reason, not a traceback."""
+    bad = tmp_path / "bad.add.xml"
+    bad.write_text('<additional><vType id="odd" accel="fast"/></additional>\n')
+    text = (root / "scenarios" / "merge.toml").read_text(encoding="utf-8")
+    text = text.replace('"../', f'"{root}/').replace(
+        'additional = ["', f'additional = ["{bad}", "', 1
+    )
+    toml = tmp_path / "bad_type.toml"
+    toml.write_text(text, encoding="utf-8")
     r = sumo_erss.run(toml)
     assert r.status == "error"
-    assert "nowhere" in r.reason
+    assert "SUMO did not start" in r.reason and "Attribute accel" in r.reason
 
 
 @pytest.mark.parametrize("lateral_resolution", [0.0, 0.8])

@@ -11,11 +11,12 @@ receivers that never answer (non-responsive vehicles still receive).
 from __future__ import annotations
 
 import heapq
-import math
 from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import numpy as np
+
+from sumo_erss.checks import check_range
 
 
 @dataclass(frozen=True, slots=True)
@@ -113,16 +114,14 @@ class V2VConfig:
     beacon_period_s: float = 0.1
 
     def __post_init__(self) -> None:
-        for name in ("delay_s", "response_delay_s", "beacon_period_s"):
-            v = getattr(self, name)
-            if not math.isfinite(v) or v < 0.0 or v > 60.0:
-                raise ValueError(f"v2v.{name}: must be in [0, 60] s, got {v!r}")
+        # the link delay also enters RSS (rho_cd, RssParams.comm_delay_s): one range
+        check_range("v2v", "delay_s", self.delay_s, 0.0, 10.0, unit="s")
+        check_range("v2v", "response_delay_s", self.response_delay_s, 0.0, 10.0, unit="s")
+        check_range(
+            "v2v", "beacon_period_s", self.beacon_period_s, 0.0, 10.0, low_open=True, unit="s"
+        )
         for name in ("loss_prob", "cooperation_prob"):
-            v = getattr(self, name)
-            if not math.isfinite(v) or not 0.0 <= v <= 1.0:
-                raise ValueError(f"v2v.{name}: must be in [0, 1], got {v!r}")
-        if self.beacon_period_s <= 0.0:
-            raise ValueError("v2v.beacon_period_s: must be > 0 s")
+            check_range("v2v", name, getattr(self, name), 0.0, 1.0)
 
 
 @dataclass(frozen=True, order=True)

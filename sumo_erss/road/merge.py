@@ -44,7 +44,8 @@ class MergeGeometry:
         return int(np.floor(d_m / self.lane_width_m + 0.5))
 
 
-def _read_net(net_file: Path) -> object:
+def read_net(net_file: Path) -> object:
+    """The network, read with sumolib (InputError naming the file if it cannot be)."""
     import sumolib
 
     if not net_file.is_file():
@@ -70,7 +71,7 @@ def merge_geometry(
             (the last one ends in the lane drop).
         left_lanes: main-road lanes left of the target lane (road boundary).
     """
-    net = _read_net(net_file)
+    net = read_net(net_file)
     if not target_lanes or not merge_lanes:
         raise InputError(f"{net_file}: road.target_lanes and road.merge_lanes must be non-empty")
 
@@ -124,7 +125,7 @@ def merge_geometry(
 def fill_time_s(net_file: Path, lanes: Sequence[str]) -> float:
     """Time a car at the speed limit needs to drive the chain of ``lanes`` (s): how long
     background traffic inserted at the upstream end takes to fill the road."""
-    net = _read_net(net_file)
+    net = read_net(net_file)
     total = 0.0
     for lid in lanes:
         try:

@@ -6,20 +6,13 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from sumo_erss.checks import check_range
 from sumo_erss.comm.v2v import V2VConfig
 from sumo_erss.safety.params import RssParams
 from sumo_erss.vehicle.platoon import CaccParams
 
 DEMAND_LEVELS: tuple[str, ...] = ("none", "light", "medium", "heavy")
 VEHICLE_ROLES: tuple[str, ...] = ("ego", "main", "platoon", "obstacle")
-
-
-def _positive(owner: str, name: str, value: float, *, allow_zero: bool = False) -> None:
-    if not isinstance(value, int | float) or not math.isfinite(value):
-        raise ValueError(f"{owner}.{name}: must be a finite number, got {value!r}")
-    if value < 0.0 or (value == 0.0 and not allow_zero):
-        bound = ">= 0" if allow_zero else "> 0"
-        raise ValueError(f"{owner}.{name}: must be {bound}, got {value!r}")
 
 
 @dataclass(frozen=True)
@@ -41,17 +34,22 @@ class SimConfig:
     substep_s: float = 0.02
 
     def __post_init__(self) -> None:
-        for name in (
-            "step_length_s",
-            "control_period_s",
-            "duration_s",
-            "observe_radius_m",
-            "substep_s",
-        ):
-            _positive("sim", name, getattr(self, name))
-        _positive("sim", "lateral_resolution_m", self.lateral_resolution_m, allow_zero=True)
-        _positive("sim", "post_merge_s", self.post_merge_s, allow_zero=True)
-        _positive("sim", "warmup_s", self.warmup_s, allow_zero=True)
+        check_range("sim", "step_length_s", self.step_length_s, 0.001, 1.0, unit="s")
+        check_range("sim", "control_period_s", self.control_period_s, 0.001, 2.0, unit="s")
+        check_range("sim", "duration_s", self.duration_s, 0.0, 7200.0, low_open=True, unit="s")
+        check_range("sim", "warmup_s", self.warmup_s, 0.0, 3600.0, unit="s")
+        check_range("sim", "lateral_resolution_m", self.lateral_resolution_m, 0.0, 4.0, unit="m")
+        check_range(
+            "sim", "observe_radius_m", self.observe_radius_m, 0.0, 1000.0, low_open=True, unit="m"
+        )
+        check_range("sim", "post_merge_s", self.post_merge_s, 0.0, 600.0, unit="s")
+        # the vehicle model integrates at most 1000 substeps per SUMO step
+        check_range("sim", "substep_s", self.substep_s, 0.001, 1.0, unit="s")
+        if self.substep_s > self.step_length_s + 1e-12:
+            raise ValueError(
+                f"sim.substep_s: must be <= step_length_s ({self.step_length_s}), "
+                f"got {self.substep_s}"
+            )
         ratio = self.control_period_s / self.step_length_s
         if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
             raise ValueError(
@@ -167,8 +165,10 @@ class VehicleConfig:
             raise ValueError(f"{where}.swerve_to_lane: must be >= 0, got {self.swerve_to_lane}")
         if self.role == "platoon" and not self.connected:
             raise ValueError(f"{where}.connected: platoon members must be connected")
-        for name in ("pos_m", "speed_mps", "max_speed_mps", "depart_s", "desired_speed_mps"):
-            _positive(where, name, getattr(self, name), allow_zero=True)
+        check_range(where, "pos_m", self.pos_m, 0.0, 100_000.0, unit="m")
+        for name in ("speed_mps", "max_speed_mps", "desired_speed_mps"):
+            check_range(where, name, getattr(self, name), 0.0, 70.0, unit="m/s")
+        check_range(where, "depart_s", self.depart_s, 0.0, 7200.0, unit="s")
 
 
 @dataclass(frozen=True)
@@ -196,21 +196,24 @@ class PlannerConfig:
     lane_change_trigger: str = "always"
 
     def __post_init__(self) -> None:
-        for name in (
-            "sensor_range_m",
-            "rho_lc_s",
-            "rho_ct_s",
-            "kappa_min_1pm",
-            "kappa_max_1pm",
-            "kappa_standstill_max_1pm",
-            "lat_accel_max_mps2",
-            "desired_speed_mps",
-            "accel_mps2",
-            "brake_comfort_mps2",
-            "risk_factor",
-        ):
-            _positive("planner", name, getattr(self, name))
-        _positive("planner", "lane_end_margin_m", self.lane_end_margin_m, allow_zero=True)
+        limits = {
+            "sensor_range_m": (1000.0, "m"),
+            "rho_lc_s": (30.0, "s"),
+            "rho_ct_s": (30.0, "s"),
+            "kappa_min_1pm": (2.0, "1/m"),
+            "kappa_max_1pm": (2.0, "1/m"),
+            "kappa_standstill_max_1pm": (5.0, "1/m"),
+            "lat_accel_max_mps2": (10.0, "m/s^2"),
+            "desired_speed_mps": (70.0, "m/s"),
+            "accel_mps2": (10.0, "m/s^2"),
+            "brake_comfort_mps2": (12.0, "m/s^2"),
+            "risk_factor": (100.0, ""),
+        }
+        for name, (high, unit) in limits.items():
+            check_range("planner", name, getattr(self, name), 0.0, high, low_open=True, unit=unit)
+        check_range("planner", "lane_end_margin_m", self.lane_end_margin_m, 0.0, 200.0, unit="m")
+        if not self.name:
+            raise ValueError("planner.name: must be a planner name, got ''")
         if self.lane_change_trigger not in ("always", "danger"):
             raise ValueError(
                 "planner.lane_change_trigger: must be 'always' (merge) or 'danger' "
@@ -250,6 +253,8 @@ class ScenarioConfig:
     source: Path | None = None
 
     def __post_init__(self) -> None:
+        if not self.name.strip():
+            raise ValueError("name: must be a non-empty scenario name, got ''")
         egos = [v for v in self.vehicles if v.role == "ego"]
         if len(egos) != 1:
             raise ValueError(f"vehicles: need exactly one vehicle with role 'ego', got {len(egos)}")

@@ -9,8 +9,10 @@ Every SUMO exception is converted into :class:`SumoError`.
 from __future__ import annotations
 
 import math
+import os
 import shutil
 import sys
+import tempfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from enum import IntFlag
@@ -205,6 +207,7 @@ class SumoBackend:
         self._watched: set[str] = set()
         self._moved = False
         self._vars: list[int] = []
+        self._said = ""
 
     # ------------------------------------------------------------------ lifecycle
     def __enter__(self) -> SumoBackend:
@@ -230,13 +233,36 @@ class SumoBackend:
                 tc.VAR_WIDTH,
                 tc.VAR_TYPE,
             ]
-            api.start(self.options.command())
+            if self.options.backend == "libsumo":
+                self._start_capturing_errors(api)
+            else:
+                api.start(self.options.command())
             api.simulation.subscribe(
                 [tc.VAR_ARRIVED_VEHICLES_IDS, tc.VAR_COLLIDING_VEHICLES_NUMBER]
             )
             self._api = api
         except Exception as exc:  # libsumo raises its own TraCIException / FatalTraCIError
-            raise SumoError(f"SUMO did not start: {exc}") from exc
+            raise SumoError(f"SUMO did not start: {exc}{self._said}") from exc
+
+    def _start_capturing_errors(self, api: ModuleType) -> None:
+        """Start libsumo with what SUMO prints on stderr copied aside: its exception only
+        says "Process Error", the reason is in the printed lines (echoed as before)."""
+        sys.stderr.flush()
+        saved = os.dup(2)
+        with tempfile.TemporaryFile() as captured:
+            os.dup2(captured.fileno(), 2)
+            try:
+                api.start(self.options.command())
+            finally:
+                os.dup2(saved, 2)
+                os.close(saved)
+                captured.seek(0)
+                text = captured.read().decode("utf-8", errors="replace")
+                if text:
+                    sys.stderr.write(text)
+                    sys.stderr.flush()
+                lines = [ln.strip() for ln in text.splitlines() if ln.startswith("Error")]
+                self._said = f" ({'; '.join(lines[:3])})" if lines else ""
 
     def close(self) -> None:
         api = self._api

@@ -17,11 +17,12 @@ are clipped to the vehicle's limits.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+from sumo_erss.checks import check_range
 
 
 @dataclass(frozen=True, slots=True)
@@ -38,21 +39,18 @@ class CaccParams:
     cruise_gain_1ps: float = 0.5
 
     def __post_init__(self) -> None:
-        for name in (
-            "time_gap_s",
-            "k_s",
-            "k_v",
-            "accel_max_mps2",
-            "brake_max_mps2",
-            "cruise_gain_1ps",
-        ):
-            v = getattr(self, name)
-            if not math.isfinite(v) or v <= 0.0:
-                raise ValueError(f"platoon.{name}: must be finite and > 0, got {v!r}")
-        if not math.isfinite(self.d_min_m) or self.d_min_m < 0.0:
-            raise ValueError(f"platoon.d_min_m: must be >= 0 m, got {self.d_min_m!r}")
-        if not 0.0 <= self.k_a <= 1.0:
-            raise ValueError(f"platoon.k_a: must be in [0, 1], got {self.k_a!r}")
+        limits = {
+            "time_gap_s": (10.0, "s"),
+            "k_s": (10.0, "1/s^2"),
+            "k_v": (10.0, "1/s"),
+            "accel_max_mps2": (10.0, "m/s^2"),
+            "brake_max_mps2": (15.0, "m/s^2"),
+            "cruise_gain_1ps": (10.0, "1/s"),
+        }
+        for name, (high, unit) in limits.items():
+            check_range("platoon", name, getattr(self, name), 0.0, high, low_open=True, unit=unit)
+        check_range("platoon", "d_min_m", self.d_min_m, 0.0, 50.0, unit="m")
+        check_range("platoon", "k_a", self.k_a, 0.0, 1.0)
 
     def desired_centre_gap_m(self, v_mps: float, length_m: float, length_pred_m: float) -> float:
         """CTG spacing ``v tau + D_min + (l + l_pred) / 2`` (centre to centre), m."""

@@ -1,0 +1,190 @@
+"""Bad input is caught before SUMO starts: exit 2, one line naming the file and the field.
+
+Each case here was accepted before (ran, hung, or failed only inside SUMO after the
+warm-up); the numbers are those of the hardening issue.
+"""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import pytest
+
+import sumo_erss
+from sumo_erss.cli import main
+from sumo_erss.errors import InputError
+
+ROOT = Path(__file__).resolve().parents[1]
+MERGE = ROOT / "scenarios" / "merge.toml"
+
+
+def _exit_2(capsys: pytest.CaptureFixture[str], *argv: str) -> str:
+    t0 = time.perf_counter()
+    code = main(list(argv))
+    err = capsys.readouterr().err.strip()
+    assert code == 2, err
+    assert len(err.splitlines()) == 1 and "Traceback" not in err, err
+    assert time.perf_counter() - t0 < 5.0  # refused up front, not after a simulation
+    return err
+
+
+def _scenario(tmp_path: Path, old: str = "", new: str = "", name: str = "s.toml") -> Path:
+    """merge.toml with absolute paths and one text replacement."""
+    text = MERGE.read_text(encoding="utf-8").replace('"../', f'"{ROOT}/')
+    if old:
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    path = tmp_path / name
+    path.write_text(text, encoding="utf-8")
+    return path
+
+
+# 1. ranges a study could use
+@pytest.mark.parametrize(
+    ("setting", "field"),
+    [
+        ("sim.substep_s=1e-9", "sim.substep_s"),
+        ("sim.duration_s=1e9", "sim.duration_s"),
+        ("sim.step_length_s=5", "sim.step_length_s"),
+        ("sim.warmup_s=1e7", "sim.warmup_s"),
+        ("planner.sensor_range_m=1e6", "planner.sensor_range_m"),
+        ("platoon.time_gap_s=1e3", "platoon.time_gap_s"),
+        ("vehicles.ego.speed_mps=500", "vehicles.ego.speed_mps"),
+    ],
+)
+def test_numbers_outside_a_usable_range(
+    capsys: pytest.CaptureFixture[str], setting: str, field: str
+) -> None:
+    err = _exit_2(capsys, "run", "merge", "--set", setting)
+    assert field in err and "must be in" in err
+
+
+# 2. positions against the lane's length
+@pytest.mark.parametrize("vid", ["ego", "main"])
+def test_a_position_past_the_lane_end(capsys: pytest.CaptureFixture[str], vid: str) -> None:
+    err = _exit_2(capsys, "run", "merge", "--set", f"vehicles.{vid}.pos_m=99999")
+    assert f"vehicles.{vid}.pos_m" in err and "merge_" in err and "m long" in err
+    assert str(MERGE) in err
+
+
+# 3. what SUMO would reject only after the warm-up
+def test_a_lane_beyond_the_edge(capsys: pytest.CaptureFixture[str]) -> None:
+    err = _exit_2(capsys, "run", "merge", "--set", "vehicles.main.lane=5")
+    assert "vehicles.main.lane" in err and "lanes 0..2" in err
+
+
+def test_a_speed_far_above_the_limit_and_the_type(capsys: pytest.CaptureFixture[str]) -> None:
+    err = _exit_2(capsys, "run", "merge", "--set", "vehicles.main.speed_mps=60")
+    assert "vehicles.main.speed_mps" in err and "limit" in err
+    # bg_car's maxSpeed is 38 m/s: 39 is within 1.5x the 33.3 m/s limit but above the type
+    err = _exit_2(capsys, "run", "merge", "--set", "vehicles.main.speed_mps=39")
+    assert "maxSpeed" in err and "bg_car" in err
+
+
+def test_an_unknown_vehicle_type(capsys: pytest.CaptureFixture[str]) -> None:
+    err = _exit_2(capsys, "run", "merge", "--set", "vehicles.main.type_id=bg_bus")
+    assert "vehicles.main.type_id" in err and "bg_bus" in err and "ego_car" in err
+
+
+def test_unknown_and_disconnected_route_edges(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    err = _exit_2(capsys, "run", "merge", "--set", "vehicles.main.route=merge,nowhere")
+    assert "vehicles.main.route" in err and "'nowhere' is not in the network" in err
+    err = _exit_2(capsys, "run", "merge", "--set", "vehicles.main.route=main_out,merge")
+    assert "vehicles.main.route" in err and "does not follow 'main_out'" in err
+
+
+@pytest.mark.parametrize(
+    "content",
+    ["", '<routes>\n    <route id="bg_main" edges="main_in merge'],
+    ids=["empty", "truncated"],
+)
+def test_an_empty_or_truncated_route_file(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path, content: str
+) -> None:
+    routes = tmp_path / "bad.rou.xml"
+    routes.write_text(content, encoding="utf-8")
+    toml = _scenario(
+        tmp_path,
+        f'none = "{ROOT}/routes/onramp_none.rou.xml"',
+        f'none = "{routes}"',
+    )
+    err = _exit_2(capsys, "run", str(toml))
+    assert str(routes) in err and "not well-formed XML" in err and "demand 'none'" in err
+
+
+def test_a_truncated_additional_file(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    vtypes = tmp_path / "vtypes.add.xml"
+    text = (ROOT / "routes" / "vtypes.add.xml").read_text(encoding="utf-8")
+    vtypes.write_text(text[: len(text) // 2], encoding="utf-8")
+    toml = _scenario(tmp_path, f'"{ROOT}/routes/vtypes.add.xml"', f'"{vtypes}"')
+    err = _exit_2(capsys, "run", str(toml))
+    assert str(vtypes) in err and "additional file" in err
+
+
+# 4. scripted lanes against the road
+def test_a_swerve_to_a_lane_that_does_not_exist(capsys: pytest.CaptureFixture[str]) -> None:
+    err = _exit_2(capsys, "run", "emergency-swerve", "--set", "vehicles.fv.swerve_to_lane=9")
+    assert "vehicles.fv.swerve_to_lane" in err and "lanes 0..1" in err
+
+
+# 5. values accepted without a word
+def test_rss_command_rejects_impossible_speeds(capsys: pytest.CaptureFixture[str]) -> None:
+    assert "--v-rear" in _exit_2(capsys, "rss", "--v-rear", "nan")
+    assert "--v-rear" in _exit_2(capsys, "rss", "--v-rear", "-5")
+    assert "--v-front" in _exit_2(capsys, "rss", "--v-front", "inf")
+
+
+@pytest.mark.parametrize(
+    ("setting", "needle"),
+    [
+        ("name=", "name: must be a non-empty"),
+        ("road.left_lanes=9", "road.left_lanes: the target lanes have at most 1"),
+        ("v2v.non_responsive=ghost", "v2v.non_responsive: no vehicle 'ghost'"),
+        ("vehicles.main.depart_s=1000", "vehicles.main.depart_s"),
+    ],
+)
+def test_silently_accepted_values(
+    capsys: pytest.CaptureFixture[str], setting: str, needle: str
+) -> None:
+    assert needle in _exit_2(capsys, "run", "merge", "--set", setting)
+
+
+# 6. the documented V2V delay range is the one checked
+def test_v2v_delay_range_is_one_thing(capsys: pytest.CaptureFixture[str]) -> None:
+    err = _exit_2(capsys, "run", "merge", "--set", "v2v.delay_s=60")
+    assert "v2v.delay_s: must be in [0, 10] s" in err and "comm_delay" not in err
+    cfg = sumo_erss.api.load("merge", overrides={"v2v.delay_s": 10})
+    assert cfg.v2v.delay_s == 10.0
+
+
+# 7. the Python API raises InputError with the field named
+@pytest.mark.parametrize(
+    ("kwargs", "needle"),
+    [
+        ({"scenario": 123}, "scenario:"),
+        ({"scenario": None}, "scenario:"),
+        ({"scenario": "merge", "overrides": "sim.duration_s=5"}, "overrides:"),
+        ({"scenario": "merge", "overrides": ["sim.duration_s=5"]}, "overrides:"),
+        (
+            {"scenario": "merge", "overrides": {"sim.duration_s": [5]}},
+            "overrides['sim.duration_s']",
+        ),
+        ({"scenario": "merge", "gui": "no"}, "gui:"),
+        ({"scenario": "merge", "seed": -5}, "seed:"),
+        ({"scenario": "merge", "seed": 1.5}, "seed:"),
+        ({"scenario": "merge", "planner": 7}, "planner:"),
+    ],
+)
+def test_python_api_wrong_types(kwargs: dict[str, object], needle: str) -> None:
+    scenario = kwargs.pop("scenario")
+    with pytest.raises(InputError, match=None) as err:
+        sumo_erss.run(scenario, **kwargs)  # type: ignore[arg-type]
+    assert needle in str(err.value)
+
+
+def test_a_list_value_sets_a_list_field() -> None:
+    cfg = sumo_erss.api.load("merge", overrides={"v2v.non_responsive": ["main"]})
+    assert cfg.v2v.non_responsive == ("main",)
