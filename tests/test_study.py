@@ -99,6 +99,7 @@ def test_run_ids_are_stable_distinct_and_independent_of_paths(tmp_path: Path) ->
         ({"axes": (Axis("vehicles.fv.brake_at_s", (1.0,)),)}, "no vehicle 'fv'"),
         ({"axes": (Axis("v2v.loss_prob", (0.0, 7.0)),)}, "loss_prob"),
         ({"planners": ("eramp-nc", "nope")}, "unknown"),
+        ({"axes": (Axis("vehicles.ego.pos_m", (25.0, 9999.0)),)}, "m long"),
     ],
 )
 def test_a_bad_cell_stops_the_study_before_any_run(

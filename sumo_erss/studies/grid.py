@@ -263,7 +263,10 @@ def resolve_cells(spec: StudySpec) -> list[ResolvedCell]:
             planner_entry(p)
         except InputError as exc:
             raise InputError(f"study.planners: {exc}") from None
+    from sumo_erss.scenario.preflight import FileCache, preflight
+
     cache: dict[Path, str] = {}
+    files = FileCache()
     out: list[ResolvedCell] = []
     base_hash: dict[tuple[str, str, tuple[tuple[str, Scalar], ...]], tuple[str, float, str]] = {}
     for cell in spec.cells():
@@ -271,6 +274,7 @@ def resolve_cells(spec: StudySpec) -> list[ResolvedCell]:
         if key not in base_hash:
             try:
                 cfg = load(cell.scenario, planner=cell.planner, overrides=cell.overrides())
+                preflight(cfg, files)
             except InputError as exc:
                 raise InputError(f"study cell [{cell.label()}]: {exc}") from None
             fp = config_fingerprint(cfg, cache)
