@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import signal
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -67,24 +68,25 @@ def _format_kpis(row: dict[str, object]) -> str:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
+    from contextlib import nullcontext
+
     from sumo_erss.api import run
-    from sumo_erss.metrics.export import ensure_writable
+    from sumo_erss.metrics.export import claim_folder
     from sumo_erss.scenario.load import parse_overrides
 
     overrides = parse_overrides(args.set or [])
     out = Path(args.out) if args.out else None
-    if out is not None:
-        ensure_writable(out)
-    result = run(
-        args.scenario,
-        planner=args.planner,
-        seed=args.seed,
-        overrides=overrides,
-        backend=args.backend,
-        gui=args.gui,
-    )
-    if out is not None:
-        result.write(out)
+    with claim_folder(out) if out is not None else nullcontext():
+        result = run(
+            args.scenario,
+            planner=args.planner,
+            seed=args.seed,
+            overrides=overrides,
+            backend=args.backend,
+            gui=args.gui,
+        )
+        if out is not None:
+            result.write(out)
     row = {str(k): v for k, v in result.kpi_row().iloc[0].to_dict().items()}
     print(
         f"{result.scenario} / {result.planner} / seed {result.seed}: {result.status} "
@@ -308,17 +310,37 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _terminate(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if getattr(args, "gui", False):
         args.backend = "traci"
+    # SIGTERM stops a command as Ctrl-C does: SUMO closed, nothing half-written
+    old = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
     try:
         code: int = args.func(args)
     except (InputError, ValueError) as exc:
         print(f"sumo-erss: error: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        out = getattr(args, "out", None)
+        where = f"; nothing was written to {out}" if out and args.command == "run" else ""
+        print(f"sumo-erss: interrupted{where}", file=sys.stderr)
+        return 130
+    finally:
+        if old is not None:
+            signal.signal(signal.SIGTERM, old)
     return code
+
+
+def _main_thread() -> bool:
+    import threading
+
+    return threading.current_thread() is threading.main_thread()
 
 
 if __name__ == "__main__":

@@ -188,3 +188,81 @@ def test_python_api_wrong_types(kwargs: dict[str, object], needle: str) -> None:
 def test_a_list_value_sets_a_list_field() -> None:
     cfg = sumo_erss.api.load("merge", overrides={"v2v.non_responsive": ["main"]})
     assert cfg.v2v.non_responsive == ("main",)
+
+
+# 8. atomic run folders
+def test_a_run_folder_holds_one_run_or_the_previous_one(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import json
+
+    import pandas as pd
+
+    out = tmp_path / "run"
+    first = sumo_erss.run("merge", planner="eramp-nc", seed=1)
+    first.write(out)
+    (out / "paths.png").write_bytes(b"old figure")
+    second = sumo_erss.run("merge", planner="eramp-c", seed=2)
+
+    def torn(self: pd.DataFrame, *args: object, **kwargs: object) -> None:
+        raise OSError(28, "No space left on device")
+
+    with monkeypatch.context() as m:  # the write fails half-way: the first run stays whole
+        m.setattr(pd.DataFrame, "to_csv", torn)
+        with pytest.raises(InputError, match="cannot be written"):
+            second.write(out)
+    meta = json.loads((out / "run.json").read_text())
+    assert meta["seed"] == 1 and pd.read_csv(out / "kpis.csv")["seed"].iloc[0] == 1
+    assert (out / "paths.png").exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]  # no temporary left
+    second.write(out)  # the new run replaces the folder: no file of the old run is left
+    assert sorted(p.name for p in out.iterdir()) == ["kpis.csv", "run.json", "trajectory.csv"]
+    assert json.loads((out / "run.json").read_text())["seed"] == 2
+
+
+def test_a_folder_with_other_files_is_not_replaced(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    (tmp_path / "notes.txt").write_text("mine")
+    err = _exit_2(capsys, "run", "merge", "--out", str(tmp_path))
+    assert "notes.txt" in err and (tmp_path / "notes.txt").read_text() == "mine"
+
+
+# 9. one folder, one writer
+def test_a_second_writer_of_the_same_folder_is_refused(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    from sumo_erss.metrics.export import claim_folder
+
+    out = tmp_path / "run"
+    with claim_folder(out):
+        err = _exit_2(capsys, "run", "merge", "--out", str(out))
+    assert "another run is writing this folder" in err
+    assert not out.exists()
+    assert main(["run", "merge", "--out", str(out)]) == 0  # free again
+
+
+# 10. interrupts: one line, nothing half-written, the earlier run intact
+@pytest.mark.parametrize("sig", ["SIGINT", "SIGTERM"])
+def test_an_interrupted_run_writes_nothing_and_keeps_the_earlier_run(
+    tmp_path: Path, sig: str
+) -> None:
+    import os
+    import signal
+    import subprocess
+    import sys
+
+    out = tmp_path / "run"
+    assert main(["run", "merge", "--seed", "7", "--out", str(out)]) == 0
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "tests")}
+    cmd = [sys.executable, "-m", "sumo_erss", "run", "merge", "--out", str(out),
+           "--planner", "study_planners:HangingPlanner"]  # fmt: skip
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=env)
+    time.sleep(3.0)  # the run has started and hangs in its planner
+    proc.send_signal(getattr(signal, sig))
+    _, err = proc.communicate(timeout=30)
+    assert proc.returncode == 130, err
+    assert err.strip().splitlines() == [f"sumo-erss: interrupted; nothing was written to {out}"]
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == [".run.lock", "run"]

@@ -2,8 +2,15 @@
 
 from __future__ import annotations
 
+import ctypes
+import fcntl
 import json
 import math
+import os
+import shutil
+import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -20,16 +27,73 @@ def kpi_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
     return pd.DataFrame(rows, columns=[*ID_COLUMNS, *KPI_COLUMNS])
 
 
-def ensure_writable(out_dir: Path) -> Path:
-    """Create ``out_dir`` or raise InputError saying why it cannot be written."""
+#: what a run folder holds: its three files and the figures ``plot`` draws into it
+RUN_FILES: tuple[str, ...] = ("kpis.csv", "trajectory.csv", "run.json")
+_PLOT_SUFFIXES = (".png", ".pdf", ".svg")
+
+
+def ensure_writable(out_dir: Path, *, run_folder: bool = True) -> Path:
+    """Check that ``out_dir`` can be created or written, without creating anything (an
+    interrupted run leaves no empty folder); InputError says why not. A ``run_folder``
+    may hold only a run's files (it is replaced as a whole)."""
+    out_dir = Path(out_dir)
+    if out_dir.exists() and not out_dir.is_dir():
+        raise InputError(f"--out {out_dir}: is a file, not a folder")
+    probe = out_dir if out_dir.exists() else out_dir.parent
+    while not probe.exists() and probe != probe.parent:
+        probe = probe.parent
+    if not probe.is_dir() or not os.access(probe, os.W_OK | os.X_OK):
+        raise InputError(f"--out {out_dir}: folder cannot be written (no write access to {probe})")
+    if run_folder and out_dir.is_dir():
+        foreign = sorted(
+            p.name
+            for p in out_dir.iterdir()
+            if p.name not in RUN_FILES and p.suffix not in _PLOT_SUFFIXES
+        )
+        if foreign:
+            raise InputError(
+                f"--out {out_dir}: holds files that are not a run's ({', '.join(foreign[:3])}"
+                f"{', ...' if len(foreign) > 3 else ''}); give an empty or a run folder"
+            )
+    return out_dir
+
+
+@contextmanager
+def claim_folder(out_dir: Path) -> Iterator[None]:
+    """Hold ``out_dir`` for one writer: a second run given the same folder while this one
+    runs gets InputError (exit 2) instead of overwriting it silently."""
+    out_dir = Path(out_dir)
+    ensure_writable(out_dir)
+    parent = out_dir.parent
+    parent.mkdir(parents=True, exist_ok=True)
+    lock_path = parent / f".{out_dir.name}.lock"
     try:
-        out_dir.mkdir(parents=True, exist_ok=True)
-        probe = out_dir / ".write-test"
-        probe.write_text("", encoding="utf-8")
-        probe.unlink()
+        lock = open(lock_path, "a")  # noqa: SIM115 (held for the block)
     except OSError as exc:
         raise InputError(f"--out {out_dir}: folder cannot be written ({exc.strerror})") from None
-    return out_dir
+    try:
+        try:
+            fcntl.flock(lock.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise InputError(
+                f"--out {out_dir}: another run is writing this folder; wait for it or give "
+                "another --out"
+            ) from None
+        yield
+    finally:
+        lock.close()
+
+
+def _exchange(new: Path, old: Path) -> bool:
+    """Swap two paths atomically (Linux renameat2 RENAME_EXCHANGE); False if unsupported."""
+    try:
+        libc = ctypes.CDLL(None, use_errno=True)
+        renameat2 = libc.renameat2
+    except (OSError, AttributeError):
+        return False
+    at_fdcwd, rename_exchange = -100, 2
+    res = renameat2(at_fdcwd, os.fsencode(new), at_fdcwd, os.fsencode(old), rename_exchange)
+    return bool(res == 0)
 
 
 def _jsonable(value: Any) -> Any:
@@ -49,10 +113,31 @@ def _jsonable(value: Any) -> Any:
 def write_run(
     out_dir: Path, kpis: pd.DataFrame, history: pd.DataFrame, meta: dict[str, Any]
 ) -> None:
-    """Write the three files of one run into ``out_dir``."""
-    ensure_writable(out_dir)
-    kpis.to_csv(out_dir / "kpis.csv", index=False, float_format="%.6g")
-    history.to_csv(out_dir / "trajectory.csv", index=False, float_format="%.6f")
-    (out_dir / "run.json").write_text(
-        json.dumps(_jsonable(meta), indent=2, sort_keys=False) + "\n", encoding="utf-8"
-    )
+    """Write the three files of one run into ``out_dir``, atomically: they are written into
+    a folder beside it, which then takes its place, so a reader sees the previous run or
+    this one, never a mix, and no file of another run is left next to these."""
+    out = Path(out_dir)
+    ensure_writable(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
+    try:
+        kpis.to_csv(tmp / "kpis.csv", index=False, float_format="%.6g")
+        history.to_csv(tmp / "trajectory.csv", index=False, float_format="%.6f")
+        (tmp / "run.json").write_text(
+            json.dumps(_jsonable(meta), indent=2, sort_keys=False) + "\n", encoding="utf-8"
+        )
+        os.chmod(tmp, 0o755)
+        if not out.exists():
+            os.rename(tmp, out)
+        elif _exchange(tmp, out):
+            shutil.rmtree(tmp)  # now the previous run's folder
+        else:  # no atomic exchange here: the old folder is moved away first
+            old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
+            os.rename(out, old / "run")
+            os.rename(tmp, out)
+            shutil.rmtree(old)
+    except OSError as exc:
+        raise InputError(f"--out {out}: folder cannot be written ({exc.strerror})") from None
+    finally:
+        if tmp.exists():
+            shutil.rmtree(tmp, ignore_errors=True)

@@ -221,7 +221,7 @@ def reproduce(
     out: Path, seeds: Sequence[int] = (1,), planners: Sequence[str] = PLANNERS, figures: bool = True
 ) -> dict[str, Path]:
     """Run both studies, write the tables (and the figures); returns the files written."""
-    ensure_writable(out)
+    ensure_writable(out, run_folder=False)
     merge = _run_all("merge", "merge", planners, seeds, out)
     emergency = _run_all("emergency-brake", "emergency", planners, seeds, out)
     merge.to_csv(out / "merge_runs.csv", index=False)

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import json
 import os
-import shutil
 import signal
 import sys
 import threading
@@ -35,21 +34,9 @@ def _watch_parent(parent_pid: int) -> None:
 
 
 def _write_run_folder(result: Any, keep_dir: Path, run_id: str) -> None:
-    """``keep_dir/run_id`` holds this run's three files, or the previous ones: written
-    beside it and renamed into place."""
-    keep_dir.mkdir(parents=True, exist_ok=True)
-    tmp = keep_dir / f".{run_id}.tmp-{os.getpid()}"
-    if tmp.exists():
-        shutil.rmtree(tmp)
-    result.write(tmp)
-    final = keep_dir / run_id
-    if final.exists():
-        old = keep_dir / f".{run_id}.old-{os.getpid()}"
-        final.rename(old)
-        tmp.rename(final)
-        shutil.rmtree(old, ignore_errors=True)
-    else:
-        tmp.rename(final)
+    """``keep_dir/run_id`` holds this run's three files, or the previous ones (the run is
+    written beside the folder and takes its place)."""
+    result.write(keep_dir / run_id)
 
 
 def execute(job: dict[str, Any], env: dict[str, str]) -> dict[str, Any]:
