@@ -7,7 +7,9 @@ time, a libsumo limit). The CLI is a thin layer over it.
 from __future__ import annotations
 
 import dataclasses
+import os
 import platform
+import sys
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib import metadata
@@ -174,6 +176,12 @@ def run(
         raise InputError(f"--backend: must be libsumo or traci, got {backend!r}")
     if gui and backend != "traci":
         backend = "traci"
+    if gui and sys.platform.startswith("linux"):
+        if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+            raise InputError(
+                "--gui: no display here (DISPLAY and WAYLAND_DISPLAY are unset); run without "
+                "--gui, or under xvfb-run"
+            )
     sim = CoSimulation(cfg, cfg.planner.name, backend=backend, gui=gui)
     outcome = sim.run()
     kpis = compute_kpis(outcome.history, cfg.sim.step_length_s)

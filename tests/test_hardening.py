@@ -266,3 +266,65 @@ def test_an_interrupted_run_writes_nothing_and_keeps_the_earlier_run(
     assert err.strip().splitlines() == [f"sumo-erss: interrupted; nothing was written to {out}"]
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before
     assert sorted(p.name for p in tmp_path.iterdir()) == [".run.lock", "run"]
+
+
+# 12. plot on folders that are not a run's
+@pytest.mark.parametrize(
+    ("traj", "meta", "needle"),
+    [
+        ("a,b\n1,2\n", "{}", "missing columns"),
+        (None, "[1, 2]", "expected a JSON object"),
+        (None, '{"scenario": "merge", "seed"', "not a readable run.json"),
+        ("HEADER", '{"status": "error", "reason": "SUMO did not start"}', "no ego rows"),
+    ],
+    ids=["foreign-trajectory", "json-array", "truncated-json", "error-run"],
+)
+def test_plot_refuses_folders_it_cannot_draw(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path, traj: str | None, meta: str, needle: str
+) -> None:
+    pytest.importorskip("matplotlib")
+    from sumo_erss.sim.recorder import TRAJECTORY_COLUMNS
+
+    run = tmp_path / "run"
+    sumo_erss.run("merge", overrides={"sim.duration_s": 3}).write(run)
+    if traj == "HEADER":
+        traj = ",".join(TRAJECTORY_COLUMNS) + "\n"
+    if traj is not None:
+        (run / "trajectory.csv").write_text(traj)
+    (run / "run.json").write_text(meta)
+    err = _exit_2(capsys, "plot", str(run))
+    assert needle in err and str(run) in err
+    assert not list(run.glob("*.png"))
+
+
+# 13. reproduce twice into one folder
+def test_reproduce_twice_leaves_nothing_of_the_first_call(tmp_path: Path) -> None:
+    import pandas as pd
+
+    from sumo_erss.studies.reproduce import reproduce
+
+    out = tmp_path / "repro"
+    reproduce(out, seeds=(1, 2), planners=("eramp-nc",), figures=False)
+    assert (out / "runs" / "merge" / "eramp-nc" / "seed2").is_dir()
+    files = reproduce(out, seeds=(1,), planners=("eramp-nc",), figures=False)
+    assert not (out / "runs" / "merge" / "eramp-nc" / "seed2").exists()
+    assert sorted(p.name for p in (out / "runs" / "merge" / "eramp-nc").iterdir()) == ["seed1"]
+    assert all(p.exists() and p.is_relative_to(out) for p in files.values())
+    runs = pd.read_csv(out / "merge_runs.csv")
+    assert list(runs["run_dir"]) == ["runs/merge/eramp-nc/seed1"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["repro"]
+    (out / "mine.txt").write_text("x")
+    with pytest.raises(InputError, match="mine.txt"):
+        reproduce(out, seeds=(1,), planners=("eramp-nc",), figures=False)
+
+
+# 14. --gui without a display fails at once
+def test_gui_without_a_display_fails_fast(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    t0 = time.perf_counter()
+    err = _exit_2(capsys, "run", "merge", "--gui")
+    assert time.perf_counter() - t0 < 2.0
+    assert "--gui: no display" in err

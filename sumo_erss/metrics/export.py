@@ -110,6 +110,21 @@ def _jsonable(value: Any) -> Any:
     return value
 
 
+def replace_folder(new: Path, out: Path) -> None:
+    """Put the finished folder ``new`` (beside ``out``) in the place of ``out``: in one
+    atomic exchange where the system has it, so a reader sees the old or the new one."""
+    os.chmod(new, 0o755)
+    if not out.exists():
+        os.rename(new, out)
+    elif _exchange(new, out):
+        shutil.rmtree(new)  # now the previous folder
+    else:  # no atomic exchange here: the old folder is moved away first
+        old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
+        os.rename(out, old / "previous")
+        os.rename(new, out)
+        shutil.rmtree(old)
+
+
 def write_run(
     out_dir: Path, kpis: pd.DataFrame, history: pd.DataFrame, meta: dict[str, Any]
 ) -> None:
@@ -126,16 +141,7 @@ def write_run(
         (tmp / "run.json").write_text(
             json.dumps(_jsonable(meta), indent=2, sort_keys=False) + "\n", encoding="utf-8"
         )
-        os.chmod(tmp, 0o755)
-        if not out.exists():
-            os.rename(tmp, out)
-        elif _exchange(tmp, out):
-            shutil.rmtree(tmp)  # now the previous run's folder
-        else:  # no atomic exchange here: the old folder is moved away first
-            old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
-            os.rename(out, old / "run")
-            os.rename(tmp, out)
-            shutil.rmtree(old)
+        replace_folder(tmp, out)
     except OSError as exc:
         raise InputError(f"--out {out}: folder cannot be written ({exc.strerror})") from None
     finally:

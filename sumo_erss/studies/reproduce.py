@@ -10,6 +10,8 @@ Every run is written to ``DIR/runs/<study>/<planner>/seed<N>/``; the tables
 
 from __future__ import annotations
 
+import shutil
+import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -17,7 +19,8 @@ from typing import Any
 import pandas as pd
 
 from sumo_erss.api import run
-from sumo_erss.metrics.export import ensure_writable
+from sumo_erss.errors import InputError
+from sumo_erss.metrics.export import ensure_writable, replace_folder
 
 PLANNERS: tuple[str, ...] = ("cmp", "gmp", "eramp-nc", "eramp-c", "sumo")
 
@@ -75,7 +78,8 @@ def _run_all(
             r = run(scenario, planner=planner, seed=seed, overrides=_overrides(planner))
             folder = out / "runs" / study / planner / f"seed{seed}"
             r.write(folder)
-            rows.append(pd.read_csv(folder / "kpis.csv").assign(run_dir=str(folder)))
+            rel = folder.relative_to(out).as_posix()  # relative: the folder moves into place
+            rows.append(pd.read_csv(folder / "kpis.csv").assign(run_dir=rel))
     return pd.concat(rows, ignore_index=True)
 
 
@@ -217,11 +221,48 @@ def _emergency_md(t: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+#: what ``reproduce`` writes into its folder (and may therefore replace there)
+_OWNED = frozenset(
+    {"runs", "merge_runs.csv", "emergency_runs.csv", "table1.csv", "table1.md",
+     "emergency.csv", "emergency.md"}
+)  # fmt: skip
+
+
 def reproduce(
     out: Path, seeds: Sequence[int] = (1,), planners: Sequence[str] = PLANNERS, figures: bool = True
 ) -> dict[str, Path]:
-    """Run both studies, write the tables (and the figures); returns the files written."""
+    """Run both studies, write the tables (and the figures); returns the files written.
+
+    Everything is written into a folder beside ``out`` that then takes its place, so a
+    second call leaves nothing of the first (no stale ``runs/*/seed2``) and an interrupted
+    one leaves the previous results whole. A folder holding other files is refused."""
+    out = Path(out)
     ensure_writable(out, run_folder=False)
+    if out.is_dir():
+        foreign = sorted(
+            p.name
+            for p in out.iterdir()
+            if p.name not in _OWNED and p.suffix not in (".png", ".pdf", ".svg")
+        )
+        if foreign:
+            raise InputError(
+                f"--out {out}: holds files reproduce does not write ({', '.join(foreign[:3])}); "
+                "give an empty folder or a previous reproduce folder"
+            )
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
+    try:
+        files = _reproduce_into(tmp, seeds, planners, figures)
+        replace_folder(tmp, out)
+    finally:
+        if tmp.exists():
+            shutil.rmtree(tmp, ignore_errors=True)
+    return {name: out / path.relative_to(tmp) for name, path in files.items()}
+
+
+def _reproduce_into(
+    out: Path, seeds: Sequence[int], planners: Sequence[str], figures: bool
+) -> dict[str, Path]:
     merge = _run_all("merge", "merge", planners, seeds, out)
     emergency = _run_all("emergency-brake", "emergency", planners, seeds, out)
     merge.to_csv(out / "merge_runs.csv", index=False)

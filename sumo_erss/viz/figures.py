@@ -52,11 +52,38 @@ def _lanes(meta: dict[str, Any]) -> tuple[list[np.ndarray], list[np.ndarray], fl
     return lanes, merge, width
 
 
+#: trajectory columns the figures read
+_NEEDED = ("t", "id", "role", "x", "y", "speed", "sideslip", "heading_error", "steer", "yaw_rate")
+
+
 def _read(run_dir: Path) -> tuple[pd.DataFrame, dict[str, Any]]:
-    traj, meta = run_dir / "trajectory.csv", run_dir / "run.json"
-    if not traj.is_file() or not meta.is_file():
+    """The run's trajectory and metadata; InputError naming the file for anything that is
+    not what ``run --out`` writes."""
+    traj, meta_path = run_dir / "trajectory.csv", run_dir / "run.json"
+    if not traj.is_file() or not meta_path.is_file():
         raise InputError(f"plot: {run_dir} holds no trajectory.csv / run.json (run with --out)")
-    return pd.read_csv(traj), json.loads(meta.read_text(encoding="utf-8"))
+    try:
+        meta = json.loads(meta_path.read_text(encoding="utf-8"))
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise InputError(f"plot: {meta_path}: not a readable run.json ({exc})") from None
+    if not isinstance(meta, dict):
+        raise InputError(f"plot: {meta_path}: expected a JSON object, got {type(meta).__name__}")
+    try:
+        hist = pd.read_csv(traj)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
+        raise InputError(f"plot: {traj}: not a readable trajectory ({exc})") from None
+    missing = [c for c in _NEEDED if c not in hist.columns]
+    if missing:
+        raise InputError(
+            f"plot: {traj}: not a sumo-erss trajectory (missing columns {', '.join(missing)})"
+        )
+    if hist.empty or (hist["role"] == "ego").sum() == 0:
+        status = meta.get("status", "?")
+        raise InputError(
+            f"plot: {traj}: no ego rows to draw (the run ended '{status}': "
+            f"{meta.get('reason', '')})"
+        )
+    return hist, meta
 
 
 # (trajectory column, axis label, scale): the paper's ego motion-state panels
@@ -158,7 +185,7 @@ def plot_study(out: Path, study: str, kpis: pd.DataFrame) -> list[Path]:
     ego motion states, and speeds of the ego and the other controlled vehicles."""
     plt = _pyplot()
     first = kpis.drop_duplicates("planner")
-    runs = [(str(r["planner"]), *_read(Path(str(r["run_dir"])))) for _, r in first.iterrows()]
+    runs = [(str(r["planner"]), *_read(out / str(r["run_dir"]))) for _, r in first.iterrows()]
     if not runs:
         return []
     written: list[Path] = []
