@@ -151,3 +151,20 @@ def test_steer_sign_changes_counts_oscillation_not_one_lane_change() -> None:
     jitter = np.radians(0.05) * np.sign(np.sin(7.0 * t))  # below the 0.1 deg deadband
     assert steer_sign_changes(jitter) == 0
     assert steer_sign_changes(np.zeros(5)) == 0
+
+
+def test_one_contact_listed_by_both_vehicles_counts_once() -> None:
+    """The ego's row names p1 and p1's row names the ego, in the same steps: one contact
+    (it was counted once per row, 2 for one contact in reproduce's cmp run)."""
+    from sumo_erss.metrics.kpis import contact_events
+
+    rows = []
+    for k in range(8):
+        touching = 2 <= k <= 4 or k == 7
+        rows.append({"t": k * DT, "id": "ego", "collision_geom": "p1" if touching else ""})
+        rows.append({"t": k * DT, "id": "p1", "collision_geom": "ego" if touching else ""})
+        rows.append({"t": k * DT, "id": "p2", "collision_geom": "p3" if k == 3 else ""})
+    h = pd.DataFrame(rows)
+    # ego-p1 during steps 2-4, again at 7 (a new episode), and p2-p3 once
+    assert contact_events(h, "collision_geom", DT) == 3
+    assert contact_events(h[h["t"] < 5 * DT], "collision_geom", DT) == 2

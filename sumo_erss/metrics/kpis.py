@@ -64,14 +64,27 @@ PLATOON_BRAKE_MPS2 = -0.5
 NAN = float("nan")
 
 
-def _contact_events(column: pd.Series) -> int:
-    """Number of contacts: a pair counts again only after a step without contact."""
-    active: set[str] = set()
-    count = 0
-    for cell in column.fillna("").astype(str):
-        now = {c for c in cell.split(";") if c}
-        count += len(now - active)
-        active = now
+def contact_events(history: pd.DataFrame, column: str, step_length_s: float) -> int:
+    """Number of contacts in ``column`` (``collision_geom`` / ``collision_sumo``): each
+    pair of vehicles counts once per episode, however many of their rows list it (both
+    vehicles' rows do when both are recorded), and again only after a step without it."""
+    cells = history[column].fillna("").astype(str)
+    hit = history.loc[cells != "", ["t", "id"]].assign(partners=cells[cells != ""])
+    if hit.empty:
+        return 0
+    steps: dict[int, set[tuple[str, str]]] = {}
+    for t, vid, partners in hit.itertuples(index=False):
+        pairs = steps.setdefault(round(float(t) / step_length_s), set())
+        for other in str(partners).split(";"):
+            if other:
+                a, b = sorted((str(vid), other))
+                pairs.add((a, b))
+    count, active, last = 0, set[tuple[str, str]](), None
+    for k in sorted(steps):
+        if last is None or k != last + 1:
+            active = set()
+        count += len(steps[k] - active)
+        active, last = steps[k], k
     return count
 
 
@@ -175,8 +188,8 @@ def compute_kpis(
     margins = np.fmin(lead_m, follow_m)
     if not np.all(np.isnan(margins)):
         out["rss_violation_s"] = float(np.count_nonzero(margins < 0.0) * step_length_s)
-    out["collisions_geom"] = _contact_events(history["collision_geom"])
-    out["collisions_sumo"] = _contact_events(history["collision_sumo"])
+    out["collisions_geom"] = contact_events(history, "collision_geom", step_length_s)
+    out["collisions_sumo"] = contact_events(history, "collision_sumo", step_length_s)
     accel = ego["accel"].to_numpy(dtype=float)
     out.update(
         max_abs_steer_deg=float(np.degrees(np.max(np.abs(ego["steer"])))),
