@@ -328,3 +328,17 @@ def test_gui_without_a_display_fails_fast(
     err = _exit_2(capsys, "run", "merge", "--gui")
     assert time.perf_counter() - t0 < 2.0
     assert "--gui: no display" in err
+
+
+# 16. a controlled ego leaves at the end of its route
+def test_the_ego_leaves_at_the_end_of_its_route() -> None:
+    r = sumo_erss.run(
+        "merge", planner="eramp-nc", overrides={"sim.post_merge_s": 300, "sim.duration_s": 400}
+    )
+    ego = r.history[r.history["role"] == "ego"]
+    road_end = 698.5 + 3.14 + 248.36  # main_in, the junction, merge ... up to main_out's end
+    assert r.status == "completed" and "end of its route" in r.reason
+    assert "route_end" in [e["kind"] for e in r.events]
+    # it drove on to s = 2709 m on this 1.7 km road before; now it stops at the road's end
+    assert ego["s"].max() < 1705.0 and ego["s"].max() > road_end
+    assert ego["t"].max() < 100.0

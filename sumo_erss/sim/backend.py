@@ -422,6 +422,10 @@ class SumoBackend:
         )
         self._moved = True
 
+    def remove_arrived(self, vid: str) -> None:
+        """Take ``vid`` out of the simulation as a vehicle that reached its destination."""
+        self._call("vehicle.remove", self.api.vehicle.remove, vid, self._tc.REMOVE_ARRIVED)
+
     def lane_shape(self, lane_id: str) -> list[tuple[float, float]]:
         shape = self._call(f"lane.getShape {lane_id}", self.api.lane.getShape, lane_id)
         return [(float(x), float(y)) for x, y in shape]

@@ -111,6 +111,7 @@ class CoSimulation:
             cfg.network, cfg.road.target_lanes, cfg.road.merge_lanes, cfg.road.left_lanes
         )
         self.vehicle = BicycleParams()
+        self._route_end_s: float | None = None
         self.ego_size = VehicleSize(self.vehicle.length_m, self.vehicle.width_m)
         # the planner never assumes less V2V delay (rho_cd in Lemma 1) than the link has
         rss = cfg.rss.with_(comm_delay_s=max(cfg.rss.comm_delay_s, cfg.v2v.delay_s))
@@ -385,6 +386,18 @@ class CoSimulation:
                     if pairs or sumo_pairs:
                         status, reason = "collision", "collision detected"
                         break
+                    if not self.native and self._at_route_end(sumo, ego_cfg, ego):
+                        # a controlled ego leaves at the end of its route, as a SUMO car does
+                        sumo.remove_arrived(ego_cfg.id)
+                        self.events.append(
+                            {"vehicle": ego_cfg.id, "t": snap.time_s, "kind": "route_end"}
+                        )
+                        status, reason = (
+                            ("completed", "merged; the ego reached the end of its route")
+                            if merged_at is not None
+                            else ("merge_failed", "the ego reached the end of its route unmerged")
+                        )
+                        break
                     if merged_at is not None and snap.time_s - merged_at >= cfg.sim.post_merge_s:
                         status, reason = "completed", "merged"
                         break
@@ -434,6 +447,14 @@ class CoSimulation:
             sumo_time_s=sumo_time,
             merged=merged_at is not None,
         )
+
+    def _at_route_end(self, sumo: SumoBackend, ego_cfg: VehicleConfig, ego: EgoObs) -> bool:
+        """The ego's front has passed the end of its route's last edge."""
+        if self._route_end_s is None:
+            x, y = sumo.lane_shape(f"{ego_cfg.route[-1]}_0")[-1]
+            s_end, _ = self.geometry.reference.to_frenet(np.array([x]), np.array([y]))
+            self._route_end_s = float(s_end[0])
+        return ego.s_m + 0.5 * ego.length_m >= self._route_end_s
 
     def _insert_due(
         self, sumo: SumoBackend, pending: list[VehicleConfig], t: float
