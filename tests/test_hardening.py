@@ -6,6 +6,7 @@ warm-up); the numbers are those of the hardening issue.
 
 from __future__ import annotations
 
+import math
 import time
 from pathlib import Path
 
@@ -342,3 +343,30 @@ def test_the_ego_leaves_at_the_end_of_its_route() -> None:
     # it drove on to s = 2709 m on this 1.7 km road before; now it stops at the road's end
     assert ego["s"].max() < 1705.0 and ego["s"].max() > road_end
     assert ego["t"].max() < 100.0
+
+
+# 15. a delayed insertion starts RSS-safe
+def _start_margin(r: sumo_erss.RunResult) -> float:
+    ego = r.history[r.history["role"] == "ego"]
+    return float(ego["lead_rss_margin_m"].iloc[0])
+
+
+def test_a_delayed_ego_starts_rss_safe_behind_its_leader() -> None:
+    """merge-dense seed 35: SUMO inserts the ego late, at 24 m/s, just behind a slower ramp
+    car (the takeover began 52 m inside D_rss^long and braked hard); now it starts at the
+    highest RSS-safe speed behind it and says so."""
+    r = sumo_erss.run("merge-dense", planner="eramp-c", seed=35)
+    limited = [e for e in r.events if e["kind"] == "insert_speed_limited"]
+    assert len(limited) == 1 and limited[0]["to_mps"] < limited[0]["from_mps"]
+    assert _start_margin(r) >= 0.0
+    ego = r.history[r.history["role"] == "ego"]
+    assert float(ego["speed"].iloc[0]) == pytest.approx(limited[0]["to_mps"], abs=0.3)
+    assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+
+
+@pytest.mark.slow
+def test_no_merge_dense_run_starts_in_rss_violation() -> None:
+    for planner in ("eramp-c", "eramp-nc"):
+        for seed in range(1, 61):
+            r = sumo_erss.run("merge-dense", planner=planner, seed=seed)
+            assert _start_margin(r) >= 0.0 or math.isnan(_start_margin(r)), (planner, seed)

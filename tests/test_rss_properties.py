@@ -1,5 +1,6 @@
 """Hypothesis properties of Lemma 1 and Lemma 2."""
 
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -77,3 +78,27 @@ def test_classic_rss_when_delay_and_sizes_are_zero() -> None:
     rho, a, b = 0.5, 0.2, 0.8
     one = (0.5 + (0.5 + a * rho)) / 2 * rho + (0.5 + a * rho) ** 2 / (2 * b)
     assert float(safe_lateral_distance(0.5, -0.5, p, p)) == 2 * one
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    gap=st.floats(0.0, 400.0),
+    v_front=st.floats(0.0, 50.0),
+    rho=st.floats(0.0, 2.0),
+    b_min=st.floats(1.0, 8.0),
+    length=st.floats(0.0, 20.0),
+)
+def test_max_safe_rear_speed_is_the_edge_of_lemma_1(
+    gap: float, v_front: float, rho: float, b_min: float, length: float
+) -> None:
+    from sumo_erss.safety.rss import max_safe_rear_speed
+
+    p = RssParams(response_time_s=rho, brake_min_mps2=b_min)
+    v = max_safe_rear_speed(gap, v_front, p, p, length, length)
+    assert v >= 0.0
+    d = float(safe_longitudinal_distance(v, v_front, p, p, length, length))
+    if v > 0.0:
+        assert d == pytest.approx(gap, abs=1e-6)  # on the edge: safe, and no faster is
+        assert float(safe_longitudinal_distance(v + 0.01, v_front, p, p, length, length)) > gap
+    else:
+        assert d >= gap - 1e-9  # even standing still the gap is not RSS-safe

@@ -117,3 +117,29 @@ def safe_lateral_distance(
     kin = _lateral_travel(vl, 1.0, left) + _lateral_travel(vr, -1.0, right)
     result: FloatArray = half + mu + np.maximum(kin, 0.0)
     return result
+
+
+def max_safe_rear_speed(
+    centre_gap_m: float,
+    v_front: float,
+    rear: RssParams,
+    front: RssParams,
+    length_rear_m: float = 0.0,
+    length_front_m: float = 0.0,
+) -> float:
+    """The highest rear speed at which ``centre_gap_m`` is RSS-safe by Lemma 1, m/s.
+
+    Solves ``(l_r + l_f)/2 + [K(v)]_+ = gap`` for the rear speed, K the kinematic term:
+    with ``u = v + a rho``, ``u^2 / (2 b) + rho u - a rho^2 / 2 - C = 0``, ``C = gap -
+    (l_r + l_f)/2 + v_f^2 / (2 B)``. 0 when even a standing rear vehicle is too close
+    (the gap is shorter than what it may cover accelerating during its response time).
+    """
+    g = centre_gap_m - 0.5 * (length_rear_m + length_front_m)
+    if g < 0.0:
+        return 0.0
+    rho = rear.total_delay_s
+    a, b = rear.accel_max_mps2, rear.brake_min_mps2
+    c = g + v_front**2 / (2.0 * front.brake_max_mps2)
+    disc = (b * rho) ** 2 + b * (a * rho**2 + 2.0 * c)
+    u = -b * rho + float(np.sqrt(max(disc, 0.0)))
+    return max(u - a * rho, 0.0)

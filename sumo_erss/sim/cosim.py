@@ -30,6 +30,7 @@ from sumo_erss.planning.registry import make_planner, planner_entry
 from sumo_erss.road.merge import MergeGeometry, merge_geometry
 from sumo_erss.safety.erss import PlatoonSpacing
 from sumo_erss.safety.params import VehicleSize
+from sumo_erss.safety.rss import max_safe_rear_speed
 from sumo_erss.scenario.config import ScenarioConfig, VehicleConfig
 from sumo_erss.sim.backend import (
     LaneChangeMode,
@@ -66,6 +67,10 @@ def _pair_columns(
         out[f"{name}_ttc_s"] = m.ttc_s if m else math.nan
         out[f"{name}_rss_margin_m"] = m.rss_margin_m if m else math.nan
     return out
+
+
+#: the RSS-safe start keeps this much more than D_rss^long (rounding at the edge), m
+_START_MARGIN_M = 0.01
 
 
 def _partners(pairs: set[tuple[str, str]], vid: str) -> str:
@@ -495,7 +500,42 @@ class CoSimulation:
             vx_mps=me.speed_mps,
             steer_rad=math.nan if self.native else 0.0,
         )
+        if not self.native:
+            state = self._rss_safe_start(state, ego_cfg.id, snap2)
         return state, snap2
+
+    def _rss_safe_start(self, state: BicycleState, ego_id: str, snap: Snapshot) -> BicycleState:
+        """The takeover never begins in RSS violation: SUMO may insert a delayed ego at its
+        full speed just behind a slower car (its own insertion gap is far shorter than
+        D_rss^long); the ego then starts at the highest speed that is RSS-safe behind its
+        leader (Lemma 1, the monitor's parameters)."""
+        ego = self._ego_obs(state)
+        tracks = {o.id: o for o in self._objects(snap, ego_id, self.fleet.ids)}
+        ahead = [o for o in tracks.values() if o.lane == ego.lane and o.s_m > ego.s_m]
+        if not ahead:
+            return state
+        lead = min(ahead, key=lambda o: o.s_m)
+        v_safe = max_safe_rear_speed(
+            lead.s_m - ego.s_m - _START_MARGIN_M,
+            lead.speed_mps,
+            self.cfg.rss,
+            self.cfg.rss,
+            ego.length_m,
+            lead.length_m,
+        )
+        if v_safe >= state.vx_mps:
+            return state
+        self.events.append(
+            {
+                "t": round(snap.time_s, 6),
+                "kind": "insert_speed_limited",
+                "vehicle": ego_id,
+                "leader": lead.id,
+                "from_mps": round(state.vx_mps, 3),
+                "to_mps": round(v_safe, 3),
+            }
+        )
+        return dataclasses.replace(state, vx_mps=v_safe)
 
     def _observed_state(self, me: VehicleSnapshot, last: BicycleState) -> BicycleState:
         """The ego as SUMO moved it (the ``sumo`` baseline): pose, speed, acceleration;
