@@ -261,6 +261,9 @@ def build_parser() -> argparse.ArgumentParser:
         prog="sumo-erss",
         description="eRSS-RAMP motion planning co-simulated with Eclipse SUMO",
     )
+    from sumo_erss import __version__
+
+    parser.add_argument("--version", action="version", version=f"sumo-erss {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
 
     rss = sub.add_parser("rss", help="RSS safe distances (Lemmas 1-2) for given speeds")

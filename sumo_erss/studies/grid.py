@@ -344,7 +344,13 @@ def load_study(path: Path) -> StudySpec:
     """Read a study TOML (see ``studies/*.toml`` and docs/studies.md)."""
     path = Path(path)
     if not path.is_file():
-        raise InputError(f"{path}: study file not found")
+        from sumo_erss.scenario.catalogue import bundled_studies
+
+        known = bundled_studies()
+        if path.suffix != ".toml" and str(path) in known:
+            path = known[str(path)]
+        else:
+            raise InputError(f"{path}: study file not found; bundled studies: {', '.join(known)}")
     try:
         raw = tomllib.loads(path.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as exc:
