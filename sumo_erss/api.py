@@ -245,6 +245,17 @@ def study(
             raise InputError(f"study: {what} must be names, got {value!r}")
         return tuple(value)
 
+    if grid is not None and not isinstance(grid, Mapping):
+        raise InputError(f"study: grid must map scenario keys to lists of values, got {grid!r}")
+    if overrides is not None and not isinstance(overrides, Mapping):
+        raise InputError(f"study: overrides must map scenario keys to values, got {overrides!r}")
+    if run_timeout_s is not None and (
+        isinstance(run_timeout_s, bool) or not isinstance(run_timeout_s, int | float)
+    ):
+        raise InputError(f"study: run_timeout_s must be a number of seconds, got {run_timeout_s!r}")
+    for what, value in (("scenarios", scenarios), ("planners", planners)):
+        if value is not None and not isinstance(value, str | list | tuple):
+            raise InputError(f"study: {what} must be a name or a list of names, got {value!r}")
     if spec is not None:
         if not isinstance(spec, str | Path):
             raise InputError(f"study: spec must be a path to a study TOML, got {spec!r}")
@@ -272,14 +283,23 @@ def study(
             fixed=tuple((overrides or {}).items()),
             run_timeout_s=run_timeout_s,
         )
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int)):
+        raise InputError(f"study: workers must be a number of processes, got {workers!r}")
+    if dask is not None and not isinstance(dask, str):
+        raise InputError(f"study: dask must be 'local' or a scheduler address, got {dask!r}")
+    if out is not None and not isinstance(out, str | Path):
+        raise InputError(f"study: out must be a folder path, got {out!r}")
+
+    def table_of(folder: Path, keep: bool) -> pd.DataFrame:
+        res = run_study(s, folder, workers=workers, dask=dask, keep_runs=keep, quiet=quiet)
+        runs: pd.DataFrame = read_runs(folder)
+        mine = runs[runs["run_id"].astype(str).isin(set(res.run_ids))]
+        return mine.reset_index(drop=True)
+
     if out is None:
         with tempfile.TemporaryDirectory(prefix="sumo-erss-study-") as tmp:
-            run_study(s, Path(tmp), workers=workers, dask=dask, keep_runs=False, quiet=quiet)
-            frame: pd.DataFrame = read_runs(Path(tmp))
-            return frame
-    run_study(s, Path(out), workers=workers, dask=dask, keep_runs=keep_runs, quiet=quiet)
-    table: pd.DataFrame = read_runs(Path(out))
-    return table
+            return table_of(Path(tmp), False)
+    return table_of(Path(out), keep_runs)
 
 
 def _axes(grid: Mapping[str, Sequence[Any] | Any]) -> tuple[Any, ...]:

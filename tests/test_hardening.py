@@ -370,3 +370,13 @@ def test_no_merge_dense_run_starts_in_rss_violation() -> None:
         for seed in range(1, 61):
             r = sumo_erss.run("merge-dense", planner=planner, seed=seed)
             assert _start_margin(r) >= 0.0 or math.isnan(_start_margin(r)), (planner, seed)
+
+
+def test_a_users_figure_in_the_out_folder_is_never_deleted(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    (tmp_path / "thesis.pdf").write_bytes(b"%PDF")
+    err = _exit_2(capsys, "run", "merge", "--out", str(tmp_path))
+    assert "thesis.pdf" in err and (tmp_path / "thesis.pdf").exists()
+    monkeypatch.chdir(tmp_path)
+    assert "current folder" in _exit_2(capsys, "run", "merge", "--out", ".")

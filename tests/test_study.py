@@ -447,3 +447,32 @@ def test_progress_bar_on_a_terminal_plain_lines_otherwise_nothing_when_quiet() -
     silent.update("a", "completed", 1.0)
     silent.close()
     assert quiet.getvalue() == ""
+
+
+def test_two_cells_that_are_one_run_are_refused(tmp_path: Path) -> None:
+    with pytest.raises(InputError, match="are the same run"):
+        resolve_cells(
+            StudySpec(("merge",), ("eramp-nc",), (1,), (Axis("v2v.loss_prob", (0, 0.0)),))
+        )
+    same = StudySpec(("merge", str(ROOT / "scenarios" / "merge.toml")), ("eramp-nc",), (1,))
+    with pytest.raises(InputError, match="are the same run"):
+        resolve_cells(same)
+
+
+def test_rows_of_another_grid_are_kept_but_not_summarised(tmp_path: Path) -> None:
+    out = tmp_path / "s"
+    run_study(StudySpec(("merge",), ("eramp-nc",), (1, 2)), out, quiet=True)
+    stream = io.StringIO()
+    res = run_study(StudySpec(("merge",), ("eramp-nc",), (3,)), out, stream=stream)
+    assert len(pd.read_csv(out / "runs.csv")) == 3  # nothing computed is lost
+    assert pd.read_csv(out / "summary.csv")["n"].tolist() == [1]  # nor mixed in
+    assert "2 run(s) of another grid" in stream.getvalue()
+    assert res.run_ids and len(res.run_ids) == 1
+
+
+def test_a_resumed_study_still_reports_its_failed_runs(tmp_path: Path, user_planners: None) -> None:
+    spec = StudySpec(("merge",), ("study_planners:RaisingPlanner",), (1,))
+    out = tmp_path / "s"
+    assert run_study(spec, out, quiet=True).failed == 1
+    again = run_study(spec, out, quiet=True)
+    assert again.ran == 0 and again.failed == 1  # exit code 1 again, not 0

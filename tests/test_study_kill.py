@@ -3,6 +3,7 @@ the table holds every cell exactly once and that no worker process survives."""
 
 from __future__ import annotations
 
+import os
 import signal
 import subprocess
 import sys
@@ -27,9 +28,20 @@ def _rows(out: Path) -> int:
         return 0
 
 
-def _workers_alive() -> list[str]:
-    ps = subprocess.run(["ps", "-eo", "pid,ppid,args"], capture_output=True, text=True).stdout
-    return [line for line in ps.splitlines() if "sumo_erss.studies.worker" in line]
+def _children(pid: int) -> list[int]:
+    ps = subprocess.run(["pgrep", "-P", str(pid)], capture_output=True, text=True).stdout
+    return [int(p) for p in ps.split()]
+
+
+def _alive(pids: list[int]) -> list[int]:
+    out = []
+    for p in pids:
+        try:
+            os.kill(p, 0)
+            out.append(p)
+        except ProcessLookupError:
+            pass
+    return out
 
 
 def _kill_half_way(out: Path, sig: int) -> subprocess.CompletedProcess[str]:
@@ -43,8 +55,12 @@ def _kill_half_way(out: Path, sig: int) -> subprocess.CompletedProcess[str]:
     while _rows(out) < 20 and time.monotonic() < deadline and proc.poll() is None:
         time.sleep(0.02)
     assert proc.poll() is None, "the study ended before it was killed"
+    workers = _children(proc.pid)
+    assert workers, "the study runs its cells in worker processes"
     proc.send_signal(sig)
     stdout, stderr = proc.communicate(timeout=60)
+    time.sleep(1.5)  # the workers notice their parent is gone within 0.5 s
+    assert not _alive(workers), "a worker process survived its study"
     return subprocess.CompletedProcess(proc.args, proc.returncode, stdout, stderr)
 
 
@@ -68,8 +84,6 @@ def test_kill_9_half_way_then_resume(tmp_path: Path) -> None:
     assert killed.returncode == -signal.SIGKILL
     before = _rows(out)
     assert 20 <= before < 40
-    time.sleep(1.5)  # the workers notice their parent is gone within 0.5 s
-    assert not _workers_alive()
     _resume_and_check(out)
 
 
@@ -83,5 +97,4 @@ def test_interrupt_half_way_exits_cleanly_then_resume(tmp_path: Path, sig: int) 
     assert "Traceback" not in stopped.stderr
     assert last.startswith("sumo-erss: interrupted:") and "of 40 runs done" in last
     assert "resume with:" in last
-    assert not _workers_alive()
     _resume_and_check(out)

@@ -29,7 +29,11 @@ def kpi_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
 
 #: what a run folder holds: its three files and the figures ``plot`` draws into it
 RUN_FILES: tuple[str, ...] = ("kpis.csv", "trajectory.csv", "run.json")
-_PLOT_SUFFIXES = (".png", ".pdf", ".svg")
+#: the figures ``sumo-erss plot`` draws into a run folder (exact names: any other file,
+#: a figure of the user's included, makes the folder not a run's)
+PLOT_FILES: tuple[str, ...] = tuple(
+    f"{stem}.{ext}" for stem in ("paths", "motion", "speeds") for ext in ("png", "pdf", "svg")
+)
 
 
 def ensure_writable(out_dir: Path, *, run_folder: bool = True) -> Path:
@@ -39,6 +43,12 @@ def ensure_writable(out_dir: Path, *, run_folder: bool = True) -> Path:
     out_dir = Path(out_dir)
     if out_dir.exists() and not out_dir.is_dir():
         raise InputError(f"--out {out_dir}: is a file, not a folder")
+    here = Path.cwd().resolve()
+    target = out_dir.resolve()
+    if target == here or target in here.parents:
+        raise InputError(
+            f"--out {out_dir}: is the current folder or holds it; give a folder of its own"
+        )
     probe = out_dir if out_dir.exists() else out_dir.parent
     while not probe.exists() and probe != probe.parent:
         probe = probe.parent
@@ -48,7 +58,7 @@ def ensure_writable(out_dir: Path, *, run_folder: bool = True) -> Path:
         foreign = sorted(
             p.name
             for p in out_dir.iterdir()
-            if p.name not in RUN_FILES and p.suffix not in _PLOT_SUFFIXES
+            if p.name not in RUN_FILES and p.name not in PLOT_FILES
         )
         if foreign:
             raise InputError(
@@ -112,16 +122,22 @@ def _jsonable(value: Any) -> Any:
 
 def replace_folder(new: Path, out: Path) -> None:
     """Put the finished folder ``new`` (beside ``out``) in the place of ``out``: in one
-    atomic exchange where the system has it, so a reader sees the old or the new one."""
+    atomic exchange where the system has it, so a reader sees the old or the new one.
+    ``out`` is a resolved path (a symlinked folder is replaced where it points)."""
     os.chmod(new, 0o755)
     if not out.exists():
         os.rename(new, out)
     elif _exchange(new, out):
         shutil.rmtree(new)  # now the previous folder
-    else:  # no atomic exchange here: the old folder is moved away first
+    else:  # no atomic exchange here: the old folder is moved away first, put back on failure
         old = Path(tempfile.mkdtemp(prefix=f".{out.name}.old-", dir=out.parent))
         os.rename(out, old / "previous")
-        os.rename(new, out)
+        try:
+            os.rename(new, out)
+        except OSError:
+            os.rename(old / "previous", out)
+            shutil.rmtree(old, ignore_errors=True)
+            raise
         shutil.rmtree(old)
 
 
@@ -131,8 +147,8 @@ def write_run(
     """Write the three files of one run into ``out_dir``, atomically: they are written into
     a folder beside it, which then takes its place, so a reader sees the previous run or
     this one, never a mix, and no file of another run is left next to these."""
-    out = Path(out_dir)
-    ensure_writable(out)
+    ensure_writable(Path(out_dir))
+    out = Path(out_dir).resolve()
     out.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.tmp-", dir=out.parent))
     try:
@@ -143,7 +159,7 @@ def write_run(
         )
         replace_folder(tmp, out)
     except OSError as exc:
-        raise InputError(f"--out {out}: folder cannot be written ({exc.strerror})") from None
+        raise InputError(f"--out {out}: folder cannot be written ({exc.strerror or exc})") from None
     finally:
         if tmp.exists():
             shutil.rmtree(tmp, ignore_errors=True)

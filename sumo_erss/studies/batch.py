@@ -43,10 +43,11 @@ class StudyOutcome:
     total: int
     skipped: int
     ran: int
-    failed: int
+    failed: int  # runs of this grid whose row says error or timeout (also from earlier calls)
     runs_csv: Path
     summary_csv: Path
     engine: str
+    run_ids: tuple[str, ...] = ()  # this grid's runs, in grid order
 
 
 class Progress:
@@ -158,19 +159,16 @@ def run_study(
         todo = [c for c in cells if c.run_id not in folder.done]
         skipped = len(cells) - len(todo)
         progress = Progress(len(cells), skipped, quiet, stream)
-        failed = 0
         engine: Engine | None = None
         try:
             with _sigterm_as_interrupt():
                 try:
                     if todo:
-                        engine = make_engine(
-                            workers, dask, out / "runs" if keep_runs else None, out / "logs"
-                        )
+                        keep = (out / "runs").resolve() if keep_runs else None
+                        engine = make_engine(workers, dask, keep, out / "logs")
                         for cell, answer in engine.results(todo):
                             row = answer["row"]
                             folder.record(row, answer.get("events", []))
-                            failed += row["status"] in FAILED_STATUSES
                             progress.update(cell.cell.label(), row["status"], row["wall_s"])
                 except KeyboardInterrupt:
                     if engine is not None:
@@ -183,7 +181,18 @@ def run_study(
         finally:
             folder.finalize(order)
         description = engine.description if engine is not None else "nothing to run"
-    summary = write_summary(out, spec)
+        mine = set(order)
+        failed = sum(
+            folder.done[rid]["status"] in FAILED_STATUSES for rid in mine if rid in folder.done
+        )
+        others = len(folder.done.keys() - mine)
+        summary = write_summary(out, spec, mine)  # under the lock: no other writer now
+    if others and not quiet:
+        print(
+            f"note: {out / RUNS_CSV} also holds {others} run(s) of another grid (other "
+            "values, seeds or files); summary.csv covers this grid only",
+            file=stream if stream is not None else sys.stderr,
+        )
     return StudyOutcome(
         total=len(cells),
         skipped=skipped,
@@ -192,13 +201,17 @@ def run_study(
         runs_csv=out / RUNS_CSV,
         summary_csv=summary,
         engine=description,
+        run_ids=tuple(order),
     )
 
 
-def write_summary(out: Path, spec: StudySpec) -> Path:
+def write_summary(out: Path, spec: StudySpec, run_ids: set[str] | None = None) -> Path:
+    """``summary.csv`` of the study's rows (those of ``run_ids`` when given)."""
     from sumo_erss.studies.summary import summarise
 
     runs = read_runs(out)
+    if run_ids is not None:
+        runs = runs[runs["run_id"].astype(str).isin(run_ids)]
     path = out / SUMMARY_CSV
     tmp = out / f".{SUMMARY_CSV}.tmp"
     summarise(runs, spec.param_columns).to_csv(tmp, index=False)

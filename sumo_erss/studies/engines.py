@@ -17,9 +17,11 @@ cells (the tests compare them).
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
 import threading
+import uuid
 from collections.abc import Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ThreadPoolExecutor, wait
 from pathlib import Path
@@ -168,9 +170,13 @@ class DaskEngine:
                 raise InputError(f"--dask {address}: cannot reach the scheduler ({exc})") from None
             n = len(self.client.scheduler_info().get("workers", {}))
             self.description = f"Dask scheduler {address}, {n} worker(s)"
-        from sumo_erss.studies.dask_worker import PLUGIN_NAME, RunnerPlugin
+        from sumo_erss.studies.dask_worker import PLUGIN_PREFIX, RunnerPlugin
 
-        self.client.register_plugin(RunnerPlugin(), name=PLUGIN_NAME)
+        # this study's own plugin and task keys: another study on the same scheduler keeps
+        # its worker processes and its keys
+        self._nonce = uuid.uuid4().hex[:8]
+        self._plugin = f"{PLUGIN_PREFIX}-{self._nonce}"
+        self.client.register_plugin(RunnerPlugin(self._plugin), name=self._plugin)
         self._futures: list[Any] = []
         self._env = versions()
 
@@ -187,7 +193,8 @@ class DaskEngine:
                 c.payload(),
                 c.run_timeout_s,
                 keep,
-                key=f"sumo-erss-run-{c.run_id}",
+                self._plugin,
+                key=f"sumo-erss-run-{c.run_id}-{self._nonce}",
                 pure=False,
                 retries=0,
             )
@@ -207,10 +214,18 @@ class DaskEngine:
             yield cell, answer
 
     def stop(self) -> None:
+        """Cancel what has not started and kill the simulations that run (Dask itself
+        cannot stop a running task)."""
+        from sumo_erss.studies.dask_worker import interrupt_runners
+
         if self._futures:
             self.client.cancel(self._futures, force=True)
+        with contextlib.suppress(Exception):
+            self.client.run(interrupt_runners, self._plugin)
 
     def close(self) -> None:
+        with contextlib.suppress(Exception):
+            self.client.unregister_worker_plugin(self._plugin)
         self.client.close()
         if self._cluster is not None:
             self._cluster.close()

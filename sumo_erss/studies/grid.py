@@ -196,11 +196,15 @@ class ResolvedCell:
     scenario_name: str
 
     def payload(self) -> dict[str, Any]:
-        """A JSON-safe description a worker process can run."""
+        """A JSON-safe description a worker process can run (on any machine of a cluster:
+        a scenario given as a file is sent as an absolute path)."""
+        scenario = self.cell.scenario
+        if Path(scenario).is_file():
+            scenario = str(Path(scenario).resolve())
         return {
             "run_id": self.run_id,
             "config_hash": self.config_hash,
-            "scenario": self.cell.scenario,
+            "scenario": scenario,
             "scenario_name": self.scenario_name,
             "planner": self.cell.planner,
             "seed": self.cell.seed,
@@ -268,6 +272,7 @@ def resolve_cells(spec: StudySpec) -> list[ResolvedCell]:
     cache: dict[Path, str] = {}
     files = FileCache()
     out: list[ResolvedCell] = []
+    seen: dict[str, Cell] = {}
     base_hash: dict[tuple[str, str, tuple[tuple[str, Scalar], ...]], tuple[str, float, str]] = {}
     for cell in spec.cells():
         key = (cell.scenario, cell.planner, cell.params)
@@ -282,6 +287,12 @@ def resolve_cells(spec: StudySpec) -> list[ResolvedCell]:
             base_hash[key] = (_digest(fp), timeout, cfg.name)
         config_hash, timeout, name = base_hash[key]
         run_id = _digest({"config": config_hash, "seed": cell.seed})
+        if run_id in seen:
+            raise InputError(
+                f"study cells [{seen[run_id].label()}] and [{cell.label()}] are the same run "
+                "(their resolved configs are equal); list each value and scenario once"
+            )
+        seen[run_id] = cell
         out.append(ResolvedCell(cell, run_id, config_hash, timeout, name))
     return out
 

@@ -236,13 +236,14 @@ def reproduce(
     Everything is written into a folder beside ``out`` that then takes its place, so a
     second call leaves nothing of the first (no stale ``runs/*/seed2``) and an interrupted
     one leaves the previous results whole. A folder holding other files is refused."""
-    out = Path(out)
-    ensure_writable(out, run_folder=False)
+    ensure_writable(Path(out), run_folder=False)
+    out = Path(out).resolve()
     if out.is_dir():
         foreign = sorted(
             p.name
             for p in out.iterdir()
-            if p.name not in _OWNED and p.suffix not in (".png", ".pdf", ".svg")
+            if p.name not in _OWNED
+            and not (p.suffix == ".png" and p.name.startswith(("merge_", "emergency_")))
         )
         if foreign:
             raise InputError(

@@ -78,9 +78,12 @@ class RunnerProcess:
         self, payload: Mapping[str, Any], timeout_s: float, keep_dir: Path | None = None
     ) -> dict[str, Any]:
         """Run one cell: ``{"row": ..., "events": [...]}``, whatever happens to the run."""
-        proc = self._proc if self._proc is not None and self._proc.poll() is None else None
-        proc = proc or self._start()
         t0 = time.perf_counter()
+        try:
+            proc = self._proc if self._proc is not None and self._proc.poll() is None else None
+            proc = proc or self._start()
+        except OSError as exc:  # no process to run it in (EMFILE, EAGAIN, ...): a row
+            return self._failed(payload, "error", f"could not start a worker process ({exc})", t0)
         job = {"cell": dict(payload), "keep_dir": None if keep_dir is None else str(keep_dir)}
         try:
             assert proc.stdin is not None
@@ -90,8 +93,12 @@ class RunnerProcess:
         except (BrokenPipeError, OSError):
             line = None
         if line is not None:
-            answer: dict[str, Any] = json.loads(line)
-            return answer
+            try:
+                answer: dict[str, Any] = json.loads(line)
+                return answer
+            except json.JSONDecodeError:
+                self.kill()
+                return self._failed(payload, "error", f"unreadable worker answer {line[:80]!r}", t0)
         wall = time.perf_counter() - t0
         timed_out = wall >= timeout_s
         if not timed_out:  # end of file: the worker is exiting; reap it
@@ -108,6 +115,12 @@ class RunnerProcess:
             self._proc = None
             reason = f"worker process died ({_signal_name(code)}) during the run"
             status = "error"
+        return self._failed(payload, status, reason, t0)
+
+    def _failed(
+        self, payload: Mapping[str, Any], status: str, reason: str, t0: float
+    ) -> dict[str, Any]:
+        wall = time.perf_counter() - t0
         row = make_row(payload, status, reason, None, wall, float("nan"), self._env)
         return {"row": row, "events": [{"t": None, "kind": f"run_{status}", "reason": reason}]}
 

@@ -130,10 +130,12 @@ class StudyFolder:
         """Make one finished run durable: its events first, then its row."""
         assert self._runs is not None and self._events is not None
         run_id = str(row["run_id"])
+        # in memory first: an interrupt between the two appends still leaves the row in
+        # the table that finalize() writes
+        self.done[run_id] = {c: _cell_text(row.get(c)) for c in self.columns}
         line = json.dumps({"run_id": run_id, "events": list(events)}, default=str)
         _fsync_append(self._events, line + "\n")
         _fsync_append(self._runs, self._csv_line(row.get(c) for c in self.columns))
-        self.done[run_id] = {c: _cell_text(row.get(c)) for c in self.columns}
 
     def finalize(self, order: Sequence[str]) -> None:
         """Rewrite runs.csv with one row per run id, in grid order (atomically)."""
