@@ -3,7 +3,6 @@ the table holds every cell exactly once and that no worker process survives."""
 
 from __future__ import annotations
 
-import os
 import signal
 import subprocess
 import sys
@@ -34,13 +33,15 @@ def _children(pid: int) -> list[int]:
 
 
 def _alive(pids: list[int]) -> list[int]:
+    """The processes still running (an exited one nobody reaped yet, a zombie, is not)."""
     out = []
     for p in pids:
         try:
-            os.kill(p, 0)
+            state = Path(f"/proc/{p}/stat").read_text().rsplit(")", 1)[1].split()[0]
+        except (FileNotFoundError, ProcessLookupError):
+            continue
+        if state not in ("Z", "X"):
             out.append(p)
-        except ProcessLookupError:
-            pass
     return out
 
 
