@@ -19,7 +19,8 @@ from sumo_erss.scenario.config import PlannerConfig
 
 @dataclass(frozen=True, slots=True)
 class ObjectObs:
-    """A perceived vehicle: centre (s, d), speed, acceleration, size, lane index."""
+    """A perceived vehicle: centre (s, d), speed, acceleration, size, lane index, and its
+    yaw relative to the road."""
 
     id: str
     s_m: float
@@ -30,6 +31,7 @@ class ObjectObs:
     width_m: float
     lane: int
     connected: bool = False
+    heading_error_rad: float = 0.0  # yaw relative to the road (a car changing lanes), rad
 
 
 @dataclass(frozen=True, slots=True)

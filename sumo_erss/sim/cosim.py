@@ -189,6 +189,7 @@ class CoSimulation:
                     v.width_m,
                     lane,
                     v.id in connected,
+                    wrap_angle(v.heading_rad - float(g.reference.heading_at(float(si)))),
                 )
             )
         return tuple(out)
@@ -313,6 +314,7 @@ class CoSimulation:
                             ego.width_m,
                             ego.lane,
                             True,
+                            ego.heading_error_rad,
                         )
                     # V2V: deliveries and the connected vehicles' answers, then the ego plans
                     inbox.extend(self.fleet.exchange(snap.time_s))

@@ -8,6 +8,7 @@ the merge geometry's lane coordinates (``ObjectObs``).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 from sumo_erss.comm.v2v import Delivered, Message, StateBeacon, V2VBus
@@ -16,6 +17,18 @@ from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.sim.backend import LaneChangeMode, SpeedMode, SumoBackend
 from sumo_erss.sim.takeover import Takeovers
 from sumo_erss.vehicle.connected import ConnectedAgent
+
+#: lateral clearance below which a vehicle ahead counts as in a connected car's path, m
+_IN_PATH_MARGIN_M = 0.2
+
+
+def in_path(o: ObjectObs, me: ObjectObs) -> bool:
+    """Part of ``o``'s yawed outline is in ``me``'s swept width: a car nosing into the lane
+    at an angle (a lane change, the sublane model) or straddling the marking is ahead of
+    ``me`` before its centre crosses; ``me`` keeps its lane."""
+    psi = o.heading_error_rad
+    half = 0.5 * (o.length_m * abs(math.sin(psi)) + o.width_m * math.cos(psi))
+    return abs(o.d_m - me.d_m) < half + 0.5 * me.width_m + _IN_PATH_MARGIN_M
 
 
 @dataclass(frozen=True, slots=True)
@@ -104,7 +117,9 @@ class ConnectedFleet:
             if me is None:
                 continue
             ahead = [
-                o for o in tracks.values() if o.id != vid and o.lane == me.lane and o.s_m > me.s_m
+                o
+                for o in tracks.values()
+                if o.id != vid and o.s_m > me.s_m and (o.lane == me.lane or in_path(o, me))
             ]
             pred = min(ahead, key=lambda o: o.s_m) if ahead else None
             beacon = self.beacons.get(pred.id) if pred is not None else None
