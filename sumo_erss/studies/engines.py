@@ -224,10 +224,20 @@ class DaskEngine:
             self.client.run(interrupt_runners, self._plugin)
 
     def close(self) -> None:
+        import logging
+
         with contextlib.suppress(Exception):
             self.client.unregister_worker_plugin(self._plugin)
-        self.client.close()
-        if self._cluster is not None:
-            self._cluster.close()
+        # a message still in flight when the in-process cluster shuts down is logged by
+        # distributed as a traceback (CommClosedError); nothing is lost, the rows are written
+        quiet = logging.getLogger("distributed")
+        level = quiet.level
+        quiet.setLevel(logging.CRITICAL)
+        try:
+            self.client.close()
+            if self._cluster is not None:
+                self._cluster.close()
+        finally:
+            quiet.setLevel(level)
         if self._config is not None:
             self._config.__exit__(None, None, None)
