@@ -10,19 +10,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from sumo_erss.cli import main
-from sumo_erss.comm.v2v import V2VConfig
-from sumo_erss.safety.params import RssParams
-from sumo_erss.scenario.config import PlannerConfig, RoadConfig, SimConfig, VehicleConfig
-from sumo_erss.vehicle.platoon import CaccParams
+from sumo_erss.scenario.config import VehicleConfig
+from sumo_erss.scenario.load import _SECTIONS
 
-_SECTIONS = {
-    "sim": SimConfig,
-    "road": RoadConfig,
-    "planner": PlannerConfig,
-    "rss": RssParams,
-    "v2v": V2VConfig,
-    "platoon": CaccParams,
-}
 KEYS = [f"{sec}.{f.name}" for sec, cls in _SECTIONS.items() for f in dataclasses.fields(cls)]
 KEYS += [f"vehicles.{vid}.{f.name}" for vid in ("ego", "main", "ghost")
          for f in dataclasses.fields(VehicleConfig)]  # fmt: skip

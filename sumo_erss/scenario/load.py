@@ -202,17 +202,22 @@ def default_warmup_s(network: Path, road: RoadConfig) -> float:
     return 10.0 * math.ceil(fill_time_s(network, road.target_lanes) / 10.0)
 
 
+def read_toml(path: Path) -> dict[str, Any]:
+    """A TOML file's content; InputError naming the file if it is not TOML or not UTF-8."""
+    try:
+        return tomllib.loads(path.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as exc:
+        raise InputError(f"{path}: malformed TOML ({exc})") from None
+    except UnicodeDecodeError:
+        raise InputError(f"{path}: not a UTF-8 text file") from None
+
+
 def load_scenario(path: Path, overrides: Mapping[str, str] | None = None) -> ScenarioConfig:
     """Read ``path`` (TOML), apply overrides, validate, and resolve file paths."""
     path = Path(path)
     if not path.is_file():
         raise InputError(f"{path}: scenario file not found")
-    try:
-        raw = tomllib.loads(path.read_text(encoding="utf-8"))
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: malformed TOML ({exc})") from None
-    except UnicodeDecodeError:
-        raise InputError(f"{path}: not a UTF-8 text file") from None
+    raw = read_toml(path)
     data = apply_overrides(raw, overrides or {})
     base = path.parent
     allowed_top = {

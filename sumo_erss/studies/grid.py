@@ -16,7 +16,6 @@ import itertools
 import json
 import math
 import re
-import tomllib
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -362,12 +361,9 @@ def load_study(path: Path) -> StudySpec:
             path = known[str(path)]
         else:
             raise InputError(f"{path}: study file not found; bundled studies: {', '.join(known)}")
-    try:
-        raw = tomllib.loads(path.read_text(encoding="utf-8"))
-    except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"{path}: malformed TOML ({exc})") from None
-    except UnicodeDecodeError:
-        raise InputError(f"{path}: not a UTF-8 text file") from None
+    from sumo_erss.scenario.load import read_toml
+
+    raw = read_toml(path)
     unknown = sorted(set(raw) - set(_STUDY_KEYS))
     if unknown:
         raise InputError(f"{path}: unknown key {unknown[0]!r}; allowed: {', '.join(_STUDY_KEYS)}")

@@ -62,13 +62,7 @@ def box_plots(
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
     fig.suptitle(f"completed runs by planner{'' if column is None else ' over ' + column}")
-    fig.tight_layout()
-    stem = f"box_{(column or 'all').replace('.', '_')}"
-    paths = [out / f"{stem}.{fmt}" for fmt in formats]
-    for p in paths:
-        fig.savefig(p, dpi=130)
-    plt.close(fig)
-    return paths
+    return _save(plt, fig, out / f"box_{(column or 'all').replace('.', '_')}", formats)
 
 
 def completion_plot(
@@ -90,9 +84,13 @@ def completion_plot(
     ax.set_ylabel("completed share of runs (-)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
+    return _save(plt, fig, out / f"completion_{column.replace('.', '_')}", formats)
+
+
+def _save(plt: Any, fig: Any, stem: Path, formats: Sequence[str]) -> list[Path]:
+    """The figure in every format, next to each other; closed afterwards."""
     fig.tight_layout()
-    stem = f"completion_{column.replace('.', '_')}"
-    paths = [out / f"{stem}.{fmt}" for fmt in formats]
+    paths = [stem.with_name(f"{stem.name}.{fmt}") for fmt in formats]
     for p in paths:
         fig.savefig(p, dpi=130)
     plt.close(fig)
