@@ -2,7 +2,7 @@
 
 The method is Lin et al., "eRSS-RAMP: A Rule-Adherence Motion Planner Based on
 Extended Responsibility-Sensitive Safety for Autonomous Driving"; the package
-layout and the errata we apply are described in DESIGN.md.
+layout is in the README and the errata we apply are in docs/errata.md.
 
     import sumo_erss
     result = sumo_erss.run("merge", planner="eramp-nc", seed=1)

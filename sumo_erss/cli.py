@@ -307,7 +307,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     _add_study_parser(sub)
 
-    b = sub.add_parser("bench", help="performance ratios (DESIGN section 6), side by side")
+    b = sub.add_parser("bench", help="performance ratios (docs/performance.md), side by side")
     b.add_argument("--quick", action="store_true", help="one repetition, fewer runs")
     b.set_defaults(func=_cmd_bench)
     return parser

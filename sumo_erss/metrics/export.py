@@ -1,4 +1,4 @@
-"""Writing a run to disk: kpis.csv, trajectory.csv, run.json (DESIGN section 3)."""
+"""Writing a run to disk: kpis.csv, trajectory.csv, run.json (the README's output section)."""
 
 from __future__ import annotations
 

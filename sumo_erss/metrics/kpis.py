@@ -1,4 +1,4 @@
-"""KPIs of DESIGN section 4, computed from the recorded history alone.
+"""KPIs of the README's output section, computed from the recorded history alone.
 
 The history is the trajectory table (``sim/recorder.py`` columns). The merge
 interval starts at the lane-change decision T_LC^dec (the first step of the

@@ -4,7 +4,7 @@ Coordinates are a planar frame in m (x along the road, y to the left). All
 functions are vectorised: query points broadcast against each other, and
 obstacles are 1-D arrays summed over.
 
-Obstacle field (DESIGN erratum 3): offsets are rotated into the obstacle's
+Obstacle field (docs/errata.md, item 3): offsets are rotated into the obstacle's
 frame, ``dx' = cos(psi) dx + sin(psi) dy``, ``dy' = -sin(psi) dx + cos(psi) dy``,
 and ``P = A exp(-(dx'^2 / (2 sx^2) + dy'^2 / (2 sy^2)))`` with
 ``sx = D_long / sqrt(2 ln(A/eps))`` and ``sy = D_lat / sqrt(2 ln(A/eps))``,

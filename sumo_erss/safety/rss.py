@@ -1,7 +1,7 @@
 """RSS minimum safe distances with V2V delay and vehicle sizes (paper Lemmas 1 and 2).
 
 Both functions are vectorised over numpy arrays (speeds and sizes broadcast).
-Speeds in m/s, distances in m. Errata 1 and 2 of DESIGN.md section 7 apply:
+Speeds in m/s, distances in m. Errata 1 and 2 of docs/errata.md apply:
 the half-sizes and the margin stay outside the clamp, and the right-hand
 vehicle's lateral braking distance is added (classic RSS / ad-rss-lib).
 """

@@ -6,7 +6,7 @@ from typing import Any
 
 import pandas as pd
 
-#: Columns of trajectory.csv, in order (DESIGN section 3 first, then monitor columns:
+#: Columns of trajectory.csv, in order (the README's output section first, then monitor columns:
 #: ``lead_*`` / ``follow_*`` in the vehicle's current lane, ``tlead_*`` / ``tfollow_*``
 #: in the target lane - for the ego; empty for connected vehicles).
 TRAJECTORY_COLUMNS: tuple[str, ...] = (

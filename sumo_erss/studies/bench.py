@@ -1,4 +1,4 @@
-"""``sumo-erss bench``: the performance ratios of DESIGN section 6, measured side by side.
+"""``sumo-erss bench``: the performance ratios of docs/performance.md, measured side by side.
 
 1. closed loop (``eramp-c`` on ``merge-dense``) vs bare SUMO stepping of the same
    scenario with SUMO driving everything (target <= 1.5x);
