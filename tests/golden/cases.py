@@ -88,20 +88,39 @@ def cases() -> list[Case]:
     return out
 
 
+#: the trajectory columns whose exact text is digested per case (those of the first freeze;
+#: a column added later does not enter the digest, so adding one is not a change)
+TRAJECTORY_DIGEST_COLUMNS = (
+    "t", "id", "x", "y", "s", "d", "speed", "accel", "heading", "yaw_rate", "sideslip",
+    "steer", "role", "heading_error", "lane", "phase", "target_speed", "risk",
+    "brake_floor_mps2", "lead_id", "lead_gap_m", "follow_id", "follow_gap_m",
+    "tlead_id", "tfollow_id", "collision_geom", "collision_sumo",
+)  # fmt: skip
+
+
 def run_case(case: Case) -> str:
-    """The case's kpis.csv row as CSV text (label first, no header)."""
+    """The case's kpis.csv row as CSV text (label first, no header), with the sha256 of
+    its trajectory's digest columns and of its events as the last two fields."""
+    import hashlib
+    import json
+
     import sumo_erss
 
     r = sumo_erss.run(case.scenario, planner=case.planner, seed=case.seed, overrides=case.overrides)
     row = r.kpi_row()
     row.insert(0, "label", case.label)
+    traj = r.history[list(TRAJECTORY_DIGEST_COLUMNS)].to_csv(index=False, lineterminator="\n")
+    row["trajectory_sha256"] = hashlib.sha256(traj.encode()).hexdigest()[:16]
+    events = json.dumps(r.events, sort_keys=True, default=str)
+    row["events_sha256"] = hashlib.sha256(events.encode()).hexdigest()[:16]
     return str(row.to_csv(index=False, header=False, lineterminator="\n"))
 
 
 def header() -> str:
     from sumo_erss.metrics.export import KPI_COLUMNS
 
-    return ",".join(("label", "scenario", "planner", "seed", "status", *KPI_COLUMNS)) + "\n"
+    cols = ("label", "scenario", "planner", "seed", "status", *KPI_COLUMNS)
+    return ",".join((*cols, "trajectory_sha256", "events_sha256")) + "\n"
 
 
 def run_all(workers: int = 2) -> Iterator[str]:
