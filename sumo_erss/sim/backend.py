@@ -204,7 +204,9 @@ class SumoBackend:
         self._tc: Any = None
         self._step = 0
         self._observers: dict[str, float] = {}
-        self._watched: set[str] = set()
+        # insertion-ordered (a set would iterate in hash order, which changes with
+        # PYTHONHASHSEED: the vehicles' order, and so float sums over them, would too)
+        self._watched: dict[str, None] = {}
         self._moved = False
         self._vars: list[int] = []
         self._said = ""
@@ -295,7 +297,7 @@ class SumoBackend:
             arrived = tuple(sim.get(tc.VAR_ARRIVED_VEHICLES_IDS, ()))
             for vid in arrived:
                 self._observers.pop(vid, None)
-                self._watched.discard(vid)
+                self._watched.pop(vid, None)
             raw: dict[str, dict[int, Any]] = {}
             for vid in self._observers:
                 raw.update(api.vehicle.getContextSubscriptionResults(vid))
@@ -387,7 +389,7 @@ class SumoBackend:
     def watch(self, vid: str) -> None:
         """Subscribe to one vehicle (read every step even outside all contexts)."""
         self._call(f"subscribe {vid}", self.api.vehicle.subscribe, vid, self._vars)
-        self._watched.add(vid)
+        self._watched[vid] = None
 
     def modes(self, vid: str) -> tuple[SpeedMode, LaneChangeMode]:
         api = self.api

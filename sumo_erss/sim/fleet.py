@@ -69,7 +69,9 @@ class ConnectedFleet:
 
     def adopt(self, sumo: SumoBackend, present: frozenset[str], takeovers: Takeovers) -> None:
         """Take over every connected vehicle that has entered: lane kept, speed ours."""
-        for vid in self.agents.keys() - self.adopted:
+        # in the scenario's order (a set difference would iterate in hash order, and the
+        # order of the subscriptions sets the order of the vehicles in every snapshot)
+        for vid in [v for v in self.agents if v not in self.adopted]:
             if vid in present:
                 takeovers.take(
                     sumo, vid, self.roles[vid], SpeedMode.controlled(), LaneChangeMode.none()

@@ -41,7 +41,7 @@ class ScriptedObstacles:
         return len(self._adopted) < len(self._all)
 
     def adopt(self, sumo: SumoBackend, present: frozenset[str], takeovers: Takeovers) -> None:
-        for vid in self._all.keys() - self._adopted:
+        for vid in [v for v in self._all if v not in self._adopted]:  # scenario order
             if vid in present:
                 # no SUMO speed checks at all: the script's own deceleration must apply even
                 # where it exceeds the vehicle type's decel (a "brake hard" obstacle)
