@@ -27,3 +27,11 @@ def check_range(
         raise ValueError(
             f"{owner}.{name}: must be in {bracket}{low:g}, {high:g}]{suffix}, got {value!r}"
         )
+
+
+def check_finite_positive(where: str, value: object) -> None:
+    """``where`` (``Owner.field``) must be a finite number > 0."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ValueError(f"{where}: must be finite and > 0, got {value!r}")
+    if not math.isfinite(value) or value <= 0.0:
+        raise ValueError(f"{where}: must be finite and > 0, got {value!r}")

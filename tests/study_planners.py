@@ -9,7 +9,7 @@ import os
 import signal
 import time
 
-from sumo_erss.planning.base import Observation, Plan, PlannerContext
+from sumo_erss.planning.base import Observation, Phase, Plan, PlannerContext, SpeedCommand
 from sumo_erss.planning.paths import LaneKeepPath
 
 
@@ -18,11 +18,11 @@ class KeepLanePlanner:
 
     name = "keep-lane"
 
-    def __init__(self, ctx: PlannerContext) -> None:
+    def initialize(self, ctx: PlannerContext) -> None:
         self.ctx = ctx
 
     def plan(self, obs: Observation) -> Plan:
-        return Plan(LaneKeepPath(obs.ego.d_m), 15.0, "approach")
+        return Plan(LaneKeepPath(obs.ego.d_m), SpeedCommand(15.0), Phase.APPROACH)
 
 
 class RaisingPlanner(KeepLanePlanner):

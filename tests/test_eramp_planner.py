@@ -6,13 +6,35 @@ from pathlib import Path
 import pytest
 
 from sumo_erss.planning.base import EgoObs, ObjectObs, Observation, PlannerContext
-from sumo_erss.planning.eramp import ERampPlanner
+from sumo_erss.planning.config import PlannerConfig
+from sumo_erss.planning.eramp import ERampCooperativePlanner, ERampPlanner
+from sumo_erss.planning.eramp.coop_options import CoopOption
+from sumo_erss.planning.eramp.speed import return_speed
 from sumo_erss.planning.paths import LaneKeepPath, SigmoidPath
+from sumo_erss.planning.registry import make_planner
 from sumo_erss.road.merge import merge_geometry
 from sumo_erss.safety.params import RssParams, VehicleSize
-from sumo_erss.scenario.config import PlannerConfig
 
 ROOT = Path(__file__).resolve().parents[1]
+
+
+def _nc(ctx: PlannerContext) -> ERampPlanner:
+    p = make_planner("eramp-nc", ctx)
+    assert isinstance(p, ERampPlanner)
+    return p
+
+
+def _c(ctx: PlannerContext) -> ERampCooperativePlanner:
+    p = make_planner("eramp-c", ctx)
+    assert isinstance(p, ERampCooperativePlanner) and p.coop is not None
+    return p
+
+
+def _options(
+    p: ERampPlanner, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
+) -> list[CoopOption]:
+    assert p.coop is not None
+    return p.coop.options.options(ego, objects, target)
 
 
 @pytest.fixture
@@ -34,7 +56,7 @@ def car(vid: str, s: float, v: float, lane: int = 0) -> ObjectObs:
 
 
 def test_free_lane_commits_with_a_feasible_sigmoid(ctx: PlannerContext) -> None:
-    p = ERampPlanner(ctx)
+    p = _nc(ctx)
     plan = p.plan(Observation(0.0, ego(760.0, 20.0), ()))
     assert p.phase == "changing"
     assert isinstance(plan.path, SigmoidPath)
@@ -44,25 +66,25 @@ def test_free_lane_commits_with_a_feasible_sigmoid(ctx: PlannerContext) -> None:
     assert (sig.end_m - sig.start_m) / 20.0 <= ctx.config.rho_lc_s + 1e-9
     assert plan.events[0].kind == "lane_change_decision"
     assert dict(plan.events[0].details)["branch"] == "free"
-    assert plan.target_speed_mps == pytest.approx(20.0)
+    assert plan.speed.target_mps == pytest.approx(20.0)
 
 
 def test_fast_car_alongside_blocks_the_merge(ctx: PlannerContext) -> None:
-    p = ERampPlanner(ctx)
+    p = _nc(ctx)
     plan = p.plan(Observation(0.0, ego(760.0, 20.0), (car("c", 755.0, 25.0),)))
     assert p.phase == "approach"
     assert isinstance(plan.path, LaneKeepPath)
 
 
 def test_merges_behind_a_faster_car_ahead(ctx: PlannerContext) -> None:
-    p = ERampPlanner(ctx)
+    p = _nc(ctx)
     plan = p.plan(Observation(0.0, ego(760.0, 18.0), (car("c", 840.0, 25.0),)))
     assert p.phase == "changing"
     assert dict(plan.events[0].details)["branch"] == "behind"
 
 
 def test_left_lane_vehicles_do_not_form_gaps(ctx: PlannerContext) -> None:
-    p = ERampPlanner(ctx)
+    p = _nc(ctx)
     plan = p.plan(Observation(0.0, ego(760.0, 20.0), (car("left", 850.0, 20.0, lane=1),)))
     assert p.phase == "changing"
     assert dict(plan.events[0].details)["branch"] == "free"
@@ -73,7 +95,7 @@ def test_far_lane_car_alongside_does_not_block_the_merge(ctx: PlannerContext) ->
     sigmoid stops the ego's lateral motion at the target centre, so Lemma 2 is taken from
     there with no lateral speed toward it (2.0 m needed, 3.5 m there). With the ego's peak
     lateral speed at the CP (~1.7 m/s) it would ask ~5.7 m and block every such merge."""
-    p = ERampPlanner(ctx)
+    p = _nc(ctx)
     plan = p.plan(Observation(0.0, ego(760.0, 20.0), (car("left", 760.0, 20.0, lane=1),)))
     assert p.phase == "changing" and plan.risk <= p.fields.eps
     assert isinstance(plan.path, SigmoidPath)
@@ -83,7 +105,7 @@ def test_far_lane_car_alongside_does_not_block_the_merge(ctx: PlannerContext) ->
 def test_car_straddling_into_the_target_lane_still_blocks_the_merge(ctx: PlannerContext) -> None:
     """Less than half a lane beyond the path's end the envelope rule does not apply: a car
     drifting over the far marking (d = 1.5 m) alongside keeps the ego in its lane."""
-    p = ERampPlanner(ctx)
+    p = _nc(ctx)
     drift = ObjectObs("drift", 760.0, 1.5, 20.0, 0.0, 4.6, 1.8, 0)
     plan = p.plan(Observation(0.0, ego(760.0, 20.0), (drift,)))
     assert p.phase == "approach"
@@ -94,18 +116,19 @@ def test_far_lane_risk_counts_from_the_envelope_edge(ctx: PlannerContext) -> Non
     """The far-lane car's field along the change equals the field it has on an ego that
     keeps its lane at the change's outermost point within the horizon (no lateral speed),
     and stays below eps; lateral speed toward it no longer counts."""
-    p = ERampPlanner(ctx)
+    p = _nc(ctx)
     sig_plan = p.plan(Observation(0.0, ego(760.0, 20.0), ()))
     assert isinstance(sig_plan.path, SigmoidPath)
     edge = sig_plan.path.d(760.0 + 20.0 * 5.0)  # the sigmoid is monotone: its last sample
     fast = (car("fast", 700.0, 32.0, lane=1),)
     at_edge = EgoObs(760.0, edge, 20.0, 0.0, 0.0, 0, 4.8, 1.8)
-    changing = p._risk(sig_plan.path, ego(760.0, 20.0), 20.0, fast, 5.0)
-    keeping = p._risk(LaneKeepPath(edge), at_edge, 20.0, fast, 5.0)
+    changing = p.risk.risk(sig_plan.path, ego(760.0, 20.0), 20.0, fast, 5.0)
+    keeping = p.risk.risk(LaneKeepPath(edge), at_edge, 20.0, fast, 5.0)
     assert changing == pytest.approx(keeping, rel=1e-9)
     assert changing <= p.fields.eps
     # while the same car in the target lane is deep inside its RSS ellipse
-    assert p._risk(sig_plan.path, ego(760.0, 20.0), 20.0, (car("fast", 700.0, 32.0),), 5.0) > 1.0
+    inside = p.risk.risk(sig_plan.path, ego(760.0, 20.0), 20.0, (car("fast", 700.0, 32.0),), 5.0)
+    assert inside > 1.0
 
 
 class _Ramp:
@@ -130,17 +153,17 @@ def test_a_yawed_ego_reaches_further_sideways(ctx: PlannerContext) -> None:
     and half width say, and a car passing at 29 m/s with 0.5 m between centre-based
     outlines hit it. The risk check takes the yawed outline: Lemma 2 asks ~2.8 m of it
     (2.15 m with the body straight), the car is 2.32 m away."""
-    p = ERampPlanner(ctx)
+    p = _nc(ctx)
     me = EgoObs(988.8, -2.32, 0.5, 0.0, 0.29, -1, 4.8, 1.8)
     passing = (car("fast", 986.0, 29.3),)
     path = _Ramp(988.8, -2.32, math.tan(0.29), -0.5)
-    assert p._risk(path, me, 0.5, passing, 12.0) > p.fields.eps
+    assert p.risk.risk(path, me, 0.5, passing, 12.0) > p.fields.eps
     # standing straight at the same spot, the passing car is outside every ellipse
-    assert p._risk(LaneKeepPath(-2.32), me, 0.5, passing, 12.0) <= p.fields.eps
+    assert p.risk.risk(LaneKeepPath(-2.32), me, 0.5, passing, 12.0) <= p.fields.eps
 
 
 def _start_change(ctx: PlannerContext) -> ERampPlanner:
-    p = ERampPlanner(ctx)
+    p = _nc(ctx)
     p.plan(Observation(0.0, ego(760.0, 20.0), ()))
     assert p.phase == "changing"
     return p
@@ -175,13 +198,13 @@ def test_a_change_that_can_still_steer_back_is_revoked(ctx: PlannerContext) -> N
 def test_stop_profile_never_overshoots_the_lane_end(ctx: PlannerContext) -> None:
     """A wall of cars: no gap; the speed target must allow a comfortable stop before the end."""
     wall = tuple(car(f"c{i}", 700.0 + 15.0 * i, 20.0) for i in range(20))
-    p = ERampPlanner(ctx)
+    p = _nc(ctx)
     s_end = ctx.geometry.merge_end_s_m
     for s in (900.0, 950.0, 975.0, 990.0):
         plan = p.plan(Observation(0.0, ego(s, 15.0), wall))
         assert p.phase == "approach"
         room = s_end - s - 2.4
-        assert plan.target_speed_mps**2 / (2 * ctx.config.brake_comfort_mps2) <= max(room, 0)
+        assert plan.speed.target_mps**2 / (2 * ctx.config.brake_comfort_mps2) <= max(room, 0)
 
 
 def coop_ctx(ctx: PlannerContext, rho_ct_s: float) -> PlannerContext:
@@ -196,9 +219,8 @@ def member(vid: str, s: float, v: float) -> ObjectObs:
 
 def test_cooperative_planner_asks_the_member_behind_to_brake(ctx: PlannerContext) -> None:
     from sumo_erss.comm.v2v import CooperationRequest
-    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
 
-    p = ERampCooperativePlanner(ctx)
+    p = _c(ctx)
     plan = p.plan(Observation(0.0, ego(760.0, 20.0), (member("m", 757.0, 16.0),)))
     (req,) = plan.outbox
     assert isinstance(req, CooperationRequest)
@@ -212,13 +234,12 @@ def test_inside_a_platoon_needs_two_partners(ctx: PlannerContext) -> None:
     """Alongside p2 with p1 70 m ahead (both 25 m/s): D_rss^long behind p1 is ~85 m, so no
     single partner is enough; with rho_ct = 3 s p2 brakes and p1 accelerates (rho_ct = 1 s:
     p1 cannot pull away far enough)."""
-    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
 
     pair = (member("p2", 759.0, 25.0), member("p1", 830.0, 25.0))
-    p = ERampCooperativePlanner(ctx)
-    assert p._coop_options(ego(760.0, 25.0), pair, list(pair)) == []
-    q = ERampCooperativePlanner(coop_ctx(ctx, 3.0))
-    options = q._coop_options(ego(760.0, 25.0), pair, list(pair))
+    p = _c(ctx)
+    assert _options(p, ego(760.0, 25.0), pair, list(pair)) == []
+    q = _c(coop_ctx(ctx, 3.0))
+    options = _options(q, ego(760.0, 25.0), pair, list(pair))
     inside = [o for o in options if o.branch == "inside_coop"]
     assert inside, options
     kinds = {a.vehicle: a.response for a in inside[0].asks}
@@ -243,7 +264,7 @@ def _brake_floor(planner: ERampPlanner, platoon_head_s: float) -> float | None:
     head = member("p1", platoon_head_s, 22.0)
     tail = member("p2", platoon_head_s - 22.0, 22.0)
     plan = planner.plan(Observation(0.0, ego(760.0, 22.0), (stopped, head, tail)))
-    return plan.brake_at_least_mps2
+    return plan.speed.brake_floor_mps2
 
 
 @pytest.mark.parametrize(
@@ -258,17 +279,16 @@ def test_definition_4_1_braking_floor_depends_on_the_platoon_head(
     c_p^1 it brakes at least a_brake^max while RSS rule 1 is violated."""
     ectx = emergency_ctx(ctx)
     expected = ectx.rss.brake_max_mps2 if floor == "max" else ectx.rss.brake_min_mps2
-    assert _brake_floor(ERampPlanner(ectx), head_s) == expected
+    assert _brake_floor(_nc(ectx), head_s) == expected
 
 
 def test_definition_4_1_b_floor_needs_a_platoon_and_not_cooperation(ctx: PlannerContext) -> None:
-    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
 
     ectx = emergency_ctx(ctx)
     no_platoon = emergency_ctx(ctx).__class__(**{**ectx.__dict__, "platoon_spacing": None})
-    assert _brake_floor(ERampPlanner(no_platoon), 762.0) == ctx.rss.brake_min_mps2
+    assert _brake_floor(_nc(no_platoon), 762.0) == ctx.rss.brake_min_mps2
     # Definition 5.1: a cooperating ego keeps a_brake^min next to the platoon
-    assert _brake_floor(ERampCooperativePlanner(ectx), 762.0) == ctx.rss.brake_min_mps2
+    assert _brake_floor(_c(ectx), 762.0) == ctx.rss.brake_min_mps2
 
 
 def test_definition_5_adds_the_ctg_spacing_to_the_cooperative_targets(
@@ -277,13 +297,12 @@ def test_definition_5_adds_the_ctg_spacing_to_the_cooperative_targets(
     """ineq_9 adds v_p tau + D_p,safe^min + (l_e + l_p)/2 to D_rss^long,*: the member
     behind must brake to a lower v_p^* than Definition 2 (a merge) asks for the same
     geometry (the accelerate side, ineq_11 / ineq_12, is checked in test_erss)."""
-    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
 
     def targets(c: PlannerContext) -> dict[str, float]:
-        p = ERampCooperativePlanner(coop_ctx(c, 3.0))
+        p = _c(coop_ctx(c, 3.0))
         behind = member("pb", 745.0, 22.0)
         out: dict[str, float] = {}
-        for o in p._coop_options(ego(760.0, 22.0), (behind,), [behind]):
+        for o in _options(p, ego(760.0, 22.0), (behind,), [behind]):
             for a in o.asks:
                 out[a.vehicle] = a.target_speed_mps
         return out
@@ -303,7 +322,7 @@ def _floor_after_swerve(planner: ERampPlanner, head_s: float) -> float | None:
     fv_swerved = ObjectObs("fv", 842.0, 0.0, 20.0, 0.0, 4.6, 1.8, 0)
     stopped = ObjectObs("stop", 800.0, -3.5, 0.0, 0.0, 4.6, 1.8, -1)
     plan = planner.plan(Observation(0.1, ego(762.0, 22.0), (fv_swerved, stopped, head, tail)))
-    return plan.brake_at_least_mps2
+    return plan.speed.brake_floor_mps2
 
 
 @pytest.mark.parametrize(
@@ -318,12 +337,10 @@ def _floor_after_swerve(planner: ERampPlanner, head_s: float) -> float | None:
 def test_definition_4_2_and_5_2_braking_floor_after_a_swerve(
     ctx: PlannerContext, planner_name: str, head_s: float, floor: str
 ) -> None:
-    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
-
     ectx = emergency_ctx(ctx)
-    cls = ERampPlanner if planner_name == "eramp-nc" else ERampCooperativePlanner
     expected = ectx.rss.brake_max_mps2 if floor == "max" else ectx.rss.brake_min_mps2
-    assert _floor_after_swerve(cls(ectx), head_s) == expected
+    planner = _nc(ectx) if planner_name == "eramp-nc" else _c(ectx)
+    assert _floor_after_swerve(planner, head_s) == expected
 
 
 def test_a_stop_behind_a_standing_vehicle_triggers_the_avoidance(ctx: PlannerContext) -> None:
@@ -331,19 +348,19 @@ def test_a_stop_behind_a_standing_vehicle_triggers_the_avoidance(ctx: PlannerCon
     cruise at once, also with a parked car in the target lane near it (staggered: the ego
     passes that one and changes lanes between them); a car that is only slow never does."""
     far = ObjectObs("stop", 900.0, -3.5, 0.0, 0.0, 4.6, 1.8, -1)
-    p = ERampPlanner(emergency_ctx(ctx))
+    p = _nc(emergency_ctx(ctx))
     plan = p.plan(Observation(0.0, ego(760.0, 22.0), (far,)))
     assert plan.phase != "cruise"
     assert "longitudinal_danger" in [e.kind for e in plan.events]
     other = ObjectObs("other", 870.0, 0.0, 0.0, 0.0, 4.6, 1.8, 0)
-    q = ERampPlanner(emergency_ctx(ctx))
+    q = _nc(emergency_ctx(ctx))
     assert q.plan(Observation(0.0, ego(760.0, 22.0), (far, other))).phase != "cruise"
     near = ObjectObs("stop", 772.0, -3.5, 0.0, 0.0, 4.6, 1.8, -1)
     other_near = ObjectObs("other", 766.0, 0.0, 0.0, 0.0, 4.6, 1.8, 0)
-    q2 = ERampPlanner(emergency_ctx(ctx))
+    q2 = _nc(emergency_ctx(ctx))
     assert q2.plan(Observation(0.0, ego(760.0, 0.0), (near, other_near))).phase != "cruise"
     slow = ObjectObs("slow", 772.0, -3.5, 0.3, 0.0, 4.6, 1.8, -1)
-    r = ERampPlanner(emergency_ctx(ctx))
+    r = _nc(emergency_ctx(ctx))
     assert r.plan(Observation(0.0, ego(760.0, 0.0), (slow,))).phase == "cruise"
 
 
@@ -352,13 +369,12 @@ def test_ineq_13_keeps_a_cooperating_ego_behind_the_swerved_front_vehicle(
 ) -> None:
     """Definition 5.2.A: the ego ahead of c_p^1, c_fv has swerved into the target lane 38 m
     ahead at 15 m/s: the ego's target speed is capped by ineq_13 (and not without a swerve)."""
-    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
     from sumo_erss.safety import erss
     from sumo_erss.safety.erss import LongState
 
     ectx = emergency_ctx(ctx)
     head, tail = member("p1", 700.0, 22.0), member("p2", 678.0, 22.0)
-    p = ERampCooperativePlanner(ectx)
+    p = _c(ectx)
     p.plan(
         Observation(
             0.0,
@@ -375,12 +391,13 @@ def test_ineq_13_keeps_a_cooperating_ego_behind_the_swerved_front_vehicle(
         ectx.config.rho_lc_s,
     )
     assert bool(expected.feasible) and float(expected.speed_mps) < 22.0
-    assert plan.target_speed_mps <= float(expected.speed_mps) + 1e-9
+    assert plan.speed.target_mps <= float(expected.speed_mps) + 1e-9
     # the same fv seen only in the target lane (no swerve observed): no ineq_13 cap
-    q = ERampCooperativePlanner(ectx)
+    q = _c(ectx)
     free = q.plan(Observation(0.1, ego(762.0, 22.0), (fv, head, tail)))
-    assert q._swerve_cap_mps(ego(762.0, 22.0), (fv, head, tail)) == float("inf")
-    assert free.target_speed_mps >= plan.target_speed_mps
+    cap = q.emergency.swerve_cap_mps(ego(762.0, 22.0), (fv, head, tail), True, False)
+    assert cap == float("inf")
+    assert free.speed.target_mps >= plan.speed.target_mps
 
 
 def test_a_ramp_car_merging_ahead_is_not_a_swerve_in_a_merge(ctx: PlannerContext) -> None:
@@ -388,12 +405,11 @@ def test_a_ramp_car_merging_ahead_is_not_a_swerve_in_a_merge(ctx: PlannerContext
     merges first must not trigger Definition 4.2 / 5.2."""
     import dataclasses
 
-    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
     from sumo_erss.safety.erss import PlatoonSpacing
 
     mctx = dataclasses.replace(ctx, platoon_spacing=PlatoonSpacing(0.6, 2.0))
     for c, swerves in ((mctx, False), (emergency_ctx(ctx), True)):
-        p = ERampCooperativePlanner(c)
+        p = _c(c)
         p.plan(
             Observation(
                 0.0, ego(700.0, 20.0), (ObjectObs("r", 740.0, -3.5, 20.0, 0.0, 4.6, 1.8, -1),)
@@ -404,7 +420,7 @@ def test_a_ramp_car_merging_ahead_is_not_a_swerve_in_a_merge(ctx: PlannerContext
                 0.1, ego(702.0, 20.0), (ObjectObs("r", 742.0, 0.0, 20.0, 0.0, 4.6, 1.8, 0),)
             )
         )
-        assert bool(p._swerved) is swerves
+        assert bool(p.emergency.swerved) is swerves
 
 
 def test_definition_3_caps_the_speed_toward_a_pair_of_standing_cars(ctx: PlannerContext) -> None:
@@ -427,13 +443,13 @@ def test_definition_3_caps_the_speed_toward_a_pair_of_standing_cars(ctx: Planner
         ).speed_mps
     )
     assert 1.0 < v3 < 6.0
-    p = ERampPlanner(ectx)
-    at_first = p._static_pair_cap_mps(ego(895.3, 0.0), (o1, o2))
+    p = _nc(ectx)
+    at_first = p.emergency.static_pair_cap_mps(ego(895.3, 0.0), (o1, o2))
     assert at_first == pytest.approx(v3, abs=1e-6)
-    assert p._static_pair_cap_mps(ego(700.0, 20.0), (o1, o2)) > 15.0
-    assert p._static_pair_cap_mps(ego(900.0, 4.0), (o1, o2)) == pytest.approx(v3, abs=1e-6)
-    assert p._static_pair_cap_mps(ego(945.0, 4.0), (o1, o2)) == math.inf
-    assert p._static_pair_cap_mps(ego(895.0, 4.0), (o1,)) == math.inf  # a single car: none
+    assert p.emergency.static_pair_cap_mps(ego(700.0, 20.0), (o1, o2)) > 15.0
+    assert p.emergency.static_pair_cap_mps(ego(900.0, 4.0), (o1, o2)) == pytest.approx(v3, abs=1e-6)
+    assert p.emergency.static_pair_cap_mps(ego(945.0, 4.0), (o1, o2)) == math.inf
+    assert p.emergency.static_pair_cap_mps(ego(895.0, 4.0), (o1,)) == math.inf  # a single car: none
 
 
 def test_cooperative_re_merge_from_standstill_asks_the_connected_car_behind(
@@ -444,28 +460,26 @@ def test_cooperative_re_merge_from_standstill_asks_the_connected_car_behind(
     2.1 with an ego that accelerates from standstill) and the asked target speed keeps
     the car D_rss^long behind the ego at the CP and at the end of the change."""
     from sumo_erss.comm.v2v import CooperationRequest
-    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
     from sumo_erss.safety import erss
 
     s_wait = ctx.geometry.merge_end_s_m - 30.0  # where a waiting ego stands
     partner = ObjectObs("c1", s_wait - 100.0, 0.0, 24.0, 0.0, 4.6, 1.8, 0, connected=True)
     obs = Observation(10.0, ego(s_wait, 0.0), (partner,))
-    nc = ERampPlanner(ctx)
-    nc._waiting = True
+    nc = _nc(ctx)
     assert nc.plan(obs).phase == "approach"
-    p = ERampCooperativePlanner(ctx)
+    p = _c(ctx)
     plan = p.plan(obs)
     (req,) = [m for m in plan.outbox if isinstance(m, CooperationRequest)]
     assert req.receiver == "c1" and req.response == "brake"
     assert 0.0 < req.target_speed_mps < 24.0
-    assert plan.target_speed_mps == pytest.approx(0.0, abs=0.2)  # waits for the reply
+    assert plan.speed.target_mps == pytest.approx(0.0, abs=0.2)  # waits for the reply
     # the same check by hand at the CP: partner braking at 4 m/s^2 to v*, then holding it
     sig = p.sigmoid
     assert sig is not None
     v_go = p.v_star_mps
     for point in (sig.center_m, sig.end_m):
         dist = point - s_wait
-        t = ctx.config.rho_ct_s + p._accel_time_s(dist, v_go)
+        t = ctx.config.rho_ct_s + p.frame.accel_time_s(dist, v_go)
         v_e = min((2.0 * ctx.config.accel_mps2 * dist) ** 0.5, v_go)
         t_b = (24.0 - req.target_speed_mps) / 4.0
         during = min(t, t_b)
@@ -482,9 +496,9 @@ def test_a_revoked_change_rolls_back_only_while_the_body_reaches_the_target_lane
     """After a revoke the ego creeps on (to steer back) only while its body still reaches
     over the lane marking; slightly off its lane centre but clear of the target lane it
     stands, and keeps the room a re-merge from standstill needs."""
-    p = ERampPlanner(ctx)
+    p = _nc(ctx)
     s = ctx.geometry.merge_end_s_m - 30.0
     into = EgoObs(s, -2.4, 0.0, 0.0, 0.0, -1, 4.8, 1.8)  # left edge at -1.5 m > marking
     clear = EgoObs(s, -3.1, 0.0, 0.0, 0.0, -1, 4.8, 1.8)  # left edge at -2.2 m
-    assert p._return_speed(into) > 0.5
-    assert p._return_speed(clear) == 0.0
+    assert return_speed(p.frame, into) > 0.5
+    assert return_speed(p.frame, clear) == 0.0

@@ -20,8 +20,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-MERGE_TOL_D_M = 0.2
-MERGE_TOL_HEADING_RAD = math.radians(1.0)
+from sumo_erss.road.merge import merge_done
+
 PO_OVERSHOOT_M = 0.1
 PO_VLAT_DEADBAND_MPS = 0.05
 PO_AFTER_S = 5.0
@@ -107,7 +107,7 @@ def merge_interval(ego: pd.DataFrame, d_target_m: float = 0.0) -> tuple[int, int
     changing = phase == "changing"
     if not changing.any():
         return None
-    done = (np.abs(d - d_target_m) < MERGE_TOL_D_M) & (np.abs(herr) < MERGE_TOL_HEADING_RAD)
+    done = merge_done(d - d_target_m, herr)
     # candidate ends: steps that are done and follow some changing step
     first_change = int(np.argmax(changing))
     ends = np.nonzero(done & (np.arange(d.size) > first_change))[0]

@@ -1,4 +1,6 @@
-"""The planner interface: one ``plan`` method taking a frozen :class:`Observation`.
+"""The planner interface, after nuPlan's ``AbstractPlanner``: a planner is built with no
+arguments, :meth:`Planner.initialize` gives it the road and its parameters once, and
+:meth:`Planner.plan` maps one frozen :class:`Observation` to one :class:`Plan`.
 
 All positions are lane coordinates of the merge geometry's reference line
 (s along the target lane, d to the left, m); speeds m/s; times s.
@@ -8,13 +10,27 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from enum import StrEnum
 from typing import Any, Protocol
 
+from sumo_erss.checks import check_finite_positive
+from sumo_erss.planning.config import PlannerConfig
 from sumo_erss.planning.paths import LateralPath
 from sumo_erss.road.merge import MergeGeometry
 from sumo_erss.safety.erss import PlatoonSpacing
 from sumo_erss.safety.params import RssParams, VehicleSize
-from sumo_erss.scenario.config import PlannerConfig
+
+
+class Phase(StrEnum):
+    """What a vehicle is doing, recorded every step (``trajectory.csv``'s ``phase``)."""
+
+    CRUISE = "cruise"  # keeping the lane, no danger (the ``danger`` trigger)
+    APPROACH = "approach"  # looking for a gap / waiting
+    CHANGING = "changing"  # committed to a lane change (or waiting for V2V replies)
+    MERGED = "merged"  # in the target lane
+    CACC = "cacc"  # a connected car following its platoon
+    COOPERATING = "cooperating"  # a connected car executing a cooperation request
+    SCRIPTED = "scripted"  # a scripted obstacle
 
 
 @dataclass(frozen=True, slots=True)
@@ -70,31 +86,51 @@ class PlanEvent:
         return {"t": round(self.time_s, 6), "kind": self.kind, **dict(self.details)}
 
 
+@dataclass(frozen=True, slots=True)
+class SpeedCommand:
+    """The longitudinal part of a plan: the speed to track and how hard to brake for it.
+
+    Attributes:
+        target_mps: the speed to track now.
+        brake_limit_mps2: the hardest braking the tracker may use for this target (None:
+            the vehicle's maximum, for safety-critical targets).
+        brake_floor_mps2: RSS proper response: while above the target, brake at least
+            this hard (None: no floor).
+    """
+
+    target_mps: float
+    brake_limit_mps2: float | None = None
+    brake_floor_mps2: float | None = None
+    rule: str = ""  # the constraint that set the target (eRAMP's SpeedRule), "" if none
+
+    def __post_init__(self) -> None:
+        if math.isnan(self.target_mps):
+            raise ValueError("SpeedCommand.target_mps: must be a number, got nan")
+        for name in ("brake_limit_mps2", "brake_floor_mps2"):
+            value = getattr(self, name)
+            if value is not None:
+                check_finite_positive(f"SpeedCommand.{name}", value)
+
+
 @dataclass(frozen=True)
 class Plan:
     """The planner's output for one control period.
 
     Attributes:
         path: the lateral path d(s) to track.
-        target_speed_mps: the speed to track now.
-        phase: a short label of the planner's state (recorded every step).
+        speed: the speed command (target, brake limit, brake floor).
+        phase: the planner's state (recorded every step).
         events: decisions made in this period.
         risk: max potential-field value along the planned path (dimensionless).
         outbox: V2V messages to send (cooperative planners).
-        brake_limit_mps2: the hardest braking the tracker may use for this
-            target (None: the vehicle's maximum, for safety-critical targets).
-        brake_at_least_mps2: RSS proper response: while above the target, brake
-            at least this hard (None: no floor).
     """
 
     path: LateralPath
-    target_speed_mps: float
-    phase: str
+    speed: SpeedCommand
+    phase: Phase
     events: tuple[PlanEvent, ...] = ()
     risk: float = 0.0
     outbox: tuple[Any, ...] = field(default_factory=tuple)
-    brake_limit_mps2: float | None = None
-    brake_at_least_mps2: float | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -108,9 +144,7 @@ class SteeringLimits:
 
     def __post_init__(self) -> None:
         for name in ("turn_curvature_max_1pm", "steer_reversal_s"):
-            value = getattr(self, name)
-            if not math.isfinite(value) or value <= 0.0:
-                raise ValueError(f"SteeringLimits.{name}: must be finite and > 0, got {value!r}")
+            check_finite_positive(f"SteeringLimits.{name}", getattr(self, name))
 
 
 @dataclass(frozen=True)
@@ -134,9 +168,14 @@ class PlannerContext:
 
 
 class Planner(Protocol):
-    """A motion planner for the ego."""
+    """A motion planner for the ego (``--planner package.module:Class`` or the entry-point
+    group ``sumo_erss.planners``: the class is called with no arguments)."""
 
     name: str
+
+    def initialize(self, ctx: PlannerContext) -> None:
+        """Take the road and the parameters, once, before the first :meth:`plan`."""
+        ...
 
     def plan(self, obs: Observation) -> Plan:
         """Decide the path and speed for the next control period."""

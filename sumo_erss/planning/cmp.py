@@ -21,7 +21,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sumo_erss.planning.base import Observation, Plan, PlanEvent, PlannerContext
+from sumo_erss.planning.base import (
+    Observation,
+    Phase,
+    Plan,
+    PlanEvent,
+    PlannerContext,
+    SpeedCommand,
+)
 from sumo_erss.planning.fields import (
     FieldParams,
     Obstacles,
@@ -55,9 +62,11 @@ class PotentialFieldBase:
     name = "pf"
     drives_ego = True
 
-    def __init__(self, ctx: PlannerContext, params: CmpParams | None = None) -> None:
-        self.ctx = ctx
+    def __init__(self, params: CmpParams | None = None) -> None:
         self.p = params or CmpParams()
+
+    def initialize(self, ctx: PlannerContext) -> None:
+        self.ctx = ctx
         g = ctx.geometry
         self.road = RoadProfile(
             (g.marking_d_m, *self._upper_markings()), g.road_low_d_m, g.road_high_d_m
@@ -69,7 +78,7 @@ class PotentialFieldBase:
             lane_sigma_m=self.p.lane_sigma_m,
             barrier_eta=self.p.barrier_eta,
         )
-        self.phase = "approach"
+        self.phase = Phase.APPROACH
         self.speed_mps: float | None = None
 
     def _upper_markings(self) -> tuple[float, ...]:
@@ -113,7 +122,7 @@ class PotentialFieldBase:
         g = self.ctx.geometry
         to_end = g.merge_end_s_m - obs.ego.s_m
         w = self.p.attract_gain_1pm2 * min(max(1.0 - to_end / self.p.attract_from_m, 0.0), 1.0)
-        if obs.ego.lane >= 0 or self.phase != "approach":
+        if obs.ego.lane >= 0 or self.phase != Phase.APPROACH:
             w = max(w, self.p.attract_gain_1pm2)
         return gy + w * (y - 0.0)
 
@@ -127,8 +136,8 @@ class PotentialFieldBase:
     def _phase(self, obs: Observation) -> tuple[PlanEvent, ...]:
         ego = obs.ego
         merge_d = self.ctx.geometry.merge_lane_d_m
-        if self.phase == "approach" and abs(ego.d_m - merge_d) > 0.2:
-            self.phase = "changing"
+        if self.phase == Phase.APPROACH and abs(ego.d_m - merge_d) > 0.2:
+            self.phase = Phase.CHANGING
             return (
                 PlanEvent(
                     obs.time_s,
@@ -136,8 +145,12 @@ class PotentialFieldBase:
                     (("branch", self.name), ("s_m", round(ego.s_m, 3))),
                 ),
             )
-        if self.phase == "changing" and abs(ego.d_m) < 0.2 and abs(ego.heading_error_rad) < 0.0175:
-            self.phase = "merged"
+        if (
+            self.phase == Phase.CHANGING
+            and abs(ego.d_m) < 0.2
+            and abs(ego.heading_error_rad) < 0.0175
+        ):
+            self.phase = Phase.MERGED
             return (PlanEvent(obs.time_s, "merge_complete", (("s_m", round(ego.s_m, 3)),)),)
         return ()
 
@@ -148,7 +161,8 @@ class PotentialFieldBase:
 
     def plan(self, obs: Observation) -> Plan:
         events = self._phase(obs)
-        return Plan(LaneKeepPath(self._lateral(obs)), self._speed(obs), self.phase, events)
+        speed = SpeedCommand(self._speed(obs))
+        return Plan(LaneKeepPath(self._lateral(obs)), speed, self.phase, events)
 
 
 class CmpPlanner(PotentialFieldBase):

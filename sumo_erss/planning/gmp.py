@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sumo_erss.planning.base import Observation, Plan, PlannerContext
+from sumo_erss.planning.base import Observation, Plan, SpeedCommand
 from sumo_erss.planning.cmp import CmpParams, PotentialFieldBase
 from sumo_erss.planning.fields import obstacle_field
 from sumo_erss.planning.paths import LaneKeepPath
@@ -40,8 +40,8 @@ class GmpPlanner(PotentialFieldBase):
 
     name = "gmp"
 
-    def __init__(self, ctx: PlannerContext, params: GmpParams | None = None) -> None:
-        super().__init__(ctx, CmpParams())
+    def __init__(self, params: GmpParams | None = None) -> None:
+        super().__init__(CmpParams())
         self.g = params or GmpParams()
 
     def _obstacle_extents(self, ego_v: float, obs_v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -62,4 +62,5 @@ class GmpPlanner(PotentialFieldBase):
 
     def plan(self, obs: Observation) -> Plan:
         events = self._phase(obs)
-        return Plan(LaneKeepPath(self._lateral(obs)), self._speed(obs), self.phase, events)
+        speed = SpeedCommand(self._speed(obs))
+        return Plan(LaneKeepPath(self._lateral(obs)), speed, self.phase, events)

@@ -15,38 +15,38 @@ from sumo_erss.planning.base import Planner, PlannerContext
 class PlannerEntry:
     name: str
     summary: str
-    factory: Callable[[PlannerContext], Planner]
+    factory: Callable[[], Planner]  # builds an uninitialised planner (no arguments)
     drives_ego: bool = True  # False: SUMO's own models drive the ego (the "sumo" baseline)
 
 
-def _eramp_nc(ctx: PlannerContext) -> Planner:
+def _eramp_nc() -> Planner:
     from sumo_erss.planning.eramp import ERampPlanner
 
-    return ERampPlanner(ctx)
+    return ERampPlanner()
 
 
-def _eramp_c(ctx: PlannerContext) -> Planner:
-    from sumo_erss.planning.eramp_coop import ERampCooperativePlanner
+def _eramp_c() -> Planner:
+    from sumo_erss.planning.eramp import ERampCooperativePlanner
 
-    return ERampCooperativePlanner(ctx)
+    return ERampCooperativePlanner()
 
 
-def _cmp(ctx: PlannerContext) -> Planner:
+def _cmp() -> Planner:
     from sumo_erss.planning.cmp import CmpPlanner
 
-    return CmpPlanner(ctx)
+    return CmpPlanner()
 
 
-def _gmp(ctx: PlannerContext) -> Planner:
+def _gmp() -> Planner:
     from sumo_erss.planning.gmp import GmpPlanner
 
-    return GmpPlanner(ctx)
+    return GmpPlanner()
 
 
-def _sumo(ctx: PlannerContext) -> Planner:
+def _sumo() -> Planner:
     from sumo_erss.planning.sumo_native import SumoNativePlanner
 
-    return SumoNativePlanner(ctx)
+    return SumoNativePlanner()
 
 
 def planner_entries() -> tuple[PlannerEntry, ...]:
@@ -88,7 +88,8 @@ def planner_entries() -> tuple[PlannerEntry, ...]:
 
 def _external_entries() -> tuple[PlannerEntry, ...]:
     """Planners other packages register under the entry-point group ``sumo_erss.planners``
-    (``name = "package.module:Class"``; the class is called with the PlannerContext)."""
+    (``name = "package.module:Class"``; the class is called with no arguments, then
+    ``initialize(ctx)``)."""
     from importlib.metadata import entry_points
 
     out = []
@@ -116,9 +117,9 @@ def _load_object(ref: str) -> Any:
     return obj
 
 
-def _lazy_factory(ref: str) -> Callable[[PlannerContext], Planner]:
-    def factory(ctx: PlannerContext) -> Planner:
-        planner: Planner = _load_object(ref)(ctx)
+def _lazy_factory(ref: str) -> Callable[[], Planner]:
+    def factory() -> Planner:
+        planner: Planner = _load_object(ref)()
         return planner
 
     return factory
@@ -145,4 +146,14 @@ def planner_entry(name: str) -> PlannerEntry:
 
 
 def make_planner(name: str, ctx: PlannerContext) -> Planner:
-    return planner_entry(name).factory(ctx)
+    """The planner called ``name``, built and initialised with ``ctx``."""
+    planner = planner_entry(name).factory()
+    if not callable(getattr(planner, "initialize", None)) or not callable(
+        getattr(planner, "plan", None)
+    ):
+        raise InputError(
+            f"planner: {name!r} does not implement the planner interface "
+            "(initialize(ctx) and plan(observation); docs/planners.md)"
+        )
+    planner.initialize(ctx)
+    return planner

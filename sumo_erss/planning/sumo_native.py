@@ -9,14 +9,18 @@ centre (|d - d_merge| > 0.2 m) until it is settled in the target lane.
 
 from __future__ import annotations
 
-import math
-
-from sumo_erss.planning.base import Observation, Plan, PlanEvent, PlannerContext
+from sumo_erss.planning.base import (
+    Observation,
+    Phase,
+    Plan,
+    PlanEvent,
+    PlannerContext,
+    SpeedCommand,
+)
 from sumo_erss.planning.paths import LaneKeepPath
+from sumo_erss.road.merge import is_merged
 
 _OFF_CENTRE_M = 0.2
-_DONE_D_M = 0.2
-_DONE_HEADING_RAD = math.radians(1.0)
 
 
 class SumoNativePlanner:
@@ -25,16 +29,16 @@ class SumoNativePlanner:
     name = "sumo"
     drives_ego = False
 
-    def __init__(self, ctx: PlannerContext) -> None:
+    def initialize(self, ctx: PlannerContext) -> None:
         self.ctx = ctx
-        self.phase = "approach"
+        self.phase = Phase.APPROACH
 
     def plan(self, obs: Observation) -> Plan:
         ego = obs.ego
         events: tuple[PlanEvent, ...] = ()
         merge_d = self.ctx.geometry.merge_lane_d_m
-        if self.phase == "approach" and abs(ego.d_m - merge_d) > _OFF_CENTRE_M:
-            self.phase = "changing"
+        if self.phase == Phase.APPROACH and abs(ego.d_m - merge_d) > _OFF_CENTRE_M:
+            self.phase = Phase.CHANGING
             events = (
                 PlanEvent(
                     obs.time_s,
@@ -42,11 +46,7 @@ class SumoNativePlanner:
                     (("branch", "sumo"), ("s_m", round(ego.s_m, 3))),
                 ),
             )
-        elif (
-            self.phase == "changing"
-            and abs(ego.d_m) < _DONE_D_M
-            and (abs(ego.heading_error_rad) < _DONE_HEADING_RAD)
-        ):
-            self.phase = "merged"
+        elif self.phase == Phase.CHANGING and is_merged(ego.d_m, ego.heading_error_rad):
+            self.phase = Phase.MERGED
             events = (PlanEvent(obs.time_s, "merge_complete", (("s_m", round(ego.s_m, 3)),)),)
-        return Plan(LaneKeepPath(ego.d_m), ego.speed_mps, self.phase, events)
+        return Plan(LaneKeepPath(ego.d_m), SpeedCommand(ego.speed_mps), self.phase, events)

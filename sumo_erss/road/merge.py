@@ -9,14 +9,37 @@ lane lies at d < 0 (to the right).
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from sumo_erss.errors import InputError
 from sumo_erss.road.frenet import ReferenceLine
+
+#: Lane indices by role (``MergeGeometry.lane_index``): the lane the ego merges from (the
+#: acceleration lane, or the lane an obstacle blocks) and the lane it merges into.
+MERGE_LANE = -1
+TARGET_LANE = 0
+
+#: A merge is done once the vehicle is this close to the target-lane centre ...
+MERGE_DONE_D_M = 0.2
+#: ... and its heading this close to the lane's (the planners and the KPIs share both).
+MERGE_DONE_HEADING_RAD = math.radians(1.0)
+
+
+def merge_done(d_m: ArrayLike, heading_error_rad: ArrayLike) -> NDArray[np.bool_]:
+    """The one "merge done" test: centred on the target lane (d from its centre) and
+    aligned with it (element-wise for arrays)."""
+    return (np.abs(d_m) < MERGE_DONE_D_M) & (np.abs(heading_error_rad) < MERGE_DONE_HEADING_RAD)
+
+
+def is_merged(d_m: float, heading_error_rad: float) -> bool:
+    """:func:`merge_done` for one vehicle."""
+    return abs(d_m) < MERGE_DONE_D_M and abs(heading_error_rad) < MERGE_DONE_HEADING_RAD
 
 
 @dataclass(frozen=True, eq=False)

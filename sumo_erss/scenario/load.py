@@ -10,6 +10,7 @@ with the type of the field it sets.
 from __future__ import annotations
 
 import dataclasses
+import enum
 import math
 import tomllib
 import types
@@ -20,10 +21,10 @@ from typing import Any
 
 from sumo_erss.comm.v2v import V2VConfig
 from sumo_erss.errors import InputError
+from sumo_erss.planning.config import PlannerConfig
 from sumo_erss.safety.params import RssParams
 from sumo_erss.scenario.config import (
     BackgroundConfig,
-    PlannerConfig,
     RoadConfig,
     ScenarioConfig,
     SimConfig,
@@ -59,14 +60,18 @@ def _parse_scalar(text: str, tp: Any, where: str) -> Any:
             return int(text)
         if tp is float:
             return float(text)
-        if tp is str:
-            return text
+        if tp is str or _is_enum(tp):
+            return text  # an enum field checks its value itself
         origin = typing.get_origin(tp)
         if origin is tuple:
             return [part.strip() for part in text.split(",") if part.strip()]
     except ValueError:
         raise InputError(f"--set {where}: {text!r} is not a valid {_type_name(tp)}") from None
     raise InputError(f"--set {where}: this field cannot be set from the command line")
+
+
+def _is_enum(tp: Any) -> bool:
+    return isinstance(tp, type) and issubclass(tp, enum.Enum)
 
 
 def _coerce(value: Any, tp: Any, where: str, file: Path) -> Any:
@@ -84,10 +89,10 @@ def _coerce(value: Any, tp: Any, where: str, file: Path) -> Any:
         if not isinstance(value, bool):
             raise InputError(f"{file}: {where}: must be true or false, got {value!r}")
         return value
-    if tp is str:
+    if tp is str or _is_enum(tp):
         if not isinstance(value, str):
             raise InputError(f"{file}: {where}: must be a string, got {value!r}")
-        return value
+        return value  # an enum field checks its value itself (naming the allowed values)
     if origin is tuple:
         if not isinstance(value, list | tuple) or not all(isinstance(v, str) for v in value):
             raise InputError(f"{file}: {where}: must be a list of strings, got {value!r}")

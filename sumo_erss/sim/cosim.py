@@ -22,6 +22,7 @@ from sumo_erss.planning.base import (
     EgoObs,
     ObjectObs,
     Observation,
+    Phase,
     Plan,
     PlannerContext,
     SteeringLimits,
@@ -345,7 +346,7 @@ class CoSimulation:
                     sumo_pairs = {_pair(c.collider, c.victim) for c in snap.collisions}
                     self.sumo_log.update(snap.time_s, sumo_pairs, "sumo")
                     for vid, cmd in commands.items():
-                        phase = "cooperating" if cmd.cooperating else "cacc"
+                        phase = Phase.COOPERATING if cmd.cooperating else Phase.CACC
                         self._record_other(
                             snap,
                             tracks[vid],
@@ -362,7 +363,7 @@ class CoSimulation:
                                 snap,
                                 tracks[vid],
                                 "obstacle",
-                                "scripted",
+                                Phase.SCRIPTED,
                                 speed,
                                 tracks,
                                 pairs,
@@ -413,11 +414,11 @@ class CoSimulation:
                     steer = self.tracker.steer(state, plan.path)
                     accel = self.speed.accel(
                         state.vx_mps,
-                        plan.target_speed_mps,
+                        plan.speed.target_mps,
                         state.accel_mps2,
                         cfg.sim.step_length_s,
-                        plan.brake_limit_mps2,
-                        plan.brake_at_least_mps2,
+                        plan.speed.brake_limit_mps2,
+                        plan.speed.brake_floor_mps2,
                     )
                     state = self.model.step(state, steer, accel, cfg.sim.step_length_s)
                 else:
@@ -559,7 +560,7 @@ class CoSimulation:
         snap: Snapshot,
         me: ObjectObs,
         role: str,
-        phase: str,
+        phase: Phase,
         target_speed_mps: float,
         tracks: dict[str, ObjectObs],
         geom_pairs: set[tuple[str, str]],
@@ -584,7 +585,7 @@ class CoSimulation:
             role=role,
             heading_error=heading_err,
             lane=me.lane,
-            phase=phase,
+            phase=str(phase),
             target_speed=target_speed_mps,
             **_pair_columns(lead, follow),
             collision_geom=_partners(geom_pairs, me.id),
@@ -621,12 +622,13 @@ class CoSimulation:
             role="ego",
             heading_error=ego.heading_error_rad,
             lane=ego.lane,
-            phase=plan.phase,
-            target_speed=plan.target_speed_mps,
+            phase=str(plan.phase),
+            target_speed=plan.speed.target_mps,
             risk=plan.risk,
             brake_floor_mps2=(
-                math.nan if plan.brake_at_least_mps2 is None else plan.brake_at_least_mps2
+                math.nan if plan.speed.brake_floor_mps2 is None else plan.speed.brake_floor_mps2
             ),
+            speed_rule=str(plan.speed.rule),
             **_pair_columns(lead, follow),
             **_pair_columns(*target, prefix="t"),
             collision_geom=";".join(sorted(hits)),

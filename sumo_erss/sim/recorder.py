@@ -29,6 +29,7 @@ TRAJECTORY_COLUMNS: tuple[str, ...] = (
     "target_speed",
     "risk",
     "brake_floor_mps2",
+    "speed_rule",
     "lead_id",
     "lead_gap_m",
     "lead_ttc_s",

@@ -78,11 +78,11 @@ def planner_cycle_ms(samples: int = 300) -> float:
     from pathlib import Path
 
     from sumo_erss.planning.base import EgoObs, ObjectObs, Observation, PlannerContext
+    from sumo_erss.planning.config import PlannerConfig
     from sumo_erss.planning.eramp import ERampPlanner
     from sumo_erss.road.merge import merge_geometry
     from sumo_erss.safety.params import RssParams, VehicleSize
     from sumo_erss.scenario.catalogue import scenarios_dir
-    from sumo_erss.scenario.config import PlannerConfig
 
     net = Path(scenarios_dir()).parent / "networks" / "onramp" / "onramp.net.xml"
     geo = merge_geometry(
@@ -108,7 +108,8 @@ def planner_cycle_ms(samples: int = 300) -> float:
     ego = EgoObs(760.0, -3.5, 22.0, 0.0, 0.0, -1, 4.8, 1.8)
     times = []
     for _ in range(samples):
-        planner = ERampPlanner(ctx)
+        planner = ERampPlanner()
+        planner.initialize(ctx)
         t0 = time.perf_counter()
         planner.plan(Observation(0.0, ego, tuple(objs)))
         times.append(time.perf_counter() - t0)

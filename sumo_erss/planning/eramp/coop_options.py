@@ -1,0 +1,357 @@
+"""The cooperative merges eRAMP-C can ask for (Definitions 2 and 5.1.B).
+
+When the non-cooperative rules do not allow a merge now, the ego looks for connected
+target-lane vehicles to cooperate with, at its current speed:
+
+* ``ahead_coop`` (2.1): the vehicle it merges ahead of brakes at most a_brake^min to
+  v_o* (``ineq_3`` / ``ineq_9``, checked at the CP with the partner's real braking
+  profile);
+* ``behind_coop`` (2.2): the vehicle it merges behind accelerates at most a_accel^max to
+  v_o* (``ineq_4`` / ``ineq_11`` / ``ineq_12``);
+* ``inside_coop``: between two platoon members, the one behind brakes (``ineq_3``) and
+  the one ahead accelerates (``ineq_4``, for an ego that holds its speed) - the
+  two-member opening of Definition 5.1.B applied to a merge, with Definition 2's
+  distances.
+
+The sigmoid is planned from where the ego will be after rho_ct. A waiting ego (at
+standstill, Definition 1.3) may ask the connected car behind it to brake for a re-merge
+from standstill (an extension, docs/errata.md).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from sumo_erss.planning.base import EgoObs, ObjectObs, PlannerContext
+from sumo_erss.planning.eramp.frame import MergeFrame
+from sumo_erss.planning.eramp.gaps import Branch, GapSearch
+from sumo_erss.planning.eramp.path_choice import PathChoice
+from sumo_erss.planning.paths import SigmoidPath
+from sumo_erss.planning.sigmoid import Sigmoid
+from sumo_erss.safety import erss
+from sumo_erss.safety.erss import LongState
+from sumo_erss.safety.rss import safe_longitudinal_distance
+
+#: Slack in the cooperative targets (m): v_o* is solved with P_c this much closer, so
+#: step discretisation never leaves the partner inside D_rss^long,* at the CP.
+_COOP_MARGIN_M = 2.0
+_STANDSTILL_COOP_MIN_MPS = 2.0  # a cooperative re-merge from standstill aims at least this fast
+
+
+@dataclass(frozen=True, slots=True)
+class PartnerAsk:
+    """What one connected vehicle is asked for (Definition 2 / 5.1.B)."""
+
+    vehicle: str
+    response: str  # "brake" (it ends up behind the ego) or "accelerate" (ahead of it)
+    target_speed_mps: float
+    d_rss_star_m: float
+    accel_limit_mps2: float
+
+
+@dataclass(frozen=True, slots=True)
+class CoopOption:
+    """A cooperative merge the ego can ask for: one or two partners and the sigmoid."""
+
+    branch: Branch
+    asks: tuple[PartnerAsk, ...]
+    shielded: frozenset[str]
+    sigmoid: Sigmoid
+    ego_speed_mps: float
+    change_mps: float
+    rear: str | None  # the vehicles either side of the gap (target-lane order)
+    front: str | None
+    splits_platoon: bool  # connected vehicles on both sides of the gap
+    standstill: bool = False  # the ego starts from (near) standstill and accelerates
+
+
+class CoopOptions:
+    """Finds the cooperative options of one ego (uses the planner's parts, read-only)."""
+
+    def __init__(self, frame: MergeFrame, gaps: GapSearch, paths: PathChoice) -> None:
+        self.frame = frame
+        self.gaps = gaps
+        self.paths = paths
+
+    @property
+    def ctx(self) -> PlannerContext:
+        return self.frame.ctx
+
+    # ----------------------------------------------------------------- asks
+    def _platoon_gap_m(self, v_mps: float, ego: EgoObs, partner: ObjectObs) -> float:
+        """Definition 5's extra spacing to a platoon partner, m: the CTG term
+        ``v tau + D_p,safe^min + (l_e + l_p)/2`` of ``ineq_9`` (v = v_p) and ``ineq_11`` /
+        ``ineq_12`` (v = v_e). 0 under Definition 2 (a merge, or no platoon)."""
+        spacing = self.ctx.platoon_spacing
+        if spacing is None or self.ctx.config.lane_change_trigger != "danger":
+            return 0.0
+        if not partner.connected:
+            return 0.0
+        return float(
+            erss.ctg_spacing_m(
+                v_mps, spacing.time_gap_s, spacing.d_min_m, ego.length_m, partner.length_m
+            )
+        )
+
+    def _brake_target_mps(
+        self, ego: EgoObs, partner: ObjectObs, point_m: float, t_s: float, v_ego_mps: float
+    ) -> float | None:
+        """The braking partner's v_o* that keeps it D_rss^long (plus Definition 5's CTG
+        term) behind the ego at ``point_m`` after ``t_s``, the ego then at ``v_ego_mps``;
+        None if not reachable at a_brake^min (``erss.coop_brake_target_at_cp``)."""
+        res = erss.coop_brake_target_at_cp(
+            self.frame.ego_state(ego, v_ego_mps),
+            self.frame.state(partner),
+            point_m - _COOP_MARGIN_M,
+            t_s,
+            extra_m=self._platoon_gap_m(partner.speed_mps, ego, partner),
+            delay_s=self.ctx.coop_reaction_s,
+        )
+        return float(res.speed_mps) if bool(res.feasible) else None
+
+    def _brake_ask(
+        self, ego: EgoObs, partner: ObjectObs, v_o: float, v_ego_mps: float
+    ) -> PartnerAsk:
+        """The request to brake to ``v_o`` with the D_rss^long,* it stands for."""
+        rss = self.ctx.rss
+        d_star = float(
+            safe_longitudinal_distance(v_o, v_ego_mps, rss, rss, partner.length_m, ego.length_m)
+        )
+        return PartnerAsk(partner.id, "brake", v_o, d_star, rss.brake_min_mps2)
+
+    def _ask_brake(self, ego: EgoObs, partner: ObjectObs, sig: Sigmoid) -> PartnerAsk | None:
+        """ineq_3: the partner behind the CP brakes to v_o*; None if not reachable.
+
+        ineq_3 at the CP with the partner's real braking profile (a_brake^min down to
+        v_o*, then constant); the paper's form needs v_o* within rho_ct, which leaves a
+        partner almost no authority at motorway speeds (see erss.coop_brake_target_at_cp).
+        """
+        v = ego.speed_mps
+        t_cp = (sig.center_m - ego.s_m) / v
+        v_o = self._brake_target_mps(ego, partner, sig.center_m, t_cp, v)
+        return None if v_o is None else self._brake_ask(ego, partner, v_o, v)
+
+    def _ask_accelerate(
+        self, ego: EgoObs, partner: ObjectObs, v_e: float, brakes: bool
+    ) -> PartnerAsk | None:
+        """ineq_4: the partner ahead accelerates to v_o*; None if not reachable."""
+        f = self.frame
+        shifted = LongState(ego.s_m + _COOP_MARGIN_M, ego.speed_mps, self.ctx.rss, f.ego_size)
+        res = erss.merge_behind_coop(
+            shifted,
+            f.state(partner),
+            self.ctx.config.rho_ct_s,
+            f.v_limit(),
+            ego_brakes=brakes,
+            extra_m=self._platoon_gap_m(v_e, ego, partner),
+        )
+        if not bool(res.feasible):
+            return None
+        v_o = float(res.speed_mps)
+        rss = self.ctx.rss
+        d_star = float(
+            safe_longitudinal_distance(v_e, v_o, rss, rss, ego.length_m, partner.length_m)
+        )
+        return PartnerAsk(partner.id, "accelerate", v_o, d_star, rss.accel_max_mps2)
+
+    # ----------------------------------------------------------------- options
+    def options(
+        self, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
+    ) -> list[CoopOption]:
+        """Every cooperative merge open now (``target``: the target lane, rear to front)."""
+        c = self.ctx.config
+        v = ego.speed_mps
+        if v < 1.0:
+            return self.standstill_options(ego, objects, target)
+        start = dataclasses.replace(ego, s_m=ego.s_m + v * c.rho_ct_s)
+        out: list[CoopOption | None] = []
+        for k, o in enumerate(target):
+            if not o.connected:
+                continue
+            # ego ahead of o: o brakes; also when o is still a little ahead of the ego
+            # (alongside a platoon's leader): ineq_3 / the CP check then asks o to fall
+            # behind by D_rss^long,* before the CP
+            out.append(
+                self._consider(ego, start, objects, target, Branch.AHEAD_COOP, o, None, v, k + 1)
+            )
+            if o.s_m <= ego.s_m + ego.length_m:
+                nxt = target[k + 1] if k + 1 < len(target) else None
+                if nxt is not None and nxt.connected:
+                    out.append(
+                        self._consider(
+                            ego, start, objects, target, Branch.INSIDE_COOP, o, nxt, v, k + 1
+                        )
+                    )
+            else:
+                v_e = max(v - self.ctx.rss.brake_min_mps2 * c.rho_ct_s, 0.5)
+                # ego behind o
+                out.append(
+                    self._consider(ego, start, objects, target, Branch.BEHIND_COOP, None, o, v_e, k)
+                )
+        return [o for o in out if o is not None]
+
+    def _consider(
+        self,
+        ego: EgoObs,
+        start: EgoObs,
+        objects: tuple[ObjectObs, ...],
+        target: list[ObjectObs],
+        branch: Branch,
+        rear: ObjectObs | None,
+        front: ObjectObs | None,
+        v_e: float,
+        k_split: int,
+    ) -> CoopOption | None:
+        """The gap between target[k_split - 1] and target[k_split]; rear / front are the
+        partners (None: that side is checked by Definition 1)."""
+        ids = [o.id for o in target]
+        behind, ahead = target[:k_split], target[k_split:]
+        shield = set()
+        if rear is not None:
+            shield |= set(ids[:k_split])
+        if front is not None:
+            shield |= set(ids[k_split:])
+        rest = tuple(o for o in objects if o.id not in shield)
+        nc_rear = None if rear is not None or not behind else behind[-1]
+        nc_front = None if front is not None or not ahead else ahead[0]
+        sig, _ = self.paths.select(start, v_e, rest, nc_rear, nc_front)
+        if sig is None:
+            return None
+        asks = self._asks(ego, sig, rear, front, v_e)
+        if asks is None:
+            return None
+        t_cp = (sig.center_m - ego.s_m) / v_e
+        t_end = (sig.end_m - ego.s_m) / v_e
+        unshielded = [o for o in target if o.id not in shield]
+        if unshielded and self.gaps.recheck_split(ego, unshielded, behind, t_cp, t_end):
+            return None
+        if self.paths.risk.too_risky(SigmoidPath(sig), ego, v_e, rest, t_end):
+            return None
+        change = sum(
+            abs(a.target_speed_mps - next(o.speed_mps for o in target if o.id == a.vehicle))
+            for a in asks
+        )
+        splits = bool(behind and ahead and behind[-1].connected and ahead[0].connected)
+        return CoopOption(
+            branch,
+            asks,
+            frozenset(shield),
+            sig,
+            v_e,
+            change,
+            behind[-1].id if behind else None,
+            ahead[0].id if ahead else None,
+            splits,
+        )
+
+    def _asks(
+        self,
+        ego: EgoObs,
+        sig: Sigmoid,
+        rear: ObjectObs | None,
+        front: ObjectObs | None,
+        v_e: float,
+    ) -> tuple[PartnerAsk, ...] | None:
+        """The rear partner's braking and the front partner's acceleration asks; None if
+        either cannot be met."""
+        asks: list[PartnerAsk] = []
+        if rear is not None:
+            ask = self._ask_brake(ego, rear, sig)
+            if ask is None:
+                return None
+            asks.append(ask)
+        if front is not None:
+            ask = self._ask_accelerate(ego, front, v_e, brakes=rear is None)
+            if ask is None:
+                return None
+            asks.append(ask)
+        return tuple(asks)
+
+    def standstill_options(
+        self, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
+    ) -> list[CoopOption]:
+        """Definition 2.1 for an ego waiting at (nearly) standstill (Definition 1.3).
+
+        The ego asks a connected vehicle approaching in the target lane to brake so
+        that it can merge ahead of it: it waits for the reply (rho_ct), then
+        accelerates at ``accel_mps2`` toward the standstill re-merge speed along a
+        standstill sigmoid. The partner's target speed keeps it D_rss^long behind
+        the ego at the CP and at the end of the change with the ego's real (slow)
+        speeds there (:meth:`_ask_brake_standstill`); the vehicles ahead bound the
+        ego's speed by ``ineq_2`` as in the non-cooperative re-merge.
+        """
+        out: list[CoopOption] = []
+        for k, o in enumerate(target):
+            if not o.connected or o.s_m > ego.s_m + ego.length_m:
+                continue
+            option = self._standstill_option(ego, objects, target, k)
+            if option is not None:
+                out.append(option)
+        return out
+
+    def _standstill_option(
+        self, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs], k: int
+    ) -> CoopOption | None:
+        """The re-merge from standstill ahead of the connected ``target[k]``, if open."""
+        f = self.frame
+        c = self.ctx.config
+        o = target[k]
+        shield = frozenset(o2.id for o2 in target[: k + 1])
+        ahead = target[k + 1 :]
+        rest = tuple(x for x in objects if x.id not in shield)
+        v_go = f.standstill_speed(ego.s_m)
+        if ahead:
+            _, _, hi_i, hi_ok = self.gaps.thresholds(
+                f.ego_state(ego, v_go), ahead, c.rho_lc_s, c.rho_lc_s
+            )
+            if not bool(np.all(hi_ok)):
+                return None
+            v_go = min(v_go, float(np.min(hi_i)))
+        if v_go < _STANDSTILL_COOP_MIN_MPS:
+            return None
+        sig, _ = self.paths.select(ego, v_go, rest, None, ahead[0] if ahead else None, True)
+        if sig is None:
+            return None
+        ask = self._ask_brake_standstill(ego, o, sig, v_go)
+        if ask is None:
+            return None
+        t_end = c.rho_ct_s + f.accel_time_s(sig.end_m - ego.s_m, v_go)
+        if self.paths.risk.too_risky(SigmoidPath(sig), ego, v_go, rest, t_end):
+            return None
+        return CoopOption(
+            Branch.AHEAD_COOP,
+            (ask,),
+            shield,
+            sig,
+            v_go,
+            abs(o.speed_mps - ask.target_speed_mps),
+            o.id,
+            ahead[0].id if ahead else None,
+            bool(ahead and ahead[0].connected),
+            standstill=True,
+        )
+
+    def _ask_brake_standstill(
+        self, ego: EgoObs, partner: ObjectObs, sig: Sigmoid, v_go: float
+    ) -> PartnerAsk | None:
+        """The braking partner's v_o* for a merge from standstill; None if not reachable.
+
+        ``erss.coop_brake_target_at_cp`` at the CP and at the end of the change, each
+        with the ego's speed there (after rho_ct of waiting and accelerating at
+        ``accel_mps2`` toward ``v_go``); the lower target of the two.
+        """
+        c = self.ctx.config
+        targets = []
+        for point in (sig.center_m, sig.end_m):
+            dist = point - ego.s_m
+            t = c.rho_ct_s + self.frame.accel_time_s(dist, v_go)
+            v_there = min(math.sqrt(2.0 * c.accel_mps2 * max(dist, 0.0)), v_go)
+            v_o = self._brake_target_mps(ego, partner, point, t, v_there)
+            if v_o is None:
+                return None
+            targets.append(v_o)
+        return self._brake_ask(ego, partner, min(targets), v_go)
