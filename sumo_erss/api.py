@@ -28,6 +28,7 @@ from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.scenario.load import load_scenario
 from sumo_erss.scenario.preflight import preflight
 from sumo_erss.sim.cosim import CoSimulation
+from sumo_erss.sim.step import StepListener
 
 
 def _versions() -> dict[str, str]:
@@ -47,7 +48,7 @@ class RunResult:
     scenario: str
     planner: str
     seed: int
-    status: str
+    status: str  # a sumo_erss.sim.step.Status value
     reason: str
     kpis: Mapping[str, Any]
     history: pd.DataFrame = field(repr=False)
@@ -161,8 +162,12 @@ def run(
     overrides: Mapping[str, Any] | None = None,
     backend: str = "libsumo",
     gui: bool = False,
+    listeners: Sequence[StepListener] = (),
 ) -> RunResult:
     """Run one scenario with one planner and return its :class:`RunResult`.
+
+    ``listeners`` are :class:`~sumo_erss.sim.step.StepListener` objects called around
+    every SUMO step, after the loop's own parts (they read, they do not command).
 
     Bad input raises :class:`InputError`; a failing simulation does not raise:
     its status (collision, merge_failed, timeout, error) and reason say why.
@@ -182,7 +187,10 @@ def run(
                 "--gui: no display here (DISPLAY and WAYLAND_DISPLAY are unset); run without "
                 "--gui, or under xvfb-run"
             )
-    sim = CoSimulation(cfg, cfg.planner.name, backend=backend, gui=gui)
+    for listener in listeners:
+        if not isinstance(listener, StepListener):
+            raise InputError(f"listeners: {listener!r} is not a sumo_erss.sim.step.StepListener")
+    sim = CoSimulation(cfg, cfg.planner.name, backend=backend, gui=gui, listeners=listeners)
     outcome = sim.run()
     kpis = compute_kpis(outcome.history, cfg.sim.step_length_s)
     wall = outcome.wall_time_s
@@ -190,7 +198,7 @@ def run(
         scenario=cfg.name,
         planner=cfg.planner.name,
         seed=cfg.seed,
-        status=outcome.status,
+        status=str(outcome.status),
         reason=outcome.reason,
         kpis=kpis,
         history=outcome.history,

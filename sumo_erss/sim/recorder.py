@@ -1,10 +1,29 @@
-"""Run history: one row per step per controlled vehicle (tidy, nuPlan style)."""
+"""Run history: one row per step per controlled vehicle (tidy, nuPlan style).
+
+:class:`Recorder` holds the rows; :class:`HistoryRecorder` is the loop's part that writes
+them: the ego (once it plans), each connected vehicle commanded and each scripted
+obstacle, with the monitor's gaps, TTC and RSS margins to their leaders and followers.
+"""
 
 from __future__ import annotations
 
-from typing import Any
+import dataclasses
+import math
+from typing import TYPE_CHECKING, Any
 
-import pandas as pd
+from sumo_erss.planning.base import EgoObs, ObjectObs, Phase, Plan
+from sumo_erss.planning.scene import neighbour_vehicles
+from sumo_erss.road.merge import TARGET_LANE, MergeGeometry
+from sumo_erss.safety.params import RssParams
+from sumo_erss.sim.monitor import PairMeasure, measure
+from sumo_erss.sim.step import Pair, RunState, StepListener, StepState
+from sumo_erss.vehicle.bicycle import BicycleParams, BicycleState
+from sumo_erss.vehicle.tracking import wrap_angle
+
+if TYPE_CHECKING:
+    import pandas as pd
+
+    from sumo_erss.sim.backend import SumoBackend
 
 #: Columns of trajectory.csv, in order (the README's output section first, then monitor columns:
 #: ``lead_*`` / ``follow_*`` in the vehicle's current lane, ``tlead_*`` / ``tfollow_*``
@@ -64,4 +83,137 @@ class Recorder:
         return len(self._rows)
 
     def frame(self) -> pd.DataFrame:
+        import pandas as pd
+
         return pd.DataFrame(self._rows, columns=list(TRAJECTORY_COLUMNS))
+
+
+def _pair_columns(
+    lead: PairMeasure | None, follow: PairMeasure | None, prefix: str = ""
+) -> dict[str, object]:
+    """The monitor's leader / follower columns of one history row."""
+    out: dict[str, object] = {}
+    for name, m in ((f"{prefix}lead", lead), (f"{prefix}follow", follow)):
+        out[f"{name}_id"] = m.other if m else ""
+        out[f"{name}_gap_m"] = m.gap_m if m else math.nan
+        out[f"{name}_ttc_s"] = m.ttc_s if m else math.nan
+        out[f"{name}_rss_margin_m"] = m.rss_margin_m if m else math.nan
+    return out
+
+
+def _partners(pairs: set[Pair], vid: str) -> str:
+    """';'-joined ids of the vehicles ``vid`` is in contact with."""
+    return ";".join(sorted({p for pair in pairs if vid in pair for p in pair if p != vid}))
+
+
+class HistoryRecorder(StepListener):
+    """Writes each step's rows into a :class:`Recorder`."""
+
+    def __init__(
+        self,
+        geometry: MergeGeometry,
+        vehicle: BicycleParams,
+        rss: RssParams,
+        ego_id: str,
+        roles: dict[str, str],
+        native: bool,
+        run: RunState,
+    ) -> None:
+        self.geometry = geometry
+        self.vehicle = vehicle
+        self.rss = rss
+        self.ego_id = ego_id
+        self.roles = roles
+        self.native = native
+        self.run = run
+        self.recorder = Recorder()
+
+    def after_step(self, sumo: SumoBackend, step: StepState) -> None:
+        for vid, cmd in step.commands.items():
+            phase = Phase.COOPERATING if cmd.cooperating else Phase.CACC
+            self._record_other(step, step.tracks[vid], self.roles[vid], phase, cmd.speed_mps)
+        for vid, speed in step.scripted.items():
+            if vid in step.tracks and vid in step.snap.vehicles:
+                self._record_other(step, step.tracks[vid], "obstacle", Phase.SCRIPTED, speed)
+        st, plan = self.run.ego_state, self.run.plan
+        if st is not None and step.ego is not None and plan is not None:
+            self._record_ego(step, st, step.ego, plan)
+
+    def pairs(
+        self, me: ObjectObs | EgoObs, my_id: str, tracks: dict[str, ObjectObs]
+    ) -> tuple[PairMeasure | None, PairMeasure | None]:
+        """Leader and follower of ``me`` in its lane: gap, TTC, RSS margin."""
+        others = [o for o in tracks.values() if o.id != my_id]
+        f, r = neighbour_vehicles(others, me.lane, me.s_m)
+        rss = self.rss
+        lead = follow = None
+        if f is not None:
+            lead = measure(
+                me.s_m, me.speed_mps, me.length_m, f.s_m, f.speed_mps, f.length_m, rss, f.id
+            )
+        if r is not None:
+            follow = measure(
+                r.s_m, r.speed_mps, r.length_m, me.s_m, me.speed_mps, me.length_m, rss, r.id
+            )
+        return lead, follow
+
+    def _record_other(
+        self, step: StepState, me: ObjectObs, role: str, phase: Phase, target_speed_mps: float
+    ) -> None:
+        """A history row for a vehicle we command but do not steer (connected, obstacle)."""
+        v = step.snap.vehicles[me.id]
+        lead, follow = self.pairs(me, me.id, step.tracks)
+        cx, cy = v.centre
+        heading_err = wrap_angle(v.heading_rad - float(self.geometry.reference.heading_at(me.s_m)))
+        self.recorder.add(
+            t=step.time_s,
+            id=me.id,
+            x=cx,
+            y=cy,
+            s=me.s_m,
+            d=me.d_m,
+            speed=v.speed_mps,
+            accel=v.accel_mps2,
+            heading=v.heading_rad,
+            role=role,
+            heading_error=heading_err,
+            lane=me.lane,
+            phase=str(phase),
+            target_speed=target_speed_mps,
+            **_pair_columns(lead, follow),
+            collision_geom=_partners(step.geom_pairs, me.id),
+            collision_sumo=_partners(step.sumo_pairs, me.id),
+        )
+
+    def _record_ego(self, step: StepState, st: BicycleState, ego: EgoObs, plan: Plan) -> None:
+        lead, follow = self.pairs(ego, self.ego_id, step.tracks)
+        in_target = dataclasses.replace(ego, lane=TARGET_LANE)
+        target = self.pairs(in_target, self.ego_id, step.tracks)
+        cx, cy = st.centre(self.vehicle)
+        floor = plan.speed.brake_floor_mps2
+        self.recorder.add(
+            t=step.time_s,
+            id=self.ego_id,
+            x=cx,
+            y=cy,
+            s=ego.s_m,
+            d=ego.d_m,
+            speed=st.speed_mps,
+            accel=st.accel_mps2,
+            heading=st.yaw_rad,
+            yaw_rate=st.yaw_rate_radps,
+            sideslip=math.nan if self.native else st.sideslip_rad,
+            steer=st.steer_rad,
+            role="ego",
+            heading_error=ego.heading_error_rad,
+            lane=ego.lane,
+            phase=str(plan.phase),
+            target_speed=plan.speed.target_mps,
+            risk=plan.risk,
+            brake_floor_mps2=math.nan if floor is None else floor,
+            speed_rule=str(plan.speed.rule),
+            **_pair_columns(lead, follow),
+            **_pair_columns(*target, prefix="t"),
+            collision_geom=";".join(sorted(step.ego_hits)),
+            collision_sumo=_partners(step.sumo_pairs, self.ego_id),
+        )

@@ -1,0 +1,181 @@
+"""The ego's control behind one interface: steered by us through the bicycle model
+(:class:`BicycleEgo`, moved into SUMO with moveToXY) or driven by SUMO's own models
+(:class:`SumoDrivenEgo`, the ``sumo`` baseline: observed only).
+
+Both take the ego over once SUMO has inserted it (the other scenario vehicles are
+watched from then on) and keep :attr:`RunState.ego_state` current.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+from sumo_erss.safety.rss import max_safe_rear_speed
+from sumo_erss.scenario.config import ScenarioConfig
+from sumo_erss.sim.backend import LaneChangeMode, Snapshot, SpeedMode, SumoBackend, VehicleSnapshot
+from sumo_erss.sim.perception import Perception
+from sumo_erss.sim.step import RunState, StepListener, StepState
+from sumo_erss.sim.takeover import Takeovers
+from sumo_erss.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
+from sumo_erss.vehicle.tracking import PathTracker, SpeedTracker, wrap_angle
+
+#: the RSS-safe start keeps this much more than D_rss^long (rounding at the edge), m
+_START_MARGIN_M = 0.01
+
+
+class EgoControl(StepListener):
+    """Takes the ego over and keeps its state; :meth:`act` applies the current plan."""
+
+    native = False  # SUMO drives the ego
+
+    def __init__(
+        self,
+        cfg: ScenarioConfig,
+        vehicle: BicycleParams,
+        perception: Perception,
+        takeovers: Takeovers,
+        run: RunState,
+    ) -> None:
+        self.cfg = cfg
+        self.vehicle = vehicle
+        self.perception = perception
+        self.takeovers = takeovers
+        self.run = run
+        self.ego_id = cfg.ego.id
+
+    def after_step(self, sumo: SumoBackend, step: StepState) -> None:
+        if self.run.ego_state is None:
+            taken = self._take_over(sumo)
+            if taken is not None:
+                self.run.ego_state, step.snap = taken
+
+    def act(self, step: StepState) -> None:
+        """Drive the ego for the next step (nothing when SUMO drives it)."""
+
+    def _take_over(self, sumo: SumoBackend) -> tuple[BicycleState, Snapshot] | None:
+        present = sumo.present()
+        if self.ego_id not in present:
+            return None
+        for v in self.cfg.vehicles:
+            if v.id != self.ego_id and v.id in present:
+                if v.max_speed_mps > 0.0:
+                    sumo.set_max_speed(v.id, v.max_speed_mps)
+                sumo.watch(v.id)
+        if not self.native:
+            self.takeovers.take(sumo, self.ego_id, "ego", SpeedMode(0), LaneChangeMode.none())
+        sumo.observe(self.ego_id, self.cfg.sim.observe_radius_m)
+        sumo.watch(self.ego_id)
+        snap = sumo.step()  # read the ego once through its new subscription
+        me = snap.vehicles[self.ego_id]
+        kind = "observed" if self.native else "takeover"
+        self.run.events.append({"t": round(snap.time_s, 6), "kind": kind, "vehicle": self.ego_id})
+        c = self.vehicle.cg_to_front_bumper_m
+        state = BicycleState(
+            x_m=me.x_m - c * math.cos(me.heading_rad),
+            y_m=me.y_m - c * math.sin(me.heading_rad),
+            yaw_rad=me.heading_rad,
+            vx_mps=me.speed_mps,
+            steer_rad=math.nan if self.native else 0.0,
+        )
+        return self._start_state(state, snap), snap
+
+    def _start_state(self, state: BicycleState, snap: Snapshot) -> BicycleState:
+        return state
+
+
+class BicycleEgo(EgoControl):
+    """The ego steered by the planner: path and speed tracking on a bicycle model."""
+
+    def __init__(
+        self,
+        cfg: ScenarioConfig,
+        vehicle: BicycleParams,
+        perception: Perception,
+        takeovers: Takeovers,
+        run: RunState,
+        tracker: PathTracker,
+        speed: SpeedTracker,
+    ) -> None:
+        super().__init__(cfg, vehicle, perception, takeovers, run)
+        self.model = BicycleModel(vehicle, cfg.sim.substep_s)
+        self.tracker = tracker
+        self.speed = speed
+
+    def before_step(self, sumo: SumoBackend, index: int, t_s: float) -> None:
+        state = self.run.ego_state
+        if state is not None:
+            cx, cy = state.front_bumper(self.vehicle)
+            sumo.move_to_xy(self.ego_id, cx, cy, state.yaw_rad)
+
+    def act(self, step: StepState) -> None:
+        state, plan = self.run.ego_state, self.run.plan
+        if state is None or plan is None:
+            return
+        dt = self.cfg.sim.step_length_s
+        steer = self.tracker.steer(state, plan.path)
+        accel = self.speed.accel(
+            state.vx_mps,
+            plan.speed.target_mps,
+            state.accel_mps2,
+            dt,
+            plan.speed.brake_limit_mps2,
+            plan.speed.brake_floor_mps2,
+        )
+        self.run.ego_state = self.model.step(state, steer, accel, dt)
+
+    def _start_state(self, state: BicycleState, snap: Snapshot) -> BicycleState:
+        """The takeover never begins in RSS violation: SUMO may insert a delayed ego at its
+        full speed just behind a slower car (its own insertion gap is far shorter than
+        D_rss^long); the ego then starts at the highest speed that is RSS-safe behind its
+        leader (Lemma 1, the monitor's parameters)."""
+        ego = self.perception.ego_obs(state)
+        tracks = {o.id: o for o in self.perception.objects(snap)}
+        ahead = [o for o in tracks.values() if o.lane == ego.lane and o.s_m > ego.s_m]
+        if not ahead:
+            return state
+        lead = min(ahead, key=lambda o: o.s_m)
+        rss = self.cfg.rss
+        gap = lead.s_m - ego.s_m - _START_MARGIN_M
+        v_safe = max_safe_rear_speed(gap, lead.speed_mps, rss, rss, ego.length_m, lead.length_m)
+        if v_safe >= state.vx_mps:
+            return state
+        self.run.events.append(
+            {
+                "t": round(snap.time_s, 6),
+                "kind": "insert_speed_limited",
+                "vehicle": self.ego_id,
+                "leader": lead.id,
+                "from_mps": round(state.vx_mps, 3),
+                "to_mps": round(v_safe, 3),
+            }
+        )
+        return dataclasses.replace(state, vx_mps=v_safe)
+
+
+class SumoDrivenEgo(EgoControl):
+    """The ego as SUMO drives it (the ``sumo`` baseline): observed every step."""
+
+    native = True
+
+    def after_step(self, sumo: SumoBackend, step: StepState) -> None:
+        state = self.run.ego_state
+        if state is None:
+            super().after_step(sumo, step)
+        elif self.ego_id in step.snap.vehicles:
+            self.run.ego_state = self._observed(step.snap.vehicles[self.ego_id], state)
+
+    def _observed(self, me: VehicleSnapshot, last: BicycleState) -> BicycleState:
+        """Pose, speed, acceleration; the yaw rate from the heading change; no steering or
+        sideslip (SUMO has none)."""
+        c = self.vehicle.cg_to_front_bumper_m
+        dt = self.cfg.sim.step_length_s
+        return BicycleState(
+            x_m=me.x_m - c * math.cos(me.heading_rad),
+            y_m=me.y_m - c * math.sin(me.heading_rad),
+            yaw_rad=me.heading_rad,
+            vx_mps=me.speed_mps,
+            yaw_rate_radps=wrap_angle(me.heading_rad - last.yaw_rad) / dt,
+            steer_rad=math.nan,
+            accel_mps2=me.accel_mps2,
+        )

@@ -1,0 +1,113 @@
+"""Perception: every vehicle of a SUMO snapshot in the merge's lane coordinates.
+
+Vehicles off the merge road (on the ramp upstream, on another road) are not perceived.
+The ego's observation comes from its own model state (it is steered by us), the other
+vehicles' from SUMO.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from sumo_erss.planning.base import EgoObs, ObjectObs
+from sumo_erss.road.merge import MergeGeometry
+from sumo_erss.sim.backend import Snapshot, SumoBackend, VehicleSnapshot
+from sumo_erss.sim.step import RunState, StepListener, StepState
+from sumo_erss.vehicle.bicycle import BicycleParams, BicycleState
+from sumo_erss.vehicle.tracking import wrap_angle
+
+
+class Perception(StepListener):
+    """Fills in a step's objects, tracks and ego observation."""
+
+    def __init__(
+        self,
+        geometry: MergeGeometry,
+        vehicle: BicycleParams,
+        left_lanes: int,
+        ego_id: str,
+        connected: frozenset[str],
+        run: RunState,
+    ) -> None:
+        self.geometry = geometry
+        self.vehicle = vehicle
+        self.left_lanes = left_lanes
+        self.ego_id = ego_id
+        self.connected = connected
+        self.run = run
+
+    def after_step(self, sumo: SumoBackend, step: StepState) -> None:
+        step.objects = self.objects(step.snap)
+        step.tracks = {o.id: o for o in step.objects}
+        state = self.run.ego_state
+        if state is None:
+            return
+        ego = self.ego_obs(state)
+        step.ego = ego
+        step.tracks[self.ego_id] = ObjectObs(
+            self.ego_id,
+            ego.s_m,
+            ego.d_m,
+            ego.speed_mps,
+            ego.accel_mps2,
+            ego.length_m,
+            ego.width_m,
+            ego.lane,
+            True,
+            ego.heading_error_rad,
+        )
+
+    def _frenet(self, vehicles: list[VehicleSnapshot]) -> tuple[np.ndarray, np.ndarray]:
+        cx = np.array([v.centre[0] for v in vehicles])
+        cy = np.array([v.centre[1] for v in vehicles])
+        s, d = self.geometry.reference.to_frenet(cx, cy)
+        return np.atleast_1d(s), np.atleast_1d(d)
+
+    def objects(self, snap: Snapshot) -> tuple[ObjectObs, ...]:
+        """Every vehicle but the ego that is on the merge road's lanes."""
+        others = [v for vid, v in snap.vehicles.items() if vid != self.ego_id]
+        if not others:
+            return ()
+        s, d = self._frenet(others)
+        g = self.geometry
+        out = []
+        for v, si, di in zip(others, s, d, strict=True):
+            lane = g.lane_index(float(di))
+            if lane < -1 or lane > self.left_lanes:
+                continue  # on the ramp upstream or elsewhere: not on the merge road
+            if abs(float(di) - lane * g.lane_width_m) > g.lane_width_m:
+                continue
+            out.append(
+                ObjectObs(
+                    v.id,
+                    float(si),
+                    float(di),
+                    v.speed_mps,
+                    v.accel_mps2,
+                    v.length_m,
+                    v.width_m,
+                    lane,
+                    v.id in self.connected,
+                    wrap_angle(v.heading_rad - float(g.reference.heading_at(float(si)))),
+                )
+            )
+        return tuple(out)
+
+    def ego_obs(self, st: BicycleState) -> EgoObs:
+        """The ego from its model state: centre in lane coordinates, speed along the road."""
+        cx, cy = st.centre(self.vehicle)
+        s_arr, d_arr = self.geometry.reference.to_frenet(cx, cy)
+        s, d = float(s_arr), float(d_arr)
+        heading_err = wrap_angle(st.yaw_rad - float(self.geometry.reference.heading_at(s)))
+        return EgoObs(
+            s,
+            d,
+            st.speed_mps * math.cos(heading_err),
+            st.accel_mps2,
+            heading_err,
+            self.geometry.lane_index(d),
+            self.vehicle.length_m,
+            self.vehicle.width_m,
+        )

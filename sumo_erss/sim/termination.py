@@ -1,0 +1,101 @@
+"""When a run ends, as named rules (HighwayEnv's termination and truncation).
+
+Termination, checked every step in this order once the ego is on the road:
+:meth:`Termination.collision`, :meth:`Termination.route_end`,
+:meth:`Termination.merged_and_settled`; before it is:
+:meth:`Termination.collision_before_entry` and :meth:`Termination.never_inserted` (an
+error). :meth:`Termination.left_network` applies every step, right after SUMO's step;
+:meth:`Termination.duration_reached` is the truncation at the end of the duration.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from sumo_erss.road.merge import MergeGeometry
+from sumo_erss.scenario.config import ScenarioConfig
+from sumo_erss.sim.backend import Snapshot, SumoBackend, SumoError
+from sumo_erss.sim.step import Ending, RunState, Status, StepState
+
+_INSERT_TIMEOUT_S = 20.0  # SUMO retries an insertion every step while traffic blocks the spot
+
+
+class Termination:
+    """The end-of-run rules of one run."""
+
+    def __init__(
+        self, cfg: ScenarioConfig, geometry: MergeGeometry, controlled: bool, run: RunState
+    ) -> None:
+        self.cfg = cfg
+        self.geometry = geometry
+        self.controlled = controlled  # we steer the ego (it leaves at its route's end)
+        self.run = run
+        self._route_end_s: float | None = None
+
+    @property
+    def _merged(self) -> bool:
+        return self.run.merged_at_s is not None
+
+    def left_network(self, snap: Snapshot) -> Ending | None:
+        """SUMO reports the ego as arrived."""
+        if self.cfg.ego.id not in snap.arrived:
+            return None
+        if self._merged:
+            return Ending(Status.COMPLETED, "ego left the network")
+        return Ending(Status.MERGE_FAILED, "ego left without merging")
+
+    def check(self, sumo: SumoBackend, step: StepState) -> Ending | None:
+        """The termination rules of one step, in order; None: the run goes on."""
+        if self.run.ego_state is None or step.ego is None or self.run.plan is None:
+            return self.collision_before_entry(step) or self.never_inserted(step)
+        return self.collision(step) or self.route_end(sumo, step) or self.merged_and_settled(step)
+
+    def collision_before_entry(self, step: StepState) -> Ending | None:
+        if step.geom_pairs or step.sumo_pairs:
+            return Ending(Status.COLLISION, "collision before the ego entered")
+        return None
+
+    def never_inserted(self, step: StepState) -> Ending | None:
+        """SUMO did not insert the ego within 20 s of its departure: an error."""
+        due = self.cfg.sim.warmup_s + self.cfg.ego.depart_s
+        if step.time_s > due + _INSERT_TIMEOUT_S:
+            raise SumoError(f"vehicle {self.cfg.ego.id!r} was never inserted")
+        return None
+
+    def collision(self, step: StepState) -> Ending | None:
+        if step.geom_pairs or step.sumo_pairs:
+            return Ending(Status.COLLISION, "collision detected")
+        return None
+
+    def route_end(self, sumo: SumoBackend, step: StepState) -> Ending | None:
+        """A controlled ego leaves at the end of its route, as a SUMO car does."""
+        if not self.controlled or step.ego is None:
+            return None
+        ego_id = self.cfg.ego.id
+        if self._route_end_s is None:
+            x, y = sumo.lane_shape(f"{self.cfg.ego.route[-1]}_0")[-1]
+            s_end, _ = self.geometry.reference.to_frenet(np.array([x]), np.array([y]))
+            self._route_end_s = float(s_end[0])
+        if step.ego.s_m + 0.5 * step.ego.length_m < self._route_end_s:
+            return None
+        sumo.remove_arrived(ego_id)
+        self.run.events.append({"vehicle": ego_id, "t": step.time_s, "kind": "route_end"})
+        if self._merged:
+            return Ending(Status.COMPLETED, "merged; the ego reached the end of its route")
+        return Ending(Status.MERGE_FAILED, "the ego reached the end of its route unmerged")
+
+    def merged_and_settled(self, step: StepState) -> Ending | None:
+        """``sim.post_merge_s`` after the merge completed."""
+        merged_at = self.run.merged_at_s
+        if merged_at is not None and step.time_s - merged_at >= self.cfg.sim.post_merge_s:
+            return Ending(Status.COMPLETED, "merged")
+        return None
+
+    def duration_reached(self) -> Ending:
+        """Truncation: the duration ran out."""
+        if self._merged:
+            return Ending(Status.COMPLETED, "merged")
+        state = self.run.ego_state
+        if state is not None and state.vx_mps < 0.5:
+            return Ending(Status.MERGE_FAILED, "ego waited at the lane end without a gap")
+        return Ending(Status.TIMEOUT, "duration reached before the merge")
