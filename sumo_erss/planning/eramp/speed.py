@@ -12,7 +12,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 
-from sumo_erss.planning.base import EgoObs, ObjectObs
+from sumo_erss.planning.base import EgoObs, ObjectObs, SpeedCommand
 from sumo_erss.planning.eramp.frame import MergeFrame
 from sumo_erss.planning.scene import front_in_lane
 from sumo_erss.road.merge import MERGE_LANE
@@ -54,6 +54,12 @@ class SpeedCap:
 def binding(caps: Sequence[SpeedCap]) -> SpeedCap:
     """The lowest cap; of equal ones the first in the list."""
     return min(caps, key=lambda c: c.mps)
+
+
+def command(caps: Sequence[SpeedCap], **brakes: float | None) -> SpeedCommand:
+    """The speed command of the binding cap (``brakes``: its brake limit and floor)."""
+    cap = binding(caps)
+    return SpeedCommand(cap.mps, rule=cap.rule, **brakes)
 
 
 def follow_speed(

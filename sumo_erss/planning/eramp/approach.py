@@ -1,0 +1,214 @@
+"""eRAMP's approach phase: Definition 1 (and eRAMP-C's cooperation request) until T_LC^dec.
+
+The ego aims at the best gap (:mod:`.gaps`) and commits when the gap's rules hold at its
+speed, a sigmoid exists (:mod:`.path_choice`) and the path is outside every RSS ellipse
+(:mod:`.risk`). Until then it tracks the gap's v_e* in the acceleration lane and, with no
+gap, stops before the lane end (Definition 1.3).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from sumo_erss.planning.base import EgoObs, ObjectObs, Phase, Plan, PlanEvent, SpeedCommand
+from sumo_erss.planning.eramp.cooperation import CoopDecision
+from sumo_erss.planning.eramp.frame import STATIC_SPEED_MPS
+from sumo_erss.planning.eramp.gaps import GapChoice
+from sumo_erss.planning.eramp.speed import (
+    SpeedCap,
+    SpeedRule,
+    binding,
+    command,
+    follow_speed,
+    return_speed,
+    stop_speed,
+)
+from sumo_erss.planning.eramp.state import Parts, PlanState
+from sumo_erss.planning.paths import LaneKeepPath, SigmoidPath
+from sumo_erss.planning.sigmoid import Sigmoid
+
+
+class Approach:
+    """The APPROACH phase of one planner (``state`` is the planner's, shared)."""
+
+    def __init__(self, parts: Parts, state: PlanState) -> None:
+        self.ctx, self.fields, self.frame = parts.ctx, parts.fields, parts.frame
+        self.risk, self.paths, self.gaps, self.coop = (
+            parts.risk,
+            parts.paths,
+            parts.gaps,
+            parts.coop,
+        )
+        self.state = state
+
+    def step(
+        self, t: float, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
+    ) -> Plan:
+        """Definition 1 first; eRAMP-C then asks for a cooperation if Definition 1 does
+        not merge now."""
+        base = self.nc(t, ego, objects, target)
+        coop = self.coop
+        if coop is None or self.state.phase == Phase.CHANGING or not coop.may_ask(t):
+            return base
+        decision = coop.decide(t, ego, objects, target)
+        if decision is None:
+            return base
+        return self._commit_cooperative(ego, base, decision)
+
+    def _commit_cooperative(self, ego: EgoObs, base: Plan, decision: CoopDecision) -> Plan:
+        """T_LC^dec of a cooperative merge: the sigmoid starts once the partners accept."""
+        best = decision.option
+        self.state.gap = GapChoice(best.rear, best.front, 0.0, 0.0, best.ego_speed_mps, True, 0.0)
+        self.state.phase, self.state.sigmoid, self.state.v_star_mps = (
+            Phase.CHANGING,
+            best.sigmoid,
+            best.ego_speed_mps,
+        )
+        self.state.from_standstill = best.standstill
+        speed = SpeedCommand(
+            ego.speed_mps, brake_limit_mps2=self.ctx.rss.brake_min_mps2, rule=SpeedRule.COOPERATION
+        )
+        return Plan(
+            SigmoidPath(best.sigmoid),
+            speed,
+            self.state.phase,
+            (*base.events, *decision.events),
+            0.0,
+            decision.requests,
+        )
+
+    def nc(
+        self, t: float, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
+    ) -> Plan:
+        """Definition 1: aim at the best gap, commit when its rules hold now."""
+        best = min(self.gaps.gaps(ego, target), key=lambda gc: gc.cost)
+        self.state.gap = best
+        committed = self._try_commit(t, ego, objects, target, best)
+        if isinstance(committed, Plan):
+            return committed
+        return self._approach_speed(t, ego, objects, target, best, committed)
+
+    def _try_commit(
+        self,
+        t: float,
+        ego: EgoObs,
+        objects: tuple[ObjectObs, ...],
+        target: list[ObjectObs],
+        best: GapChoice,
+    ) -> Plan | str:
+        """T_LC^dec when the gap's rules hold at the current speed (or, from standstill,
+        at the re-merge speed), a sigmoid exists and its path is outside every RSS
+        ellipse: the committing plan; otherwise the reason it does not commit ("" when
+        the rules do not hold yet)."""
+        by_id = {o.id: o for o in target}
+        rear = by_id.get(best.rear) if best.rear else None
+        front = by_id.get(best.front) if best.front else None
+        v = ego.speed_mps
+        holds = best.feasible and best.v_min_mps - 1e-6 <= v <= best.v_max_mps + 1e-6
+        v_go: float | None = None
+        standstill = False
+        rear_parked = rear is not None and rear.speed_mps < STATIC_SPEED_MPS
+        if holds and v < self.frame.standstill_speed() and (best.rear is None or rear_parked):
+            # Definition 1.3 re-merge from (near) standstill: only behind a vehicle, ahead of a
+            # parked one, or into a free lane, where a slower ego is never the less safe; the
+            # ego accelerates to v_go (<= v_max, so the rules hold at every speed on the way)
+            v_go = min(best.v_max_mps, self.frame.standstill_speed(ego.s_m))
+            standstill = True
+        elif holds and v > 0.5:
+            v_go = v
+        if v_go is None or v_go <= 0.5:
+            return ""
+        sig, reason = self.paths.select(
+            ego, v_go, objects, rear, front, standstill, fit_before_obstacle=rear_parked
+        )
+        if sig is None:
+            return reason
+        path = SigmoidPath(sig)
+        horizon = (sig.end_m - ego.s_m) / v_go
+        risk = self.risk.risk(path, ego, v_go, objects, horizon)
+        t_cp = max((sig.center_m - ego.s_m) / v_go, 0.0)
+        broken = self.gaps.recheck(self.state.gap, ego, target, t_cp, horizon)
+        if broken:
+            return broken
+        if risk > self.fields.eps:  # commit strictly outside every RSS ellipse
+            return f"path enters an RSS ellipse (field {risk:.3f})"
+        self.state.phase, self.state.sigmoid, self.state.v_star_mps = Phase.CHANGING, sig, v_go
+        self.state.from_standstill = standstill
+        self.state.waiting = False
+        event = self._decision_event(t, ego, best, sig, v_go, standstill)
+        follow = follow_speed(self.frame, ego, ego.lane, objects)
+        caps = [SpeedCap(SpeedRule.GAP, v_go), SpeedCap(SpeedRule.RSS_FOLLOW, follow)]
+        return Plan(path, command(caps), self.state.phase, (event,), risk)
+
+    @staticmethod
+    def _decision_event(
+        t: float, ego: EgoObs, best: GapChoice, sig: Sigmoid, v_go: float, standstill: bool
+    ) -> PlanEvent:
+        return PlanEvent(
+            t,
+            "lane_change_decision",
+            (
+                ("branch", best.branch),
+                ("rear", best.rear),
+                ("front", best.front),
+                ("v_e_star_mps", round(v_go, 4)),
+                ("from_standstill", standstill),
+                ("v_min_mps", round(best.v_min_mps, 4)),
+                ("v_max_mps", round(best.v_max_mps, 4)),
+                ("p_c_m", round(sig.center_m, 3)),
+                ("kappa_1pm", round(sig.slope_1pm, 5)),
+                ("rho_lc_s", round((sig.end_m - sig.start_m) / v_go, 3)),
+                ("s_m", round(ego.s_m, 3)),
+            ),
+        )
+
+    def _approach_speed(
+        self,
+        t: float,
+        ego: EgoObs,
+        objects: tuple[ObjectObs, ...],
+        target: list[ObjectObs],
+        best: GapChoice,
+        reason: str,
+    ) -> Plan:
+        """Not committing: track the chosen gap's v_e* in the acceleration lane.
+
+        With no feasible gap the ego matches the target lane's speed (to find a gap) and
+        the stop profile brings it to a halt before the lane end (Definition 1.3). It
+        brakes comfortably toward a gap's v_e*, fully when RSS rule 1 or the stop before
+        the lane end is what binds.
+        """
+        f = self.frame
+        v = ego.speed_mps
+        follow = follow_speed(f, ego, ego.lane, objects)
+        stop = stop_speed(f, ego.s_m, ego.speed_mps)
+        if best.feasible:
+            aim = SpeedCap(SpeedRule.GAP, best.v_star_mps)
+        elif target:
+            aim = SpeedCap(SpeedRule.LANE_SPEED, float(np.mean([o.speed_mps for o in target])))
+        else:
+            aim = SpeedCap(SpeedRule.HOLD, v)
+        caps = [
+            aim,
+            SpeedCap(SpeedRule.STOP_AT_LANE_END, stop),
+            SpeedCap(SpeedRule.SPEED_LIMIT, f.v_limit()),
+            SpeedCap(SpeedRule.RSS_FOLLOW, follow),
+        ]
+        cap = binding(caps)
+        # a revoked change may leave the ego off its lane centre: roll on until it is back
+        back = min(return_speed(f, ego), follow)
+        if back > cap.mps:
+            cap = SpeedCap(SpeedRule.RETURN_TO_LANE, back)
+        critical = cap.mps >= min(follow, stop) - 1e-9
+        brake = None if critical else self.ctx.config.brake_comfort_mps2
+        events: tuple[PlanEvent, ...] = ()
+        if v < 0.1 and not self.state.waiting and ego.s_m >= f.s_stop() - 2.0:
+            self.state.waiting = True
+            why = reason or "no gap satisfies Definition 1"
+            events = (
+                PlanEvent(t, "waiting_for_gap", (("s_m", round(ego.s_m, 3)), ("reason", why))),
+            )
+        speed = SpeedCommand(max(cap.mps, 0.0), brake_limit_mps2=brake, rule=cap.rule)
+        return Plan(LaneKeepPath(self.ctx.geometry.merge_lane_d_m), speed, self.state.phase, events)
+
+    # ----------------------------------------------------------------- changing

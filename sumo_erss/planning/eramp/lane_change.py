@@ -1,0 +1,217 @@
+"""eRAMP's lane-change phase: wait for the partners' replies (eRAMP-C), follow the
+committed sigmoid, re-check it every period until the ego crosses the marking, and revoke
+it (back to the acceleration lane) when (10c) or the rules become untenable.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from sumo_erss.comm.v2v import Message
+from sumo_erss.planning.base import EgoObs, ObjectObs, Phase, Plan, PlanEvent, SpeedCommand
+from sumo_erss.planning.eramp.approach import Approach
+from sumo_erss.planning.eramp.speed import (
+    SpeedCap,
+    SpeedRule,
+    binding,
+    command,
+    escape_speed,
+    follow_speed,
+    return_excursion_m,
+    return_speed,
+    stop_speed,
+)
+from sumo_erss.planning.eramp.state import Parts, PlanState
+from sumo_erss.planning.paths import LaneKeepPath, SigmoidPath
+from sumo_erss.planning.sigmoid import Sigmoid
+from sumo_erss.road.merge import MERGE_LANE, TARGET_LANE, is_merged
+
+
+class LaneChange:
+    """The CHANGING phase of one planner (``state`` is the planner's, shared)."""
+
+    def __init__(self, parts: Parts, state: PlanState, approach: Approach) -> None:
+        self.ctx, self.fields, self.frame = parts.ctx, parts.fields, parts.frame
+        self.risk, self.gaps, self.coop = parts.risk, parts.gaps, parts.coop
+        self.state = state
+        self.approach = approach
+
+    def merged(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> Plan:
+        """In the target lane: RSS rule 1 to the vehicle ahead there."""
+        follow = follow_speed(self.frame, ego, TARGET_LANE, objects)
+        caps = [
+            SpeedCap(SpeedRule.SPEED_LIMIT, self.frame.v_limit()),
+            SpeedCap(SpeedRule.RSS_FOLLOW, follow),
+        ]
+        return Plan(LaneKeepPath(0.0), command(caps), self.state.phase)
+
+    def step(
+        self, t: float, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
+    ) -> Plan:
+        """Committed: wait for the partners' replies (eRAMP-C), then follow the sigmoid."""
+        coop = self.coop
+        if coop is None:
+            return self._changing_nc(t, ego, objects, target)
+        if not coop.awaiting_replies:
+            return coop.cooperative_brakes(self._changing_nc(t, ego, objects, target))
+        outcome = coop.read_replies(t, self.state.inbox)
+        if outcome.fallback_reason:
+            return self._fall_back(t, ego, objects, target, outcome.fallback_reason)
+        if outcome.accepted:
+            plan = coop.cooperative_brakes(self._changing_nc(t, ego, objects, target))
+            return dataclasses.replace(plan, events=(*outcome.events, *plan.events))
+        # waiting for the replies: keep the lane (the sigmoid starts after rho_ct); from
+        # standstill the ego stays put until the partner has agreed
+        path = SigmoidPath(self.state.sigmoid) if self.state.sigmoid else LaneKeepPath(ego.d_m)
+        wait = SpeedCap(SpeedRule.STANDSTILL, 0.0) if self.state.from_standstill else None
+        wait = wait or SpeedCap(SpeedRule.COOPERATION, self.state.v_star_mps)
+        speed = SpeedCommand(wait.mps, brake_limit_mps2=self.ctx.rss.brake_min_mps2, rule=wait.rule)
+        return Plan(path, speed, self.state.phase)
+
+    def _fall_back(
+        self,
+        t: float,
+        ego: EgoObs,
+        objects: tuple[ObjectObs, ...],
+        target: list[ObjectObs],
+        why: str,
+    ) -> Plan:
+        """Definition 2.3: merge by Definition 1 from here on."""
+        outbox = self.release(t)
+        assert self.coop is not None
+        self.coop.fallback = True
+        self.state.phase, self.state.sigmoid = Phase.APPROACH, None
+        ev = PlanEvent(t, "cooperation_fallback", (("reason", why),))
+        plan = self.approach.nc(t, ego, objects, target)
+        return dataclasses.replace(plan, events=(ev, *plan.events), outbox=outbox + plan.outbox)
+
+    def release(self, t: float) -> tuple[Message, ...]:
+        return () if self.coop is None else self.coop.release(t)
+
+    def _changing_nc(
+        self, t: float, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
+    ) -> Plan:
+        """Follow the committed sigmoid; re-check it until the ego crosses the marking."""
+        if self.state.sigmoid is None:  # nothing committed (cannot happen): plan afresh
+            self.state.phase = Phase.APPROACH
+            return self.approach.step(t, ego, objects, target)
+        sig = self.state.sigmoid
+        if is_merged(ego.d_m, ego.heading_error_rad):
+            self.state.phase = Phase.MERGED
+            ev = PlanEvent(t, "merge_complete", (("s_m", round(ego.s_m, 3)),))
+            plan = self.merged(ego, objects)
+            return dataclasses.replace(plan, events=(ev, *plan.events), outbox=self.release(t))
+        path = SigmoidPath(sig)
+        v = max(ego.speed_mps, 0.1)
+        crossed = ego.d_m > self.ctx.geometry.marking_d_m
+        horizon = max((sig.end_m - ego.s_m) / v, 0.0)
+        exempt = frozenset() if self.coop is None else self.coop.exempt_ids(target)
+        checked = [o for o in target if o.id not in exempt]
+        risk = self.risk.risk(
+            path, ego, v, tuple(o for o in objects if o.id not in exempt), horizon
+        )
+        kept: tuple[PlanEvent, ...] = ()
+        if not crossed:
+            bad, kept = self._still_tenable(t, ego, checked, sig, v, risk)
+            if bad:
+                return self._revoke(t, ego, objects, risk, bad)
+        return self._changing_speed(ego, objects, path, checked, risk, kept, crossed)
+
+    def _still_tenable(
+        self, t: float, ego: EgoObs, checked: list[ObjectObs], sig: Sigmoid, v: float, risk: float
+    ) -> tuple[str, tuple[PlanEvent, ...]]:
+        """Why the change must be revoked ("" if it need not), and the event of a change
+        kept past its point of no return."""
+        g, c = self.ctx.geometry, self.ctx.config
+        t_cp = max((sig.center_m - ego.s_m) / v, 0.0)
+        t_end = max((sig.end_m - ego.s_m) / v, 0.0)
+        bad = self.gaps.recheck(self.state.gap, ego, checked, t_cp, t_end)
+        if sig.end_m > self.frame.s_drop() + 1e-6:
+            bad = "(10c) untenable: the change would end after the lane drop"
+        if risk > c.risk_factor * self.fields.eps:
+            bad = f"path enters an RSS ellipse (field {risk:.3f})"
+        kept: tuple[PlanEvent, ...] = ()
+        if bad and ego.d_m + return_excursion_m(self.frame, ego) > g.marking_d_m:
+            # past the point of no return: steering back now would still carry the
+            # ego's centre over the marking, and a change abandoned half-way leaves it
+            # across the lane at creep speed; it completes the change instead
+            if self.state.kept is not sig:
+                self.state.kept = sig
+                details = (("reason", bad), ("s_m", round(ego.s_m, 3)))
+                kept = (PlanEvent(t, "lane_change_kept", details),)
+            bad = ""
+        return bad, kept
+
+    def _revoke(
+        self, t: float, ego: EgoObs, objects: tuple[ObjectObs, ...], risk: float, why: str
+    ) -> Plan:
+        """Back to the acceleration lane: stop there if need be, creep back to its centre."""
+        f = self.frame
+        self.state.phase, self.state.sigmoid = Phase.APPROACH, None
+        outbox = self.release(t)
+        ev = PlanEvent(t, "lane_change_revoked", (("reason", why), ("s_m", round(ego.s_m, 3))))
+        follow = follow_speed(f, ego, MERGE_LANE, objects)
+        caps = [
+            SpeedCap(SpeedRule.STOP_AT_LANE_END, stop_speed(f, ego.s_m, ego.speed_mps)),
+            SpeedCap(SpeedRule.SPEED_LIMIT, f.v_limit()),
+            SpeedCap(SpeedRule.RSS_FOLLOW, follow),
+            SpeedCap(SpeedRule.HOLD, ego.speed_mps),
+        ]
+        cap = binding(caps)
+        back = min(return_speed(f, ego), follow)
+        if back > cap.mps:
+            cap = SpeedCap(SpeedRule.RETURN_TO_LANE, back)
+        speed = SpeedCommand(cap.mps, rule=cap.rule)
+        return Plan(
+            LaneKeepPath(self.ctx.geometry.merge_lane_d_m),
+            speed,
+            self.state.phase,
+            (ev,),
+            risk,
+            outbox,
+        )
+
+    def _changing_speed(
+        self,
+        ego: EgoObs,
+        objects: tuple[ObjectObs, ...],
+        path: SigmoidPath,
+        checked: list[ObjectObs],
+        risk: float,
+        kept: tuple[PlanEvent, ...],
+        crossed: bool,
+    ) -> Plan:
+        """Hold v_e* while changing; RSS rule 1 applies to the target lane once across.
+
+        After a re-merge from standstill the ego accelerates toward the standstill speed as
+        far as RSS rule 1 to the vehicles it merges behind allows now (that speed only
+        grows as they pull away, and it keeps the ego outside their RSS ellipses). In the
+        lane being left it never hits its vehicle ahead (able to stop at a_brake^max)
+        until laterally clear of it.
+        """
+        f = self.frame
+        v_hold = self.state.v_star_mps
+        if self.state.from_standstill and checked:
+            # (a cooperating partner and the vehicles it shields are exempt)
+            _, _, hi_i, _ = self.gaps.thresholds(f.ego_state(ego), checked, 0.0, 0.0)
+            v_hold = max(v_hold, min(f.standstill_speed(), float(np.min(hi_i))))
+        elif self.state.from_standstill:
+            v_hold = max(v_hold, f.standstill_speed())
+        escape = escape_speed(f, ego, objects)
+        caps = [
+            SpeedCap(SpeedRule.GAP, v_hold),
+            SpeedCap(SpeedRule.ESCAPE, escape),
+            SpeedCap(SpeedRule.SPEED_LIMIT, f.v_limit()),
+        ]
+        if ego.lane != MERGE_LANE:
+            caps.append(SpeedCap(SpeedRule.RSS_FOLLOW, follow_speed(f, ego, ego.lane, objects)))
+        if escape < ego.speed_mps:  # about to run out of room behind the obstacle
+            brake_max = self.ctx.rss.brake_max_mps2
+            return Plan(
+                path, command(caps, brake_floor_mps2=brake_max), self.state.phase, kept, risk
+            )
+        if crossed:
+            caps.append(SpeedCap(SpeedRule.RSS_FOLLOW, follow_speed(f, ego, TARGET_LANE, objects)))
+        return Plan(path, command(caps), self.state.phase, kept, risk)
