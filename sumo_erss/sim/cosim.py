@@ -141,6 +141,7 @@ class CoSimulation:
         self.before: tuple[StepListener, ...] = (
             Insertion(cfg.vehicles, cfg.sim.warmup_s, run),
             self.ego,
+            *listeners,
         )
         self.after: tuple[StepListener, ...] = (
             Adoption(self.fleet, self.obstacles, self.takeovers),
