@@ -250,7 +250,7 @@ def emergency_ctx(ctx: PlannerContext) -> PlannerContext:
     """Definitions 4 / 5: the danger trigger, next to a CTG platoon (tau 0.6 s, 2 m)."""
     import dataclasses
 
-    from sumo_erss.safety.erss import PlatoonSpacing
+    from sumo_erss.safety.erss_coop import PlatoonSpacing
 
     return dataclasses.replace(
         ctx,
@@ -367,9 +367,10 @@ def test_a_stop_behind_a_standing_vehicle_triggers_the_avoidance(ctx: PlannerCon
 def test_ineq_13_keeps_a_cooperating_ego_behind_the_swerved_front_vehicle(
     ctx: PlannerContext,
 ) -> None:
+    from sumo_erss.safety import erss_coop
+
     """Definition 5.2.A: the ego ahead of c_p^1, c_fv has swerved into the target lane 38 m
     ahead at 15 m/s: the ego's target speed is capped by ineq_13 (and not without a swerve)."""
-    from sumo_erss.safety import erss
     from sumo_erss.safety.erss import LongState
 
     ectx = emergency_ctx(ctx)
@@ -384,7 +385,7 @@ def test_ineq_13_keeps_a_cooperating_ego_behind_the_swerved_front_vehicle(
     )
     fv = ObjectObs("fv", 800.0, 0.0, 15.0, 0.0, 4.6, 1.8, 0)
     plan = p.plan(Observation(0.1, ego(762.0, 22.0), (fv, head, tail)))
-    expected = erss.emergency_swerve_ahead_coop(
+    expected = erss_coop.emergency_swerve_ahead_coop(
         LongState(762.0, 22.0, ectx.rss, ectx.ego_size),
         LongState(800.0, 15.0, ectx.rss, VehicleSize(4.6, 1.8)),
         ectx.config.rho_ct_s,
@@ -405,7 +406,7 @@ def test_a_ramp_car_merging_ahead_is_not_a_swerve_in_a_merge(ctx: PlannerContext
     merges first must not trigger Definition 4.2 / 5.2."""
     import dataclasses
 
-    from sumo_erss.safety.erss import PlatoonSpacing
+    from sumo_erss.safety.erss_coop import PlatoonSpacing
 
     mctx = dataclasses.replace(ctx, platoon_spacing=PlatoonSpacing(0.6, 2.0))
     for c, swerves in ((mctx, False), (emergency_ctx(ctx), True)):

@@ -11,8 +11,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from sumo_erss.safety import erss
-from sumo_erss.safety.erss import LongState, PlatoonSpacing
+from sumo_erss.safety import erss, erss_coop
+from sumo_erss.safety.erss import LongState
+from sumo_erss.safety.erss_coop import PlatoonSpacing
 from sumo_erss.safety.params import RssParams, VehicleSize
 from sumo_erss.safety.rss import safe_longitudinal_distance
 
@@ -80,34 +81,6 @@ def test_merge_behind_noncoop_infeasible_when_front_is_alongside() -> None:
 
 
 # --- Definition 2.1 (ineq_3), cooperative ahead: rear vehicle brakes -----------------
-def test_merge_ahead_coop_target_speed() -> None:
-    # ego at 30 m, 20 m/s, P_c = 70; rear at 0, 20 m/s; rho_ct = 1, rho_lc = 2.
-    # need (20 + v)/2 + v <= 70 - D(v, 20) with D(v,20)= 4 + [v+1+(v+2)^2/8 - 25]_+.
-    # with clamp active: 1.5 v + 10 <= 70 - (v - 20 + (v+2)^2/8) -> (v+2)^2/8 + 2.5v - 80 <= 0
-    # -> v^2 + 24 v - 636 <= 0 -> v = -12 + sqrt(144 + 636)
-    v_expected = -12.0 + np.sqrt(780.0)
-    assert v_expected < 20.0
-    r = erss.merge_ahead_coop(
-        veh(30.0, 20.0), veh(0.0, 20.0), p_c_m=70.0, rho_ct_s=1.0, rho_lc_s=2.0
-    )
-    assert float(r.speed_mps) == pytest.approx(v_expected, abs=1e-9)
-    assert not bool(r.holds)  # it must brake
-    # reachable within rho_ct: 20 - b_min * rho_ct = 16 > 15.93 -> not feasible
-    assert not bool(r.feasible)
-
-
-def test_merge_ahead_coop_reachability() -> None:
-    r = erss.merge_ahead_coop(veh(30.0, 20.0), veh(0.0, 20.0), 70.0, rho_ct_s=1.0, rho_lc_s=2.0)
-    assert float(r.speed_mps) < 16.0
-    assert not bool(r.feasible)
-    r2 = erss.merge_ahead_coop(veh(30.0, 20.0), veh(0.0, 20.0), 72.0, rho_ct_s=1.0, rho_lc_s=2.0)
-    assert 16.0 <= float(r2.speed_mps) < 20.0
-    assert bool(r2.feasible) and not bool(r2.holds)
-
-
-def test_merge_ahead_coop_no_braking_needed() -> None:
-    r = erss.merge_ahead_coop(veh(80.0, 20.0), veh(0.0, 20.0), 150.0, 1.0, 2.0)
-    assert float(r.speed_mps) == 20.0 and bool(r.holds) and bool(r.feasible)
 
 
 # --- Definition 2.2 (ineq_4), cooperative behind: front vehicle accelerates ----------
@@ -117,11 +90,13 @@ def test_merge_behind_coop_target_speed() -> None:
     # D(16, v) = 4 + 16 + 1 + 18^2/8 - v^2/16 = 61.5 - v^2/16
     # -> 18 <= 48 + v/2 - 61.5 + v^2/16 -> v^2 + 8 v - 504 >= 0 -> v = -4 + sqrt(520)
     v_expected = -4.0 + np.sqrt(520.0)
-    r = erss.merge_behind_coop(veh(0.0, 20.0), veh(40.0, 16.0), rho_ct_s=1.0, v_limit_mps=40.0)
+    r = erss_coop.merge_behind_coop(veh(0.0, 20.0), veh(40.0, 16.0), rho_ct_s=1.0, v_limit_mps=40.0)
     assert float(r.speed_mps) == pytest.approx(v_expected, abs=1e-9)
     assert not bool(r.holds)
     assert not bool(r.feasible)  # needs +2.8 m/s in 1 s > a_max * rho_ct = 2
-    far = erss.merge_behind_coop(veh(0.0, 20.0), veh(60.0, 16.0), rho_ct_s=5.0, v_limit_mps=40.0)
+    far = erss_coop.merge_behind_coop(
+        veh(0.0, 20.0), veh(60.0, 16.0), rho_ct_s=5.0, v_limit_mps=40.0
+    )
     assert bool(far.feasible)
 
 
@@ -130,14 +105,14 @@ def test_merge_behind_coop_ctg_extra_is_a_shorter_gap(ego_brakes: bool) -> None:
     """ineq_11 / ineq_12: the CTG term adds to D_long, i.e. the partner counts as that
     much closer. Hand-worked for ego_brakes: 18 + 10 <= 48 + v/2 - 61.5 + v^2/16
     -> v^2 + 8 v - 664 >= 0 -> v = -4 + sqrt(680)."""
-    with_extra = erss.merge_behind_coop(
+    with_extra = erss_coop.merge_behind_coop(
         veh(0.0, 20.0), veh(40.0, 16.0), 1.0, 40.0, ego_brakes=ego_brakes, extra_m=10.0
     )
-    closer = erss.merge_behind_coop(
+    closer = erss_coop.merge_behind_coop(
         veh(0.0, 20.0), veh(30.0, 16.0), 1.0, 40.0, ego_brakes=ego_brakes
     )
     assert float(with_extra.speed_mps) == pytest.approx(float(closer.speed_mps), abs=1e-9)
-    plain = erss.merge_behind_coop(
+    plain = erss_coop.merge_behind_coop(
         veh(0.0, 20.0), veh(40.0, 16.0), 1.0, 40.0, ego_brakes=ego_brakes
     )
     assert float(with_extra.speed_mps) > float(plain.speed_mps)
@@ -146,7 +121,7 @@ def test_merge_behind_coop_ctg_extra_is_a_shorter_gap(ego_brakes: bool) -> None:
 
 
 def test_merge_behind_coop_speed_limit_caps() -> None:
-    r = erss.merge_behind_coop(veh(0.0, 20.0), veh(40.0, 16.0), rho_ct_s=1.0, v_limit_mps=25.0)
+    r = erss_coop.merge_behind_coop(veh(0.0, 20.0), veh(40.0, 16.0), rho_ct_s=1.0, v_limit_mps=25.0)
     assert not bool(r.feasible)
     assert float(r.speed_mps) <= 25.0
 
@@ -168,63 +143,15 @@ def test_static_obstacles_too_close_infeasible() -> None:
 
 
 # --- Definition 4 ------------------------------------------------------------------------
-def test_emergency_noncoop_ahead_and_behind_reuse_def1() -> None:
-    a = erss.emergency_ahead_noncoop(veh(40.0, 5.0), veh(0.0, 10.0), 2.0, 40.0)
-    b = erss.merge_ahead_noncoop(veh(40.0, 5.0), veh(0.0, 10.0), 2.0, 40.0)
-    assert float(a.speed_mps) == float(b.speed_mps)
-    c = erss.emergency_behind_noncoop(veh(0.0, 30.0), veh(100.0, 20.0), 2.0, 40.0)
-    assert float(c.speed_mps) == pytest.approx(-14.0 + np.sqrt(1472.0), abs=1e-9)
-
-
-def test_emergency_swerve_ahead_window() -> None:
-    # platoon head far behind (threshold 0), fv ahead: window [0, ineq_8 max]
-    ok = erss.emergency_swerve_ahead_noncoop(
-        veh(100.0, 20.0), veh(0.0, 20.0), veh(200.0, 20.0), 2.0, 40.0
-    )
-    assert bool(ok.feasible)
-    # fv right alongside: no speed keeps D_long^fv -> infeasible
-    bad = erss.emergency_swerve_ahead_noncoop(
-        veh(100.0, 20.0), veh(0.0, 20.0), veh(101.0, 0.0), 2.0, 40.0
-    )
-    assert not bool(bad.feasible)
 
 
 # --- Definition 5 ------------------------------------------------------------------------
 SPACING = PlatoonSpacing(time_gap_s=0.5, d_min_m=2.0)
 
 
-def test_emergency_coop_ahead_ineq9() -> None:
-    # ego at 40 with 20 m/s, P_c = 80; c_p^1 at 0 with 20 m/s; rho_ct = 2.
-    # CTG = 20*0.5 + 2 + 4 = 16. need 80 - D(v, 20) - (20 + v) >= 16
-    # clamp active: 80 - 4 - (v + 1 + (v+2)^2/8 - 25) - 20 - v - 16 >= 0 -> (v+2)^2/8 + 2v - 64 <= 0
-    # -> v^2 + 20 v - 508 <= 0 -> v = -10 + sqrt(608)
-    v_expected = -10.0 + np.sqrt(608.0)
-    r = erss.emergency_ahead_coop(veh(40.0, 20.0), veh(0.0, 20.0), 80.0, 2.0, SPACING)
-    assert float(r.speed_mps) == pytest.approx(v_expected, abs=1e-9)
-    assert bool(r.feasible) and not bool(r.holds)
-
-
-def test_emergency_coop_behind_ineq12() -> None:
-    # ego at 0, 20 m/s, P_c = 30; tail c_p^n at 50, 20 m/s; rho_ct = 2.
-    # CTG(v_e) = 16. need 50 + (20 + v) - 30 - D(20, v) >= 16,
-    # D(20, v) = 4 + 21 + 60.5 - v^2/16 -> v^2/16 + v - 61.5 >= 0 -> v = 8(-1 + sqrt(1 + 61.5/4))
-    v_expected = 8.0 * (-1.0 + np.sqrt(1.0 + 61.5 / 4.0))
-    r = erss.emergency_front_member_coop(veh(0.0, 20.0), veh(50.0, 20.0), 30.0, 2.0, SPACING)
-    assert float(r.speed_mps) == pytest.approx(v_expected, abs=1e-9)
-    assert bool(r.feasible) == (v_expected <= 20.0 + 2.0 * 2.0)
-
-
-def test_emergency_coop_middle_returns_both_members() -> None:
-    ahead, behind = erss.emergency_middle_coop(
-        veh(0.0, 20.0), veh(50.0, 20.0), veh(-60.0, 20.0), 30.0, 2.0, SPACING
-    )
-    assert float(ahead.speed_mps) >= 20.0
-    assert float(behind.speed_mps) <= 20.0
-
-
 def test_emergency_swerve_ahead_coop_ineq13() -> None:
     # horizon = rho_ct + rho_lc/2 = 1 + 1 = 2 -> identical to ineq_2 with rho_lc = 2
-    r = erss.emergency_swerve_ahead_coop(veh(0.0, 30.0), veh(100.0, 20.0), 1.0, 2.0, 40.0)
+    r = erss_coop.emergency_swerve_ahead_coop(veh(0.0, 30.0), veh(100.0, 20.0), 1.0, 2.0, 40.0)
     assert float(r.speed_mps) == pytest.approx(-14.0 + np.sqrt(1472.0), abs=1e-9)
 
 
@@ -237,7 +164,7 @@ def test_rules_are_vectorised() -> None:
 
 
 def test_ctg_spacing() -> None:
-    assert float(erss.ctg_spacing_m(20.0, 0.6, 2.0, 4.0, 5.0)) == pytest.approx(18.5)
+    assert float(erss_coop.ctg_spacing_m(20.0, 0.6, 2.0, 4.0, 5.0)) == pytest.approx(18.5)
 
 
 @pytest.mark.parametrize(
@@ -261,8 +188,10 @@ def test_state_and_time_validation() -> None:
 
 def test_merge_behind_coop_holding_speed_is_the_worst_case() -> None:
     # ego holds 20 m/s for rho_ct = 1: travels 20 and D uses 20 m/s -> a higher v_o*
-    braking = erss.merge_behind_coop(veh(0.0, 20.0), veh(40.0, 16.0), 1.0, 40.0)
-    holding = erss.merge_behind_coop(veh(0.0, 20.0), veh(40.0, 16.0), 1.0, 40.0, ego_brakes=False)
+    braking = erss_coop.merge_behind_coop(veh(0.0, 20.0), veh(40.0, 16.0), 1.0, 40.0)
+    holding = erss_coop.merge_behind_coop(
+        veh(0.0, 20.0), veh(40.0, 16.0), 1.0, 40.0, ego_brakes=False
+    )
     assert float(holding.speed_mps) > float(braking.speed_mps)
     # 20 <= 40 + (16 + v)/2 - D(20, v), D(20, v) = 4 + 21 + 60.5 - v^2/16
     # -> v^2/16 + v/2 - 57.5 >= 0 -> v = -4 + sqrt(16 + 920)
@@ -273,7 +202,7 @@ def test_coop_brake_target_at_cp_closed_form() -> None:
     # ego at 40 m, 20 m/s; partner at 0 m, 20 m/s, brakes at 4 m/s^2; CP at 95 m in 3 s.
     # without braking: x = 60, D(20, 20) = 4 + 21 + 22^2/8 - 25 = 60.5 -> 120.5 > 95
     ego = veh(40.0, 20.0)
-    r = erss.coop_brake_target_at_cp(ego, veh(0.0, 20.0), 95.0, 3.0)
+    r = erss_coop.coop_brake_target_at_cp(ego, veh(0.0, 20.0), 95.0, 3.0)
     assert bool(r.feasible) and not bool(r.holds)
     v = float(r.speed_mps)
     t_b = (20.0 - v) / 4.0  # brake at 4 m/s^2 to v*, then hold it
@@ -281,9 +210,9 @@ def test_coop_brake_target_at_cp_closed_form() -> None:
     assert x + d_long(v, 20.0) == pytest.approx(95.0, abs=1e-6)  # on the boundary
     assert 0.0 < v < 20.0
     # far enough behind: no braking needed
-    assert bool(erss.coop_brake_target_at_cp(ego, veh(-60.0, 20.0), 95.0, 3.0).holds)
+    assert bool(erss_coop.coop_brake_target_at_cp(ego, veh(-60.0, 20.0), 95.0, 3.0).holds)
     # a partner already close to the CP cannot stop in time
-    assert not bool(erss.coop_brake_target_at_cp(ego, veh(90.0, 20.0), 95.0, 3.0).feasible)
+    assert not bool(erss_coop.coop_brake_target_at_cp(ego, veh(90.0, 20.0), 95.0, 3.0).feasible)
 
 
 def test_coop_brake_target_at_cp_uses_the_speed_the_partner_has_at_the_cp() -> None:
@@ -293,7 +222,7 @@ def test_coop_brake_target_at_cp_uses_the_speed_the_partner_has_at_the_cp() -> N
     ego = veh(0.0, 18.0)
     partner = veh(-8.6, 25.0)
     p_c, t_cp = 54.0, 3.0
-    r = erss.coop_brake_target_at_cp(ego, partner, p_c, t_cp)
+    r = erss_coop.coop_brake_target_at_cp(ego, partner, p_c, t_cp)
     v_cp_floor = 25.0 - 4.0 * t_cp  # 13 m/s: the lowest speed it can have at the CP
     x_floor = -8.6 + 25.0 * t_cp - 2.0 * t_cp**2  # 48.4 m
     assert x_floor + d_long(v_cp_floor, 18.0) > p_c  # even full braking is not enough
@@ -315,7 +244,7 @@ def test_coop_brake_target_at_cp_is_safe_at_the_cp(
     at a_brake^min to v* is D_long behind the ego's CP when the ego gets there."""
     ego = veh(0.0, v_e)
     p_c = v_e * t_cp
-    r = erss.coop_brake_target_at_cp(ego, veh(gap, v_c), p_c, t_cp, delay_s=delay)
+    r = erss_coop.coop_brake_target_at_cp(ego, veh(gap, v_c), p_c, t_cp, delay_s=delay)
     if not bool(r.feasible):
         return
     v = float(r.speed_mps)
@@ -336,15 +265,15 @@ def test_coop_brake_target_at_cp_allows_for_the_partners_reaction() -> None:
     ego = veh(0.0, 25.28)
     partner = veh(13.26, 25.08)
     p_c, t_cp, delay = 78.32, 3.18, 0.3
-    at_once = erss.coop_brake_target_at_cp(ego, partner, p_c, t_cp)
+    at_once = erss_coop.coop_brake_target_at_cp(ego, partner, p_c, t_cp)
     assert bool(at_once.feasible) and float(at_once.speed_mps) == pytest.approx(12.856, abs=1e-3)
-    late = erss.coop_brake_target_at_cp(ego, partner, p_c, t_cp, delay_s=delay)
+    late = erss_coop.coop_brake_target_at_cp(ego, partner, p_c, t_cp, delay_s=delay)
     x_floor = 13.26 + 25.08 * t_cp - 2.0 * (t_cp - delay) ** 2
     v_floor = 25.08 - 4.0 * (t_cp - delay)
     assert x_floor + d_long(v_floor, 25.28) > p_c
     assert not bool(late.feasible)
     # a partner 10 m further back can still make room, on the delayed boundary
-    r = erss.coop_brake_target_at_cp(ego, veh(3.26, 25.08), p_c, t_cp, delay_s=delay)
+    r = erss_coop.coop_brake_target_at_cp(ego, veh(3.26, 25.08), p_c, t_cp, delay_s=delay)
     assert bool(r.feasible)
     v = float(r.speed_mps)
     t_b = (25.08 - v) / 4.0
@@ -352,4 +281,4 @@ def test_coop_brake_target_at_cp_allows_for_the_partners_reaction() -> None:
     x = 3.26 + 25.08 * (delay + during) - 2.0 * during**2 + v * max(t_cp - delay - t_b, 0.0)
     assert x + d_long(max(v, 25.08 - 4.0 * (t_cp - delay)), 25.28) == pytest.approx(p_c, abs=1e-6)
     with pytest.raises(ValueError, match="delay_s"):
-        erss.coop_brake_target_at_cp(ego, partner, p_c, t_cp, delay_s=-0.1)
+        erss_coop.coop_brake_target_at_cp(ego, partner, p_c, t_cp, delay_s=-0.1)

@@ -5,7 +5,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sumo_erss.safety import erss
-from sumo_erss.safety.erss import LongState, _boundary
+from sumo_erss.safety.erss import LongState, boundary
 from sumo_erss.safety.params import RssParams, VehicleSize
 from sumo_erss.safety.rss import safe_longitudinal_distance
 
@@ -50,7 +50,7 @@ def test_ineq_1_closed_form(dx, v_e, v_o, pe, po, rho_lc, length) -> None:  # ty
     def g(v):  # type: ignore[no-untyped-def]
         return dx + v * h - d(v_w, v, rear, ego) - pos
 
-    ref, ref_ok = _boundary(g, 0.0, V_MAX, increasing=True)
+    ref, ref_ok = boundary(g, 0.0, V_MAX, increasing=True)
     r = erss.merge_ahead_noncoop(ego, rear, rho_lc, V_MAX)
     assert bool(r.feasible) == bool(ref_ok)
     if ref_ok:
@@ -75,7 +75,7 @@ def test_ineq_2_closed_form(dx, v_e, v_f, pe, pf, rho_lc, length) -> None:  # ty
     def g(v):  # type: ignore[no-untyped-def]
         return dx + v_f * rho_lc - d(v, v_f, ego, front) - v * rho_lc
 
-    ref, ref_ok = _boundary(g, 0.0, V_MAX, increasing=False)
+    ref, ref_ok = boundary(g, 0.0, V_MAX, increasing=False)
     r = erss.merge_behind_noncoop(ego, front, rho_lc, V_MAX)
     assert bool(r.feasible) == bool(ref_ok)
     if ref_ok:

@@ -11,7 +11,7 @@ receivers that never answer (non-responsive vehicles still receive).
 from __future__ import annotations
 
 import heapq
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 from typing import Literal
 
 import numpy as np
@@ -175,8 +175,3 @@ class V2VBus:
         """A partner's seeded accept/decline draw (cooperation_prob)."""
         p = self.config.cooperation_prob
         return p >= 1.0 or (p > 0.0 and bool(self._rng.random() < p))
-
-
-def restamp(message: Message, t_sent_s: float) -> Message:
-    """A copy of ``message`` sent at ``t_sent_s`` (for delayed replies)."""
-    return replace(message, t_sent_s=t_sent_s)

@@ -17,7 +17,7 @@ from sumo_erss.checks import check_finite_positive
 from sumo_erss.planning.config import PlannerConfig
 from sumo_erss.planning.paths import LateralPath
 from sumo_erss.road.merge import MergeGeometry
-from sumo_erss.safety.erss import PlatoonSpacing
+from sumo_erss.safety.erss_coop import PlatoonSpacing
 from sumo_erss.safety.params import RssParams, VehicleSize
 
 

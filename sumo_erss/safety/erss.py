@@ -10,6 +10,19 @@ Positions are arc lengths s along a common reference line (m, increasing in
 the driving direction), speeds m/s, times s. Equations are named by their
 LaTeX labels (``ineq_1`` ... ``ineq_13``).
 
+Only the forms the planner runs are here (``planning/eramp/``); the others are the same
+functions with other vehicles:
+
+* ``ineq_6`` / ``ineq_7`` / ``ineq_8`` (Definition 4) are ``ineq_1`` / ``ineq_2`` against
+  the platoon members and the swerved c_fv as target-lane vehicles
+  (:func:`merge_ahead_noncoop`, :func:`merge_behind_noncoop` in the gap search);
+* ``ineq_3`` / ``ineq_9`` are :func:`coop_brake_target_at_cp` (``ineq_9``: with the CTG
+  spacing of :func:`ctg_spacing_m` as ``extra_m``);
+* ``ineq_4`` / ``ineq_11`` / ``ineq_12`` are :func:`merge_behind_coop` (the last two with
+  the CTG spacing as ``extra_m``);
+* ``ineq_5`` is :func:`static_obstacles_max_speed`, ``ineq_13``
+  :func:`emergency_swerve_ahead_coop`.
+
 Choices where the paper leaves something open (each is tested):
 
 * D_rss^long is always Lemma 1 with the roles of who is behind: the rear
@@ -56,7 +69,7 @@ from sumo_erss.safety.rss import FloatArray, safe_longitudinal_distance
 BoolArray = NDArray[np.bool_]
 
 _BISECT_ITERATIONS = 42
-_SPEED_CAP_MPS = 100.0
+SPEED_CAP_MPS = 100.0
 
 
 @dataclass(frozen=True)
@@ -113,18 +126,18 @@ class RuleResult:
     feasible: BoolArray
 
 
-def _check_time(name: str, value: float) -> None:
+def check_time(name: str, value: float) -> None:
     if not np.isfinite(value) or value < 0.0:
         raise ValueError(f"{name}: must be a finite time >= 0 s, got {value!r}")
 
 
-def _d_long(v_rear: ArrayLike, v_front: ArrayLike, rear: LongState, front: LongState) -> FloatArray:
+def d_long(v_rear: ArrayLike, v_front: ArrayLike, rear: LongState, front: LongState) -> FloatArray:
     return safe_longitudinal_distance(
         v_rear, v_front, rear.params, front.params, rear.length, front.length
     )
 
 
-def _boundary(
+def boundary(
     g: Callable[[FloatArray], FloatArray],
     lo: ArrayLike,
     hi: ArrayLike,
@@ -157,22 +170,6 @@ def _boundary(
     edge = b if increasing else a
     speed = np.where(already, outer, np.where(feasible, edge, inner))
     return np.asarray(speed, dtype=np.float64), np.asarray(feasible, dtype=np.bool_)
-
-
-def ctg_spacing_m(
-    v_follower_mps: ArrayLike,
-    time_gap_s: float,
-    d_min_m: float,
-    length_a_m: ArrayLike,
-    length_b_m: ArrayLike,
-) -> FloatArray:
-    """Constant-time-gap spacing ``v tau + D_p,safe^min + (l_a + l_b)/2`` (m)."""
-    result: FloatArray = (
-        np.asarray(v_follower_mps, dtype=np.float64) * time_gap_s
-        + d_min_m
-        + 0.5 * (np.asarray(length_a_m, dtype=np.float64) + np.asarray(length_b_m))
-    )
-    return result
 
 
 # --------------------------------------------------------------------------
@@ -258,7 +255,7 @@ def _max_rear_speed(
 
 
 def merge_ahead_noncoop(
-    ego: LongState, rear: LongState, rho_lc_s: float, v_max_mps: float = _SPEED_CAP_MPS
+    ego: LongState, rear: LongState, rho_lc_s: float, v_max_mps: float = SPEED_CAP_MPS
 ) -> RuleResult:
     """Definition 1.1 (`ineq_1`): the ego merges ahead of the main-lane vehicle ``rear``.
 
@@ -268,7 +265,7 @@ def merge_ahead_noncoop(
     ego speed (threshold) in [0, v_max]; infeasible when even v_max fails.
     Solved in closed form (the condition is piecewise quadratic in v_e*).
     """
-    _check_time("rho_lc_s", rho_lc_s)
+    check_time("rho_lc_s", rho_lc_s)
     h = 0.5 * rho_lc_s
     a_o = rear.params.accel_max_mps2
     rear_pos = rear.x + rear.v * h + a_o * rho_lc_s**2 / 8.0
@@ -277,17 +274,17 @@ def merge_ahead_noncoop(
     return RuleResult(holds=np.asarray(now >= 0.0), speed_mps=speed, feasible=feasible)
 
 
-def _max_speed_behind(
+def max_speed_behind(
     ego: LongState, front: LongState, horizon_s: float, v_max_mps: float
 ) -> RuleResult:
     """Largest v with ``X + v h + D_long(v, v_f) <= X_f + v_f h`` (``ineq_2`` form)."""
-    _check_time("horizon_s", horizon_s)
+    check_time("horizon_s", horizon_s)
     speed, feasible, now = _max_rear_speed(ego, front, horizon_s, v_max_mps)
     return RuleResult(holds=np.asarray(now >= 0.0), speed_mps=speed, feasible=feasible)
 
 
 def merge_behind_noncoop(
-    ego: LongState, front: LongState, rho_lc_s: float, v_max_mps: float = _SPEED_CAP_MPS
+    ego: LongState, front: LongState, rho_lc_s: float, v_max_mps: float = SPEED_CAP_MPS
 ) -> RuleResult:
     """Definition 1.2 (`ineq_2`): the ego merges behind the main-lane vehicle ``front``.
 
@@ -295,126 +292,7 @@ def merge_behind_noncoop(
     grows with v_e*, so ``speed_mps`` is the *maximum* ego speed in
     [0, v_max]; infeasible when even standstill fails.
     """
-    return _max_speed_behind(ego, front, rho_lc_s, v_max_mps)
-
-
-# --------------------------------------------------------------------------
-# Definition 2: merging in cooperative driving
-# --------------------------------------------------------------------------
-
-
-def _coop_brake_target(
-    ego: LongState,
-    coop: LongState,
-    p_c_m: ArrayLike,
-    rho_ct_s: float,
-    extra_m: Callable[[FloatArray], FloatArray],
-    tail_s: float,
-) -> RuleResult:
-    """Largest target v* of a rear cooperating vehicle that brakes at most a_brake_min.
-
-    Constraint: ``X_c + (v_c + v*)/2 rho_ct + v* tail <= P_c - D*(v*) - extra(v*)``
-    where ``D* = D_long(rear=coop at v*, front=ego at v_e)``.
-    """
-    _check_time("rho_ct_s", rho_ct_s)
-    p_c = np.asarray(p_c_m, dtype=np.float64)
-
-    def g(v: FloatArray) -> FloatArray:
-        d_star = _d_long(v, ego.v, coop, ego)
-        lhs = coop.x + 0.5 * (coop.v + v) * rho_ct_s + v * tail_s
-        out: FloatArray = p_c - d_star - extra_m(v) - lhs
-        return out
-
-    v_c = coop.v
-    speed, _ = _boundary(g, 0.0, v_c, increasing=False)
-    lowest = np.maximum(v_c - coop.params.brake_min_mps2 * rho_ct_s, 0.0)
-    feasible = np.asarray((g(speed) >= -1e-9) & (speed >= lowest - 1e-12))
-    holds = np.asarray(g(np.broadcast_to(v_c, speed.shape).astype(np.float64)) >= 0.0)
-    return RuleResult(holds=holds, speed_mps=speed, feasible=feasible)
-
-
-def _coop_accel_target(
-    ego: LongState,
-    coop: LongState,
-    ego_pos_m: FloatArray,
-    v_ego_at_cp: FloatArray,
-    rho_ct_s: float,
-    extra_m: Callable[[FloatArray], FloatArray],
-    v_limit_mps: float,
-) -> RuleResult:
-    """Smallest target v* >= v_c of a front cooperating vehicle accelerating at most a_max.
-
-    Constraint: ``ego_pos <= X_c + (v_c + v*)/2 rho_ct - D_long(ego, coop at v*) - extra``.
-    """
-    _check_time("rho_ct_s", rho_ct_s)
-
-    def g(v: FloatArray) -> FloatArray:
-        d = _d_long(v_ego_at_cp, v, ego, coop)
-        out: FloatArray = coop.x + 0.5 * (coop.v + v) * rho_ct_s - d - extra_m(v) - ego_pos_m
-        return out
-
-    v_c = coop.v
-    hi = np.maximum(v_c, v_limit_mps)
-    speed, _ = _boundary(g, v_c, hi, increasing=True)
-    highest = np.minimum(v_c + coop.params.accel_max_mps2 * rho_ct_s, v_limit_mps)
-    feasible = np.asarray((g(speed) >= -1e-9) & (speed <= highest + 1e-12))
-    holds = np.asarray(g(np.broadcast_to(v_c, speed.shape).astype(np.float64)) >= 0.0)
-    return RuleResult(holds=holds, speed_mps=speed, feasible=feasible)
-
-
-def _zero(v: FloatArray) -> FloatArray:
-    return np.zeros_like(v)
-
-
-def merge_ahead_coop(
-    ego: LongState, rear: LongState, p_c_m: ArrayLike, rho_ct_s: float, rho_lc_s: float
-) -> RuleResult:
-    """Definition 2.1.B (`ineq_3`): target speed v_o* of the rear main-lane vehicle.
-
-    ``X_o + (v_o + v_o*)/2 rho_ct + v_o* rho_lc/2 <= P_c - D*`` where the ego
-    (ahead) keeps its current speed and c_o brakes at most a_brake^min.
-    ``speed_mps`` is the largest such v_o* <= v_o (c_o only slows down).
-    """
-    _check_time("rho_lc_s", rho_lc_s)
-    return _coop_brake_target(ego, rear, p_c_m, rho_ct_s, _zero, 0.5 * rho_lc_s)
-
-
-def merge_behind_coop(
-    ego: LongState,
-    front: LongState,
-    rho_ct_s: float,
-    v_limit_mps: float = _SPEED_CAP_MPS,
-    ego_brakes: bool = True,
-    extra_m: ArrayLike = 0.0,
-) -> RuleResult:
-    """Definition 2.2.B (`ineq_4`): target speed v_o* of the front main-lane vehicle.
-
-    ``X + v_e rho_ct - a_brake^min rho_ct^2/2 <= X_o + (v_o* + v_o)/2 rho_ct - D_long``
-    with the ego braking at most a_brake^min (stopping at 0) and c_o
-    accelerating at most a_accel^max; ``speed_mps`` is the smallest v_o* >= v_o.
-    The paper's form assumes the ego brakes the full a_brake^min during rho_ct;
-    ``ego_brakes=False`` evaluates the worst case of "at most", an ego that
-    holds its speed (travel ``v_e rho_ct``, D_long at ``v_e``).
-    ``extra_m``: spacing added to D_long, the CTG term ``v_e tau + D_p,safe^min +
-    (l_e + l_p)/2`` of ``ineq_11`` / ``ineq_12`` when the partner is a platoon
-    member (Definition 5.1.B / 5.1.C); 0 for Definition 2.
-    """
-    _check_time("rho_ct_s", rho_ct_s)
-    extra_arr = np.asarray(extra_m, dtype=np.float64)
-
-    def extra(v: FloatArray) -> FloatArray:
-        return np.broadcast_to(extra_arr, np.shape(v)).astype(np.float64)
-
-    if not ego_brakes:
-        travel = ego.v * rho_ct_s
-        return _coop_accel_target(ego, front, ego.x + travel, ego.v, rho_ct_s, extra, v_limit_mps)
-    b = ego.params.brake_min_mps2
-    t_stop = ego.v / b
-    travel = np.where(
-        t_stop >= rho_ct_s, ego.v * rho_ct_s - 0.5 * b * rho_ct_s**2, ego.v**2 / (2.0 * b)
-    )
-    v_after = np.maximum(ego.v - b * rho_ct_s, 0.0)
-    return _coop_accel_target(ego, front, ego.x + travel, v_after, rho_ct_s, extra, v_limit_mps)
+    return max_speed_behind(ego, front, rho_lc_s, v_max_mps)
 
 
 # --------------------------------------------------------------------------
@@ -423,7 +301,7 @@ def merge_behind_coop(
 
 
 def static_obstacles_max_speed(
-    ego: LongState, first: LongState, second: LongState, v_max_mps: float = _SPEED_CAP_MPS
+    ego: LongState, first: LongState, second: LongState, v_max_mps: float = SPEED_CAP_MPS
 ) -> RuleResult:
     """Definition 3 (`ineq_5`): ``D_long^{j+1} <= (X_o^{j+1} - X_o^j) / 2``.
 
@@ -435,10 +313,10 @@ def static_obstacles_max_speed(
     zero = np.zeros_like(second.v)
 
     def g(v: FloatArray) -> FloatArray:
-        out: FloatArray = half_gap - _d_long(v, zero, ego, second)
+        out: FloatArray = half_gap - d_long(v, zero, ego, second)
         return out
 
-    speed, feasible = _boundary(g, 0.0, v_max_mps, increasing=False)
+    speed, feasible = boundary(g, 0.0, v_max_mps, increasing=False)
     holds = np.asarray(g(np.broadcast_to(ego.v, speed.shape).astype(np.float64)) >= 0.0)
     return RuleResult(holds=holds, speed_mps=speed, feasible=feasible)
 
@@ -448,146 +326,8 @@ def static_obstacles_max_speed(
 # --------------------------------------------------------------------------
 
 
-def emergency_ahead_noncoop(
-    ego: LongState, platoon_head: LongState, rho_lc_s: float, v_max_mps: float = _SPEED_CAP_MPS
-) -> RuleResult:
-    """Definition 4.1.A (`ineq_6`): change lanes ahead of c_p^1 (minimum ego speed)."""
-    return merge_ahead_noncoop(ego, platoon_head, rho_lc_s, v_max_mps)
-
-
-def emergency_behind_noncoop(
-    ego: LongState, platoon_tail: LongState, rho_lc_s: float, v_max_mps: float = _SPEED_CAP_MPS
-) -> RuleResult:
-    """Definition 4.1.B (`ineq_7`): change lanes behind c_p^n (maximum ego speed)."""
-    return merge_behind_noncoop(ego, platoon_tail, rho_lc_s, v_max_mps)
-
-
-def emergency_swerve_ahead_noncoop(
-    ego: LongState,
-    platoon_head: LongState,
-    front_vehicle: LongState,
-    rho_lc_s: float,
-    v_max_mps: float = _SPEED_CAP_MPS,
-) -> RuleResult:
-    """Definition 4.2.A (`ineq_6` and `ineq_8`): ahead of c_p^1 and behind the swerving c_fv.
-
-    ``ineq_6`` bounds v_e* from below, ``ineq_8`` (``X + v_e* rho_lc <=
-    X_fv + v_fv rho_lc - D_long^fv``) from above; ``speed_mps`` is the lower
-    bound and ``feasible`` says the window is non-empty.
-    """
-    low = merge_ahead_noncoop(ego, platoon_head, rho_lc_s, v_max_mps)
-    high = _max_speed_behind(ego, front_vehicle, rho_lc_s, v_max_mps)
-    feasible = np.asarray(low.feasible & high.feasible & (low.speed_mps <= high.speed_mps))
-    return RuleResult(
-        holds=np.asarray(low.holds & high.holds), speed_mps=low.speed_mps, feasible=feasible
-    )
-
-
-# --------------------------------------------------------------------------
-# Definition 5: emergency avoidance, cooperative (platoon with CTG spacing)
-# --------------------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class PlatoonSpacing:
-    """CTG policy of the platoon: time gap tau (s) and D_p,safe^min (m)."""
-
-    time_gap_s: float = 0.6
-    d_min_m: float = 2.0
-
-    def __post_init__(self) -> None:
-        if not np.isfinite(self.time_gap_s) or not 0.0 <= self.time_gap_s <= 10.0:
-            raise ValueError(
-                f"PlatoonSpacing.time_gap_s: must be in [0, 10] s, got {self.time_gap_s!r}"
-            )
-        if not np.isfinite(self.d_min_m) or not 0.0 <= self.d_min_m <= 100.0:
-            raise ValueError(f"PlatoonSpacing.d_min_m: must be in [0, 100] m, got {self.d_min_m!r}")
-
-
-def emergency_ahead_coop(
-    ego: LongState,
-    member_behind: LongState,
-    p_c_m: ArrayLike,
-    rho_ct_s: float,
-    spacing: PlatoonSpacing,
-) -> RuleResult:
-    """Definition 5.1.A (`ineq_9`): target v_p^{1,*} of the member that ends up behind the ego.
-
-    ``P_c - D* - (X_p + (v_p + v_p*)/2 rho_ct) >= v_p tau + D_p,safe^min + (l_e + l_p)/2``;
-    c_p brakes at a_brake^min. Also used for c_p^j in 5.1.B.
-    """
-    ctg = ctg_spacing_m(
-        member_behind.v, spacing.time_gap_s, spacing.d_min_m, ego.length, member_behind.length
-    )
-
-    def extra(v: FloatArray) -> FloatArray:
-        return np.broadcast_to(ctg, np.shape(v)).astype(np.float64)
-
-    return _coop_brake_target(ego, member_behind, p_c_m, rho_ct_s, extra, 0.0)
-
-
-def emergency_front_member_coop(
-    ego: LongState,
-    member_ahead: LongState,
-    p_c_m: ArrayLike,
-    rho_ct_s: float,
-    spacing: PlatoonSpacing,
-    v_limit_mps: float = _SPEED_CAP_MPS,
-) -> RuleResult:
-    """Definitions 5.1.B / 5.1.C (`ineq_11`, `ineq_12`): target of the member ahead of the gap.
-
-    ``X_p + (v_p + v_p*)/2 rho_ct - (P_c + D*) >= v_e tau + D_p,safe^min + (l_e + l_p)/2``
-    (see the module note on the sign of D*); c_p accelerates at most
-    a_accel^max; ``speed_mps`` is the smallest v_p* >= v_p.
-    """
-    ctg = ctg_spacing_m(ego.v, spacing.time_gap_s, spacing.d_min_m, ego.length, member_ahead.length)
-    pos = np.asarray(p_c_m, dtype=np.float64)
-
-    def extra(v: FloatArray) -> FloatArray:
-        return np.broadcast_to(ctg, np.shape(v)).astype(np.float64)
-
-    return _coop_accel_target(ego, member_ahead, pos, ego.v, rho_ct_s, extra, v_limit_mps)
-
-
-def emergency_middle_coop(
-    ego: LongState,
-    member_ahead: LongState,
-    member_behind: LongState,
-    p_c_m: ArrayLike,
-    rho_ct_s: float,
-    spacing: PlatoonSpacing,
-    v_limit_mps: float = _SPEED_CAP_MPS,
-) -> tuple[RuleResult, RuleResult]:
-    """Definition 5.1.B (`ineq_9` for c_p^j, `ineq_11` for c_p^{j-1}).
-
-    Returns ``(ahead, behind)``: c_p^{j-1}'s acceleration target and c_p^j's
-    braking target; the gap opens when both are feasible.
-    """
-    return (
-        emergency_front_member_coop(ego, member_ahead, p_c_m, rho_ct_s, spacing, v_limit_mps),
-        emergency_ahead_coop(ego, member_behind, p_c_m, rho_ct_s, spacing),
-    )
-
-
-def emergency_swerve_ahead_coop(
-    ego: LongState,
-    front_vehicle: LongState,
-    rho_ct_s: float,
-    rho_lc_s: float,
-    v_max_mps: float = _SPEED_CAP_MPS,
-) -> RuleResult:
-    """Definition 5.2.A (`ineq_13`): maximum ego speed to stay behind the swerving c_fv.
-
-    ``X + v_e (rho_ct + rho_lc/2) <= X_fv + v_fv (rho_ct + rho_lc/2) - D_long^fv``
-    (module note); to be combined with :func:`emergency_ahead_coop` (``ineq_9``).
-    """
-    _check_time("rho_ct_s", rho_ct_s)
-    _check_time("rho_lc_s", rho_lc_s)
-    return _max_speed_behind(ego, front_vehicle, rho_ct_s + 0.5 * rho_lc_s, v_max_mps)
-
-
 def max_following_speed(
-    ego: LongState, front: LongState, v_max_mps: float = _SPEED_CAP_MPS
+    ego: LongState, front: LongState, v_max_mps: float = SPEED_CAP_MPS
 ) -> RuleResult:
     """RSS rule 1 (Lemma 1) now: the largest ego speed with ``X_f - X >= D_long(v, v_f)``.
 
@@ -595,54 +335,4 @@ def max_following_speed(
     (at least a_brake^min). Infeasible when the gap is unsafe even at
     standstill.
     """
-    return _max_speed_behind(ego, front, 0.0, v_max_mps)
-
-
-def coop_brake_target_at_cp(
-    ego: LongState,
-    coop: LongState,
-    p_c_m: ArrayLike,
-    t_cp_s: float,
-    extra_m: ArrayLike = 0.0,
-    delay_s: float = 0.0,
-) -> RuleResult:
-    """The braking partner's target v* with its actual braking profile (``ineq_3``/``ineq_9``).
-
-    ``ineq_3`` and ``ineq_9`` assume the partner reaches v* within rho_ct. Here the
-    partner brakes at a_brake^min from v_c down to v* and then holds v*; the
-    condition is checked where it matters, when the ego reaches the sigmoid's
-    centre P_c after ``t_cp_s``:
-    ``X_c(t_cp) + D_long(rear=coop at v_c(t_cp), front=ego at v_e) + extra <= P_c``
-    with ``v_c(t_cp) = max(v*, v_c - a_brake^min (t_cp - delay))``, the speed the partner
-    really has at the CP (v* only once it has got there; ``extra``: the CTG spacing of
-    ``ineq_9``, or 0 for ``ineq_3``). The partner holds v_c for ``delay_s`` before it
-    starts braking (the request's way over the link, its response delay, the control
-    period), s.
-    ``speed_mps`` is the largest such v* <= v_c; infeasible when even a stop
-    at a_brake^min is not enough. ``holds``: no braking needed.
-    """
-    _check_time("t_cp_s", t_cp_s)
-    _check_time("delay_s", delay_s)
-    b = coop.params.brake_min_mps2
-    p_c = np.asarray(p_c_m, dtype=np.float64)
-    extra = np.asarray(extra_m, dtype=np.float64)
-    v_c = coop.v
-    hold = min(delay_s, t_cp_s)
-    t_brake = t_cp_s - hold  # time left for braking before the CP
-
-    def g(v: FloatArray) -> FloatArray:
-        t_b = np.maximum(v_c - v, 0.0) / b
-        during = np.minimum(t_brake, t_b)
-        x = (
-            coop.x
-            + v_c * (hold + during)
-            - 0.5 * b * during**2
-            + v * np.maximum(t_brake - t_b, 0.0)
-        )
-        v_at_cp = np.maximum(v, v_c - b * t_brake)
-        out: FloatArray = p_c - x - _d_long(v_at_cp, ego.v, coop, ego) - extra
-        return out
-
-    speed, feasible = _boundary(g, 0.0, v_c, increasing=False)
-    holds = np.asarray(g(np.broadcast_to(v_c, speed.shape).astype(np.float64)) >= 0.0)
-    return RuleResult(holds=holds, speed_mps=speed, feasible=feasible)
+    return max_speed_behind(ego, front, 0.0, v_max_mps)

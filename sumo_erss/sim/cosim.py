@@ -29,7 +29,7 @@ from sumo_erss.comm.v2v import V2VBus
 from sumo_erss.planning.base import PlannerContext, SteeringLimits
 from sumo_erss.planning.registry import make_planner, planner_entry
 from sumo_erss.road.merge import MergeGeometry, merge_geometry
-from sumo_erss.safety.erss import PlatoonSpacing
+from sumo_erss.safety.erss_coop import PlatoonSpacing
 from sumo_erss.safety.params import VehicleSize
 from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.sim.adoption import Adoption

@@ -45,10 +45,6 @@ class Takeovers:
         sumo.set_speed(vid, -1.0)
         sumo.set_modes(vid, entry.original_speed_mode, entry.original_lc_mode)
 
-    def forget(self, vid: str) -> None:
-        """``vid`` left the network."""
-        self._by_id.pop(vid, None)
-
     def __contains__(self, vid: object) -> bool:
         return vid in self._by_id
 

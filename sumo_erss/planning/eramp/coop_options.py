@@ -32,7 +32,7 @@ from sumo_erss.planning.eramp.gaps import Branch, GapSearch
 from sumo_erss.planning.eramp.path_choice import PathChoice
 from sumo_erss.planning.paths import SigmoidPath
 from sumo_erss.planning.sigmoid import Sigmoid
-from sumo_erss.safety import erss
+from sumo_erss.safety import erss_coop
 from sumo_erss.safety.erss import LongState
 from sumo_erss.safety.rss import safe_longitudinal_distance
 
@@ -92,7 +92,7 @@ class CoopOptions:
         if not partner.connected:
             return 0.0
         return float(
-            erss.ctg_spacing_m(
+            erss_coop.ctg_spacing_m(
                 v_mps, spacing.time_gap_s, spacing.d_min_m, ego.length_m, partner.length_m
             )
         )
@@ -102,8 +102,8 @@ class CoopOptions:
     ) -> float | None:
         """The braking partner's v_o* that keeps it D_rss^long (plus Definition 5's CTG
         term) behind the ego at ``point_m`` after ``t_s``, the ego then at ``v_ego_mps``;
-        None if not reachable at a_brake^min (``erss.coop_brake_target_at_cp``)."""
-        res = erss.coop_brake_target_at_cp(
+        None if not reachable at a_brake^min (``erss_coop.coop_brake_target_at_cp``)."""
+        res = erss_coop.coop_brake_target_at_cp(
             self.frame.ego_state(ego, v_ego_mps),
             self.frame.state(partner),
             point_m - _COOP_MARGIN_M,
@@ -128,7 +128,7 @@ class CoopOptions:
 
         ineq_3 at the CP with the partner's real braking profile (a_brake^min down to
         v_o*, then constant); the paper's form needs v_o* within rho_ct, which leaves a
-        partner almost no authority at motorway speeds (see erss.coop_brake_target_at_cp).
+        partner almost no authority at motorway speeds (see erss_coop.coop_brake_target_at_cp).
         """
         v = ego.speed_mps
         t_cp = (sig.center_m - ego.s_m) / v
@@ -141,7 +141,7 @@ class CoopOptions:
         """ineq_4: the partner ahead accelerates to v_o*; None if not reachable."""
         f = self.frame
         shifted = LongState(ego.s_m + _COOP_MARGIN_M, ego.speed_mps, self.ctx.rss, f.ego_size)
-        res = erss.merge_behind_coop(
+        res = erss_coop.merge_behind_coop(
             shifted,
             f.state(partner),
             self.ctx.config.rho_ct_s,
@@ -340,7 +340,7 @@ class CoopOptions:
     ) -> PartnerAsk | None:
         """The braking partner's v_o* for a merge from standstill; None if not reachable.
 
-        ``erss.coop_brake_target_at_cp`` at the CP and at the end of the change, each
+        ``erss_coop.coop_brake_target_at_cp`` at the CP and at the end of the change, each
         with the ego's speed there (after rho_ct of waiting and accelerating at
         ``accel_mps2`` toward ``v_go``); the lower target of the two.
         """

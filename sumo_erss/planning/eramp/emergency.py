@@ -15,7 +15,7 @@ from sumo_erss.planning.eramp.frame import STATIC_SPEED_MPS, MergeFrame
 from sumo_erss.planning.eramp.speed import CREEP_MPS, TRACKING_LAG_S
 from sumo_erss.planning.scene import front_in_lane
 from sumo_erss.road.merge import MERGE_LANE, TARGET_LANE
-from sumo_erss.safety import erss
+from sumo_erss.safety import erss, erss_coop
 from sumo_erss.safety.erss import LongState
 
 #: steady car-following within this much of D_rss^long is not yet a danger, m
@@ -146,7 +146,7 @@ class EmergencyRules:
         cap = math.inf
         for o in objects:
             if o.id in self.swerved and o.lane == TARGET_LANE and o.s_m > ego.s_m:
-                r = erss.emergency_swerve_ahead_coop(
+                r = erss_coop.emergency_swerve_ahead_coop(
                     f.ego_state(ego), f.state(o), c.rho_ct_s, c.rho_lc_s, f.v_limit()
                 )
                 if bool(r.feasible):
