@@ -1,216 +1,22 @@
-"""The Python API: ``sumo_erss.run(scenario, planner=..., seed=..., overrides={...})``.
+"""The Python API: ``sumo_erss.run(...)`` for one run, ``sumo_erss.study(...)`` for many.
 
-Works from a notebook and from a worker process (one SUMO per process at a
-time, a libsumo limit). The CLI is a thin layer over it.
+Works from a notebook and from a worker process (one SUMO per process at a time, a
+libsumo limit). The CLI is a thin layer over it.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import os
-import platform
-import sys
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
-from importlib import metadata
 from pathlib import Path
 from typing import Any
 
 import pandas as pd
 
-from sumo_erss import __version__
 from sumo_erss.errors import InputError
-from sumo_erss.metrics.export import kpi_frame, write_run
-from sumo_erss.metrics.kpis import compute_kpis
-from sumo_erss.planning.registry import planner_entry
-from sumo_erss.scenario.catalogue import resolve
-from sumo_erss.scenario.config import ScenarioConfig
-from sumo_erss.scenario.load import load_scenario
-from sumo_erss.scenario.preflight import preflight
-from sumo_erss.sim.cosim import CoSimulation
-from sumo_erss.sim.step import StepListener
+from sumo_erss.runs import RunResult, load, run
 
-
-def _versions() -> dict[str, str]:
-    out = {"sumo_erss": __version__, "python": platform.python_version()}
-    for pkg in ("libsumo", "eclipse-sumo", "sumolib", "numpy", "pandas"):
-        try:
-            out[pkg] = metadata.version(pkg)
-        except metadata.PackageNotFoundError:
-            out[pkg] = "missing"
-    return out
-
-
-@dataclass(frozen=True)
-class RunResult:
-    """One finished run: status, KPIs, history (DataFrame) and events."""
-
-    scenario: str
-    planner: str
-    seed: int
-    status: str  # a sumo_erss.sim.step.Status value
-    reason: str
-    kpis: Mapping[str, Any]
-    history: pd.DataFrame = field(repr=False)
-    events: tuple[Mapping[str, Any], ...] = field(repr=False, default=())
-    config: ScenarioConfig | None = field(repr=False, default=None)
-    timing: Mapping[str, float] = field(default_factory=dict)
-
-    @property
-    def ok(self) -> bool:
-        return self.status == "completed"
-
-    def kpi_row(self) -> pd.DataFrame:
-        """The KPIs as a one-row DataFrame (id columns first)."""
-        row = {
-            "scenario": self.scenario,
-            "planner": self.planner,
-            "seed": self.seed,
-            "status": self.status,
-            **self.kpis,
-        }
-        return kpi_frame([row])
-
-    def meta(self) -> dict[str, Any]:
-        return {
-            "scenario": self.scenario,
-            "planner": self.planner,
-            "seed": self.seed,
-            "status": self.status,
-            "reason": self.reason,
-            "timing": dict(self.timing),
-            "versions": _versions(),
-            "config": dataclasses.asdict(self.config) if self.config is not None else None,
-            "events": [dict(e) for e in self.events],
-        }
-
-    def write(self, out_dir: Path | str) -> Path:
-        """Write kpis.csv, trajectory.csv and run.json into ``out_dir``."""
-        out = Path(out_dir)
-        write_run(out, self.kpi_row(), self.history, self.meta())
-        return out
-
-
-def _check_arguments(scenario: object, planner: object, seed: object, overrides: object) -> None:
-    """Wrong types from Python become InputError naming the argument (not a TypeError)."""
-    if not isinstance(scenario, str | Path | ScenarioConfig) or scenario == "":
-        raise InputError(
-            f"scenario: must be a bundled name, a path to a .toml or a ScenarioConfig, "
-            f"got {scenario!r}"
-        )
-    if planner is not None and (not isinstance(planner, str) or not planner):
-        raise InputError(f"planner: must be a planner name, got {planner!r}")
-    if seed is not None and (
-        isinstance(seed, bool) or not isinstance(seed, int) or not 0 <= seed < 2**31
-    ):
-        raise InputError(f"seed: must be an integer in [0, 2^31), got {seed!r}")
-    if overrides is None:
-        return
-    if not isinstance(overrides, Mapping):
-        raise InputError(
-            f"overrides: must be a mapping of scenario keys to values, got {overrides!r}"
-        )
-    for key, value in overrides.items():
-        if not isinstance(key, str) or not key:
-            raise InputError(
-                f"overrides: keys must be scenario keys such as sim.duration_s, got {key!r}"
-            )
-        if isinstance(value, list | tuple) and all(isinstance(v, str) for v in value):
-            continue  # a list field (road.target_lanes, v2v.non_responsive, ...)
-        if not isinstance(value, str | int | float | bool):
-            raise InputError(
-                f"overrides[{key!r}]: must be a string, number or true/false, got {value!r} "
-                "(a list field takes a comma-separated string)"
-            )
-
-
-def load(
-    scenario: str | Path | ScenarioConfig,
-    *,
-    planner: str | None = None,
-    seed: int | None = None,
-    overrides: Mapping[str, Any] | None = None,
-) -> ScenarioConfig:
-    """Resolve a scenario (bundled name, TOML path or config) with overrides applied."""
-    _check_arguments(scenario, planner, seed, overrides)
-    if isinstance(scenario, ScenarioConfig):
-        if overrides:
-            raise InputError("overrides: apply them when loading the TOML, not to a config")
-        cfg = scenario
-    else:
-        ov = {
-            k: ",".join(v) if isinstance(v, list | tuple) else str(v)
-            for k, v in (overrides or {}).items()
-        }
-        if planner is not None:
-            ov["planner.name"] = planner
-        if seed is not None:
-            ov["seed"] = str(seed)
-        return load_scenario(resolve(scenario), ov)
-    if planner is not None:
-        cfg = dataclasses.replace(cfg, planner=dataclasses.replace(cfg.planner, name=planner))
-    if seed is not None:
-        cfg = dataclasses.replace(cfg, seed=seed)
-    return cfg
-
-
-def run(
-    scenario: str | Path | ScenarioConfig,
-    *,
-    planner: str | None = None,
-    seed: int | None = None,
-    overrides: Mapping[str, Any] | None = None,
-    backend: str = "libsumo",
-    gui: bool = False,
-    listeners: Sequence[StepListener] = (),
-) -> RunResult:
-    """Run one scenario with one planner and return its :class:`RunResult`.
-
-    ``listeners`` are :class:`~sumo_erss.sim.step.StepListener` objects called around
-    every SUMO step, after the loop's own parts (they read, they do not command).
-
-    Bad input raises :class:`InputError`; a failing simulation does not raise:
-    its status (collision, merge_failed, timeout, error) and reason say why.
-    """
-    cfg = load(scenario, planner=planner, seed=seed, overrides=overrides)
-    planner_entry(cfg.planner.name)  # InputError on an unknown planner, before SUMO starts
-    preflight(cfg)  # the scenario against its network, vTypes and route files
-    if not isinstance(gui, bool):
-        raise InputError(f"gui: must be True or False, got {gui!r}")
-    if backend not in ("libsumo", "traci"):
-        raise InputError(f"--backend: must be libsumo or traci, got {backend!r}")
-    if gui and backend != "traci":
-        backend = "traci"
-    if gui and sys.platform.startswith("linux"):
-        if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-            raise InputError(
-                "--gui: no display here (DISPLAY and WAYLAND_DISPLAY are unset); run without "
-                "--gui, or under xvfb-run"
-            )
-    for listener in listeners:
-        if not isinstance(listener, StepListener):
-            raise InputError(f"listeners: {listener!r} is not a sumo_erss.sim.step.StepListener")
-    sim = CoSimulation(cfg, cfg.planner.name, backend=backend, gui=gui, listeners=listeners)
-    outcome = sim.run()
-    kpis = compute_kpis(outcome.history, cfg.sim.step_length_s)
-    wall = outcome.wall_time_s
-    return RunResult(
-        scenario=cfg.name,
-        planner=cfg.planner.name,
-        seed=cfg.seed,
-        status=str(outcome.status),
-        reason=outcome.reason,
-        kpis=kpis,
-        history=outcome.history,
-        events=tuple(outcome.events),
-        config=cfg,
-        timing={
-            "wall_s": wall,
-            "sim_s": outcome.sim_time_s,
-            "sumo_s": outcome.sumo_time_s,
-            "sim_s_per_wall_s": outcome.sim_time_s / wall if wall > 0 else float("nan"),
-        },
-    )
+__all__ = ["RunResult", "load", "run", "study"]
 
 
 def study(

@@ -261,7 +261,7 @@ def build_parser() -> argparse.ArgumentParser:
         prog="sumo-erss",
         description="eRSS-RAMP motion planning co-simulated with Eclipse SUMO",
     )
-    from sumo_erss import __version__
+    from sumo_erss.version import __version__
 
     parser.add_argument("--version", action="version", version=f"sumo-erss {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)

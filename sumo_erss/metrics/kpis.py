@@ -15,47 +15,20 @@ merged, keeping distance is the follower's).
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 import pandas as pd
 
+from sumo_erss.metrics.registry import Metric, MetricGroup, RunHistory, Value, compute_all
 from sumo_erss.road.merge import merge_done
 
 PO_OVERSHOOT_M = 0.1
 PO_VLAT_DEADBAND_MPS = 0.05
 PO_AFTER_S = 5.0
 STEER_DEADBAND_RAD = math.radians(0.1)  # steering below this counts as straight
-
-#: The KPI columns, in order (kpis.csv adds scenario, planner, seed, status first).
-KPI_COLUMNS: tuple[str, ...] = (
-    "merge_length_m",
-    "merge_time_s",
-    "avg_merge_speed_mps",
-    "max_curvature_1pm",
-    "path_oscillation",
-    "lateral_overshoot_m",
-    "t_lc_dec_s",
-    "t_merge_end_s",
-    "min_ttc_s",
-    "min_gap_m",
-    "min_rss_margin_m",
-    "rss_violation_s",
-    "collisions_sumo",
-    "collisions_geom",
-    "max_abs_steer_deg",
-    "steer_sign_changes",
-    "max_abs_sideslip_rad",
-    "max_abs_yaw_rate_radps",
-    "max_abs_heading_rad",
-    "max_decel_mps2",
-    "max_jerk_mps3",
-    "platoon_max_speed_drop_mps",
-    "platoon_min_gap_m",
-    "platoon_first_brake_s",
-    "platoon_max_decel_mps2",
-    "ego_min_speed_mps",
-)
 
 #: A connected vehicle counts as braking below this acceleration, m/s^2 (CACC settling
 #: and rounding stay above it).
@@ -141,77 +114,183 @@ def _finite_min(*series: pd.Series) -> float:
     return float(vals.min()) if vals.size else NAN
 
 
+@dataclass(frozen=True, slots=True)
+class _MergeStats:
+    """What the merge metrics share: the interval's ends and the lateral excursion."""
+
+    i0: int
+    i1: int
+    length_m: float
+    time_s: float
+    overshoot_m: float
+    lat_sign_changes: int
+
+
+def _merge_stats(h: RunHistory) -> _MergeStats | None:
+    interval = h.merge_interval
+    if interval is None:
+        return None
+    i0, i1 = interval
+    ego, t, d = h.ego, h.t, h.ego_column("d")
+    window = (t >= t[i0]) & (t <= t[i1] + PO_AFTER_S)
+    direction = 1.0 if h.d_target_m >= d[i0] else -1.0
+    overshoot = max(float(np.max(direction * (d[window] - h.d_target_m))), 0.0)
+    v_lat = np.gradient(d, t)[window] if d.size > 2 else np.zeros(0)
+    signs = np.sign(v_lat[np.abs(v_lat) >= PO_VLAT_DEADBAND_MPS])
+    sign_changes = int(np.count_nonzero(np.diff(signs))) if signs.size > 1 else 0
+    ml = float(ego["s"].iloc[i1] - ego["s"].iloc[i0])
+    return _MergeStats(i0, i1, ml, float(t[i1] - t[i0]), overshoot, sign_changes)
+
+
+def _merge(h: RunHistory) -> _MergeStats | None:
+    stats = h.memo("merge", _merge_stats)
+    assert stats is None or isinstance(stats, _MergeStats)
+    return stats
+
+
+def _merge_metric(
+    value: Callable[[_MergeStats, RunHistory], Value],
+) -> Callable[[RunHistory], Value]:
+    """A merge metric: NaN when the run has no merge interval."""
+
+    def compute(h: RunHistory) -> Value:
+        m = _merge(h)
+        return NAN if m is None else value(m, h)
+
+    return compute
+
+
+def _max_curvature(m: _MergeStats, h: RunHistory) -> float:
+    k = _path_curvature(h.ego_column("x"), h.ego_column("y"), h.t)
+    return float(np.max(np.abs(k[m.i0 : m.i1 + 1])))
+
+
+def _rss_margins(h: RunHistory) -> tuple[np.ndarray, np.ndarray]:
+    """RSS responsibility: the ego as the rear car always; as the front car only while it
+    cuts in (the merge interval, RSS rule 2) - afterwards its follower is responsible."""
+    lead_m = h.ego_column("lead_rss_margin_m")
+    follow_m = h.ego_column("follow_rss_margin_m").copy()
+    in_merge = np.zeros(h.t.size, dtype=bool)
+    interval = h.merge_interval
+    if interval is not None:
+        in_merge[interval[0] : interval[1] + 1] = True
+    follow_m[~in_merge] = np.nan
+    return lead_m, follow_m
+
+
+def _min_rss_margin(h: RunHistory) -> float:
+    lead_m, follow_m = _rss_margins(h)
+    return _finite_min(pd.Series(lead_m), pd.Series(follow_m))
+
+
+def _rss_violation(h: RunHistory) -> float:
+    margins = np.fmin(*_rss_margins(h))
+    if np.all(np.isnan(margins)):
+        return NAN
+    return float(np.count_nonzero(margins < 0.0) * h.step_length_s)
+
+
+def _max_jerk(h: RunHistory) -> float:
+    accel = h.ego_column("accel")
+    return float(np.max(np.abs(np.diff(accel)))) / h.step_length_s if accel.size > 1 else NAN
+
+
+def _sideslip(h: RunHistory) -> float:
+    # sideslip = atan2(vy, vx) is meaningless near standstill: only at >= 1 m/s
+    ego = h.ego
+    return float(np.max(np.abs(ego["sideslip"].where(ego["speed"] >= 1.0, 0.0))))
+
+
+def _platoon_metric(value: Callable[[pd.DataFrame], Value]) -> Callable[[RunHistory], Value]:
+    """A platoon metric: NaN without connected platoon vehicles."""
+
+    def compute(h: RunHistory) -> Value:
+        return NAN if h.platoon.empty else value(h.platoon)
+
+    return compute
+
+
+def _speed_drop(platoon: pd.DataFrame) -> float:
+    drops = platoon.groupby("id")["speed"].agg(lambda v: float(v.iloc[0] - v.min()))
+    return float(drops.max())
+
+
+def _first_brake(platoon: pd.DataFrame) -> float:
+    braking = platoon["accel"].to_numpy(dtype=float) < PLATOON_BRAKE_MPS2
+    return float(platoon["t"].to_numpy(dtype=float)[braking].min()) if braking.any() else NAN
+
+
+def _max_decel(accel: np.ndarray) -> float:
+    return max(float(np.max(-accel)), 0.0) + 0.0
+
+
+_M, _S, _C, _P = MetricGroup.MERGE, MetricGroup.SAFETY, MetricGroup.COMFORT, MetricGroup.PLATOON
+
+#: The KPIs, in ``kpis.csv`` order (docs/kpis.md describes each).
+METRICS: tuple[Metric, ...] = (
+    Metric("merge_length_m", "m", _M, "ML: distance along the target lane over the merge interval",
+           _merge_metric(lambda m, h: m.length_m)),
+    Metric("merge_time_s", "s", _M, "MT: duration of the merge interval",
+           _merge_metric(lambda m, h: m.time_s)),
+    Metric("avg_merge_speed_mps", "m/s", _M, "AMS: ML / MT",
+           _merge_metric(lambda m, h: m.length_m / m.time_s if m.time_s > 0 else NAN)),
+    Metric("max_curvature_1pm", "1/m", _M, "MC: peak path curvature over the merge interval",
+           _merge_metric(_max_curvature)),
+    Metric("path_oscillation", "bool", _M,
+           "PO: lateral overshoot > 0.1 m or more than one lateral-speed sign change",
+           _merge_metric(lambda m, h: bool(m.overshoot_m > PO_OVERSHOOT_M
+                                            or m.lat_sign_changes > 1))),
+    Metric("lateral_overshoot_m", "m", _M,
+           "overshoot beyond the target-lane centre, up to 5 s after the merge",
+           _merge_metric(lambda m, h: m.overshoot_m)),
+    Metric("t_lc_dec_s", "s", _M, "start of the merge interval (T_LC^dec)",
+           _merge_metric(lambda m, h: float(h.t[m.i0]))),
+    Metric("t_merge_end_s", "s", _M, "end of the merge interval",
+           _merge_metric(lambda m, h: float(h.t[m.i1]))),
+    Metric("min_ttc_s", "s", _S, "lowest TTC of any controlled vehicle to its leader/follower",
+           lambda h: _finite_min(h.frame["lead_ttc_s"], h.frame["follow_ttc_s"])),
+    Metric("min_gap_m", "m", _S, "smallest bumper gap of any controlled vehicle",
+           lambda h: _finite_min(h.frame["lead_gap_m"], h.frame["follow_gap_m"])),
+    Metric("min_rss_margin_m", "m", _S,
+           "smallest gap minus D_rss^long the ego is responsible for", _min_rss_margin),
+    Metric("rss_violation_s", "s", _S, "time with a negative such margin", _rss_violation),
+    Metric("collisions_sumo", "count", _S, "SUMO collision episodes (once per pair)",
+           lambda h: contact_events(h.frame, "collision_sumo", h.step_length_s)),
+    Metric("collisions_geom", "count", _S, "footprint-overlap episodes (once per pair)",
+           lambda h: contact_events(h.frame, "collision_geom", h.step_length_s)),
+    Metric("max_abs_steer_deg", "deg", _C, "peak steering angle",
+           lambda h: float(np.degrees(np.max(np.abs(h.ego["steer"]))))),
+    Metric("steer_sign_changes", "count", _C,
+           "steering sign changes beyond 0.1 deg (1 for a clean lane change)",
+           lambda h: steer_sign_changes(h.ego_column("steer"))),
+    Metric("max_abs_sideslip_rad", "rad", _C, "peak sideslip at >= 1 m/s", _sideslip),
+    Metric("max_abs_yaw_rate_radps", "rad/s", _C, "peak yaw rate",
+           lambda h: float(np.max(np.abs(h.ego["yaw_rate"])))),
+    Metric("max_abs_heading_rad", "rad", _C, "peak heading relative to the lane",
+           lambda h: float(np.max(np.abs(h.ego["heading_error"])))),
+    Metric("max_decel_mps2", "m/s^2", _C, "peak deceleration of the ego",
+           lambda h: _max_decel(h.ego_column("accel"))),
+    Metric("max_jerk_mps3", "m/s^3", _C, "peak per-step jerk of the ego", _max_jerk),
+    Metric("platoon_max_speed_drop_mps", "m/s", _P,
+           "largest speed drop of a platoon member from its first row",
+           _platoon_metric(_speed_drop)),
+    Metric("platoon_min_gap_m", "m", _P, "smallest gap of a platoon member to its leader",
+           _platoon_metric(lambda p: _finite_min(p["lead_gap_m"]))),
+    Metric("platoon_first_brake_s", "s", _P,
+           "first time a member brakes harder than 0.5 m/s^2 (empty if none does)",
+           _platoon_metric(_first_brake)),
+    Metric("platoon_max_decel_mps2", "m/s^2", _P, "peak deceleration of a platoon member",
+           _platoon_metric(lambda p: _max_decel(p["accel"].to_numpy(dtype=float)))),
+    Metric("ego_min_speed_mps", "m/s", _C, "lowest ego speed",
+           lambda h: float(h.ego["speed"].min())),
+)  # fmt: skip
+
+#: The KPI columns, in order (kpis.csv adds scenario, planner, seed, status first).
+KPI_COLUMNS: tuple[str, ...] = tuple(m.name for m in METRICS)
+
+
 def compute_kpis(
     history: pd.DataFrame, step_length_s: float, d_target_m: float = 0.0
 ) -> dict[str, Any]:
     """All KPIs of one run from its history (one row per step per controlled vehicle)."""
-    out: dict[str, Any] = dict.fromkeys(KPI_COLUMNS, NAN)
-    ego = history[history["role"] == "ego"].reset_index(drop=True)
-    if ego.empty:
-        return out
-    t = ego["t"].to_numpy(dtype=float)
-    d = ego["d"].to_numpy(dtype=float)
-    interval = merge_interval(ego, d_target_m)
-    if interval is not None:
-        i0, i1 = interval
-        ml = float(ego["s"].iloc[i1] - ego["s"].iloc[i0])
-        mt = float(t[i1] - t[i0])
-        k = _path_curvature(ego["x"].to_numpy(dtype=float), ego["y"].to_numpy(dtype=float), t)
-        window = (t >= t[i0]) & (t <= t[i1] + PO_AFTER_S)
-        direction = 1.0 if d_target_m >= d[i0] else -1.0
-        overshoot = max(float(np.max(direction * (d[window] - d_target_m))), 0.0)
-        v_lat = np.gradient(d, t)[window] if d.size > 2 else np.zeros(0)
-        signs = np.sign(v_lat[np.abs(v_lat) >= PO_VLAT_DEADBAND_MPS])
-        sign_changes = int(np.count_nonzero(np.diff(signs))) if signs.size > 1 else 0
-        out.update(
-            merge_length_m=ml,
-            merge_time_s=mt,
-            avg_merge_speed_mps=ml / mt if mt > 0 else NAN,
-            max_curvature_1pm=float(np.max(np.abs(k[i0 : i1 + 1]))),
-            path_oscillation=bool(overshoot > PO_OVERSHOOT_M or sign_changes > 1),
-            lateral_overshoot_m=overshoot,
-            t_lc_dec_s=float(t[i0]),
-            t_merge_end_s=float(t[i1]),
-        )
-    # TTC and gaps over every pair that involves a controlled vehicle (all rows)
-    out["min_ttc_s"] = _finite_min(history["lead_ttc_s"], history["follow_ttc_s"])
-    out["min_gap_m"] = _finite_min(history["lead_gap_m"], history["follow_gap_m"])
-    # RSS responsibility: the ego as the rear car always; as the front car only while it
-    # cuts in (the merge interval, RSS rule 2) - afterwards its follower is responsible
-    lead_m = ego["lead_rss_margin_m"].to_numpy(dtype=float)
-    follow_m = ego["follow_rss_margin_m"].to_numpy(dtype=float).copy()
-    in_merge = np.zeros(t.size, dtype=bool)
-    if interval is not None:
-        in_merge[interval[0] : interval[1] + 1] = True
-    follow_m[~in_merge] = np.nan
-    out["min_rss_margin_m"] = _finite_min(pd.Series(lead_m), pd.Series(follow_m))
-    margins = np.fmin(lead_m, follow_m)
-    if not np.all(np.isnan(margins)):
-        out["rss_violation_s"] = float(np.count_nonzero(margins < 0.0) * step_length_s)
-    out["collisions_geom"] = contact_events(history, "collision_geom", step_length_s)
-    out["collisions_sumo"] = contact_events(history, "collision_sumo", step_length_s)
-    accel = ego["accel"].to_numpy(dtype=float)
-    out.update(
-        max_abs_steer_deg=float(np.degrees(np.max(np.abs(ego["steer"])))),
-        steer_sign_changes=steer_sign_changes(ego["steer"].to_numpy(dtype=float)),
-        # sideslip = atan2(vy, vx) is meaningless near standstill: only at >= 1 m/s
-        max_abs_sideslip_rad=float(np.max(np.abs(ego["sideslip"].where(ego["speed"] >= 1.0, 0.0)))),
-        max_abs_yaw_rate_radps=float(np.max(np.abs(ego["yaw_rate"]))),
-        max_abs_heading_rad=float(np.max(np.abs(ego["heading_error"]))),
-        max_decel_mps2=max(float(np.max(-accel)), 0.0) + 0.0,
-        max_jerk_mps3=float(np.max(np.abs(np.diff(accel)))) / step_length_s
-        if accel.size > 1
-        else NAN,
-        ego_min_speed_mps=float(ego["speed"].min()),
-    )
-    platoon = history[history["role"] == "platoon"]
-    if not platoon.empty:
-        drops = platoon.groupby("id")["speed"].agg(lambda v: float(v.iloc[0] - v.min()))
-        out["platoon_max_speed_drop_mps"] = float(drops.max())
-        out["platoon_min_gap_m"] = _finite_min(platoon["lead_gap_m"])
-        accel_p = platoon["accel"].to_numpy(dtype=float)
-        braking = accel_p < PLATOON_BRAKE_MPS2
-        if braking.any():
-            out["platoon_first_brake_s"] = float(platoon["t"].to_numpy(dtype=float)[braking].min())
-        out["platoon_max_decel_mps2"] = max(float(np.max(-accel_p)), 0.0) + 0.0
-    return out
+    return compute_all(METRICS, RunHistory(history, step_length_s, d_target_m, merge_interval))

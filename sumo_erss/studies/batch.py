@@ -19,11 +19,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
 
-from sumo_erss import __version__
 from sumo_erss.studies.engines import DaskEngine, Engine, LocalEngine, default_workers
 from sumo_erss.studies.grid import StudySpec, resolve_cells
 from sumo_erss.studies.rows import FAILED_STATUSES, columns
 from sumo_erss.studies.table import RUNS_CSV, StudyFolder, read_runs
+from sumo_erss.version import __version__
 
 SUMMARY_CSV = "summary.csv"
 

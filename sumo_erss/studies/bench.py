@@ -39,7 +39,7 @@ class BenchRow:
 def _closed_loop(args: tuple[str, str, str, int]) -> float:
     """Wall time of the co-simulation loop (SUMO start to close), s."""
     scenario, planner, backend, seed = args
-    from sumo_erss.api import run
+    from sumo_erss.runs import run
 
     return float(run(scenario, planner=planner, seed=seed, backend=backend).timing["wall_s"])
 
@@ -47,7 +47,7 @@ def _closed_loop(args: tuple[str, str, str, int]) -> float:
 def _bare(args: tuple[str, int]) -> float:
     """The same scenario with SUMO driving every vehicle: insert, step, nothing else."""
     scenario, seed = args
-    from sumo_erss.api import load
+    from sumo_erss.runs import load
     from sumo_erss.sim.backend import SumoBackend
     from sumo_erss.sim.cosim import sumo_options
 

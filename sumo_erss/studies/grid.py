@@ -258,8 +258,8 @@ def default_timeout_s(warmup_s: float, duration_s: float) -> float:
 def resolve_cells(spec: StudySpec) -> list[ResolvedCell]:
     """Resolve and validate every cell's config; the first bad cell raises InputError
     naming it (no run has started)."""
-    from sumo_erss.api import load
     from sumo_erss.planning.registry import planner_entry
+    from sumo_erss.runs import load
 
     for p in spec.planners:
         try:

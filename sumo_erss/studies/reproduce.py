@@ -18,9 +18,9 @@ from typing import Any
 
 import pandas as pd
 
-from sumo_erss.api import run
 from sumo_erss.errors import InputError
 from sumo_erss.metrics.export import ensure_writable, replace_folder
+from sumo_erss.runs import run
 
 PLANNERS: tuple[str, ...] = ("cmp", "gmp", "eramp-nc", "eramp-c", "sumo")
 

@@ -46,7 +46,7 @@ def execute(job: dict[str, Any], env: dict[str, str]) -> dict[str, Any]:
     payload = job["cell"]
     t0 = time.perf_counter()
     try:
-        from sumo_erss.api import run
+        from sumo_erss.runs import run
 
         result = run(
             payload["scenario"],
