@@ -9,12 +9,15 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import pandas as pd
 
 from sumo_erss.errors import InputError
 from sumo_erss.runs import RunResult, load, run
+
+if TYPE_CHECKING:
+    from sumo_erss.studies.grid import StudySpec
 
 __all__ = ["RunResult", "load", "run", "study"]
 
@@ -47,56 +50,10 @@ def study(
     import tempfile
 
     from sumo_erss.studies.batch import run_study
-    from sumo_erss.studies.grid import StudySpec, load_study, parse_seeds
     from sumo_erss.studies.table import read_runs
 
-    def names(value: str | Sequence[str] | None, what: str) -> tuple[str, ...]:
-        if value is None:
-            return ()
-        if isinstance(value, str):
-            return tuple(v.strip() for v in value.split(",") if v.strip())
-        if not all(isinstance(v, str) for v in value):
-            raise InputError(f"study: {what} must be names, got {value!r}")
-        return tuple(value)
-
-    if grid is not None and not isinstance(grid, Mapping):
-        raise InputError(f"study: grid must map scenario keys to lists of values, got {grid!r}")
-    if overrides is not None and not isinstance(overrides, Mapping):
-        raise InputError(f"study: overrides must map scenario keys to values, got {overrides!r}")
-    if run_timeout_s is not None and (
-        isinstance(run_timeout_s, bool) or not isinstance(run_timeout_s, int | float)
-    ):
-        raise InputError(f"study: run_timeout_s must be a number of seconds, got {run_timeout_s!r}")
-    for what, value in (("scenarios", scenarios), ("planners", planners)):
-        if value is not None and not isinstance(value, str | list | tuple):
-            raise InputError(f"study: {what} must be a name or a list of names, got {value!r}")
-    if spec is not None:
-        if not isinstance(spec, str | Path):
-            raise InputError(f"study: spec must be a path to a study TOML, got {spec!r}")
-        s = load_study(Path(spec))
-        replace: dict[str, Any] = {}
-        if scenarios is not None:
-            replace["scenarios"] = names(scenarios, "scenarios")
-        if planners is not None:
-            replace["planners"] = names(planners, "planners")
-        if seeds is not None:
-            replace["seeds"] = parse_seeds(seeds, "study: seeds")
-        if grid:
-            replace["axes"] = (*s.axes, *_axes(grid))
-        if overrides:
-            replace["fixed"] = (*s.fixed, *overrides.items())
-        if run_timeout_s is not None:
-            replace["run_timeout_s"] = float(run_timeout_s)
-        s = dataclasses.replace(s, **replace)
-    else:
-        s = StudySpec(
-            scenarios=names(scenarios, "scenarios"),
-            planners=names(planners, "planners"),
-            seeds=parse_seeds(1 if seeds is None else seeds, "study: seeds"),
-            axes=_axes(grid or {}),
-            fixed=tuple((overrides or {}).items()),
-            run_timeout_s=run_timeout_s,
-        )
+    _check_study_arguments(grid, overrides, run_timeout_s, scenarios, planners)
+    s = _study_spec(spec, scenarios, planners, seeds, grid, overrides, run_timeout_s)
     if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int)):
         raise InputError(f"study: workers must be a number of processes, got {workers!r}")
     if dask is not None and not isinstance(dask, str):
@@ -114,6 +71,72 @@ def study(
         with tempfile.TemporaryDirectory(prefix="sumo-erss-study-") as tmp:
             return table_of(Path(tmp), False)
     return table_of(Path(out), keep_runs)
+
+
+def _names(value: str | Sequence[str] | None, what: str) -> tuple[str, ...]:
+    if value is None:
+        return ()
+    if isinstance(value, str):
+        return tuple(v.strip() for v in value.split(",") if v.strip())
+    if not all(isinstance(v, str) for v in value):
+        raise InputError(f"study: {what} must be names, got {value!r}")
+    return tuple(value)
+
+
+def _check_study_arguments(
+    grid: object, overrides: object, run_timeout_s: object, scenarios: object, planners: object
+) -> None:
+    if grid is not None and not isinstance(grid, Mapping):
+        raise InputError(f"study: grid must map scenario keys to lists of values, got {grid!r}")
+    if overrides is not None and not isinstance(overrides, Mapping):
+        raise InputError(f"study: overrides must map scenario keys to values, got {overrides!r}")
+    if run_timeout_s is not None and (
+        isinstance(run_timeout_s, bool) or not isinstance(run_timeout_s, int | float)
+    ):
+        raise InputError(f"study: run_timeout_s must be a number of seconds, got {run_timeout_s!r}")
+    for what, value in (("scenarios", scenarios), ("planners", planners)):
+        if value is not None and not isinstance(value, str | list | tuple):
+            raise InputError(f"study: {what} must be a name or a list of names, got {value!r}")
+
+
+def _study_spec(
+    spec: str | Path | None,
+    scenarios: str | Sequence[str] | None,
+    planners: str | Sequence[str] | None,
+    seeds: str | int | Sequence[int] | None,
+    grid: Mapping[str, Sequence[Any] | Any] | None,
+    overrides: Mapping[str, Any] | None,
+    run_timeout_s: float | None,
+) -> StudySpec:
+    """The study: a TOML with the arguments given replacing its fields, or the arguments."""
+    from sumo_erss.studies.grid import StudySpec, load_study, parse_seeds
+
+    if spec is None:
+        return StudySpec(
+            scenarios=_names(scenarios, "scenarios"),
+            planners=_names(planners, "planners"),
+            seeds=parse_seeds(1 if seeds is None else seeds, "study: seeds"),
+            axes=_axes(grid or {}),
+            fixed=tuple((overrides or {}).items()),
+            run_timeout_s=run_timeout_s,
+        )
+    if not isinstance(spec, str | Path):
+        raise InputError(f"study: spec must be a path to a study TOML, got {spec!r}")
+    s = load_study(Path(spec))
+    replace: dict[str, Any] = {}
+    if scenarios is not None:
+        replace["scenarios"] = _names(scenarios, "scenarios")
+    if planners is not None:
+        replace["planners"] = _names(planners, "planners")
+    if seeds is not None:
+        replace["seeds"] = parse_seeds(seeds, "study: seeds")
+    if grid:
+        replace["axes"] = (*s.axes, *_axes(grid))
+    if overrides:
+        replace["fixed"] = (*s.fixed, *overrides.items())
+    if run_timeout_s is not None:
+        replace["run_timeout_s"] = float(run_timeout_s)
+    return dataclasses.replace(s, **replace)
 
 
 def _axes(grid: Mapping[str, Sequence[Any] | Any]) -> tuple[Any, ...]:

@@ -79,6 +79,33 @@ def read_net(net_file: Path) -> object:
         raise InputError(f"{net_file}: not a readable SUMO network ({exc})") from exc
 
 
+def _lane(net: object, net_file: Path, lane_id: str, field: str) -> object:
+    try:
+        return net.getLane(lane_id)  # type: ignore[attr-defined]
+    except Exception:
+        raise InputError(
+            f"{net_file}: road.{field} names lane {lane_id!r}, which the network lacks"
+        ) from None
+
+
+def _chain(
+    net: object, net_file: Path, lane_ids: Sequence[str], field: str, join: bool = True
+) -> tuple[list[tuple[float, float]], list[float], list[float]]:
+    """The shape points of a chain of lanes (``join``: a point shared by two consecutive
+    lanes once), with each lane's width and speed limit."""
+    pts: list[tuple[float, float]] = []
+    widths, speeds = [], []
+    for lid in lane_ids:
+        ln = _lane(net, net_file, lid, field)
+        shape = [(float(x), float(y)) for x, y in ln.getShape()]  # type: ignore[attr-defined]
+        if join and pts and np.hypot(pts[-1][0] - shape[0][0], pts[-1][1] - shape[0][1]) < 1e-6:
+            shape = shape[1:]
+        pts.extend(shape)
+        widths.append(float(ln.getWidth()))  # type: ignore[attr-defined]
+        speeds.append(float(ln.getSpeed()))  # type: ignore[attr-defined]
+    return pts, widths, speeds
+
+
 def merge_geometry(
     net_file: Path,
     target_lanes: Sequence[str],
@@ -98,31 +125,9 @@ def merge_geometry(
     if not target_lanes or not merge_lanes:
         raise InputError(f"{net_file}: road.target_lanes and road.merge_lanes must be non-empty")
 
-    def lane(lane_id: str, field: str) -> object:
-        try:
-            return net.getLane(lane_id)  # type: ignore[attr-defined]
-        except Exception:
-            raise InputError(
-                f"{net_file}: road.{field} names lane {lane_id!r}, which the network lacks"
-            ) from None
-
-    pts: list[tuple[float, float]] = []
-    widths = []
-    speeds = []
-    for lid in target_lanes:
-        ln = lane(lid, "target_lanes")
-        shape = [(float(x), float(y)) for x, y in ln.getShape()]  # type: ignore[attr-defined]
-        if pts and np.hypot(pts[-1][0] - shape[0][0], pts[-1][1] - shape[0][1]) < 1e-6:
-            shape = shape[1:]
-        pts.extend(shape)
-        widths.append(float(ln.getWidth()))  # type: ignore[attr-defined]
-        speeds.append(float(ln.getSpeed()))  # type: ignore[attr-defined]
+    pts, widths, speeds = _chain(net, net_file, target_lanes, "target_lanes")
     ref = ReferenceLine.from_points(np.asarray(pts), spacing_m=1.0)
-    m_pts: list[tuple[float, float]] = []
-    for lid in merge_lanes:
-        ln = lane(lid, "merge_lanes")
-        m_pts.extend((float(x), float(y)) for x, y in ln.getShape())  # type: ignore[attr-defined]
-    m_arr = np.asarray(m_pts)
+    m_arr = np.asarray(_chain(net, net_file, merge_lanes, "merge_lanes", join=False)[0])
     s_m, d_m = ref.to_frenet(m_arr[:, 0], m_arr[:, 1])
     width = float(np.mean(widths))
     merge_d = float(np.median(d_m))

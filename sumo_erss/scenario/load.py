@@ -217,63 +217,25 @@ def read_toml(path: Path) -> dict[str, Any]:
         raise InputError(f"{path}: not a UTF-8 text file") from None
 
 
+_TOP_KEYS = ("name", "description", "network", "additional", "seed", "background", "vehicles")
+
+
 def load_scenario(path: Path, overrides: Mapping[str, str] | None = None) -> ScenarioConfig:
     """Read ``path`` (TOML), apply overrides, validate, and resolve file paths."""
     path = Path(path)
     if not path.is_file():
         raise InputError(f"{path}: scenario file not found")
-    raw = read_toml(path)
-    data = apply_overrides(raw, overrides or {})
+    data = apply_overrides(read_toml(path), overrides or {})
+    _check_top_level(data, path)
     base = path.parent
-    allowed_top = {
-        "name",
-        "description",
-        "network",
-        "additional",
-        "seed",
-        "background",
-        "vehicles",
-        *_SECTIONS,
-    }
-    unknown = sorted(set(data) - allowed_top)
-    if unknown:
-        raise InputError(
-            f"{path}: unknown top-level key {unknown[0]!r}; "
-            f"allowed: {', '.join(sorted(allowed_top))}"
-        )
-    for req in ("name", "network", "road", "vehicles"):
-        if req not in data or (req == "vehicles" and not data["vehicles"]):
-            raise InputError(f"{path}: missing required key {req!r}")
     sections = {
         name: _build(cls, data.get(name, {}), name, path) for name, cls in _SECTIONS.items()
     }
-    bg = data.get("background", {})
-    if not isinstance(bg, Mapping):
-        raise InputError(f"{path}: [background] must be a table")
-    unknown = sorted(set(bg) - {"demand", "routes"})
-    if unknown:
-        raise InputError(
-            f"{path}: [background] unknown key {unknown[0]!r}; allowed: demand, routes"
-        )
-    routes_raw = bg.get("routes", {})
-    if not isinstance(routes_raw, Mapping):
-        raise InputError(f"{path}: background.routes must be a table demand = file")
-    routes = tuple(
-        (level, _path(base, f, f"background.routes.{level}", path))
-        for level, f in routes_raw.items()
-    )
-    try:
-        background = BackgroundConfig(demand=str(bg.get("demand", "none")), routes=routes)
-    except ValueError as exc:
-        raise InputError(f"{path}: {exc}") from None
-    sim_raw = data.get("sim", {})
-    if background.demand != "none" and "warmup_s" not in sim_raw:
-        sections["sim"] = dataclasses.replace(
-            sections["sim"],
-            warmup_s=default_warmup_s(
-                _path(base, data["network"], "network", path), sections["road"]
-            ),
-        )
+    background = _background(data.get("background", {}), base, path)
+    if background.demand != "none" and "warmup_s" not in data.get("sim", {}):
+        network = _path(base, data["network"], "network", path)
+        warmup = default_warmup_s(network, sections["road"])
+        sections["sim"] = dataclasses.replace(sections["sim"], warmup_s=warmup)
     vehicles_raw = data["vehicles"]
     if not isinstance(vehicles_raw, list):
         raise InputError(f"{path}: vehicles must be an array of tables ([[vehicles]])")
@@ -302,5 +264,40 @@ def load_scenario(path: Path, overrides: Mapping[str, str] | None = None) -> Sce
             vehicles=vehicles,
             source=path.resolve(),
         )
+    except ValueError as exc:
+        raise InputError(f"{path}: {exc}") from None
+
+
+def _check_top_level(data: Mapping[str, Any], path: Path) -> None:
+    allowed_top = {*_TOP_KEYS, *_SECTIONS}
+    unknown = sorted(set(data) - allowed_top)
+    if unknown:
+        raise InputError(
+            f"{path}: unknown top-level key {unknown[0]!r}; "
+            f"allowed: {', '.join(sorted(allowed_top))}"
+        )
+    for req in ("name", "network", "road", "vehicles"):
+        if req not in data or (req == "vehicles" and not data["vehicles"]):
+            raise InputError(f"{path}: missing required key {req!r}")
+
+
+def _background(bg: object, base: Path, path: Path) -> BackgroundConfig:
+    """The ``[background]`` table: the demand level and its route files."""
+    if not isinstance(bg, Mapping):
+        raise InputError(f"{path}: [background] must be a table")
+    unknown = sorted(set(bg) - {"demand", "routes"})
+    if unknown:
+        raise InputError(
+            f"{path}: [background] unknown key {unknown[0]!r}; allowed: demand, routes"
+        )
+    routes_raw = bg.get("routes", {})
+    if not isinstance(routes_raw, Mapping):
+        raise InputError(f"{path}: background.routes must be a table demand = file")
+    routes = tuple(
+        (level, _path(base, f, f"background.routes.{level}", path))
+        for level, f in routes_raw.items()
+    )
+    try:
+        return BackgroundConfig(demand=str(bg.get("demand", "none")), routes=routes)
     except ValueError as exc:
         raise InputError(f"{path}: {exc}") from None

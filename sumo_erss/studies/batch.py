@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from sumo_erss.studies.engines import DaskEngine, Engine, LocalEngine, default_workers
-from sumo_erss.studies.grid import StudySpec, resolve_cells
+from sumo_erss.studies.grid import ResolvedCell, StudySpec, resolve_cells
 from sumo_erss.studies.rows import FAILED_STATUSES, columns
 from sumo_erss.studies.table import RUNS_CSV, StudyFolder, read_runs
 from sumo_erss.version import __version__
@@ -128,6 +128,53 @@ def make_engine(
     return DaskEngine(dask, n, keep_dir)
 
 
+def _study_meta(spec: StudySpec, cells: int) -> dict[str, object]:
+    """What ``study.json`` says about the study."""
+    return {
+        "name": spec.name,
+        "description": spec.description,
+        "scenarios": list(spec.scenarios),
+        "planners": list(spec.planners),
+        "seeds": list(spec.seeds),
+        "grid": {a.key: list(a.values) for a in spec.axes},
+        "set": dict(spec.fixed),
+        "cells": cells,
+        "sumo_erss_version": __version__,
+    }
+
+
+def _run_cells(
+    todo: list[ResolvedCell],
+    folder: StudyFolder,
+    progress: Progress,
+    out: Path,
+    workers: int | None,
+    dask: str | None,
+    keep_runs: bool,
+) -> Engine | None:
+    """Run the cells still to do on an engine, recording each row as it arrives; the
+    engine used (None: nothing to run). SIGINT / SIGTERM stop it: StudyInterrupted."""
+    engine: Engine | None = None
+    with _sigterm_as_interrupt():
+        try:
+            if todo:
+                keep = (out / "runs").resolve() if keep_runs else None
+                engine = make_engine(workers, dask, keep, out / "logs")
+                for cell, answer in engine.results(todo):
+                    row = answer["row"]
+                    folder.record(row, answer.get("events", []))
+                    progress.update(cell.cell.label(), row["status"], row["wall_s"])
+        except KeyboardInterrupt:
+            if engine is not None:
+                engine.stop()
+            raise StudyInterrupted(progress.done, progress.total, out) from None
+        finally:
+            progress.close()
+            if engine is not None:
+                engine.close()
+    return engine
+
+
 def run_study(
     spec: StudySpec,
     out: Path,
@@ -143,41 +190,14 @@ def run_study(
     out = Path(out)
     cells = resolve_cells(spec)
     cols = columns(spec.param_columns)
-    meta = {
-        "name": spec.name,
-        "description": spec.description,
-        "scenarios": list(spec.scenarios),
-        "planners": list(spec.planners),
-        "seeds": list(spec.seeds),
-        "grid": {a.key: list(a.values) for a in spec.axes},
-        "set": dict(spec.fixed),
-        "cells": len(cells),
-        "sumo_erss_version": __version__,
-    }
+    meta = _study_meta(spec, len(cells))
     order = [c.run_id for c in cells]
     with StudyFolder(out, cols, meta) as folder:
         todo = [c for c in cells if c.run_id not in folder.done]
         skipped = len(cells) - len(todo)
         progress = Progress(len(cells), skipped, quiet, stream)
-        engine: Engine | None = None
         try:
-            with _sigterm_as_interrupt():
-                try:
-                    if todo:
-                        keep = (out / "runs").resolve() if keep_runs else None
-                        engine = make_engine(workers, dask, keep, out / "logs")
-                        for cell, answer in engine.results(todo):
-                            row = answer["row"]
-                            folder.record(row, answer.get("events", []))
-                            progress.update(cell.cell.label(), row["status"], row["wall_s"])
-                except KeyboardInterrupt:
-                    if engine is not None:
-                        engine.stop()
-                    raise StudyInterrupted(progress.done, len(cells), out) from None
-                finally:
-                    progress.close()
-                    if engine is not None:
-                        engine.close()
+            engine = _run_cells(todo, folder, progress, out, workers, dask, keep_runs)
         finally:
             folder.finalize(order)
         description = engine.description if engine is not None else "nothing to run"

@@ -121,6 +121,31 @@ def _fmt(v: Any, digits: int = 2) -> str:
     return str(v)
 
 
+def _table1_differences(t: pd.DataFrame) -> list[str]:
+    """Where our Table I differs from the paper: PO, ML or MT off by > 25 %, collisions."""
+    diffs = []
+    for _, r in t.iterrows():
+        paper = PAPER_TABLE1.get(str(r["planner"]))
+        if paper is None:
+            continue
+        name = str(r["planner"])
+        po = r["path_oscillation"]
+        if po is not None and po == po and bool(po) != paper[4]:
+            diffs.append(
+                f"{name} {'shows' if bool(po) else 'shows no'} path oscillation "
+                f"(the paper: {'yes' if paper[4] else 'no'})"
+            )
+        for label, ours, theirs in (
+            ("ML", r["merge_length_m"], paper[0]),
+            ("MT", r["merge_time_s"], paper[1]),
+        ):
+            if ours == ours and abs(ours - theirs) > 0.25 * theirs:
+                diffs.append(f"{name} {label} {ours:.2f} vs {theirs:.2f} ({_pct(ours, theirs)})")
+        if int(r["collisions_geom"]) + int(r["collisions_sumo"]) > 0:
+            diffs.append(f"{name} collided")
+    return diffs
+
+
 def _table1_md(t: pd.DataFrame) -> str:
     lines = [
         "# Table I - lane merge (`merge`), ours next to the paper",
@@ -151,26 +176,7 @@ def _table1_md(t: pd.DataFrame) -> str:
             f"eRAMP-C vs GMP: {dl:.1f} % shorter merge length and {dt:.1f} % less merge time "
             "(the paper: 53.0 % and 73.5 %)."
         )
-    diffs = []
-    for _, r in t.iterrows():
-        paper = PAPER_TABLE1.get(str(r["planner"]))
-        if paper is None:
-            continue
-        name = str(r["planner"])
-        po = r["path_oscillation"]
-        if po is not None and po == po and bool(po) != paper[4]:
-            diffs.append(
-                f"{name} {'shows' if bool(po) else 'shows no'} path oscillation "
-                f"(the paper: {'yes' if paper[4] else 'no'})"
-            )
-        for label, ours, theirs in (
-            ("ML", r["merge_length_m"], paper[0]),
-            ("MT", r["merge_time_s"], paper[1]),
-        ):
-            if ours == ours and abs(ours - theirs) > 0.25 * theirs:
-                diffs.append(f"{name} {label} {ours:.2f} vs {theirs:.2f} ({_pct(ours, theirs)})")
-        if int(r["collisions_geom"]) + int(r["collisions_sumo"]) > 0:
-            diffs.append(f"{name} collided")
+    diffs = _table1_differences(t)
     pf = [p for p in ("cmp", "gmp", "eramp-nc", "eramp-c") if p in ml_of]
     if pf:
         best_ml = min(pf, key=lambda p: ml_of[p] if ml_of[p] == ml_of[p] else float("inf"))

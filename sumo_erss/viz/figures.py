@@ -180,17 +180,26 @@ def plot_run(run_dir: Path) -> list[Path]:
     return out
 
 
+Runs = list[tuple[str, pd.DataFrame, Any]]
+
+
 def plot_study(out: Path, study: str, kpis: pd.DataFrame) -> list[Path]:
     """Figures across planners (first seed of each): paths (one panel per planner),
     ego motion states, and speeds of the ego and the other controlled vehicles."""
-    plt = _pyplot()
     first = kpis.drop_duplicates("planner")
     runs = [(str(r["planner"]), *_read(out / str(r["run_dir"]))) for _, r in first.iterrows()]
     if not runs:
         return []
-    written: list[Path] = []
-    road = _lanes(runs[0][2])
+    return [
+        _study_paths(out, study, runs),
+        _study_motion(out, study, runs),
+        _study_speeds(out, study, runs),
+    ]
 
+
+def _study_paths(out: Path, study: str, runs: Runs) -> Path:
+    plt = _pyplot()
+    road = _lanes(runs[0][2])
     fig, axes = plt.subplots(
         len(runs), 1, figsize=(12, 2.4 * len(runs)), sharex=True, squeeze=False
     )
@@ -208,11 +217,11 @@ def plot_study(out: Path, study: str, kpis: pd.DataFrame) -> list[Path]:
     axes[-1, 0].set_xlim(float(ego_x.min()) - 30.0, float(ego_x.max()) + 30.0)
     axes[-1, 0].set_xlabel("x [m]")
     fig.suptitle(f"{study}: paths per planner")
-    fig.tight_layout()
-    written.append(out / f"{study}_paths.png")
-    fig.savefig(written[-1], dpi=110)
-    plt.close(fig)
+    return _save(fig, out / f"{study}_paths.png")
 
+
+def _study_motion(out: Path, study: str, runs: Runs) -> Path:
+    plt = _pyplot()
     fig, axs = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
     for ax, (col, label, scale) in zip(axs, _MOTION_SERIES, strict=True):
         for planner, hist, _ in runs:
@@ -223,11 +232,11 @@ def plot_study(out: Path, study: str, kpis: pd.DataFrame) -> list[Path]:
         ax.legend(loc="upper right", fontsize=7, ncol=3)
     axs[-1].set_xlabel("time [s]")
     axs[0].set_title(f"{study}: ego motion states")
-    fig.tight_layout()
-    written.append(out / f"{study}_motion.png")
-    fig.savefig(written[-1], dpi=110)
-    plt.close(fig)
+    return _save(fig, out / f"{study}_motion.png")
 
+
+def _study_speeds(out: Path, study: str, runs: Runs) -> Path:
+    plt = _pyplot()
     fig, (a1, a2, a3) = plt.subplots(3, 1, figsize=(9, 9), sharex=True)
     for planner, hist, _ in runs:
         ego = hist[hist["role"] == "ego"]
@@ -255,8 +264,11 @@ def plot_study(out: Path, study: str, kpis: pd.DataFrame) -> list[Path]:
                 color="grey",
             )
     a1.set_title(f"{study}: longitudinal speeds")
+    return _save(fig, out / f"{study}_speeds.png")
+
+
+def _save(fig: Any, path: Path, dpi: int = 110) -> Path:
     fig.tight_layout()
-    written.append(out / f"{study}_speeds.png")
-    fig.savefig(written[-1], dpi=110)
-    plt.close(fig)
-    return written
+    fig.savefig(path, dpi=dpi)
+    _pyplot().close(fig)
+    return path
