@@ -56,6 +56,14 @@ def _cmd_planners(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_kpis(args: argparse.Namespace) -> int:
+    from sumo_erss.metrics.kpis import METRICS
+
+    for m in METRICS:
+        print(f"{m.name:<28} {m.unit:<7} {m.group.value:<8} {m.description}")
+    return 0
+
+
 def _format_kpis(row: dict[str, object]) -> str:
     lines = []
     for key, value in row.items():
@@ -279,6 +287,8 @@ def build_parser() -> argparse.ArgumentParser:
     sc.set_defaults(func=_cmd_scenarios)
     pl = sub.add_parser("planners", help="list planners")
     pl.set_defaults(func=_cmd_planners)
+    kp = sub.add_parser("kpis", help="list the KPI columns: unit, group, definition")
+    kp.set_defaults(func=_cmd_kpis)
 
     r = sub.add_parser("run", help="run one scenario with one planner")
     r.add_argument("scenario", help="bundled scenario name or path to a .toml")
