@@ -9,7 +9,7 @@ import pytest
 import sumolib
 
 from sumo_erss.road.merge import merge_geometry
-from sumo_erss.sim.backend import _binary
+from sumo_erss.sim.sumo_types import sumo_binary
 
 NET_DIR = Path(__file__).resolve().parents[1] / "networks" / "onramp"
 
@@ -26,7 +26,7 @@ def test_rebuild_matches_committed(tmp_path: Path, name: str) -> None:
         if f.name.endswith((".nod.xml", ".edg.xml", ".con.xml", ".netccfg")):
             shutil.copy(f, tmp_path / f.name)
     subprocess.run(
-        [_binary("netconvert"), "-c", "build.netccfg"],
+        [sumo_binary("netconvert"), "-c", "build.netccfg"],
         cwd=tmp_path,
         check=True,
         capture_output=True,

@@ -133,7 +133,7 @@ class SumoOptions:
             raise ValueError("SumoOptions.gui: sumo-gui needs backend 'traci'")
 
     def command(self) -> list[str]:
-        binary = _binary("sumo-gui" if self.gui else "sumo")
+        binary = sumo_binary("sumo-gui" if self.gui else "sumo")
         cmd = [
             binary,
             "-n",
@@ -168,7 +168,7 @@ class SumoOptions:
         return cmd + list(self.extra_args)
 
 
-def _binary(name: str) -> str:
+def sumo_binary(name: str) -> str:
     """Path of a SUMO binary: next to this Python (the eclipse-sumo wheel), else on PATH."""
     local = Path(sys.executable).parent / name
     if local.exists():
