@@ -17,10 +17,10 @@ def test_defaults_match_paper_and_ad_rss() -> None:
 @pytest.mark.parametrize(
     ("field", "value", "message"),
     [
-        ("response_time_s", -0.1, r"RssParams\.response_time_s: must be in \[0\.0, 10\.0\]"),
+        ("response_time_s", -0.1, r"RssParams\.response_time_s: must be in \[0, 10\] s"),
         ("comm_delay_s", math.nan, r"RssParams\.comm_delay_s: must be a finite number"),
-        ("brake_min_mps2", 0.0, r"RssParams\.brake_min_mps2: must be in \(0\.0"),
-        ("brake_max_mps2", 0.0, r"RssParams\.brake_max_mps2: must be in \(0\.0"),
+        ("brake_min_mps2", 0.0, r"RssParams\.brake_min_mps2: must be in \(0, 20\] m/s\^2"),
+        ("brake_max_mps2", 0.0, r"RssParams\.brake_max_mps2: must be in \(0, 20\] m/s\^2"),
         ("lat_brake_min_mps2", 0.0, r"RssParams\.lat_brake_min_mps2"),
         ("accel_max_mps2", -1.0, r"RssParams\.accel_max_mps2"),
         ("lateral_margin_m", math.inf, r"RssParams\.lateral_margin_m: must be a finite"),

@@ -14,6 +14,7 @@ from enum import StrEnum
 from typing import Any, Protocol
 
 from sumo_erss.checks import check_finite_positive
+from sumo_erss.comm.v2v import Delivered, Message
 from sumo_erss.planning.config import PlannerConfig
 from sumo_erss.planning.paths import LateralPath
 from sumo_erss.road.merge import MergeGeometry
@@ -71,7 +72,7 @@ class Observation:
     time_s: float
     ego: EgoObs
     objects: tuple[ObjectObs, ...]
-    messages: tuple[Any, ...] = ()
+    messages: tuple[Delivered, ...] = ()  # the V2V deliveries since the last period
 
 
 @dataclass(frozen=True, slots=True)
@@ -130,7 +131,7 @@ class Plan:
     phase: Phase
     events: tuple[PlanEvent, ...] = ()
     risk: float = 0.0
-    outbox: tuple[Any, ...] = field(default_factory=tuple)
+    outbox: tuple[Message, ...] = field(default_factory=tuple)
 
 
 @dataclass(frozen=True, slots=True)

@@ -37,6 +37,7 @@ from sumo_erss.planning.fields import (
     road_field,
 )
 from sumo_erss.planning.paths import LaneKeepPath
+from sumo_erss.road.merge import TARGET_LANE
 
 
 @dataclass(frozen=True, slots=True)
@@ -122,7 +123,7 @@ class PotentialFieldBase:
         g = self.ctx.geometry
         to_end = g.merge_end_s_m - obs.ego.s_m
         w = self.p.attract_gain_1pm2 * min(max(1.0 - to_end / self.p.attract_from_m, 0.0), 1.0)
-        if obs.ego.lane >= 0 or self.phase != Phase.APPROACH:
+        if obs.ego.lane >= TARGET_LANE or self.phase != Phase.APPROACH:
             w = max(w, self.p.attract_gain_1pm2)
         return gy + w * (y - 0.0)
 

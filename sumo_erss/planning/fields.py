@@ -25,6 +25,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from sumo_erss.checks import check_finite_positive, check_range
+
 FloatArray = NDArray[np.float64]
 
 
@@ -50,13 +52,9 @@ class FieldParams:
 
     def __post_init__(self) -> None:
         for name in ("amplitude", "eps", "lane_sigma_m", "barrier_min_distance_m"):
-            value = getattr(self, name)
-            if not np.isfinite(value) or value <= 0.0:
-                raise ValueError(f"FieldParams.{name}: must be finite and > 0, got {value!r}")
+            check_finite_positive(f"FieldParams.{name}", getattr(self, name))
         for name in ("lane_amplitude", "barrier_eta"):
-            value = getattr(self, name)
-            if not np.isfinite(value) or value < 0.0:
-                raise ValueError(f"FieldParams.{name}: must be finite and >= 0, got {value!r}")
+            check_range("FieldParams", name, getattr(self, name), 0.0, 1e6)
         if self.eps >= self.amplitude:
             raise ValueError(
                 f"FieldParams.eps: must be < amplitude ({self.amplitude}), got {self.eps!r}"

@@ -5,32 +5,10 @@ All times in s, accelerations as positive magnitudes in m/s^2, lengths in m.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, fields, replace
 from typing import Self
 
-
-def _check_finite(obj: object, name: str, value: float) -> None:
-    if not isinstance(value, int | float) or isinstance(value, bool) or not math.isfinite(value):
-        raise ValueError(f"{type(obj).__name__}.{name}: must be a finite number, got {value!r}")
-
-
-def _check_range(
-    obj: object,
-    name: str,
-    value: float,
-    low: float,
-    high: float = math.inf,
-    *,
-    low_open: bool = False,
-) -> None:
-    _check_finite(obj, name, value)
-    bad_low = value <= low if low_open else value < low
-    if bad_low or value > high:
-        bracket = "(" if low_open else "["
-        raise ValueError(
-            f"{type(obj).__name__}.{name}: must be in {bracket}{low}, {high}], got {value!r}"
-        )
+from sumo_erss.checks import check_range
 
 
 @dataclass(frozen=True, slots=True)
@@ -66,19 +44,56 @@ class RssParams:
     lateral_margin_m: float = 0.1
 
     def __post_init__(self) -> None:
-        _check_range(self, "response_time_s", self.response_time_s, 0.0, 10.0)
-        _check_range(self, "comm_delay_s", self.comm_delay_s, 0.0, 10.0)
-        _check_range(self, "accel_max_mps2", self.accel_max_mps2, 0.0, 20.0)
-        _check_range(self, "brake_min_mps2", self.brake_min_mps2, 0.0, 20.0, low_open=True)
-        _check_range(self, "brake_max_mps2", self.brake_max_mps2, 0.0, 20.0, low_open=True)
+        check_range(
+            type(self).__name__, "response_time_s", self.response_time_s, 0.0, 10.0, unit="s"
+        )
+        check_range(type(self).__name__, "comm_delay_s", self.comm_delay_s, 0.0, 10.0, unit="s")
+        check_range(
+            type(self).__name__, "accel_max_mps2", self.accel_max_mps2, 0.0, 20.0, unit="m/s^2"
+        )
+        check_range(
+            type(self).__name__,
+            "brake_min_mps2",
+            self.brake_min_mps2,
+            0.0,
+            20.0,
+            low_open=True,
+            unit="m/s^2",
+        )
+        check_range(
+            type(self).__name__,
+            "brake_max_mps2",
+            self.brake_max_mps2,
+            0.0,
+            20.0,
+            low_open=True,
+            unit="m/s^2",
+        )
         if self.brake_min_mps2 > self.brake_max_mps2:
             raise ValueError(
                 f"RssParams.brake_min_mps2: must be <= brake_max_mps2 "
                 f"({self.brake_max_mps2}), got {self.brake_min_mps2}"
             )
-        _check_range(self, "lat_accel_max_mps2", self.lat_accel_max_mps2, 0.0, 20.0)
-        _check_range(self, "lat_brake_min_mps2", self.lat_brake_min_mps2, 0.0, 20.0, low_open=True)
-        _check_range(self, "lateral_margin_m", self.lateral_margin_m, 0.0, 10.0)
+        check_range(
+            type(self).__name__,
+            "lat_accel_max_mps2",
+            self.lat_accel_max_mps2,
+            0.0,
+            20.0,
+            unit="m/s^2",
+        )
+        check_range(
+            type(self).__name__,
+            "lat_brake_min_mps2",
+            self.lat_brake_min_mps2,
+            0.0,
+            20.0,
+            low_open=True,
+            unit="m/s^2",
+        )
+        check_range(
+            type(self).__name__, "lateral_margin_m", self.lateral_margin_m, 0.0, 10.0, unit="m"
+        )
 
     @property
     def total_delay_s(self) -> float:
@@ -142,5 +157,9 @@ class VehicleSize:
     width_m: float = 1.8
 
     def __post_init__(self) -> None:
-        _check_range(self, "length_m", self.length_m, 0.0, 50.0, low_open=True)
-        _check_range(self, "width_m", self.width_m, 0.0, 10.0, low_open=True)
+        check_range(
+            type(self).__name__, "length_m", self.length_m, 0.0, 50.0, low_open=True, unit="m"
+        )
+        check_range(
+            type(self).__name__, "width_m", self.width_m, 0.0, 10.0, low_open=True, unit="m"
+        )

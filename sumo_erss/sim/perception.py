@@ -12,7 +12,7 @@ import math
 import numpy as np
 
 from sumo_erss.planning.base import EgoObs, ObjectObs
-from sumo_erss.road.merge import MergeGeometry
+from sumo_erss.road.merge import MERGE_LANE, MergeGeometry
 from sumo_erss.sim.backend import Snapshot, SumoBackend, VehicleSnapshot
 from sumo_erss.sim.step import RunState, StepListener, StepState
 from sumo_erss.vehicle.bicycle import BicycleParams, BicycleState
@@ -75,7 +75,7 @@ class Perception(StepListener):
         out = []
         for v, si, di in zip(others, s, d, strict=True):
             lane = g.lane_index(float(di))
-            if lane < -1 or lane > self.left_lanes:
+            if lane < MERGE_LANE or lane > self.left_lanes:
                 continue  # on the ramp upstream or elsewhere: not on the merge road
             if abs(float(di) - lane * g.lane_width_m) > g.lane_width_m:
                 continue

@@ -23,6 +23,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, replace
 
+from sumo_erss.checks import check_finite_positive
+
 
 @dataclass(frozen=True, slots=True)
 class BicycleParams:
@@ -55,9 +57,7 @@ class BicycleParams:
             "length_m",
             "width_m",
         ):
-            value = getattr(self, name)
-            if not math.isfinite(value) or value <= 0.0:
-                raise ValueError(f"BicycleParams.{name}: must be finite and > 0, got {value!r}")
+            check_finite_positive(f"BicycleParams.{name}", getattr(self, name))
         if not 0.0 <= self.blend_low_mps < self.blend_high_mps:
             raise ValueError(
                 "BicycleParams.blend_low_mps: need 0 <= blend_low_mps < blend_high_mps"

@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from sumo_erss.checks import check_finite_positive, check_range
 from sumo_erss.planning.paths import LateralPath
 from sumo_erss.road.frenet import ReferenceLine
 from sumo_erss.vehicle.bicycle import BicycleParams, BicycleState
@@ -51,11 +52,8 @@ class TrackingParams:
             "brake_limit_mps2",
             "jerk_limit_mps3",
         ):
-            v = getattr(self, name)
-            if not math.isfinite(v) or v <= 0.0:
-                raise ValueError(f"TrackingParams.{name}: must be finite and > 0, got {v!r}")
-        if not math.isfinite(self.yaw_damping_s) or self.yaw_damping_s < 0.0:
-            raise ValueError("TrackingParams.yaw_damping_s: must be finite and >= 0")
+            check_finite_positive(f"TrackingParams.{name}", getattr(self, name))
+        check_range("TrackingParams", "yaw_damping_s", self.yaw_damping_s, 0.0, 100.0, unit="s")
 
 
 class PathTracker:

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sumo_erss.planning.base import EgoObs, ObjectObs, PlannerContext
+from sumo_erss.planning.config import LaneChangeTrigger
 from sumo_erss.planning.eramp.frame import MergeFrame
 from sumo_erss.planning.eramp.gaps import Branch, GapSearch
 from sumo_erss.planning.eramp.path_choice import PathChoice
@@ -87,7 +88,7 @@ class CoopOptions:
         ``v tau + D_p,safe^min + (l_e + l_p)/2`` of ``ineq_9`` (v = v_p) and ``ineq_11`` /
         ``ineq_12`` (v = v_e). 0 under Definition 2 (a merge, or no platoon)."""
         spacing = self.ctx.platoon_spacing
-        if spacing is None or self.ctx.config.lane_change_trigger != "danger":
+        if spacing is None or self.ctx.config.lane_change_trigger != LaneChangeTrigger.DANGER:
             return 0.0
         if not partner.connected:
             return 0.0

@@ -14,9 +14,14 @@ import dataclasses
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
 
-from sumo_erss.comm.v2v import CooperationEnd, CooperationReply, CooperationRequest, Message
+from sumo_erss.comm.v2v import (
+    CooperationEnd,
+    CooperationReply,
+    CooperationRequest,
+    Delivered,
+    Message,
+)
 from sumo_erss.planning.base import EgoObs, ObjectObs, Plan, PlanEvent, PlannerContext
 from sumo_erss.planning.eramp.coop_options import CoopOption, CoopOptions
 
@@ -126,7 +131,7 @@ class Cooperation:
         )
         return (decision, *requests)
 
-    def read_replies(self, t: float, inbox: tuple[Any, ...]) -> ReplyOutcome:
+    def read_replies(self, t: float, inbox: tuple[Delivered, ...]) -> ReplyOutcome:
         """The replies delivered this period to the requests sent."""
         ids = {r.request_id: r for r in self._requests}
         replies = [

@@ -11,6 +11,7 @@ import itertools
 import math
 
 from sumo_erss.planning.base import EgoObs, ObjectObs
+from sumo_erss.planning.config import LaneChangeTrigger
 from sumo_erss.planning.eramp.frame import STATIC_SPEED_MPS, MergeFrame
 from sumo_erss.planning.eramp.speed import CREEP_MPS, TRACKING_LAG_S
 from sumo_erss.planning.scene import front_in_lane
@@ -32,7 +33,7 @@ class EmergencyRules:
 
     @property
     def _danger_trigger(self) -> bool:
-        return self.frame.ctx.config.lane_change_trigger == "danger"
+        return self.frame.ctx.config.lane_change_trigger == LaneChangeTrigger.DANGER
 
     def track_swerves(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> None:
         """Definitions 4.2 / 5.2: a vehicle once ahead in the ego's lane that is now ahead

@@ -12,6 +12,7 @@ import math
 import numpy as np
 
 from sumo_erss.planning.base import EgoObs, ObjectObs, PlannerContext
+from sumo_erss.planning.config import LaneChangeTrigger
 from sumo_erss.planning.sigmoid import SETTLE_LOGIT
 from sumo_erss.safety.erss import LongState
 from sumo_erss.safety.params import VehicleSize
@@ -103,7 +104,7 @@ class MergeFrame:
         objects). Only with the ``danger`` trigger (obstacles on a highway): at an on-ramp
         a standing main-lane car is a queue the ego merges into, not an object to pass."""
         return (
-            self.ctx.config.lane_change_trigger == "danger"
+            self.ctx.config.lane_change_trigger == LaneChangeTrigger.DANGER
             and o.speed_mps < STATIC_SPEED_MPS
             and o.s_m > ego.s_m
         )

@@ -15,6 +15,7 @@ import math
 import numpy as np
 
 from sumo_erss.planning.base import EgoObs, ObjectObs
+from sumo_erss.planning.config import LaneChangeTrigger
 from sumo_erss.planning.eramp.frame import MergeFrame
 from sumo_erss.planning.eramp.risk import RiskCheck
 from sumo_erss.planning.scene import front_in_lane
@@ -201,7 +202,7 @@ class PathChoice:
         sig = res.sigmoid
         if (
             sig is not None
-            and f.ctx.config.lane_change_trigger == "danger"
+            and f.ctx.config.lane_change_trigger == LaneChangeTrigger.DANGER
             and p_hi - sig.center_m > 0.5
             and self.risk.sigmoid_risk(sig, ego, speed, objects) > self.risk.fields.eps
         ):

@@ -39,6 +39,7 @@ from sumo_erss.planning.base import (
     PlanEvent,
     PlannerContext,
 )
+from sumo_erss.planning.config import LaneChangeTrigger
 from sumo_erss.planning.eramp.approach import Approach
 from sumo_erss.planning.eramp.coop_options import CoopOptions
 from sumo_erss.planning.eramp.cooperation import Cooperation
@@ -132,7 +133,11 @@ class ERampPlanner:
         in_target = ego.lane == TARGET_LANE and abs(ego.d_m) < MERGE_DONE_D_M
         if st.phase == Phase.APPROACH and in_target:  # it started there
             st.phase = Phase.MERGED
-        if st.phase == Phase.APPROACH and c.lane_change_trigger == "danger" and not st.danger:
+        if (
+            st.phase == Phase.APPROACH
+            and c.lane_change_trigger == LaneChangeTrigger.DANGER
+            and not st.danger
+        ):
             if not self.emergency.in_danger(ego, objects):
                 return self._cruise(ego, objects)
             st.danger = True  # T_DT^long: longitudinally dangerous from now on

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from sumo_erss.comm.v2v import Delivered
 from sumo_erss.planning.base import Phase, PlannerContext
 from sumo_erss.planning.eramp.cooperation import Cooperation
 from sumo_erss.planning.eramp.frame import MergeFrame
@@ -39,4 +40,4 @@ class PlanState:
     from_standstill: bool = False  # the committed change starts from (near) standstill
     kept: Sigmoid | None = None  # the change kept past its point of no return
     danger: bool = False  # T_DT^long has passed (the danger trigger)
-    inbox: tuple[object, ...] = ()  # the V2V deliveries of this period
+    inbox: tuple[Delivered, ...] = ()  # the V2V deliveries of this period
