@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import ArrayLike
 
+from sumo_erss.checks import check_range
 from sumo_erss.safety.erss import (
     SPEED_CAP_MPS,
     LongState,
@@ -126,12 +127,8 @@ class PlatoonSpacing:
     d_min_m: float = 2.0
 
     def __post_init__(self) -> None:
-        if not np.isfinite(self.time_gap_s) or not 0.0 <= self.time_gap_s <= 10.0:
-            raise ValueError(
-                f"PlatoonSpacing.time_gap_s: must be in [0, 10] s, got {self.time_gap_s!r}"
-            )
-        if not np.isfinite(self.d_min_m) or not 0.0 <= self.d_min_m <= 100.0:
-            raise ValueError(f"PlatoonSpacing.d_min_m: must be in [0, 100] m, got {self.d_min_m!r}")
+        check_range("PlatoonSpacing", "time_gap_s", self.time_gap_s, 0.0, 10.0, unit="s")
+        check_range("PlatoonSpacing", "d_min_m", self.d_min_m, 0.0, 100.0, unit="m")
 
 
 def emergency_swerve_ahead_coop(
