@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import shlex
 import signal
 import sys
 from collections.abc import Sequence
@@ -84,6 +85,14 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
     overrides = parse_overrides(args.set or [])
     out = Path(args.out) if args.out else None
+    if args.sumo_output is not None:
+        overrides["sim.sumo_outputs"] = args.sumo_output
+    if args.sumo_output_format is not None:
+        overrides["sim.sumo_output_format"] = args.sumo_output_format
+    if args.sumo_args is not None:
+        overrides["sim.sumo_args"] = ",".join(shlex.split(args.sumo_args))
+    if (args.sumo_output or overrides.get("sim.sumo_outputs")) and out is None:
+        raise InputError("--sumo-output: give --out, the run folder SUMO's files go into")
     with claim_folder(out) if out is not None else nullcontext():
         result = run(
             args.scenario,
@@ -93,8 +102,11 @@ def _cmd_run(args: argparse.Namespace) -> int:
             backend=args.backend,
             gui=args.gui,
         )
-        if out is not None:
-            result.write(out)
+        try:
+            if out is not None:
+                result.write(out)
+        finally:
+            result.discard_sumo_files()
     row = {str(k): v for k, v in result.kpi_row().iloc[0].to_dict().items()}
     print(
         f"{result.scenario} / {result.planner} / seed {result.seed}: {result.status} "
@@ -108,6 +120,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     )
     if out is not None:
         print(f"wrote {out / 'kpis.csv'}, {out / 'trajectory.csv'}, {out / 'run.json'}")
+        for path in result.sumo_files.values():
+            print(f"wrote {out / 'sumo' / path.name}")
     return 0 if result.ok else 1
 
 
@@ -303,6 +317,24 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--out", default=None, help="folder for kpis.csv, trajectory.csv, run.json")
     r.add_argument("--gui", action="store_true", help="open sumo-gui (implies --backend traci)")
     r.add_argument("--backend", default="libsumo", choices=("libsumo", "traci"))
+    r.add_argument(
+        "--sumo-output",
+        default=None,
+        metavar="LIST",
+        help="SUMO's own outputs into OUT/sumo/: fcd,tripinfo,summary,collision,ssm,lanechange",
+    )
+    r.add_argument(
+        "--sumo-output-format",
+        default=None,
+        metavar="FMT",
+        help="xml (default), csv or parquet",
+    )
+    r.add_argument(
+        "--sumo-args",
+        default=None,
+        metavar="ARGS",
+        help='other SUMO options, quoted, e.g. "--emission-output em.xml" (checked first)',
+    )
     r.set_defaults(func=_cmd_run)
 
     pt = sub.add_parser("plot", help="draw the paper's figures for a run folder (viz extra)")

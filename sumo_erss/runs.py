@@ -9,7 +9,9 @@ from __future__ import annotations
 import dataclasses
 import os
 import platform
+import shutil
 import sys
+import tempfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib import metadata
@@ -26,8 +28,9 @@ from sumo_erss.scenario.catalogue import resolve
 from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.scenario.load import load_scenario
 from sumo_erss.scenario.preflight import preflight
-from sumo_erss.sim.cosim import CoSimulation
+from sumo_erss.sim.cosim import CoSimulation, sumo_output_files
 from sumo_erss.sim.step import StepListener
+from sumo_erss.sim.sumo_types import check_sumo_args
 from sumo_erss.version import __version__
 
 
@@ -39,6 +42,10 @@ def _versions() -> dict[str, str]:
         except metadata.PackageNotFoundError:
             out[pkg] = "missing"
     return out
+
+
+#: the temporary folder SUMO writes a run's own outputs into
+SUMO_TMP_PREFIX = "sumo-erss-sumo-"
 
 
 @dataclass(frozen=True)
@@ -55,6 +62,9 @@ class RunResult:
     events: tuple[Mapping[str, Any], ...] = field(repr=False, default=())
     config: ScenarioConfig | None = field(repr=False, default=None)
     timing: Mapping[str, float] = field(default_factory=dict)
+    #: SUMO's own output files by kind (``sim.sumo_outputs``), in a temporary folder until
+    #: :meth:`write` copies them into the run folder's ``sumo/``
+    sumo_files: Mapping[str, Path] = field(default_factory=dict)
 
     @property
     def ok(self) -> bool:
@@ -84,10 +94,17 @@ class RunResult:
             "events": [dict(e) for e in self.events],
         }
 
+    def discard_sumo_files(self) -> None:
+        """Delete the temporary folder of SUMO's own outputs (after :meth:`write`)."""
+        folders = {p.parent for p in self.sumo_files.values()}
+        for folder in folders:
+            if folder.name.startswith(SUMO_TMP_PREFIX):
+                shutil.rmtree(folder, ignore_errors=True)
+
     def write(self, out_dir: Path | str) -> Path:
         """Write kpis.csv, trajectory.csv and run.json into ``out_dir``."""
         out = Path(out_dir)
-        write_run(out, self.kpi_row(), self.history, self.meta())
+        write_run(out, self.kpi_row(), self.history, self.meta(), self.sumo_files)
         return out
 
 
@@ -175,22 +192,15 @@ def run(
     cfg = load(scenario, planner=planner, seed=seed, overrides=overrides)
     planner_entry(cfg.planner.name)  # InputError on an unknown planner, before SUMO starts
     preflight(cfg)  # the scenario against its network, vTypes and route files
-    if not isinstance(gui, bool):
-        raise InputError(f"gui: must be True or False, got {gui!r}")
-    if backend not in ("libsumo", "traci"):
-        raise InputError(f"--backend: must be libsumo or traci, got {backend!r}")
-    if gui and backend != "traci":
-        backend = "traci"
-    if gui and sys.platform.startswith("linux"):
-        if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-            raise InputError(
-                "--gui: no display here (DISPLAY and WAYLAND_DISPLAY are unset); run without "
-                "--gui, or under xvfb-run"
-            )
-    for listener in listeners:
-        if not isinstance(listener, StepListener):
-            raise InputError(f"listeners: {listener!r} is not a sumo_erss.sim.step.StepListener")
-    sim = CoSimulation(cfg, cfg.planner.name, backend=backend, gui=gui, listeners=listeners)
+    try:
+        check_sumo_args(cfg.sim.sumo_args)
+    except ValueError as exc:
+        raise InputError(f"{cfg.source or 'scenario'}: {exc}") from None
+    backend = _check_run_options(gui, backend, listeners)
+    sumo_dir = Path(tempfile.mkdtemp(prefix=SUMO_TMP_PREFIX)) if cfg.sim.sumo_outputs else None
+    sim = CoSimulation(
+        cfg, cfg.planner.name, backend=backend, gui=gui, listeners=listeners, output_dir=sumo_dir
+    )
     outcome = sim.run()
     kpis = compute_kpis(outcome.history, cfg.sim.step_length_s)
     wall = outcome.wall_time_s
@@ -210,4 +220,25 @@ def run(
             "sumo_s": outcome.sumo_time_s,
             "sim_s_per_wall_s": outcome.sim_time_s / wall if wall > 0 else float("nan"),
         },
+        sumo_files=(
+            {k: p for k, p in sumo_output_files(cfg, sumo_dir) if p.is_file()} if sumo_dir else {}
+        ),
     )
+
+
+def _check_run_options(gui: object, backend: object, listeners: Sequence[object]) -> str:
+    """The backend to use (sumo-gui needs TraCI); InputError on a bad option."""
+    if not isinstance(gui, bool):
+        raise InputError(f"gui: must be True or False, got {gui!r}")
+    if backend not in ("libsumo", "traci"):
+        raise InputError(f"--backend: must be libsumo or traci, got {backend!r}")
+    if gui and sys.platform.startswith("linux"):
+        if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+            raise InputError(
+                "--gui: no display here (DISPLAY and WAYLAND_DISPLAY are unset); run without "
+                "--gui, or under xvfb-run"
+            )
+    for listener in listeners:
+        if not isinstance(listener, StepListener):
+            raise InputError(f"listeners: {listener!r} is not a sumo_erss.sim.step.StepListener")
+    return "traci" if gui else str(backend)

@@ -9,7 +9,7 @@ import math
 import os
 import shutil
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
@@ -29,6 +29,8 @@ def kpi_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
 
 #: what a run folder holds: its three files and the figures ``plot`` draws into it
 RUN_FILES: tuple[str, ...] = ("kpis.csv", "trajectory.csv", "run.json")
+#: the folder of SUMO's own outputs inside a run folder (``sim.sumo_outputs``)
+SUMO_DIR = "sumo"
 #: the figures ``sumo-erss plot`` draws into a run folder (exact names: any other file,
 #: a figure of the user's included, makes the folder not a run's)
 PLOT_FILES: tuple[str, ...] = tuple(
@@ -58,7 +60,7 @@ def ensure_writable(out_dir: Path, *, run_folder: bool = True) -> Path:
         foreign = sorted(
             p.name
             for p in out_dir.iterdir()
-            if p.name not in RUN_FILES and p.name not in PLOT_FILES
+            if p.name not in RUN_FILES and p.name not in PLOT_FILES and p.name != SUMO_DIR
         )
         if foreign:
             raise InputError(
@@ -142,11 +144,16 @@ def replace_folder(new: Path, out: Path) -> None:
 
 
 def write_run(
-    out_dir: Path, kpis: pd.DataFrame, history: pd.DataFrame, meta: dict[str, Any]
+    out_dir: Path,
+    kpis: pd.DataFrame,
+    history: pd.DataFrame,
+    meta: dict[str, Any],
+    sumo_files: Mapping[str, Path] | None = None,
 ) -> None:
     """Write the three files of one run into ``out_dir``, atomically: they are written into
     a folder beside it, which then takes its place, so a reader sees the previous run or
-    this one, never a mix, and no file of another run is left next to these."""
+    this one, never a mix, and no file of another run is left next to these. SUMO's own
+    output files (``sumo_files``, by kind) are copied into ``out_dir/sumo/``."""
     ensure_writable(Path(out_dir))
     out = Path(out_dir).resolve()
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -157,6 +164,10 @@ def write_run(
         (tmp / "run.json").write_text(
             json.dumps(_jsonable(meta), indent=2, sort_keys=False) + "\n", encoding="utf-8"
         )
+        if sumo_files:
+            (tmp / SUMO_DIR).mkdir()
+            for path in sumo_files.values():
+                shutil.copy2(path, tmp / SUMO_DIR / path.name)
         replace_folder(tmp, out)
     except OSError as exc:
         raise InputError(f"--out {out}: folder cannot be written ({exc.strerror or exc})") from None

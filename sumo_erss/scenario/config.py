@@ -13,7 +13,50 @@ from sumo_erss.safety.params import RssParams
 from sumo_erss.vehicle.platoon import CaccParams
 
 DEMAND_LEVELS: tuple[str, ...] = ("none", "light", "medium", "heavy")
+#: SUMO's own outputs a run can write (``sim.sumo_outputs``, ``--sumo-output``)
+SUMO_OUTPUTS: tuple[str, ...] = ("fcd", "tripinfo", "summary", "collision", "ssm", "lanechange")
+#: their file formats (``sim.sumo_output_format``); csv and parquet need SUMO >= 1.24
+SUMO_OUTPUT_FORMATS: tuple[str, ...] = ("xml", "csv", "parquet")
+#: SUMO options the co-simulation sets itself or that would break it (``sim.sumo_args``)
+SUMO_ARGS_RESERVED: tuple[str, ...] = (
+    "-c", "--configuration-file", "-n", "--net-file", "-r", "--route-files", "-a",
+    "--additional-files", "--step-length", "--seed", "--random", "--begin", "-b", "--end",
+    "-e", "--collision.action", "--collision.mingap-factor", "--collision.check-junctions",
+    "--lateral-resolution", "--time-to-teleport", "--remote-port", "--num-clients",
+    "--start", "--quit-on-end", "--fcd-output", "--tripinfo-output", "--summary-output",
+    "--collision-output", "--lanechange-output", "--device.ssm.probability",
+    "--device.ssm.file", "--output-prefix", "--save-configuration", "--save-template",
+)  # fmt: skip
 VEHICLE_ROLES: tuple[str, ...] = ("ego", "main", "platoon", "obstacle")
+
+
+def _check_sumo_outputs(outputs: tuple[str, ...], fmt: str) -> None:
+    for name in outputs:
+        if name not in SUMO_OUTPUTS:
+            raise ValueError(
+                f"sim.sumo_outputs: must be among {', '.join(SUMO_OUTPUTS)}, got {name!r}"
+            )
+    if len(set(outputs)) != len(outputs):
+        raise ValueError(f"sim.sumo_outputs: each output once, got {', '.join(outputs)}")
+    if fmt not in SUMO_OUTPUT_FORMATS:
+        raise ValueError(
+            f"sim.sumo_output_format: must be one of {', '.join(SUMO_OUTPUT_FORMATS)}, got {fmt!r}"
+        )
+
+
+def _check_sumo_args(args: tuple[str, ...]) -> None:
+    """``--option value`` pairs or ``--flag`` options; none that the co-simulation sets.
+    Whether SUMO knows each option is checked before it starts (scenario/preflight.py)."""
+    for token in args:
+        name = token.split("=", 1)[0]
+        if name in SUMO_ARGS_RESERVED:
+            raise ValueError(
+                f"sim.sumo_args: {name} is set by the co-simulation or would break it "
+                "(use sim.step_length_s, sim.sumo_outputs, ... instead); reserved: "
+                + ", ".join(o for o in SUMO_ARGS_RESERVED if o.startswith("--"))
+            )
+    if args and not args[0].startswith("-"):
+        raise ValueError(f"sim.sumo_args: must start with an option (--name), got {args[0]!r}")
 
 
 @dataclass(frozen=True)
@@ -33,6 +76,9 @@ class SimConfig:
     observe_radius_m: float = 250.0
     post_merge_s: float = 6.0
     substep_s: float = 0.02
+    sumo_outputs: tuple[str, ...] = ()
+    sumo_output_format: str = "xml"
+    sumo_args: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         check_range("sim", "step_length_s", self.step_length_s, 0.001, 1.0, unit="s")
@@ -51,6 +97,8 @@ class SimConfig:
                 f"sim.substep_s: must be <= step_length_s ({self.step_length_s}), "
                 f"got {self.substep_s}"
             )
+        _check_sumo_outputs(self.sumo_outputs, self.sumo_output_format)
+        _check_sumo_args(self.sumo_args)
         ratio = self.control_period_s / self.step_length_s
         if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
             raise ValueError(

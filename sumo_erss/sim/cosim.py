@@ -23,6 +23,7 @@ import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from sumo_erss.comm.v2v import V2VBus
@@ -66,7 +67,19 @@ class RunOutcome:
     merged: bool = False
 
 
-def sumo_options(cfg: ScenarioConfig, backend: str = "libsumo", gui: bool = False) -> SumoOptions:
+def sumo_output_files(cfg: ScenarioConfig, folder: Path) -> tuple[tuple[str, Path], ...]:
+    """Where SUMO writes the scenario's ``sim.sumo_outputs`` in ``folder`` (by kind)."""
+    ext = cfg.sim.sumo_output_format
+    return tuple((kind, folder / f"{kind}.{ext}") for kind in cfg.sim.sumo_outputs)
+
+
+def sumo_options(
+    cfg: ScenarioConfig,
+    backend: str = "libsumo",
+    gui: bool = False,
+    output_dir: Path | None = None,
+) -> SumoOptions:
+    outputs = sumo_output_files(cfg, output_dir) if output_dir is not None else ()
     return SumoOptions(
         net_file=cfg.network,
         route_files=(cfg.background.route_file,),
@@ -76,6 +89,8 @@ def sumo_options(cfg: ScenarioConfig, backend: str = "libsumo", gui: bool = Fals
         lateral_resolution_m=cfg.sim.lateral_resolution_m,
         backend=backend,
         gui=gui,
+        extra_args=cfg.sim.sumo_args,
+        outputs=outputs,
     )
 
 
@@ -115,6 +130,7 @@ class CoSimulation:
         backend: str = "libsumo",
         gui: bool = False,
         listeners: Sequence[StepListener] = (),
+        output_dir: Path | None = None,
     ) -> None:
         self.cfg = cfg
         self.geometry = merge_geometry(
@@ -123,7 +139,7 @@ class CoSimulation:
         vehicle = BicycleParams()
         self.planner = make_planner(planner_name, planner_context(cfg, self.geometry, vehicle))
         native = not planner_entry(planner_name).drives_ego  # SUMO drives the ego
-        self.options = sumo_options(cfg, backend, gui)
+        self.options = sumo_options(cfg, backend, gui, output_dir)
         self.run_state = run = RunState()
         self.takeovers = Takeovers()
         self.fleet = ConnectedFleet(cfg, V2VBus(cfg.v2v, cfg.seed), cfg.ego.id)

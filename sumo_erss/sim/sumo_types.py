@@ -6,9 +6,14 @@ SUMO) converts SUMO's state into these, and the rest of the package reads them.
 
 from __future__ import annotations
 
+import difflib
+import functools
 import math
 import shutil
+import subprocess
 import sys
+import tempfile
+import xml.etree.ElementTree as ET
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from enum import IntFlag
@@ -123,6 +128,9 @@ class SumoOptions:
     backend: str = "libsumo"
     gui: bool = False
     extra_args: tuple[str, ...] = field(default_factory=tuple)
+    #: SUMO's own outputs to write: (kind, file) with kind one of fcd, tripinfo, summary,
+    #: collision, ssm, lanechange; the file's extension (.xml, .csv, .parquet) sets its format
+    outputs: tuple[tuple[str, Path], ...] = ()
 
     def __post_init__(self) -> None:
         if self.backend not in ("libsumo", "traci"):
@@ -165,7 +173,31 @@ class SumoOptions:
             cmd += ["--lateral-resolution", repr(self.lateral_resolution_m)]
         if self.gui:
             cmd += ["--start", "--quit-on-end"]
+        for kind, path in self.outputs:
+            cmd += _output_args(kind, path)
         return cmd + list(self.extra_args)
+
+
+#: SUMO's option for each output kind (ssm is a device: every vehicle carries it)
+_OUTPUT_OPTIONS = {
+    "fcd": "--fcd-output",
+    "tripinfo": "--tripinfo-output",
+    "summary": "--summary-output",
+    "collision": "--collision-output",
+    "lanechange": "--lanechange-output",
+}
+
+
+def _output_args(kind: str, path: Path) -> list[str]:
+    if kind == "ssm":
+        return [
+            "--device.ssm.probability", "1",
+            "--device.ssm.file", str(path),
+            "--device.ssm.measures", "TTC DRAC PET",
+        ]  # fmt: skip
+    if kind == "tripinfo":  # vehicles still driving at the end get a row too (flagged)
+        return [_OUTPUT_OPTIONS[kind], str(path), "--tripinfo-output.write-unfinished", "true"]
+    return [_OUTPUT_OPTIONS[kind], str(path)]
 
 
 def sumo_binary(name: str) -> str:
@@ -175,3 +207,36 @@ def sumo_binary(name: str) -> str:
         return str(local)
     found = shutil.which(name)
     return found if found else name
+
+
+@functools.cache
+def known_sumo_options() -> frozenset[str]:
+    """The long option names (``--name``) the installed SUMO accepts, from its template."""
+    with tempfile.TemporaryDirectory() as tmp:
+        out = Path(tmp) / "template.xml"
+        subprocess.run(
+            [sumo_binary("sumo"), "--save-template", str(out)],
+            capture_output=True,
+            check=False,
+            timeout=60,
+        )
+        if not out.is_file():
+            return frozenset()
+        root = ET.parse(out).getroot()
+    return frozenset(f"--{el.tag}" for section in root for el in section)
+
+
+def check_sumo_args(args: tuple[str, ...], where: str = "sim.sumo_args") -> None:
+    """Every ``--name`` in ``args`` is an option of the installed SUMO (ValueError naming
+    the first one that is not, with the closest known names)."""
+    known = known_sumo_options()
+    if not known:
+        return  # no template (an old SUMO): SUMO itself will refuse a wrong option
+    for token in args:
+        if not token.startswith("--"):
+            continue
+        name = token.split("=", 1)[0]
+        if name not in known:
+            close = difflib.get_close_matches(name, sorted(known), n=3)
+            hint = f"; did you mean {', '.join(close)}?" if close else ""
+            raise ValueError(f"{where}: {name} is not an option of this SUMO{hint}")

@@ -36,7 +36,10 @@ def _watch_parent(parent_pid: int) -> None:
 def _write_run_folder(result: Any, keep_dir: Path, run_id: str) -> None:
     """``keep_dir/run_id`` holds this run's three files, or the previous ones (the run is
     written beside the folder and takes its place)."""
-    result.write(keep_dir / run_id)
+    try:
+        result.write(keep_dir / run_id)
+    finally:
+        result.discard_sumo_files()
 
 
 def execute(job: dict[str, Any], env: dict[str, str]) -> dict[str, Any]:
@@ -57,6 +60,8 @@ def execute(job: dict[str, Any], env: dict[str, str]) -> dict[str, Any]:
         keep = job.get("keep_dir")
         if keep:
             _write_run_folder(result, Path(keep), payload["run_id"])
+        else:
+            result.discard_sumo_files()  # SUMO's files are kept only with the run folders
         row = make_row(
             payload,
             result.status,
