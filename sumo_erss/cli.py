@@ -76,7 +76,70 @@ def _format_kpis(row: dict[str, object]) -> str:
     return "\n".join(lines)
 
 
+def _cmd_net_inspect(args: argparse.Namespace) -> int:
+    from sumo_erss.road.zones import zones_of
+    from sumo_erss.scenario.zone_scenario import zone_scenario, zone_toml
+
+    net = Path(args.net)
+    if args.toml is not None:
+        zone = None if args.toml == "auto" else args.toml
+        print(zone_toml(zone_scenario(net, zone)), end="")
+        return 0
+    zones = zones_of(net)
+    if not zones:
+        print(f"{net}: no merge zone (no lane ends while its left neighbour goes on)")
+        return 0
+    print(f"{'zone':<22} {'kind':<10} {'length':>7} {'limit':>6} {'ramp':>6} {'width':>5} "
+          f"{'curv':>7}  ramp edge / merge lanes / target lanes")  # fmt: skip
+    for z in zones:
+        print(
+            f"{z.id:<22} {z.kind.value:<10} {z.merge_length_m:6.1f}m {z.speed_limit_mps:5.1f} "
+            f"{z.ramp_speed_mps:6.1f} {z.lane_width_m:5.2f} {z.max_curvature_1pm:7.4f}  "
+            f"{z.ramp_edge or '-'} / {','.join(z.merge_lanes)} / {','.join(z.target_lanes)}"
+        )
+    return 0
+
+
+def _scenario_source(args: argparse.Namespace, tmp: Path) -> str:
+    """The scenario to run: the positional name/TOML, or one written into ``tmp`` for a
+    merge zone of ``--network`` / ``--sumocfg``."""
+    from sumo_erss.scenario.sumocfg import read_sumocfg
+    from sumo_erss.scenario.zone_scenario import zone_scenario, zone_toml
+
+    given = [x for x in (args.scenario, args.network, args.sumocfg) if x]
+    if len(given) != 1:
+        raise InputError("run: give one of a scenario (name or .toml), --network or --sumocfg")
+    if args.scenario:
+        if args.zone or args.routes:
+            raise InputError("--zone / --routes: only with --network or --sumocfg")
+        return str(args.scenario)
+    if args.network:
+        cfg = zone_scenario(Path(args.network), args.zone, [Path(r) for r in args.routes or []])
+    else:
+        sc = read_sumocfg(Path(args.sumocfg))
+        duration = min(sc.end_s - sc.begin_s, 120.0) if sc.end_s else 120.0
+        cfg = zone_scenario(
+            sc.net_file,
+            args.zone,
+            [*sc.route_files, *(Path(r) for r in args.routes or [])],
+            duration_s=max(duration, 1.0),
+            warmup_s=sc.begin_s,
+            additional=sc.additional_files,
+            step_length_s=sc.step_length_s or 0.1,
+        )
+    path = tmp / "scenario.toml"
+    path.write_text(zone_toml(cfg), encoding="utf-8")
+    return str(path)
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="sumo-erss-zone-") as tmp:
+        return _run_one(args, _scenario_source(args, Path(tmp)))
+
+
+def _run_one(args: argparse.Namespace, scenario: str) -> int:
     from contextlib import nullcontext
 
     from sumo_erss.api import run
@@ -95,7 +158,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         raise InputError("--sumo-output: give --out, the run folder SUMO's files go into")
     with claim_folder(out) if out is not None else nullcontext():
         result = run(
-            args.scenario,
+            scenario,
             planner=args.planner,
             seed=args.seed,
             overrides=overrides,
@@ -304,8 +367,28 @@ def build_parser() -> argparse.ArgumentParser:
     kp = sub.add_parser("kpis", help="list the KPI columns: unit, group, definition")
     kp.set_defaults(func=_cmd_kpis)
 
+    net = sub.add_parser("net", help="SUMO networks: find their merge zones")
+    nets = net.add_subparsers(dest="net_command", required=True)
+    ni = nets.add_parser("inspect", help="list a network's merge zones; --toml prints a scenario")
+    ni.add_argument("net", help="a .net.xml")
+    ni.add_argument(
+        "--toml",
+        nargs="?",
+        const="auto",
+        default=None,
+        metavar="ZONE",
+        help="print a ready scenario file for ZONE (default: the longest on-ramp)",
+    )
+    ni.set_defaults(func=_cmd_net_inspect)
+
     r = sub.add_parser("run", help="run one scenario with one planner")
-    r.add_argument("scenario", help="bundled scenario name or path to a .toml")
+    r.add_argument("scenario", nargs="?", help="bundled scenario name or path to a .toml")
+    r.add_argument("--network", default=None, help="a .net.xml: run its merge zone, no TOML")
+    r.add_argument("--sumocfg", default=None, help="a .sumocfg: its network, routes, begin/end")
+    r.add_argument("--zone", default=None, help="the merge zone (sumo-erss net inspect)")
+    r.add_argument(
+        "--routes", nargs="+", default=None, metavar="FILE", help="background route files"
+    )
     r.add_argument("--planner", default=None, help="planner name (default: the scenario's)")
     r.add_argument("--seed", type=int, default=None, help="SUMO seed (default: the scenario's)")
     r.add_argument(

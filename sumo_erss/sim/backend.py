@@ -283,6 +283,10 @@ class SumoBackend:
         """Take ``vid`` out of the simulation as a vehicle that reached its destination."""
         self._call("vehicle.remove", self.api.vehicle.remove, vid, self._tc.REMOVE_ARRIVED)
 
+    def lane_id(self, vid: str) -> str:
+        """The id of the lane ``vid`` is on now ("" on a junction or off the network)."""
+        return str(self._call(f"getLaneID {vid}", self.api.vehicle.getLaneID, vid))
+
     def lane_shape(self, lane_id: str) -> list[tuple[float, float]]:
         shape = self._call(f"lane.getShape {lane_id}", self.api.lane.getShape, lane_id)
         return [(float(x), float(y)) for x, y in shape]

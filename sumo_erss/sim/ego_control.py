@@ -43,6 +43,12 @@ class EgoControl(StepListener):
         self.takeovers = takeovers
         self.run = run
         self.ego_id = cfg.ego.id
+        road = cfg.road
+        on_road = {lane.rsplit("_", 1)[0] for lane in (*road.merge_lanes, *road.target_lanes)}
+        # an ego that starts upstream (on a ramp) is SUMO's until it enters the merge lane
+        self._enter_lanes = (
+            frozenset(road.merge_lanes) if cfg.ego.route[0] not in on_road else frozenset()
+        )
 
     def after_step(self, sumo: SumoBackend, step: StepState) -> None:
         if self.run.ego_state is None:
@@ -57,6 +63,14 @@ class EgoControl(StepListener):
         present = sumo.present()
         if self.ego_id not in present:
             return None
+        if self._enter_lanes and sumo.lane_id(self.ego_id) not in self._enter_lanes:
+            # SUMO drives it on the ramp, without its own lane changes, so that it enters
+            # the acceleration lane and stays there until we take over
+            if self.ego_id not in self.takeovers:
+                self.takeovers.take(
+                    sumo, self.ego_id, "ego", SpeedMode.sumo_default(), LaneChangeMode.none()
+                )
+            return None
         for v in self.cfg.vehicles:
             if v.id != self.ego_id and v.id in present:
                 if v.max_speed_mps > 0.0:
@@ -64,6 +78,8 @@ class EgoControl(StepListener):
                 sumo.watch(v.id)
         if not self.native:
             self.takeovers.take(sumo, self.ego_id, "ego", SpeedMode(0), LaneChangeMode.none())
+        elif self.ego_id in self.takeovers:
+            self.takeovers.release(sumo, self.ego_id)  # SUMO's own models from here on
         sumo.observe(self.ego_id, self.cfg.sim.observe_radius_m)
         sumo.watch(self.ego_id)
         snap = sumo.step()  # read the ego once through its new subscription

@@ -31,10 +31,12 @@ class Takeovers:
         speed_mode: SpeedMode,
         lc_mode: LaneChangeMode,
     ) -> Controlled:
-        sm, lcm = sumo.modes(vid)
-        entry = Controlled(vid, role, sm, lcm)
+        entry = self._by_id.get(vid)
+        if entry is None:  # a second take (new modes) keeps the modes it had first
+            sm, lcm = sumo.modes(vid)
+            entry = Controlled(vid, role, sm, lcm)
+            self._by_id[vid] = entry
         sumo.set_modes(vid, speed_mode, lc_mode)
-        self._by_id[vid] = entry
         return entry
 
     def release(self, sumo: SumoBackend, vid: str) -> None:

@@ -1,0 +1,183 @@
+"""Merge zones of any SUMO network, found with sumolib.
+
+A merge zone is a lane that ends while its left neighbour continues: an on-ramp's
+acceleration lane (fed by a ramp edge) or a lane drop of the main carriageway. For each
+zone the acceleration lane is followed upstream (while it runs alongside the main road)
+and the target lane - the ending lane's left neighbour - upstream and downstream along
+its connections, so curved OSM geometry and junctions in between do not matter.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from enum import StrEnum
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+#: how far the target lane is followed up- and downstream of the acceleration lane, m
+_TARGET_REACH_M = 400.0
+
+
+class ZoneKind(StrEnum):
+    ON_RAMP = "on_ramp"  # an acceleration lane fed by a ramp edge
+    LANE_DROP = "lane_drop"  # a lane of the carriageway ends
+
+
+@dataclass(frozen=True)
+class MergeZone:
+    """One merge zone: its lanes (upstream to downstream) and what a user needs to know."""
+
+    id: str
+    kind: ZoneKind
+    merge_lanes: tuple[str, ...]  # the acceleration (ending) lane chain
+    target_lanes: tuple[str, ...]  # the lane the ego merges into
+    left_lanes: int  # lanes left of the target lane where the merge lane ends
+    ramp_edge: str | None  # the edge feeding the acceleration lane (on-ramps)
+    merge_length_m: float  # length of the acceleration lane chain
+    speed_limit_mps: float  # of the target lane, alongside the acceleration lane
+    ramp_speed_mps: float  # of the ramp edge (or of the acceleration lane)
+    lane_width_m: float
+    max_curvature_1pm: float  # of the target lane along the zone
+
+    @property
+    def ego_route(self) -> tuple[str, ...]:
+        """Edges an ego merging here drives: the ramp, the acceleration lane's edges, then
+        the target lane's edges downstream of them."""
+        merge_edges = _edges(self.merge_lanes)
+        tail = _edges(self.target_lanes)
+        after = tail[tail.index(merge_edges[-1]) + 1 :] if merge_edges[-1] in tail else ()
+        head = (self.ramp_edge,) if self.ramp_edge else ()
+        return (*head, *merge_edges, *after)
+
+
+def _edges(lanes: tuple[str, ...]) -> tuple[str, ...]:
+    out: list[str] = []
+    for lane in lanes:
+        edge = lane.rsplit("_", 1)[0]
+        if not out or out[-1] != edge:
+            out.append(edge)
+    return tuple(out)
+
+
+def _continues(lane: Any) -> bool:
+    return bool(lane.getOutgoing())
+
+
+def _left(lane: Any) -> Any | None:
+    lanes = lane.getEdge().getLanes()
+    i = lane.getIndex()
+    return lanes[i + 1] if i + 1 < len(lanes) else None
+
+
+def _is_drivable(lane: Any) -> bool:
+    return bool(lane.allows("passenger"))
+
+
+def find_merge_zones(net: Any) -> list[MergeZone]:
+    """Every merge zone of a sumolib network (read with ``withInternal=False``)."""
+    zones = []
+    for edge in net.getEdges():
+        if edge.getFunction() == "internal":
+            continue
+        for lane in edge.getLanes():
+            left = _left(lane)
+            if left is None or not _is_drivable(lane) or not _is_drivable(left):
+                continue
+            if _continues(lane) or not _continues(left):
+                continue  # a lane that ends while its left neighbour goes on
+            zones.append(_zone(lane))
+    return sorted(zones, key=lambda z: z.id)
+
+
+def _zone(end_lane: Any) -> MergeZone:
+    merge, ramp = _acceleration_chain(end_lane)
+    core = [_left(m) for m in merge]
+    target = _extend_target([c for c in core if c is not None], ramp)
+    length = float(sum(m.getLength() for m in merge))
+    shape = np.array([p for lane in target for p in lane.getShape()], dtype=float)
+    ramp_speed = ramp.getSpeed() if ramp is not None else merge[0].getSpeed()
+    return MergeZone(
+        id=end_lane.getID(),
+        kind=ZoneKind.ON_RAMP if ramp is not None else ZoneKind.LANE_DROP,
+        merge_lanes=tuple(m.getID() for m in merge),
+        target_lanes=tuple(t.getID() for t in target),
+        left_lanes=len(end_lane.getEdge().getLanes()) - end_lane.getIndex() - 2,
+        ramp_edge=ramp.getID() if ramp is not None else None,
+        merge_length_m=length,
+        speed_limit_mps=float(min(c.getSpeed() for c in core if c is not None)),
+        ramp_speed_mps=float(ramp_speed),
+        lane_width_m=float(np.mean([m.getWidth() for m in merge])),
+        max_curvature_1pm=_max_curvature(shape),
+    )
+
+
+def _acceleration_chain(end_lane: Any) -> tuple[list[Any], Any | None]:
+    """The ending lane and its predecessors that run alongside the main road, upstream
+    first; and the edge feeding the first of them (None: the lane starts with the road)."""
+    chain = [end_lane]
+    while True:
+        first = chain[0]
+        preds = [p for p in first.getIncoming() if p not in chain]
+        alongside = [p for p in preds if _left(p) is not None and _feeds_left(p, first)]
+        if len(alongside) != 1:
+            break
+        chain.insert(0, alongside[0])
+    first = chain[0]
+    feeders = [p for p in first.getIncoming() if _left(p) is None or not _feeds_left(p, first)]
+    ramp = feeders[0].getEdge() if len(feeders) == 1 else None
+    beside = _left(first)
+    if ramp is not None and beside is not None:
+        main_preds = {p.getEdge().getID() for p in beside.getIncoming()}
+        if ramp.getID() in main_preds:
+            ramp = None  # the lane widens out of the main road: a lane drop, no ramp
+    return chain, ramp
+
+
+def _feeds_left(pred: Any, lane: Any) -> bool:
+    """``pred``'s left neighbour leads into ``lane``'s left neighbour (both run on)."""
+    pl, ll = _left(pred), _left(lane)
+    return pl is not None and ll is not None and any(c.getToLane() is ll for c in pl.getOutgoing())
+
+
+def _extend_target(core: list[Any], ramp: Any | None) -> list[Any]:
+    """The target lane beside the acceleration lane, followed along its connections for
+    ``_TARGET_REACH_M`` up- and downstream while the way is unique (not from the ramp)."""
+    lanes = list(core)
+    reach = 0.0
+    while reach < _TARGET_REACH_M:
+        preds = [p for p in lanes[0].getIncoming() if ramp is None or p.getEdge() is not ramp]
+        if len(preds) != 1 or preds[0] in lanes:
+            break
+        lanes.insert(0, preds[0])
+        reach += preds[0].getLength()
+    reach = 0.0
+    while reach < _TARGET_REACH_M:
+        succs = [c.getToLane() for c in lanes[-1].getOutgoing()]
+        if len(succs) != 1 or succs[0] in lanes:
+            break
+        lanes.append(succs[0])
+        reach += succs[0].getLength()
+    return lanes
+
+
+def _max_curvature(shape: np.ndarray) -> float:
+    """Largest curvature of a polyline (circle through three consecutive points), 1/m."""
+    if len(shape) < 3:
+        return 0.0
+    a, b, c = shape[:-2], shape[1:-1], shape[2:]
+    ab = np.linalg.norm(b - a, axis=1)
+    bc = np.linalg.norm(c - b, axis=1)
+    ca = np.linalg.norm(a - c, axis=1)
+    cross = np.abs((b - a)[:, 0] * (c - a)[:, 1] - (b - a)[:, 1] * (c - a)[:, 0])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        k = np.where(ab * bc * ca > 1e-9, 2.0 * cross / (ab * bc * ca), 0.0)
+    return float(np.max(k)) if k.size else 0.0
+
+
+def zones_of(net_file: Path) -> list[MergeZone]:
+    """The merge zones of ``net_file`` (InputError if it cannot be read)."""
+    from sumo_erss.road.merge import read_net
+
+    return find_merge_zones(read_net(net_file))

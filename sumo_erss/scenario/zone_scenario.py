@@ -1,0 +1,161 @@
+"""A scenario filled in from a merge zone of any SUMO network (``road/zones.py``).
+
+The zone gives the lanes, ``left_lanes`` and the ego's route; the ego starts on the
+ramp 50 m before the acceleration lane at the ramp's speed limit (SUMO drives it there;
+the takeover comes when it enters the acceleration lane), or at the start of the
+acceleration lane of a lane drop. The vehicle types are the package's own
+(``routes/vtypes.add.xml``); background traffic comes from the route files given, if any.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+from sumo_erss.errors import InputError
+from sumo_erss.planning.config import PlannerConfig
+from sumo_erss.road.zones import MergeZone, ZoneKind, zones_of
+from sumo_erss.scenario.catalogue import data_dir
+from sumo_erss.scenario.config import (
+    BackgroundConfig,
+    RoadConfig,
+    ScenarioConfig,
+    SimConfig,
+    VehicleConfig,
+)
+
+#: the ego starts this far before the acceleration lane on the ramp, m
+_RAMP_START_M = 50.0
+#: the ego's speed never starts above this, m/s (a ramp rated for motorway speed)
+_START_SPEED_MAX_MPS = 25.0
+
+
+def pick_zone(net_file: Path, zone: str | None) -> MergeZone:
+    """The zone called ``zone`` (None or "auto": the only one, or the longest) of a network."""
+    zones = zones_of(net_file)
+    if not zones:
+        raise InputError(
+            f"{net_file}: no merge zone (a lane that ends while its left neighbour goes on); "
+            "give road.target_lanes and road.merge_lanes in a scenario file"
+        )
+    if zone in (None, "auto"):
+        return max(zones, key=lambda z: (z.kind == ZoneKind.ON_RAMP, z.merge_length_m))
+    by_id = {z.id: z for z in zones}
+    if zone not in by_id:
+        raise InputError(
+            f"--zone: {zone!r} is not a merge zone of {net_file}; zones: {', '.join(by_id)}"
+        )
+    return by_id[zone]
+
+
+def ego_start(net_file: Path, zone: MergeZone) -> tuple[str, float, float]:
+    """(first edge, position on it, speed) of the ego for ``zone``."""
+    from sumo_erss.road.merge import read_net
+
+    net = read_net(net_file)
+    route = zone.ego_route
+    first = net.getEdge(route[0])  # type: ignore[attr-defined]
+    length = float(first.getLength())
+    on_ramp = zone.ramp_edge is not None
+    pos = max(length - _RAMP_START_M, 0.0) if on_ramp else min(5.0, 0.5 * length)
+    speed = min(zone.ramp_speed_mps, _START_SPEED_MAX_MPS)
+    return route[0], pos, speed
+
+
+def zone_scenario(
+    net_file: Path,
+    zone: str | None = None,
+    routes: Sequence[Path] = (),
+    planner: str = "eramp-nc",
+    duration_s: float = 60.0,
+    warmup_s: float = 0.0,
+    additional: Sequence[Path] = (),
+    step_length_s: float = 0.1,
+) -> ScenarioConfig:
+    """A ready scenario for a merge zone of ``net_file`` (background traffic: ``routes``,
+    SUMO's route files; ``additional``: more additional files)."""
+    net_file = Path(net_file).resolve()
+    z = pick_zone(net_file, zone)
+    _, pos, speed = ego_start(net_file, z)
+    files = [Path(r).resolve() for r in routes]
+    for f in files:
+        if not f.is_file():
+            raise InputError(f"--routes: {f}: route file not found")
+    if files:
+        background = BackgroundConfig(demand="light", routes=(("light", files[0]),))
+    else:
+        background = BackgroundConfig(
+            demand="none", routes=(("none", data_dir("routes") / "empty.rou.xml"),)
+        )
+    ego = VehicleConfig(
+        id="ego", role="ego", type_id="ego_car", route=z.ego_route, lane=0, pos_m=pos,
+        speed_mps=speed,
+    )  # fmt: skip
+    return ScenarioConfig(
+        name=f"{net_file.name.split('.')[0]}:{z.id}",
+        description=f"{z.kind} merge {z.id} of {net_file.name} ({z.merge_length_m:.0f} m)",
+        network=net_file,
+        additional=(
+            data_dir("routes") / "vtypes.add.xml",
+            *files[1:],
+            *(Path(a).resolve() for a in additional),
+        ),
+        seed=1,
+        sim=SimConfig(
+            step_length_s=step_length_s,
+            control_period_s=step_length_s,
+            duration_s=duration_s,
+            warmup_s=warmup_s,
+        ),
+        road=RoadConfig(z.target_lanes, z.merge_lanes, z.left_lanes),
+        background=background,
+        planner=PlannerConfig(name=planner),
+        vehicles=(ego,),
+    )
+
+
+def _toml_list(items: Sequence[str]) -> str:
+    return "[" + ", ".join(f'"{x}"' for x in items) + "]"
+
+
+def zone_toml(cfg: ScenarioConfig) -> str:
+    """A scenario file for a zone-built config that runs as it stands (paths absolute)."""
+    ego = cfg.vehicles[0]
+    level = cfg.background.demand
+    return "\n".join(
+        [
+            f'name = "{cfg.name}"',
+            f'description = "{cfg.description}"',
+            f'network = "{cfg.network}"',
+            f"additional = {_toml_list([str(a) for a in cfg.additional])}",
+            f"seed = {cfg.seed}",
+            "",
+            "[sim]",
+            f"step_length_s = {cfg.sim.step_length_s}",
+            f"control_period_s = {cfg.sim.control_period_s}",
+            f"duration_s = {cfg.sim.duration_s}",
+            f"warmup_s = {cfg.sim.warmup_s}",
+            "",
+            "[road]",
+            f"target_lanes = {_toml_list(cfg.road.target_lanes)}",
+            f"merge_lanes = {_toml_list(cfg.road.merge_lanes)}",
+            f"left_lanes = {cfg.road.left_lanes}",
+            "",
+            "[background]",
+            f'demand = "{level}"',
+            f'routes = {{ {level} = "{cfg.background.route_file}" }}',
+            "",
+            "[planner]",
+            f'name = "{cfg.planner.name}"',
+            "",
+            "[[vehicles]]",
+            'id = "ego"',
+            'role = "ego"',
+            'type_id = "ego_car"',
+            f"route = {_toml_list(ego.route)}",
+            "lane = 0",
+            f"pos_m = {ego.pos_m:.2f}",
+            f"speed_mps = {ego.speed_mps:.2f}",
+            "",
+        ]
+    )

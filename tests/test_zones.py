@@ -1,0 +1,114 @@
+"""Merge zones of any SUMO network: discovery, `net inspect`, and runs with no TOML."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import tomllib
+from pathlib import Path
+
+import pytest
+
+import sumo_erss
+from sumo_erss.road.zones import ZoneKind, zones_of
+from sumo_erss.scenario.zone_scenario import zone_scenario, zone_toml
+
+ROOT = Path(__file__).resolve().parents[1]
+GAME = Path(__import__("sumo").__file__).parent / "tools" / "game"
+needs_game = pytest.mark.skipif(not GAME.is_dir(), reason="no tools/game in this eclipse-sumo")
+
+
+def _cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "sumo_erss", *args], cwd=cwd, capture_output=True, text=True
+    )
+
+
+def test_the_bundled_on_ramp_is_found_with_the_lanes_its_scenarios_list() -> None:
+    scenario = tomllib.loads((ROOT / "scenarios" / "merge.toml").read_text())
+    (zone,) = zones_of(ROOT / "networks" / "onramp" / "onramp.net.xml")
+    assert zone.kind is ZoneKind.ON_RAMP and zone.ramp_edge == "ramp"
+    assert list(zone.merge_lanes) == scenario["road"]["merge_lanes"]
+    assert list(zone.target_lanes) == scenario["road"]["target_lanes"]
+    assert zone.left_lanes == scenario["road"]["left_lanes"]
+    assert zone.ego_route == ("ramp", "merge", "taper", "main_out")
+
+
+def test_a_straight_highway_has_no_merge_zone() -> None:
+    assert zones_of(ROOT / "networks" / "highway2" / "highway2.net.xml") == []
+
+
+@needs_game
+@pytest.mark.parametrize(
+    ("net", "zones"),
+    [
+        ("ramp/ramp.net.xml", {"gneE7_0"}),
+        ("A10KW/osm.net.xml", {"264308374_0", "4054057_0"}),  # the east and west ramps
+        ("highway/highway.net.xml", {"E0_0"}),
+    ],
+)
+def test_the_motorway_on_ramps_of_the_sumo_wheel(net: str, zones: set[str]) -> None:
+    found = zones_of(GAME / net)
+    assert {z.id for z in found} == zones
+    for z in found:
+        assert z.kind is ZoneKind.ON_RAMP and z.ramp_edge
+        assert 100.0 < z.merge_length_m < 300.0
+        # the acceleration lane runs beside the target lane all along
+        assert z.merge_lanes[-1].rsplit("_", 1)[0] in {t.rsplit("_", 1)[0] for t in z.target_lanes}
+
+
+@needs_game
+@pytest.mark.parametrize("planner", ["eramp-nc", "eramp-c", "sumo"])
+def test_a_foreign_network_runs_with_no_other_input(planner: str, tmp_path: Path) -> None:
+    p = _cli("run", "--network", str(GAME / "ramp" / "ramp.net.xml"), "--planner", planner,
+             "--out", str(tmp_path / "run"), cwd=tmp_path)  # fmt: skip
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "completed (merged)" in p.stdout
+    kpis = (tmp_path / "run" / "kpis.csv").read_text().splitlines()
+    row = dict(zip(kpis[0].split(","), kpis[1].split(","), strict=True))
+    assert row["collisions_geom"] == "0" and row["collisions_sumo"] == "0"
+
+
+def test_the_ego_starts_on_the_ramp_and_is_taken_over_in_the_acceleration_lane() -> None:
+    cfg = zone_scenario(ROOT / "networks" / "onramp" / "onramp.net.xml", planner="eramp-nc")
+    assert cfg.vehicles[0].route[0] == "ramp"
+    r = sumo_erss.run(cfg)
+    assert r.status == "completed", r.reason
+    takeover = next(e for e in r.events if e["kind"] == "takeover")
+    assert float(takeover["t"]) > 1.0  # SUMO drove it along the ramp first
+    ego = r.history[r.history["id"] == "ego"]
+    assert int(ego["lane"].iloc[0]) == -1  # taken over in the acceleration lane
+
+
+def test_inspect_prints_a_scenario_that_runs_as_it_stands(tmp_path: Path) -> None:
+    net = ROOT / "networks" / "onramp" / "onramp.net.xml"
+    p = _cli("net", "inspect", str(net), cwd=tmp_path)
+    assert p.returncode == 0 and "taper_0" in p.stdout and "on_ramp" in p.stdout
+    toml = _cli("net", "inspect", str(net), "--toml", cwd=tmp_path)
+    assert toml.returncode == 0
+    (tmp_path / "zone.toml").write_text(toml.stdout)
+    assert toml.stdout == zone_toml(zone_scenario(net))
+    r = sumo_erss.run(tmp_path / "zone.toml", overrides={"sim.duration_s": 30.0})
+    assert r.status == "completed", r.reason
+
+
+@needs_game
+def test_a_sumocfg_runs_with_its_own_routes(tmp_path: Path) -> None:
+    p = _cli("run", "--sumocfg", str(GAME / "ramp.sumocfg"), "--set", "sim.duration_s=40",
+             cwd=tmp_path)  # fmt: skip
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "completed (merged)" in p.stdout
+
+
+def test_bad_network_inputs_exit_2_with_one_line(tmp_path: Path) -> None:
+    cases = [
+        ("run", "--network", "missing.net.xml"),
+        ("run", "--network", str(ROOT / "networks/onramp/onramp.net.xml"), "--zone", "nope"),
+        ("run", "--sumocfg", str(ROOT / "README.md")),
+        ("run", "merge", "--network", str(ROOT / "networks/onramp/onramp.net.xml")),
+        ("run", "merge", "--zone", "taper_0"),
+    ]
+    for args in cases:
+        p = _cli(*args, cwd=tmp_path)
+        assert p.returncode == 2, (args, p.stderr)
+        assert len(p.stderr.strip().splitlines()) == 1, (args, p.stderr)
