@@ -191,7 +191,8 @@ def _run_one(args: argparse.Namespace, scenario: str) -> int:
 def _cmd_plot(args: argparse.Namespace) -> int:
     from sumo_erss.viz.figures import plot_run
 
-    for path in plot_run(Path(args.run_dir)):
+    formats = tuple(f.strip() for f in args.format.split(",") if f.strip())
+    for path in plot_run(Path(args.run_dir), formats):
         print(f"wrote {path}")
     return 0
 
@@ -422,6 +423,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     pt = sub.add_parser("plot", help="draw the paper's figures for a run folder (viz extra)")
     pt.add_argument("run_dir", help="a folder written by 'run --out'")
+    pt.add_argument("--format", default="png", help="comma-separated: png, pdf, svg (default png)")
     pt.set_defaults(func=_cmd_plot)
 
     rp = sub.add_parser("reproduce", help="the paper's merge and emergency studies + tables")

@@ -122,62 +122,161 @@ def _draw_road(
         )
 
 
-def plot_run(run_dir: Path) -> list[Path]:
-    """Draw the three figures into ``run_dir``; returns their paths."""
+#: figure file formats ``plot_run`` can write
+FIGURE_FORMATS: tuple[str, ...] = ("png", "pdf", "svg")
+
+
+def _boundaries(shape: np.ndarray, width: float) -> tuple[np.ndarray, np.ndarray]:
+    """The two edges of a lane (its centre polyline offset by half its width)."""
+    d = np.gradient(shape, axis=0)
+    norm = np.hypot(d[:, 0], d[:, 1])
+    norm[norm == 0.0] = 1.0
+    n = np.column_stack((-d[:, 1] / norm, d[:, 0] / norm))
+    return shape + 0.5 * width * n, shape - 0.5 * width * n
+
+
+def _marks(hist: pd.DataFrame, meta: dict[str, Any]) -> list[tuple[float, str, str]]:
+    """(time, label, colour) of T_LC^dec, the merge end and each collision of the ego."""
+    out: list[tuple[float, str, str]] = []
+    events = meta.get("events") or []
+    for e in events:
+        if e.get("kind") == "lane_change_decision" and e.get("vehicle") == "ego":
+            out.append((float(e["t"]), "T_LC^dec", "tab:blue"))
+        elif e.get("kind") == "merge_complete" and e.get("vehicle") == "ego":
+            out.append((float(e["t"]), "merge end", "tab:green"))
+    ego = hist[hist["role"] == "ego"]
+    for col in ("collision_geom", "collision_sumo"):
+        if col in ego.columns:
+            hit = ego[ego[col].astype("string").fillna("") != ""]
+            if not hit.empty:
+                out.append((float(hit["t"].iloc[0]), "collision", "tab:red"))
+    return out
+
+
+def _at(ego: pd.DataFrame, t: float) -> tuple[float, float] | None:
+    rows = ego[np.isclose(ego["t"].to_numpy(dtype=float), t, atol=1e-6)]
+    if rows.empty:
+        return None
+    return float(rows["x"].iloc[0]), float(rows["y"].iloc[0])
+
+
+def _colours(ids: list[str]) -> dict[str, Any]:
+    """A distinct colour per vehicle (tab10, then tab20 for more than ten)."""
     plt = _pyplot()
+    cmap = plt.get_cmap("tab10" if len(ids) <= 10 else "tab20")
+    return {vid: cmap(k % cmap.N) for k, vid in enumerate(ids)}
+
+
+def plot_run(run_dir: Path, formats: tuple[str, ...] = ("png",)) -> list[Path]:
+    """Draw the three figures into ``run_dir`` in each of ``formats``; their paths."""
+    bad = [f for f in formats if f not in FIGURE_FORMATS]
+    if bad or not formats:
+        raise InputError(f"plot --format: must be among {', '.join(FIGURE_FORMATS)}, got {bad}")
     hist, meta = _read(run_dir)
     title = f"{meta.get('scenario')} / {meta.get('planner')} / seed {meta.get('seed')}"
-    ego = hist[hist["role"] == "ego"]
+    marks = _marks(hist, meta)
     others = hist[hist["role"] != "ego"]
-    out: list[Path] = []
+    colours = _colours(sorted(str(v) for v in others["id"].unique()))
+    figures = (
+        ("paths", _paths_figure(hist, meta, title, marks, colours)),
+        ("motion", _motion_figure(hist, title, marks)),
+        ("speeds", _speeds_figure(hist, title, marks, colours)),
+    )
+    out = []
+    plt = _pyplot()
+    for stem, fig in figures:
+        for fmt in formats:
+            out.append(run_dir / f"{stem}.{fmt}")
+            fig.savefig(out[-1], dpi=120)
+        plt.close(fig)
+    return out
 
-    road = _lanes(meta)
+
+def _paths_figure(
+    hist: pd.DataFrame,
+    meta: dict[str, Any],
+    title: str,
+    marks: list[tuple[float, str, str]],
+    colours: dict[str, Any],
+) -> Any:
+    plt = _pyplot()
+    ego, others = hist[hist["role"] == "ego"], hist[hist["role"] != "ego"]
+    lanes, merge, width = _lanes(meta)
     fig, ax = plt.subplots(figsize=(12, 3.5))
-    _draw_road(ax, *road, lane_label="lane centres")
+    _draw_road(ax, lanes, merge, width, lane_label="lane centres")
+    for k, shape in enumerate(lanes):
+        for j, edge in enumerate(_boundaries(shape, width)):
+            ax.plot(edge[:, 0], edge[:, 1], color="0.35", lw=0.7,
+                    label="lane boundaries" if k == j == 0 else None)  # fmt: skip
+    if merge:
+        end = merge[-1][-1]
+        ax.axvline(end[0], color="tab:orange", lw=1.2, ls=":", label="end of the merge lane")
     for vid, rows in others.groupby("id"):
-        ax.plot(rows["x"], rows["y"], lw=1.2, label=f"{vid} ({rows['role'].iloc[0]})")
+        style = "-." if rows["role"].iloc[0] == "platoon" else "-"
+        ax.plot(rows["x"], rows["y"], lw=1.2, ls=style, color=colours[str(vid)],
+                label=f"{vid} ({rows['role'].iloc[0]})")  # fmt: skip
     ax.plot(ego["x"], ego["y"], color="black", lw=2.0, label="ego")
-    if not ego.empty:
-        x0, x1 = ego["x"].min() - 30.0, ego["x"].max() + 30.0
-        ax.set_xlim(x0, x1)
-        ys = np.concatenate([ego["y"].to_numpy(), others["y"].to_numpy()])
-        ax.set_ylim(float(np.min(ys)) - 4.0, float(np.max(ys)) + 4.0)
+    for t, label, colour in marks:
+        at = _at(ego, t)
+        if at is not None:
+            ax.plot(*at, marker="o" if label != "collision" else "X", ms=8, color=colour,
+                    ls="none", label=label)  # fmt: skip
+    x0, x1 = ego["x"].min() - 30.0, ego["x"].max() + 30.0
+    ax.set_xlim(x0, x1)
+    ys = np.concatenate([ego["y"].to_numpy(), others["y"].to_numpy()])
+    ax.set_ylim(float(np.min(ys)) - 4.0, float(np.max(ys)) + 4.0)
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.set_title(f"Paths - {title}")
     ax.legend(loc="upper left", fontsize=7, ncol=3)
     fig.tight_layout()
-    out.append(run_dir / "paths.png")
-    fig.savefig(out[-1], dpi=120)
-    plt.close(fig)
+    return fig
 
-    fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
-    for ax, (col, label, scale) in zip(axes, _MOTION_SERIES, strict=True):
+
+def _time_marks(ax: Any, marks: list[tuple[float, str, str]], legend: bool) -> None:
+    for t, label, colour in marks:
+        ax.axvline(t, color=colour, lw=1.0, ls=":", label=label if legend else None)
+
+
+def _motion_figure(hist: pd.DataFrame, title: str, marks: list[tuple[float, str, str]]) -> Any:
+    """The ego's motion states; a state the run has no values for (the SUMO-driven ego has
+    no steering or sideslip) gets no panel."""
+    plt = _pyplot()
+    ego = hist[hist["role"] == "ego"]
+    series = [m for m in _MOTION_SERIES if ego[m[0]].notna().any()]
+    fig, axes = plt.subplots(max(len(series), 1), 1, figsize=(9, 2.25 * max(len(series), 1)),
+                             sharex=True, squeeze=False)  # fmt: skip
+    for k, (ax, (col, label, scale)) in enumerate(zip(axes[:, 0], series, strict=False)):
         ax.plot(ego["t"], ego[col] * scale, color="black", label="ego")
+        _time_marks(ax, marks, legend=k == 0)
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
         ax.legend(loc="upper right", fontsize=8)
-    axes[-1].set_xlabel("time [s]")
-    axes[0].set_title(f"Ego motion states - {title}")
+    axes[-1, 0].set_xlabel("time [s]")
+    axes[0, 0].set_title(f"Ego motion states - {title}")
     fig.tight_layout()
-    out.append(run_dir / "motion.png")
-    fig.savefig(out[-1], dpi=120)
-    plt.close(fig)
+    return fig
 
+
+def _speeds_figure(
+    hist: pd.DataFrame, title: str, marks: list[tuple[float, str, str]], colours: dict[str, Any]
+) -> Any:
+    plt = _pyplot()
+    ego, others = hist[hist["role"] == "ego"], hist[hist["role"] != "ego"]
     fig, ax = plt.subplots(figsize=(9, 4))
     ax.plot(ego["t"], ego["speed"], color="black", lw=2.0, label="ego")
     for vid, rows in others.groupby("id"):
-        ax.plot(rows["t"], rows["speed"], lw=1.0, label=f"{vid} ({rows['role'].iloc[0]})")
+        style = "-." if rows["role"].iloc[0] == "platoon" else "-"
+        ax.plot(rows["t"], rows["speed"], lw=1.0, ls=style, color=colours[str(vid)],
+                label=f"{vid} ({rows['role'].iloc[0]})")  # fmt: skip
+    _time_marks(ax, marks, legend=True)
     ax.set_xlabel("time [s]")
     ax.set_ylabel("longitudinal speed [m/s]")
     ax.set_title(f"Speeds - {title}")
     ax.grid(alpha=0.3)
     ax.legend(loc="lower right", fontsize=8, ncol=2)
     fig.tight_layout()
-    out.append(run_dir / "speeds.png")
-    fig.savefig(out[-1], dpi=120)
-    plt.close(fig)
-    return out
+    return fig
 
 
 Runs = list[tuple[str, pd.DataFrame, Any]]
