@@ -12,8 +12,12 @@ import signal
 import sys
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from sumo_erss.errors import InputError
+
+if TYPE_CHECKING:
+    from sumo_erss.sim.cosim import GuiOptions
 
 
 def _cmd_rss(args: argparse.Namespace) -> int:
@@ -132,6 +136,20 @@ def _scenario_source(args: argparse.Namespace, tmp: Path) -> str:
     return str(path)
 
 
+def _gui(args: argparse.Namespace) -> bool | GuiOptions:
+    """--gui with its --delay / --gui-stay (InputError for those without --gui)."""
+    from sumo_erss.sim.cosim import GuiOptions
+
+    if not args.gui:
+        if args.delay is not None or args.gui_stay:
+            raise InputError("--delay / --gui-stay: only with --gui")
+        return False
+    delay = 0.0 if args.delay is None else args.delay
+    if not math.isfinite(delay) or not 0.0 <= delay <= 10000.0:
+        raise InputError(f"--delay: must be in [0, 10000] ms per step, got {delay}")
+    return GuiOptions(delay_ms=delay, stay=args.gui_stay)
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
     import tempfile
 
@@ -163,7 +181,7 @@ def _run_one(args: argparse.Namespace, scenario: str) -> int:
             seed=args.seed,
             overrides=overrides,
             backend=args.backend,
-            gui=args.gui,
+            gui=_gui(args),
         )
         try:
             if out is not None:
@@ -400,6 +418,12 @@ def build_parser() -> argparse.ArgumentParser:
     )
     r.add_argument("--out", default=None, help="folder for kpis.csv, trajectory.csv, run.json")
     r.add_argument("--gui", action="store_true", help="open sumo-gui (implies --backend traci)")
+    r.add_argument(
+        "--delay", type=float, default=None, metavar="MS", help="sumo-gui: delay per step, ms"
+    )
+    r.add_argument(
+        "--gui-stay", action="store_true", help="sumo-gui: keep the window open at the end"
+    )
     r.add_argument("--backend", default="libsumo", choices=("libsumo", "traci"))
     r.add_argument(
         "--sumo-output",

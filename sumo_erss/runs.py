@@ -28,7 +28,7 @@ from sumo_erss.scenario.catalogue import resolve
 from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.scenario.load import load_scenario
 from sumo_erss.scenario.preflight import preflight
-from sumo_erss.sim.cosim import CoSimulation, sumo_output_files
+from sumo_erss.sim.cosim import CoSimulation, GuiOptions, sumo_output_files
 from sumo_erss.sim.step import StepListener
 from sumo_erss.sim.sumo_types import check_sumo_args
 from sumo_erss.version import __version__
@@ -178,7 +178,7 @@ def run(
     seed: int | None = None,
     overrides: Mapping[str, Any] | None = None,
     backend: str = "libsumo",
-    gui: bool = False,
+    gui: bool | GuiOptions = False,
     listeners: Sequence[StepListener] = (),
 ) -> RunResult:
     """Run one scenario with one planner and return its :class:`RunResult`.
@@ -228,8 +228,8 @@ def run(
 
 def _check_run_options(gui: object, backend: object, listeners: Sequence[object]) -> str:
     """The backend to use (sumo-gui needs TraCI); InputError on a bad option."""
-    if not isinstance(gui, bool):
-        raise InputError(f"gui: must be True or False, got {gui!r}")
+    if not isinstance(gui, bool | GuiOptions):
+        raise InputError(f"gui: must be True, False or a GuiOptions, got {gui!r}")
     if backend not in ("libsumo", "traci"):
         raise InputError(f"--backend: must be libsumo or traci, got {backend!r}")
     if gui and sys.platform.startswith("linux"):

@@ -283,6 +283,11 @@ class SumoBackend:
         """Take ``vid`` out of the simulation as a vehicle that reached its destination."""
         self._call("vehicle.remove", self.api.vehicle.remove, vid, self._tc.REMOVE_ARRIVED)
 
+    def track(self, vid: str) -> None:
+        """sumo-gui follows ``vid`` (nothing without the GUI)."""
+        if self.options.gui:
+            self._call(f"gui.trackVehicle {vid}", self.api.gui.trackVehicle, "View #0", vid)
+
     def lane_id(self, vid: str) -> str:
         """The id of the lane ``vid`` is on now ("" on a junction or off the network)."""
         return str(self._call(f"getLaneID {vid}", self.api.vehicle.getLaneID, vid))

@@ -20,6 +20,8 @@ A run ends in a :class:`RunOutcome`; KPIs are computed afterwards from the histo
 from __future__ import annotations
 
 import math
+import shutil
+import tempfile
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -73,13 +75,41 @@ def sumo_output_files(cfg: ScenarioConfig, folder: Path) -> tuple[tuple[str, Pat
     return tuple((kind, folder / f"{kind}.{ext}") for kind in cfg.sim.sumo_outputs)
 
 
+@dataclass(frozen=True)
+class GuiOptions:
+    """sumo-gui: the delay per step (ms), and whether the window stays open at the end."""
+
+    delay_ms: float = 0.0
+    stay: bool = False
+
+
+def gui_settings_xml(geometry: MergeGeometry, delay_ms: float) -> str:
+    """sumo-gui view settings that centre the merge zone (the acceleration lane and 100 m
+    either side) in the window."""
+    g = geometry
+    s_mid = 0.5 * (g.merge_start_s_m + g.merge_end_s_m)
+    x, y = g.reference.to_xy(s_mid, 0.5 * g.merge_lane_d_m)
+    span_m = g.merge_end_s_m - g.merge_start_s_m + 200.0
+    # sumo-gui's zoom is a percentage of the view that shows the whole network
+    zoom = 100.0 * max(g.reference.length_m / span_m, 1.0)
+    return (
+        "<viewsettings>\n"
+        '    <scheme name="real world"/>\n'
+        f'    <viewport zoom="{zoom:.1f}" x="{float(x):.2f}" y="{float(y):.2f}"/>\n'
+        f'    <delay value="{delay_ms:g}"/>\n'
+        "</viewsettings>\n"
+    )
+
+
 def sumo_options(
     cfg: ScenarioConfig,
     backend: str = "libsumo",
-    gui: bool = False,
+    gui: bool | GuiOptions = False,
     output_dir: Path | None = None,
+    gui_settings: Path | None = None,
 ) -> SumoOptions:
     outputs = sumo_output_files(cfg, output_dir) if output_dir is not None else ()
+    view = gui if isinstance(gui, GuiOptions) else GuiOptions()
     return SumoOptions(
         net_file=cfg.network,
         route_files=(cfg.background.route_file,),
@@ -88,9 +118,12 @@ def sumo_options(
         seed=cfg.seed,
         lateral_resolution_m=cfg.sim.lateral_resolution_m,
         backend=backend,
-        gui=gui,
+        gui=bool(gui),
         extra_args=cfg.sim.sumo_args,
         outputs=outputs,
+        gui_delay_ms=view.delay_ms,
+        gui_stay=view.stay,
+        gui_settings=gui_settings,
     )
 
 
@@ -128,7 +161,7 @@ class CoSimulation:
         cfg: ScenarioConfig,
         planner_name: str,
         backend: str = "libsumo",
-        gui: bool = False,
+        gui: bool | GuiOptions = False,
         listeners: Sequence[StepListener] = (),
         output_dir: Path | None = None,
     ) -> None:
@@ -139,7 +172,14 @@ class CoSimulation:
         vehicle = BicycleParams()
         self.planner = make_planner(planner_name, planner_context(cfg, self.geometry, vehicle))
         native = not planner_entry(planner_name).drives_ego  # SUMO drives the ego
-        self.options = sumo_options(cfg, backend, gui, output_dir)
+        settings = None
+        self._gui_dir: Path | None = None
+        if gui:
+            delay = gui.delay_ms if isinstance(gui, GuiOptions) else 0.0
+            self._gui_dir = folder = Path(tempfile.mkdtemp(prefix="sumo-erss-gui-"))
+            settings = folder / "view.xml"
+            settings.write_text(gui_settings_xml(self.geometry, delay), encoding="utf-8")
+        self.options = sumo_options(cfg, backend, gui, output_dir, settings)
         self.run_state = run = RunState()
         self.takeovers = Takeovers()
         self.fleet = ConnectedFleet(cfg, V2VBus(cfg.v2v, cfg.seed), cfg.ego.id)
@@ -200,6 +240,9 @@ class CoSimulation:
                         self.takeovers.release(sumo, vid)
         except SumoError as exc:
             end = Ending(Status.ERROR, str(exc))
+        finally:
+            if self._gui_dir is not None:
+                shutil.rmtree(self._gui_dir, ignore_errors=True)
         return self._outcome(end, time.perf_counter() - started)
 
     def _loop(self, sumo: SumoBackend) -> Ending:

@@ -82,6 +82,7 @@ class EgoControl(StepListener):
             self.takeovers.release(sumo, self.ego_id)  # SUMO's own models from here on
         sumo.observe(self.ego_id, self.cfg.sim.observe_radius_m)
         sumo.watch(self.ego_id)
+        sumo.track(self.ego_id)
         snap = sumo.step()  # read the ego once through its new subscription
         me = snap.vehicles[self.ego_id]
         kind = "observed" if self.native else "takeover"

@@ -131,6 +131,10 @@ class SumoOptions:
     #: SUMO's own outputs to write: (kind, file) with kind one of fcd, tripinfo, summary,
     #: collision, ssm, lanechange; the file's extension (.xml, .csv, .parquet) sets its format
     outputs: tuple[tuple[str, Path], ...] = ()
+    #: sumo-gui: delay per step (ms), keep the window open at the end, a view settings file
+    gui_delay_ms: float = 0.0
+    gui_stay: bool = False
+    gui_settings: Path | None = None
 
     def __post_init__(self) -> None:
         if self.backend not in ("libsumo", "traci"):
@@ -139,6 +143,10 @@ class SumoOptions:
             )
         if self.gui and self.backend != "traci":
             raise ValueError("SumoOptions.gui: sumo-gui needs backend 'traci'")
+        if not (isinstance(self.gui_delay_ms, int | float) and 0.0 <= self.gui_delay_ms <= 10000):
+            raise ValueError(
+                f"--delay: must be in [0, 10000] ms per step, got {self.gui_delay_ms!r}"
+            )
 
     def command(self) -> list[str]:
         binary = sumo_binary("sumo-gui" if self.gui else "sumo")
@@ -172,7 +180,11 @@ class SumoOptions:
         if self.lateral_resolution_m > 0.0:
             cmd += ["--lateral-resolution", repr(self.lateral_resolution_m)]
         if self.gui:
-            cmd += ["--start", "--quit-on-end"]
+            cmd += ["--start", "--delay", repr(float(self.gui_delay_ms))]
+            if not self.gui_stay:
+                cmd.append("--quit-on-end")
+            if self.gui_settings is not None:
+                cmd += ["--gui-settings-file", str(self.gui_settings)]
         for kind, path in self.outputs:
             cmd += _output_args(kind, path)
         return cmd + list(self.extra_args)
