@@ -22,3 +22,42 @@ def test_the_kpi_reference_matches_the_metric_registry() -> None:
     # every kpis.csv column is documented once
     for name in KPI_COLUMNS:
         assert doc.count(f"| `{name}` |") == 1, name
+
+
+def test_the_cli_reference_matches_the_parser() -> None:
+    from sumo_erss.reference import cli_md
+
+    assert (DOCS / "cli.md").read_text(encoding="utf-8") == cli_md(), (
+        "regenerate docs/cli.md: python -c 'from sumo_erss.reference import cli_md; "
+        'open("docs/cli.md", "w").write(cli_md())\''
+    )
+
+
+def test_the_scenario_reference_matches_the_config_dataclasses() -> None:
+    import dataclasses
+
+    from sumo_erss.reference import KEY_DOCS, _sections, scenario_md
+
+    keys = {f"{sec}.{f.name}" for sec, cls, _ in _sections() for f in dataclasses.fields(cls)}
+    assert keys == set(KEY_DOCS), sorted(keys ^ set(KEY_DOCS))  # every key has a meaning
+    assert (DOCS / "scenario-reference.md").read_text(encoding="utf-8") == scenario_md(), (
+        "regenerate docs/scenario-reference.md from sumo_erss.reference.scenario_md()"
+    )
+
+
+def test_the_probed_ranges_are_the_validators() -> None:
+    from sumo_erss.planning.config import PlannerConfig
+    from sumo_erss.reference import scenario_md
+
+    text = scenario_md()
+    # spot checks by hand against the validators' own messages
+    assert "| `duration_s` | float | `60.0` | s | (0, 7200] |" in text
+    assert "| `loss_prob` | float | `0.0` |  | [0, 1] |" in text
+    assert "| `rho_lc_s` | float | `5.0` | s | (0, 30] |" in text
+    for bad in (0.0, 30.5):
+        try:
+            PlannerConfig(rho_lc_s=bad)
+        except ValueError as exc:
+            assert "(0, 30] s" in str(exc)
+        else:
+            raise AssertionError(f"rho_lc_s={bad} was accepted")
