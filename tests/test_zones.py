@@ -112,3 +112,72 @@ def test_bad_network_inputs_exit_2_with_one_line(tmp_path: Path) -> None:
         p = _cli(*args, cwd=tmp_path)
         assert p.returncode == 2, (args, p.stderr)
         assert len(p.stderr.strip().splitlines()) == 1, (args, p.stderr)
+
+
+@pytest.mark.parametrize(
+    ("overrides", "message"),
+    [
+        # target lanes one lane too far left: the merge lane is not beside them
+        ({"road.target_lanes": "main_in_1,merge_2,taper_2,main_out_1"},
+         "'merge_0' is not directly right of a target lane \\(its left neighbour is 'merge_1'"),
+        # a gap in the chain
+        ({"road.target_lanes": "main_in_0,taper_1,main_out_0"},
+         "'main_in_0' does not lead into 'taper_1'"),
+        # two lanes of one edge
+        ({"road.merge_lanes": "merge_0,merge_1"}, "are on the same edge"),
+        ({"road.merge_lanes": "merge_0,taper_9"}, "the network has no lane 'taper_9'"),
+    ],
+)  # fmt: skip
+def test_explicit_lanes_are_checked_against_the_network(
+    overrides: dict[str, str], message: str
+) -> None:
+    from sumo_erss.errors import InputError
+
+    with pytest.raises(InputError, match=message):
+        sumo_erss.run("merge", overrides=overrides)
+
+
+def test_every_bundled_scenario_passes_the_lane_checks() -> None:
+    from sumo_erss.scenario.catalogue import bundled
+    from sumo_erss.scenario.preflight import preflight
+
+    for path in bundled().values():
+        preflight(sumo_erss.api.load(path))
+
+
+@needs_game
+def test_a_car_on_the_a10kw_overpass_is_neither_a_neighbour_nor_a_collision() -> None:
+    import numpy as np
+
+    from sumo_erss.road.merge import merge_geometry, read_net
+    from sumo_erss.sim.collisions import overlapping
+    from sumo_erss.sim.monitor import Box
+    from sumo_erss.sim.sumo_types import Snapshot, VehicleSnapshot
+
+    net_file = GAME / "A10KW" / "osm.net.xml"
+    net = read_net(net_file)
+    for zone in zones_of(net_file):
+        g = merge_geometry(net_file, zone.target_lanes, zone.merge_lanes, zone.left_lanes)
+        target = np.array([p for lane in zone.target_lanes for p in net.getLane(lane).getShape()])
+        # roads that come within 15 m of the target lane but are not the merge road
+        crossing = []
+        for e in net.getEdges():
+            shape = np.array(e.getShape())
+            gap = np.hypot(shape[:, None, 0] - target[None, :, 0],
+                           shape[:, None, 1] - target[None, :, 1])  # fmt: skip
+            if e.getID() not in g.corridor_edges and gap.min() < 15.0:
+                k = np.unravel_index(np.argmin(gap), gap.shape)
+                crossing.append((e.getLanes()[0].getID(), shape[k[0]]))
+        assert crossing, zone.id  # the overpass is there
+        lane_id, (x, y) = crossing[0]
+        assert not g.on_corridor(lane_id)
+        assert g.on_corridor(zone.target_lanes[1]) and g.on_corridor(zone.merge_lanes[0])
+
+        def snap(lane: str, x: float = float(x), y: float = float(y)) -> Snapshot:
+            car = VehicleSnapshot("bridge_car", x + 2.3, y, 0.0, 20.0, 0.0, lane, 4.6, 1.8,
+                                  "bg_car")  # fmt: skip
+            return Snapshot(1, 0.1, {"bridge_car": car}, (), ())
+
+        ego = Box(float(x), float(y), 0.0, 4.8, 1.8)
+        assert overlapping("ego", ego, snap(lane_id), g.on_corridor) == set()
+        assert overlapping("ego", ego, snap(zone.target_lanes[1]), g.on_corridor) == {"bridge_car"}

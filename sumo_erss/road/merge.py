@@ -13,6 +13,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -56,6 +57,20 @@ class MergeGeometry:
     road_high_d_m: float
     target_lanes: tuple[str, ...]
     merge_lanes: tuple[str, ...]
+    #: the merge corridor: the edges of both lane chains and the edges feeding them, and
+    #: the junctions they meet at (internal lanes there belong to the corridor too).
+    #: Empty: every vehicle counts (a geometry built without a network)
+    corridor_edges: frozenset[str] = frozenset()
+    corridor_nodes: frozenset[str] = frozenset()
+
+    def on_corridor(self, lane_id: str) -> bool:
+        """A vehicle on ``lane_id`` is on the merge road (not on a bridge over it or a
+        parallel road): a corridor edge's lane, or an internal lane of a corridor junction."""
+        if not self.corridor_edges:
+            return True
+        if lane_id.startswith(":"):
+            return lane_id[1:].rsplit("_", 2)[0] in self.corridor_nodes
+        return lane_id.rsplit("_", 1)[0] in self.corridor_edges
 
     @property
     def marking_d_m(self) -> float:
@@ -136,6 +151,7 @@ def merge_geometry(
             f"{net_file}: road.merge_lanes must lie to the right of road.target_lanes "
             f"(found mean offset {merge_d:+.2f} m)"
         )
+    edges, nodes = _corridor(net, (*target_lanes, *merge_lanes))
     return MergeGeometry(
         reference=ref,
         lane_width_m=width,
@@ -147,7 +163,21 @@ def merge_geometry(
         road_high_d_m=(left_lanes + 0.5) * width,
         target_lanes=tuple(target_lanes),
         merge_lanes=tuple(merge_lanes),
+        corridor_edges=edges,
+        corridor_nodes=nodes,
     )
+
+
+def _corridor(net: object, lane_ids: Sequence[str]) -> tuple[frozenset[str], frozenset[str]]:
+    """The edges of the lanes, the edges that feed the first ones (the ramp, the main road
+    upstream), and every junction at their ends."""
+    edges: set[Any] = set()
+    for lid in lane_ids:
+        edges.add(_lane(net, Path("network"), lid, "lanes").getEdge())  # type: ignore[attr-defined]
+    feeders = {p for e in edges for p in e.getIncoming()}  # type: ignore[attr-defined]
+    corridor = edges | feeders
+    nodes = {n.getID() for e in corridor for n in (e.getFromNode(), e.getToNode())}
+    return frozenset(e.getID() for e in corridor), frozenset(nodes)
 
 
 def fill_time_s(net_file: Path, lanes: Sequence[str]) -> float:

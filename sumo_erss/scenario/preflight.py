@@ -135,15 +135,51 @@ def _check_vehicle(
         )
 
 
-def _check_road(cfg: ScenarioConfig, net: Any) -> None:
-    src = cfg.source or cfg.network
-    room = []
-    for lid in cfg.road.target_lanes:
+def _lanes(net: Any, ids: tuple[str, ...], field: str, src: object) -> list[Any]:
+    out = []
+    for lid in ids:
         try:
-            lane = net.getLane(lid)
+            out.append(net.getLane(lid))
         except Exception:
-            raise InputError(f"{src}: road.target_lanes: the network has no lane {lid!r}") from None
-        room.append(lane.getEdge().getLaneNumber() - 1 - lane.getIndex())
+            raise InputError(f"{src}: road.{field}: the network has no lane {lid!r}") from None
+    return out
+
+
+def _check_chain(lanes: list[Any], field: str, src: object) -> None:
+    """Each lane leads into the next (a connection, possibly through a junction)."""
+    for a, b in itertools.pairwise(lanes):
+        if a.getEdge() is b.getEdge():
+            raise InputError(
+                f"{src}: road.{field}: {a.getID()!r} and {b.getID()!r} are on the same edge; "
+                "list one lane per edge, upstream to downstream"
+            )
+        into = [c.getToLane().getID() for c in a.getOutgoing()]
+        if b.getID() not in into:
+            raise InputError(
+                f"{src}: road.{field}: {a.getID()!r} does not lead into {b.getID()!r} "
+                f"(it leads into {', '.join(into) or 'nothing'})"
+            )
+
+
+def _check_road(cfg: ScenarioConfig, net: Any) -> None:
+    """The lanes exist, each list is a connected chain, and every merge lane is directly
+    right of a target lane (the lane the ego merges into is its left neighbour)."""
+    src = cfg.source or cfg.network
+    target = _lanes(net, cfg.road.target_lanes, "target_lanes", src)
+    merge = _lanes(net, cfg.road.merge_lanes, "merge_lanes", src)
+    _check_chain(target, "target_lanes", src)
+    _check_chain(merge, "merge_lanes", src)
+    target_ids = {t.getID() for t in target}
+    for m in merge:
+        lanes = m.getEdge().getLanes()
+        left = lanes[m.getIndex() + 1].getID() if m.getIndex() + 1 < len(lanes) else None
+        if left not in target_ids:
+            beside = f"its left neighbour is {left!r}" if left else "it has no lane to its left"
+            raise InputError(
+                f"{src}: road.merge_lanes: {m.getID()!r} is not directly right of a target "
+                f"lane ({beside}; road.target_lanes: {', '.join(sorted(target_ids))})"
+            )
+    room = [t.getEdge().getLaneNumber() - 1 - t.getIndex() for t in target]
     if cfg.road.left_lanes > min(room):
         raise InputError(
             f"{src}: road.left_lanes: the target lanes have at most {min(room)} lane(s) to "

@@ -4,14 +4,19 @@ collision list, each logged once per pair and episode (:class:`~.monitor.Collisi
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from sumo_erss.sim.backend import Snapshot, SumoBackend
 from sumo_erss.sim.monitor import Box, CollisionLog, boxes_overlap
 from sumo_erss.sim.step import RunState, StepListener, StepState, pair
 from sumo_erss.vehicle.bicycle import BicycleParams
 
 
-def overlapping(my_id: str, mine: Box, snap: Snapshot) -> set[str]:
-    """Ids of the vehicles whose footprint overlaps ``mine`` (oriented boxes).
+def overlapping(
+    my_id: str, mine: Box, snap: Snapshot, on_road: Callable[[str], bool] = lambda lane: True
+) -> set[str]:
+    """Ids of the vehicles on the road (``on_road`` of their lane id) whose footprint
+    overlaps ``mine`` (oriented boxes): a car on a bridge overhead is not a collision.
 
     Only vehicles within the sum of both half (length + width) in x and y are
     tested with the SAT (a bound on the half-diagonals, valid for any size).
@@ -19,7 +24,7 @@ def overlapping(my_id: str, mine: Box, snap: Snapshot) -> set[str]:
     mine_reach = 0.5 * (mine.length_m + mine.width_m)
     hits = set()
     for vid, v in snap.vehicles.items():
-        if vid == my_id:
+        if vid == my_id or not on_road(v.lane_id):
             continue
         ox, oy = v.centre
         reach = mine_reach + 0.5 * (v.length_m + v.width_m)
@@ -33,7 +38,14 @@ def overlapping(my_id: str, mine: Box, snap: Snapshot) -> set[str]:
 class CollisionCheck(StepListener):
     """Fills in a step's ego hits, geometric pairs and SUMO pairs; keeps both logs."""
 
-    def __init__(self, ego_id: str, vehicle: BicycleParams, run: RunState) -> None:
+    def __init__(
+        self,
+        ego_id: str,
+        vehicle: BicycleParams,
+        run: RunState,
+        on_road: Callable[[str], bool] = lambda lane: True,
+    ) -> None:
+        self.on_road = on_road
         self.ego_id = ego_id
         self.vehicle = vehicle
         self.run = run
@@ -46,13 +58,13 @@ class CollisionCheck(StepListener):
         if st is not None:
             cx, cy = st.centre(self.vehicle)
             box = Box(cx, cy, st.yaw_rad, self.vehicle.length_m, self.vehicle.width_m)
-            step.ego_hits = overlapping(self.ego_id, box, snap)
+            step.ego_hits = overlapping(self.ego_id, box, snap, self.on_road)
         pairs = {pair(self.ego_id, h) for h in step.ego_hits}
         for vid in step.commands:
             me = snap.vehicles.get(vid)
             if me is not None:
                 box = Box(*me.centre, me.heading_rad, me.length_m, me.width_m)
-                pairs |= {pair(vid, h) for h in overlapping(vid, box, snap)}
+                pairs |= {pair(vid, h) for h in overlapping(vid, box, snap, self.on_road)}
         step.geom_pairs = pairs
         self.geom_log.update(snap.time_s, pairs, "geom")
         step.sumo_pairs = {pair(c.collider, c.victim) for c in snap.collisions}

@@ -189,7 +189,7 @@ class CoSimulation:
             self.geometry, vehicle, cfg.road.left_lanes, ego_id, self.fleet.ids, run
         )
         self.ego = self._ego_control(cfg, vehicle, perception, native)
-        self.collisions = CollisionCheck(ego_id, vehicle, run)
+        self.collisions = CollisionCheck(ego_id, vehicle, run, self.geometry.on_corridor)
         self.history = HistoryRecorder(
             self.geometry, vehicle, cfg.rss, ego_id, self.fleet.roles, native, run
         )

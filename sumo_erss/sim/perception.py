@@ -67,7 +67,8 @@ class Perception(StepListener):
 
     def objects(self, snap: Snapshot) -> tuple[ObjectObs, ...]:
         """Every vehicle but the ego that is on the merge road's lanes."""
-        others = [v for vid, v in snap.vehicles.items() if vid != self.ego_id]
+        on = self.geometry.on_corridor
+        others = [v for vid, v in snap.vehicles.items() if vid != self.ego_id and on(v.lane_id)]
         if not others:
             return ()
         s, d = self._frenet(others)
