@@ -60,8 +60,13 @@ KEY_DOCS: dict[str, str] = {
     "road.target_lanes": "lane ids of the lane the ego merges into, upstream first",
     "road.merge_lanes": "lane ids of the acceleration (ending) lane, upstream first",
     "road.left_lanes": "main-road lanes left of the target lane",
+    "road.zone": (
+        '"auto" or a zone id (sumo-erss net inspect): fills in the lanes and, if the '
+        "file has none, the ego"
+    ),
     "background.demand": "the demand level: its route file in background.routes",
-    "background.routes": "a table level = route file",
+    "background.routes": "a table level = route file, or a list of route files",
+    "background.scale": "SUMO's --scale of that demand",
     "planner.name": "the planner (sumo-erss planners, or package.module:Class)",
     "planner.sensor_range_m": "how far the ego sees",
     "planner.rho_lc_s": "rho_lc, the longest lane change",

@@ -10,6 +10,7 @@ from pathlib import Path
 import pytest
 
 import sumo_erss
+from sumo_erss.api import load
 from sumo_erss.road.zones import ZoneKind, zones_of
 from sumo_erss.scenario.zone_scenario import zone_scenario, zone_toml
 
@@ -142,7 +143,7 @@ def test_every_bundled_scenario_passes_the_lane_checks() -> None:
     from sumo_erss.scenario.preflight import preflight
 
     for path in bundled().values():
-        preflight(sumo_erss.api.load(path))
+        preflight(load(path))
 
 
 @needs_game

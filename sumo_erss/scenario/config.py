@@ -22,7 +22,7 @@ SUMO_ARGS_RESERVED: tuple[str, ...] = (
     "-c", "--configuration-file", "-n", "--net-file", "-r", "--route-files", "-a",
     "--additional-files", "--step-length", "--seed", "--random", "--begin", "-b", "--end",
     "-e", "--collision.action", "--collision.mingap-factor", "--collision.check-junctions",
-    "--lateral-resolution", "--time-to-teleport", "--remote-port", "--num-clients",
+    "--lateral-resolution", "--time-to-teleport", "--remote-port", "--num-clients", "--scale",
     "--start", "--quit-on-end", "--fcd-output", "--tripinfo-output", "--summary-output",
     "--collision-output", "--lanechange-output", "--device.ssm.probability",
     "--device.ssm.file", "--output-prefix", "--save-configuration", "--save-template",
@@ -122,6 +122,9 @@ class RoadConfig:
     target_lanes: tuple[str, ...] = ()
     merge_lanes: tuple[str, ...] = ()
     left_lanes: int = 1
+    #: "auto" or a zone id (sumo-erss net inspect): the loader fills in the lanes, the
+    #: left lanes and, where the scenario gives none, the ego's route and start
+    zone: str = ""
 
     def __post_init__(self) -> None:
         if not self.target_lanes:
@@ -134,12 +137,18 @@ class RoadConfig:
 
 @dataclass(frozen=True)
 class BackgroundConfig:
-    """Background traffic driven by SUMO: one of DEMAND_LEVELS and its route file per level."""
+    """Background traffic driven by SUMO: one of DEMAND_LEVELS and its route files.
+
+    ``routes`` pairs a level with a route file; a level may have several files (one pair
+    each), which SUMO loads together. ``scale`` is SUMO's ``--scale`` of that demand.
+    """
 
     demand: str = "none"
     routes: tuple[tuple[str, Path], ...] = ()
+    scale: float = 1.0
 
     def __post_init__(self) -> None:
+        check_range("background", "scale", self.scale, 0.0, 100.0, low_open=True)
         if self.demand not in DEMAND_LEVELS:
             raise ValueError(
                 f"background.demand: must be one of {', '.join(DEMAND_LEVELS)}, got {self.demand!r}"
@@ -153,7 +162,13 @@ class BackgroundConfig:
 
     @property
     def route_file(self) -> Path:
-        return dict(self.routes)[self.demand]
+        """The demand level's first route file."""
+        return self.route_files[0]
+
+    @property
+    def route_files(self) -> tuple[Path, ...]:
+        """Every route file of the demand level."""
+        return tuple(path for level, path in self.routes if level == self.demand)
 
 
 @dataclass(frozen=True)

@@ -140,6 +140,8 @@ def _schema_type(path: Sequence[str], raw: Mapping[str, Any]) -> Any:
         raise InputError(f"--set {key}: unknown key; allowed under {head}: {allowed}")
     if head == "background" and len(path) == 2 and path[1] == "demand":
         return str
+    if head == "background" and len(path) == 2 and path[1] == "scale":
+        return float
     if head == "vehicles" and len(path) == 3:
         ids = [v.get("id") for v in raw.get("vehicles", [])]
         if path[1] not in ids:
@@ -149,7 +151,9 @@ def _schema_type(path: Sequence[str], raw: Mapping[str, Any]) -> Any:
             return hints[path[2]]
         allowed = ", ".join(f.name for f in dataclasses.fields(VehicleConfig) if f.name != "id")
         raise InputError(f"--set {key}: unknown key; allowed under vehicles.<id>: {allowed}")
-    sections = ", ".join([*top, *_SECTIONS, "background.demand", "vehicles.<id>.<field>"])
+    sections = ", ".join(
+        [*top, *_SECTIONS, "background.demand", "background.scale", "vehicles.<id>.<field>"]
+    )
     raise InputError(f"--set {key}: unknown key; allowed: {sections}")
 
 
@@ -226,6 +230,7 @@ def load_scenario(path: Path, overrides: Mapping[str, str] | None = None) -> Sce
     if not path.is_file():
         raise InputError(f"{path}: scenario file not found")
     data = apply_overrides(read_toml(path), overrides or {})
+    data = _fill_from_zone(data, path)
     _check_top_level(data, path)
     base = path.parent
     sections = {
@@ -268,6 +273,46 @@ def load_scenario(path: Path, overrides: Mapping[str, str] | None = None) -> Sce
         raise InputError(f"{path}: {exc}") from None
 
 
+def _fill_from_zone(data: dict[str, Any], path: Path) -> dict[str, Any]:
+    """``[road] zone = "auto"`` (or a zone id): the lanes from the network's merge zone
+    where the file gives none, and an ego starting on its ramp where no vehicle has the
+    ego role (or the ego has no route)."""
+    road = data.get("road")
+    if not isinstance(road, dict) or not road.get("zone"):
+        return data
+    from sumo_erss.scenario.zone_scenario import ego_start, pick_zone
+
+    if not isinstance(data.get("network"), str):
+        raise InputError(f"{path}: road.zone needs network = the .net.xml")
+    net = _path(path.parent, data["network"], "network", path)
+    zone_id = str(road["zone"])
+    zone = pick_zone(net, None if zone_id == "auto" else zone_id)
+    road = {
+        "target_lanes": list(zone.target_lanes),
+        "merge_lanes": list(zone.merge_lanes),
+        "left_lanes": zone.left_lanes,
+        **road,
+    }
+    vehicles = [dict(v) for v in data.get("vehicles", []) if isinstance(v, dict)]
+    egos = [v for v in vehicles if v.get("role") == "ego"]
+    _, pos, speed = ego_start(net, zone)
+    start = {"route": list(zone.ego_route), "lane": 0, "pos_m": pos, "speed_mps": speed}
+    if not egos:
+        vehicles.insert(0, {"id": "ego", "role": "ego", "type_id": "ego_car", **start})
+    elif "route" not in egos[0]:
+        egos[0].update({k: v for k, v in start.items() if k not in egos[0]})
+    out = {**data, "road": road, "vehicles": vehicles}
+    if "additional" not in data:  # the package's vehicle types (ego_car, bg_car, ...)
+        from sumo_erss.scenario.catalogue import data_dir
+
+        out["additional"] = [str(data_dir("routes") / "vtypes.add.xml")]
+    if "background" not in data:
+        from sumo_erss.scenario.catalogue import data_dir
+
+        out["background"] = {"routes": {"none": str(data_dir("routes") / "empty.rou.xml")}}
+    return out
+
+
 def _check_top_level(data: Mapping[str, Any], path: Path) -> None:
     allowed_top = {*_TOP_KEYS, *_SECTIONS}
     unknown = sorted(set(data) - allowed_top)
@@ -285,19 +330,25 @@ def _background(bg: object, base: Path, path: Path) -> BackgroundConfig:
     """The ``[background]`` table: the demand level and its route files."""
     if not isinstance(bg, Mapping):
         raise InputError(f"{path}: [background] must be a table")
-    unknown = sorted(set(bg) - {"demand", "routes"})
+    unknown = sorted(set(bg) - {"demand", "routes", "scale"})
     if unknown:
         raise InputError(
-            f"{path}: [background] unknown key {unknown[0]!r}; allowed: demand, routes"
+            f"{path}: [background] unknown key {unknown[0]!r}; allowed: demand, routes, scale"
         )
     routes_raw = bg.get("routes", {})
     if not isinstance(routes_raw, Mapping):
-        raise InputError(f"{path}: background.routes must be a table demand = file")
+        raise InputError(f"{path}: background.routes must be a table demand = file(s)")
     routes = tuple(
         (level, _path(base, f, f"background.routes.{level}", path))
-        for level, f in routes_raw.items()
+        for level, files in routes_raw.items()
+        for f in (files if isinstance(files, list) else [files])
     )
+    scale = bg.get("scale", 1.0)
+    if isinstance(scale, bool) or not isinstance(scale, int | float | str):
+        raise InputError(f"{path}: background.scale: must be a number, got {scale!r}")
     try:
-        return BackgroundConfig(demand=str(bg.get("demand", "none")), routes=routes)
+        return BackgroundConfig(
+            demand=str(bg.get("demand", "none")), routes=routes, scale=float(scale)
+        )
     except ValueError as exc:
         raise InputError(f"{path}: {exc}") from None

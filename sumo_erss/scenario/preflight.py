@@ -194,20 +194,22 @@ def preflight(cfg: ScenarioConfig, cache: FileCache | None = None) -> None:
     net = cache.net(cfg.network)
     _check_road(cfg, net)
     roots = [cache.tree(p, "additional file") for p in cfg.additional]
-    route_file = cfg.background.route_file
-    route_root = cache.tree(route_file, f"route file of demand {cfg.background.demand!r}")
-    if _local(route_root.tag) != "routes":
-        raise InputError(f"{route_file}: expected a <routes> file, found <{route_root.tag}>")
-    for el in route_root.iter():
-        if _local(el.tag) == "route" and el.get("edges"):
-            _check_route(
-                net,
-                str(el.get("edges")).split(),
-                f"route {el.get('id', '(unnamed)')!r}",
-                route_file,
-            )
-    types = _type_ids([*roots, route_root])
-    vmax = _type_max_speeds([*roots, route_root])
+    route_roots = []
+    for route_file in cfg.background.route_files:
+        route_root = cache.tree(route_file, f"route file of demand {cfg.background.demand!r}")
+        if _local(route_root.tag) != "routes":
+            raise InputError(f"{route_file}: expected a <routes> file, found <{route_root.tag}>")
+        for el in route_root.iter():
+            if _local(el.tag) == "route" and el.get("edges"):
+                _check_route(
+                    net,
+                    str(el.get("edges")).split(),
+                    f"route {el.get('id', '(unnamed)')!r}",
+                    route_file,
+                )
+        route_roots.append(route_root)
+    types = _type_ids([*roots, *route_roots])
+    vmax = _type_max_speeds([*roots, *route_roots])
     for v in cfg.vehicles:
         _check_vehicle(cfg, v, net, types, vmax)
     known = {v.id for v in cfg.vehicles}

@@ -82,7 +82,7 @@ def zone_scenario(
         if not f.is_file():
             raise InputError(f"--routes: {f}: route file not found")
     if files:
-        background = BackgroundConfig(demand="light", routes=(("light", files[0]),))
+        background = BackgroundConfig(demand="light", routes=tuple(("light", f) for f in files))
     else:
         background = BackgroundConfig(
             demand="none", routes=(("none", data_dir("routes") / "empty.rou.xml"),)
@@ -97,7 +97,6 @@ def zone_scenario(
         network=net_file,
         additional=(
             data_dir("routes") / "vtypes.add.xml",
-            *files[1:],
             *(Path(a).resolve() for a in additional),
         ),
         seed=1,
@@ -143,7 +142,8 @@ def zone_toml(cfg: ScenarioConfig) -> str:
             "",
             "[background]",
             f'demand = "{level}"',
-            f'routes = {{ {level} = "{cfg.background.route_file}" }}',
+            f"routes = {{ {level} = {_toml_list([str(f) for f in cfg.background.route_files])} }}",
+            f"scale = {cfg.background.scale}",
             "",
             "[planner]",
             f'name = "{cfg.planner.name}"',

@@ -112,7 +112,8 @@ def sumo_options(
     view = gui if isinstance(gui, GuiOptions) else GuiOptions()
     return SumoOptions(
         net_file=cfg.network,
-        route_files=(cfg.background.route_file,),
+        route_files=cfg.background.route_files,
+        scale=cfg.background.scale,
         additional_files=cfg.additional,
         step_length_s=cfg.sim.step_length_s,
         seed=cfg.seed,

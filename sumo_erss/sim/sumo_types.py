@@ -132,6 +132,8 @@ class SumoOptions:
     #: collision, ssm, lanechange; the file's extension (.xml, .csv, .parquet) sets its format
     outputs: tuple[tuple[str, Path], ...] = ()
     #: sumo-gui: delay per step (ms), keep the window open at the end, a view settings file
+    #: SUMO's --scale of the route files' demand (1: as written)
+    scale: float = 1.0
     gui_delay_ms: float = 0.0
     gui_stay: bool = False
     gui_settings: Path | None = None
@@ -179,6 +181,8 @@ class SumoOptions:
             cmd += ["-a", ",".join(str(p) for p in self.additional_files)]
         if self.lateral_resolution_m > 0.0:
             cmd += ["--lateral-resolution", repr(self.lateral_resolution_m)]
+        if self.scale != 1.0:
+            cmd += ["--scale", repr(float(self.scale))]
         if self.gui:
             cmd += ["--start", "--delay", repr(float(self.gui_delay_ms))]
             if not self.gui_stay:
