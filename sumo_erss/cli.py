@@ -104,6 +104,20 @@ def _cmd_net_inspect(args: argparse.Namespace) -> int:
     return 0
 
 
+def _demand(text: str | None) -> tuple[float, float] | None:
+    """``--demand MAIN,RAMP`` (veh/h per main lane, veh/h on the ramp)."""
+    if text is None:
+        return None
+    parts = text.split(",")
+    try:
+        main, ramp = (float(p) for p in parts) if len(parts) == 2 else (math.nan, math.nan)
+    except ValueError:
+        main = ramp = math.nan
+    if not (math.isfinite(main) and math.isfinite(ramp)):
+        raise InputError(f"--demand: expected MAIN,RAMP in veh/h (e.g. 500,150), got {text!r}")
+    return main, ramp
+
+
 def _scenario_source(args: argparse.Namespace, tmp: Path) -> str:
     """The scenario to run: the positional name/TOML, or one written into ``tmp`` for a
     merge zone of ``--network`` / ``--sumocfg``."""
@@ -114,11 +128,16 @@ def _scenario_source(args: argparse.Namespace, tmp: Path) -> str:
     if len(given) != 1:
         raise InputError("run: give one of a scenario (name or .toml), --network or --sumocfg")
     if args.scenario:
-        if args.zone or args.routes:
-            raise InputError("--zone / --routes: only with --network or --sumocfg")
+        if args.zone or args.routes or args.demand:
+            raise InputError("--zone / --routes / --demand: only with --network or --sumocfg")
         return str(args.scenario)
     if args.network:
-        cfg = zone_scenario(Path(args.network), args.zone, [Path(r) for r in args.routes or []])
+        cfg = zone_scenario(
+            Path(args.network),
+            args.zone,
+            [Path(r) for r in args.routes or []],
+            demand_vph=_demand(args.demand),
+        )
     else:
         sc = read_sumocfg(Path(args.sumocfg))
         duration = min(sc.end_s - sc.begin_s, 120.0) if sc.end_s else 120.0
@@ -407,6 +426,12 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--zone", default=None, help="the merge zone (sumo-erss net inspect)")
     r.add_argument(
         "--routes", nargs="+", default=None, metavar="FILE", help="background route files"
+    )
+    r.add_argument(
+        "--demand",
+        default=None,
+        metavar="MAIN,RAMP",
+        help="generated traffic with --network: veh/h per main lane, veh/h on the ramp",
     )
     r.add_argument("--planner", default=None, help="planner name (default: the scenario's)")
     r.add_argument("--seed", type=int, default=None, help="SUMO seed (default: the scenario's)")

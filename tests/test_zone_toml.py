@@ -65,3 +65,35 @@ def test_several_route_files_per_level_and_the_scale(tmp_path: Path) -> None:
     assert any(t.startswith("extra.") for t in trips_full)  # the second file was loaded
     assert any(t.startswith("bg_main") for t in trips_full)
     assert len(trips_half) < 0.8 * len(trips_full)  # --scale 0.5 thins the demand
+
+
+def test_generated_flows_for_a_network_with_no_routes(tmp_path: Path) -> None:
+    from sumo_erss.road.zones import zones_of
+    from sumo_erss.scenario.flows import flows_xml
+    from sumo_erss.scenario.zone_scenario import zone_scenario
+
+    (zone,) = zones_of(NET)
+    xml = flows_xml(zone, 2, 500.0, 150.0)
+    assert 'vehsPerHour="1000"' in xml and 'vehsPerHour="150"' in xml  # 500 per lane x 2
+    assert 'edges="main_in merge taper main_out"' in xml
+    assert 'edges="ramp merge taper main_out"' in xml
+    cfg = zone_scenario(NET, demand_vph=(500.0, 150.0))
+    assert cfg.background.demand == "light" and cfg.sim.warmup_s > 0.0  # the road fills
+    r = sumo_erss.run(cfg, overrides=None)
+    assert r.status != "error", r.reason
+    seen = {str(v) for v in r.history["tlead_id"].dropna()} | {
+        str(v) for v in r.history["lead_id"].dropna()
+    }
+    assert any(v.startswith(("gen_main", "gen_ramp")) for v in seen)  # traffic around the ego
+
+
+def test_bad_demand_exits_2(tmp_path: Path) -> None:
+    import subprocess
+    import sys
+
+    for args in (["--demand", "500"], ["--demand", "500,x"], ["--demand", "5000,10"]):
+        p = subprocess.run(
+            [sys.executable, "-m", "sumo_erss", "run", "--network", str(NET), *args],
+            capture_output=True, text=True, cwd=tmp_path,
+        )  # fmt: skip
+        assert p.returncode == 2 and "--demand" in p.stderr, (args, p.stderr)

@@ -71,6 +71,7 @@ def zone_scenario(
     warmup_s: float = 0.0,
     additional: Sequence[Path] = (),
     step_length_s: float = 0.1,
+    demand_vph: tuple[float, float] | None = None,
 ) -> ScenarioConfig:
     """A ready scenario for a merge zone of ``net_file`` (background traffic: ``routes``,
     SUMO's route files; ``additional``: more additional files)."""
@@ -78,6 +79,10 @@ def zone_scenario(
     z = pick_zone(net_file, zone)
     _, pos, speed = ego_start(net_file, z)
     files = [Path(r).resolve() for r in routes]
+    if demand_vph is not None:  # generated flows: (veh/h per main lane, veh/h on the ramp)
+        from sumo_erss.scenario.flows import write_flows
+
+        files.append(write_flows(net_file, z, *demand_vph))
     for f in files:
         if not f.is_file():
             raise InputError(f"--routes: {f}: route file not found")
@@ -87,6 +92,11 @@ def zone_scenario(
         background = BackgroundConfig(
             demand="none", routes=(("none", data_dir("routes") / "empty.rou.xml"),)
         )
+    road = RoadConfig(z.target_lanes, z.merge_lanes, z.left_lanes)
+    if files and warmup_s == 0.0:  # let the background traffic fill the road first
+        from sumo_erss.scenario.load import default_warmup_s
+
+        warmup_s = default_warmup_s(net_file, road)
     ego = VehicleConfig(
         id="ego", role="ego", type_id="ego_car", route=z.ego_route, lane=0, pos_m=pos,
         speed_mps=speed,
@@ -106,7 +116,7 @@ def zone_scenario(
             duration_s=duration_s,
             warmup_s=warmup_s,
         ),
-        road=RoadConfig(z.target_lanes, z.merge_lanes, z.left_lanes),
+        road=road,
         background=background,
         planner=PlannerConfig(name=planner),
         vehicles=(ego,),
