@@ -68,13 +68,14 @@ def zone_scenario(
     routes: Sequence[Path] = (),
     planner: str = "eramp-nc",
     duration_s: float = 60.0,
-    warmup_s: float = 0.0,
+    warmup_s: float | None = None,
     additional: Sequence[Path] = (),
     step_length_s: float = 0.1,
     demand_vph: tuple[float, float] | None = None,
 ) -> ScenarioConfig:
     """A ready scenario for a merge zone of ``net_file`` (background traffic: ``routes``,
-    SUMO's route files; ``additional``: more additional files)."""
+    SUMO's route files; ``additional``: more additional files; ``warmup_s`` None: long
+    enough for the background traffic to fill the road, none without)."""
     net_file = Path(net_file).resolve()
     z = pick_zone(net_file, zone)
     _, pos, speed = ego_start(net_file, z)
@@ -93,10 +94,10 @@ def zone_scenario(
             demand="none", routes=(("none", data_dir("routes") / "empty.rou.xml"),)
         )
     road = RoadConfig(z.target_lanes, z.merge_lanes, z.left_lanes)
-    if files and warmup_s == 0.0:  # let the background traffic fill the road first
+    if warmup_s is None:  # with background traffic, let it fill the road first
         from sumo_erss.scenario.load import default_warmup_s
 
-        warmup_s = default_warmup_s(net_file, road)
+        warmup_s = default_warmup_s(net_file, road) if files else 0.0
     ego = VehicleConfig(
         id="ego", role="ego", type_id="ego_car", route=z.ego_route, lane=0, pos_m=pos,
         speed_mps=speed,
