@@ -6,6 +6,7 @@ import subprocess
 import sys
 import tomllib
 from pathlib import Path
+from typing import Any
 
 import pytest
 
@@ -146,9 +147,25 @@ def test_every_bundled_scenario_passes_the_lane_checks() -> None:
         preflight(load(path))
 
 
+def _crossing(p1: Any, p2: Any, q1: Any, q2: Any) -> Any:
+    """Where segment p1-p2 crosses segment q1-q2 in plan view, or None."""
+    import numpy as np
+
+    r, q = np.subtract(p2, p1), np.subtract(q2, q1)
+    den = r[0] * q[1] - r[1] * q[0]
+    if abs(den) < 1e-12:
+        return None
+    t = ((q1[0] - p1[0]) * q[1] - (q1[1] - p1[1]) * q[0]) / den
+    u = ((q1[0] - p1[0]) * r[1] - (q1[1] - p1[1]) * r[0]) / den
+    return np.add(p1, t * r) if 0.0 < t < 1.0 and 0.0 < u < 1.0 else None
+
+
 @needs_game
 def test_a_car_on_the_a10kw_overpass_is_neither_a_neighbour_nor_a_collision() -> None:
-    import numpy as np
+    """The primary road that crosses both A10KW ramps on a bridge: where it crosses the
+    merge road in plan view, a car on it overlaps the ego's footprint, but it is on
+    another road."""
+    import itertools
 
     from sumo_erss.road.merge import merge_geometry, read_net
     from sumo_erss.sim.collisions import overlapping
@@ -159,18 +176,24 @@ def test_a_car_on_the_a10kw_overpass_is_neither_a_neighbour_nor_a_collision() ->
     net = read_net(net_file)
     for zone in zones_of(net_file):
         g = merge_geometry(net_file, zone.target_lanes, zone.merge_lanes, zone.left_lanes)
-        target = np.array([p for lane in zone.target_lanes for p in net.getLane(lane).getShape()])
-        # roads that come within 15 m of the target lane but are not the merge road
-        crossing = []
+        road = [
+            seg
+            for lane in (*zone.target_lanes, *zone.merge_lanes)
+            for seg in itertools.pairwise(net.getLane(lane).getShape())
+        ]
+        bridges = []
         for e in net.getEdges():
-            shape = np.array(e.getShape())
-            gap = np.hypot(shape[:, None, 0] - target[None, :, 0],
-                           shape[:, None, 1] - target[None, :, 1])  # fmt: skip
-            if e.getID() not in g.corridor_edges and gap.min() < 15.0:
-                k = np.unravel_index(np.argmin(gap), gap.shape)
-                crossing.append((e.getLanes()[0].getID(), shape[k[0]]))
-        assert crossing, zone.id  # the overpass is there
-        lane_id, (x, y) = crossing[0]
+            if e.getID() in g.corridor_edges:
+                continue
+            for a, b in itertools.pairwise(e.getShape()):
+                for c, d in road:
+                    at = _crossing(a, b, c, d)
+                    if at is not None:
+                        bridges.append((e, at))
+        assert bridges, zone.id  # the overpass crosses the merge road
+        assert {e.getType() for e, _ in bridges} == {"highway.primary"}
+        edge, (x, y) = bridges[0]
+        lane_id = edge.getLanes()[0].getID()
         assert not g.on_corridor(lane_id)
         assert g.on_corridor(zone.target_lanes[1]) and g.on_corridor(zone.merge_lanes[0])
 
