@@ -205,3 +205,15 @@ def test_a_car_on_the_a10kw_overpass_is_neither_a_neighbour_nor_a_collision() ->
         ego = Box(float(x), float(y), 0.0, 4.8, 1.8)
         assert overlapping("ego", ego, snap(lane_id), g.on_corridor) == set()
         assert overlapping("ego", ego, snap(zone.target_lanes[1]), g.on_corridor) == {"bridge_car"}
+
+
+@pytest.mark.parametrize(("side", "zone"), [("east", "264308374_0"), ("west", "4054057_0")])
+def test_the_bundled_osm_on_ramps_run(side: str, zone: str) -> None:
+    (found,) = zones_of(ROOT / "networks" / f"a10kw_{side}" / f"a10kw_{side}.net.xml")
+    assert found.id == zone and found.kind is ZoneKind.ON_RAMP
+    r = sumo_erss.run(f"a10kw-{side}", overrides={"background.demand": "light"})
+    assert r.status == "completed", r.reason
+    assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+    # light traffic really is around the ego
+    ids = set(r.history["lead_id"].dropna()) | set(r.history["tlead_id"].dropna())
+    assert any(str(i).startswith("gen_") for i in ids)

@@ -20,7 +20,13 @@ def _main_route(zone: MergeZone) -> tuple[str, ...]:
     return tuple(edges)
 
 
-def flows_xml(zone: MergeZone, main_lanes: int, main_vph_per_lane: float, ramp_vph: float) -> str:
+def flows_xml(
+    zone: MergeZone,
+    main_lanes: int,
+    main_vph_per_lane: float,
+    ramp_vph: float,
+    vtype: str = "bg_car",
+) -> str:
     """A route file with one main-road flow over all its lanes and one ramp flow."""
     for name, value in (("main_vph_per_lane", main_vph_per_lane), ("ramp_vph", ramp_vph)):
         if not 0.0 <= value <= 3000.0:
@@ -34,14 +40,14 @@ def flows_xml(zone: MergeZone, main_lanes: int, main_vph_per_lane: float, ramp_v
     ]
     if main_vph_per_lane > 0:
         lines.append(
-            f'    <flow id="gen_main" type="bg_car" route="gen_main" begin="0" end="7200" '
+            f'    <flow id="gen_main" type="{vtype}" route="gen_main" begin="0" end="7200" '
             f'vehsPerHour="{main_vph_per_lane * main_lanes:g}" departLane="random" '
             'departSpeed="max" departPos="base"/>'
         )
     if zone.ramp_edge is not None and ramp_vph > 0:
         lines.append(f'    <route id="gen_ramp" edges="{" ".join(zone.ego_route)}"/>')
         lines.append(
-            f'    <flow id="gen_ramp" type="bg_car" route="gen_ramp" begin="0" end="7200" '
+            f'    <flow id="gen_ramp" type="{vtype}" route="gen_ramp" begin="0" end="7200" '
             f'vehsPerHour="{ramp_vph:g}" departLane="0" departSpeed="max" departPos="base"/>'
         )
     lines.append("</routes>")
