@@ -12,7 +12,7 @@ import signal
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from sumo_erss.errors import InputError
 
@@ -140,7 +140,9 @@ def _scenario_source(args: argparse.Namespace, tmp: Path) -> str:
         )
     else:
         sc = read_sumocfg(Path(args.sumocfg))
-        duration = min(sc.end_s - sc.begin_s, 120.0) if sc.end_s else 120.0
+        # SUMO's end -1 (or none) means "no end": a run lasts until the merge, 120 s at most
+        ends = sc.end_s is not None and sc.end_s > sc.begin_s
+        duration = min(sc.end_s - sc.begin_s, 120.0) if ends and sc.end_s else 120.0
         cfg = zone_scenario(
             sc.net_file,
             args.zone,
@@ -149,6 +151,7 @@ def _scenario_source(args: argparse.Namespace, tmp: Path) -> str:
             warmup_s=sc.begin_s,
             additional=sc.additional_files,
             step_length_s=sc.step_length_s or 0.1,
+            demand_vph=_demand(args.demand),
         )
     path = tmp / "scenario.toml"
     path.write_text(zone_toml(cfg), encoding="utf-8")
@@ -183,14 +186,14 @@ def _run_one(args: argparse.Namespace, scenario: str) -> int:
     from sumo_erss.metrics.export import claim_folder
     from sumo_erss.scenario.load import parse_overrides
 
-    overrides = parse_overrides(args.set or [])
+    overrides: dict[str, Any] = dict(parse_overrides(args.set or []))
     out = Path(args.out) if args.out else None
     if args.sumo_output is not None:
         overrides["sim.sumo_outputs"] = args.sumo_output
     if args.sumo_output_format is not None:
         overrides["sim.sumo_output_format"] = args.sumo_output_format
     if args.sumo_args is not None:
-        overrides["sim.sumo_args"] = ",".join(shlex.split(args.sumo_args))
+        overrides["sim.sumo_args"] = shlex.split(args.sumo_args)  # values may hold commas
     if (args.sumo_output or overrides.get("sim.sumo_outputs")) and out is None:
         raise InputError("--sumo-output: give --out, the run folder SUMO's files go into")
     with claim_folder(out) if out is not None else nullcontext():

@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import os
+import sys
 from collections.abc import Callable
 from typing import Any
 
@@ -22,7 +23,14 @@ def cli_md() -> str:
     from sumo_erss.cli import build_parser
 
     parser = build_parser()
-    parts = ["# Command-line reference", "", "Generated from `sumo-erss --help`.", ""]
+    version = f"{sys.version_info.major}.{sys.version_info.minor}"
+    parts = [
+        "# Command-line reference",
+        "",
+        f"Generated from `sumo-erss --help` (Python {version}: argparse's layout differs",
+        "between versions).",
+        "",
+    ]
 
     def add(name: str, p: argparse.ArgumentParser) -> None:
         parts.extend([f"## `{name}`", "", "```text", p.format_help().rstrip(), "```", ""])
@@ -179,7 +187,11 @@ def _range(build: Callable[[Any], object], default: float, integer: bool) -> str
 #: keys whose validator also checks another key: probed together with these
 _COMPANIONS: dict[str, Callable[[Any], dict[str, Any]]] = {
     "sim.step_length_s": lambda v: {"control_period_s": v, "substep_s": min(0.02, v)},
-    "sim.control_period_s": lambda v: {"step_length_s": v, "substep_s": min(0.02, v)},
+    # the step is the largest at most 0.1 s that divides the period
+    "sim.control_period_s": lambda v: {
+        "step_length_s": v / max(1, round(v / 0.1)),
+        "substep_s": min(0.02, v / max(1, round(v / 0.1))),
+    },
     "sim.substep_s": lambda v: {"step_length_s": 1.0, "control_period_s": 1.0},
     "planner.kappa_min_1pm": lambda v: {"kappa_max_1pm": 2.0, "kappa_standstill_max_1pm": 5.0},
     "planner.kappa_max_1pm": lambda v: {
@@ -226,7 +238,17 @@ def _choices() -> dict[str, tuple[str, ...]]:
     }
 
 
+#: keys whose accepted values are not one interval (a sentinel): stated, and checked by
+#: tests/test_docs.py against the validator
+SENTINELS: dict[str, str] = {
+    "vehicles.brake_at_s": "-1 (never), or [0, inf)",
+    "vehicles.swerve_at_s": "-1 (never), or [0, inf)",
+}
+
+
 def _allowed(cls: type, base: dict[str, Any], f: dataclasses.Field[Any], key: str) -> str:
+    if key in SENTINELS:
+        return SENTINELS[key]
     choices = _choices().get(key)
     if choices:
         return ", ".join(choices)

@@ -155,8 +155,8 @@ def load(
             raise InputError("overrides: apply them when loading the TOML, not to a config")
         cfg = scenario
     else:
-        ov = {
-            k: ",".join(v) if isinstance(v, list | tuple) else str(v)
+        ov: dict[str, str | Sequence[str]] = {
+            k: [str(x) for x in v] if isinstance(v, list | tuple) else str(v)
             for k, v in (overrides or {}).items()
         }
         if planner is not None:
@@ -198,10 +198,23 @@ def run(
         raise InputError(f"{cfg.source or 'scenario'}: {exc}") from None
     backend = _check_run_options(gui, backend, listeners)
     sumo_dir = Path(tempfile.mkdtemp(prefix=SUMO_TMP_PREFIX)) if cfg.sim.sumo_outputs else None
-    sim = CoSimulation(
-        cfg, cfg.planner.name, backend=backend, gui=gui, listeners=listeners, output_dir=sumo_dir
-    )
-    outcome = sim.run()
+    try:
+        sim = CoSimulation(
+            cfg,
+            cfg.planner.name,
+            backend=backend,
+            gui=gui,
+            listeners=listeners,
+            output_dir=sumo_dir,
+        )
+        outcome = sim.run()
+    except BaseException:
+        if sumo_dir is not None:
+            shutil.rmtree(sumo_dir, ignore_errors=True)
+        raise
+    files = {k: p for k, p in sumo_output_files(cfg, sumo_dir) if p.is_file()} if sumo_dir else {}
+    if sumo_dir is not None and not files:
+        shutil.rmtree(sumo_dir, ignore_errors=True)  # SUMO did not start: nothing to keep
     kpis = compute_kpis(outcome.history, cfg.sim.step_length_s)
     wall = outcome.wall_time_s
     return RunResult(
@@ -220,9 +233,7 @@ def run(
             "sumo_s": outcome.sumo_time_s,
             "sim_s_per_wall_s": outcome.sim_time_s / wall if wall > 0 else float("nan"),
         },
-        sumo_files=(
-            {k: p for k, p in sumo_output_files(cfg, sumo_dir) if p.is_file()} if sumo_dir else {}
-        ),
+        sumo_files=files,
     )
 
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
+
 from sumo_erss.metrics.kpis import KPI_COLUMNS, METRICS
 from sumo_erss.metrics.registry import reference_md
 
@@ -25,7 +27,14 @@ def test_the_kpi_reference_matches_the_metric_registry() -> None:
 
 
 def test_the_cli_reference_matches_the_parser() -> None:
+    import sys
+
     from sumo_erss.reference import cli_md
+
+    page = (DOCS / "cli.md").read_text(encoding="utf-8")
+    version = f"(Python {sys.version_info.major}.{sys.version_info.minor}:"
+    if version not in page:
+        pytest.skip("docs/cli.md was generated with another Python (argparse's layout differs)")
 
     assert (DOCS / "cli.md").read_text(encoding="utf-8") == cli_md(), (
         "regenerate docs/cli.md: python -c 'from sumo_erss.reference import cli_md; "
@@ -61,3 +70,21 @@ def test_the_probed_ranges_are_the_validators() -> None:
             assert "(0, 30] s" in str(exc)
         else:
             raise AssertionError(f"rho_lc_s={bad} was accepted")
+
+
+def test_the_sentinel_ranges_are_the_validators() -> None:
+    from sumo_erss.reference import SENTINELS
+    from sumo_erss.scenario.config import VehicleConfig
+
+    for key in SENTINELS:
+        name = key.split(".")[1]
+
+        def ok(value: float, name: str = name) -> bool:
+            try:
+                VehicleConfig(id="v", route=("e",), role="obstacle", **{name: value})
+            except ValueError:
+                return False
+            return True
+
+        assert ok(-1.0) and ok(0.0) and ok(1e6), key
+        assert not ok(-0.5) and not ok(-2.0), key

@@ -59,8 +59,10 @@ def test_several_route_files_per_level_and_the_scale(tmp_path: Path) -> None:
     full = sumo_erss.run(toml, overrides=base)
     assert full.status != "error", full.reason
     full.write(tmp_path / "full")
+    full.discard_sumo_files()
     half = sumo_erss.run(toml, overrides={**base, "background.scale": 0.5})
     half.write(tmp_path / "half")
+    half.discard_sumo_files()
     trips_full, trips_half = _trips(tmp_path / "full"), _trips(tmp_path / "half")
     assert any(t.startswith("extra.") for t in trips_full)  # the second file was loaded
     assert any(t.startswith("bg_main") for t in trips_full)

@@ -217,3 +217,85 @@ def test_the_bundled_osm_on_ramps_run(side: str, zone: str) -> None:
     # light traffic really is around the ego
     ids = set(r.history["lead_id"].dropna()) | set(r.history["tlead_id"].dropna())
     assert any(str(i).startswith("gen_") for i in ids)
+
+
+_NODES = """<nodes>
+ <node id="a" x="0" y="0"/><node id="b" x="500" y="0"/><node id="c" x="700" y="0"/>
+ <node id="d" x="1200" y="0"/><node id="r" x="200" y="-100"/>
+</nodes>"""
+
+
+def _netconvert(tmp: Path, edges: str, connections: str) -> Path:
+    from sumo_erss.sim.sumo_types import sumo_binary
+
+    (tmp / "n.nod.xml").write_text(_NODES)
+    (tmp / "n.edg.xml").write_text(edges)
+    (tmp / "n.con.xml").write_text(connections)
+    out = tmp / "n.net.xml"
+    subprocess.run(
+        [sumo_binary("netconvert"), "-n", "n.nod.xml", "-e", "n.edg.xml", "-x", "n.con.xml",
+         "-o", str(out)], cwd=tmp, check=True, capture_output=True,
+    )  # fmt: skip
+    return out
+
+
+def test_a_two_lane_ramp_is_an_on_ramp(tmp_path: Path) -> None:
+    net = _netconvert(
+        tmp_path,
+        '<edges><edge id="A" from="a" to="b" numLanes="2" speed="30"/>'
+        '<edge id="R" from="r" to="b" numLanes="2" speed="20"/>'
+        '<edge id="B" from="b" to="c" numLanes="3" speed="30"/>'
+        '<edge id="C" from="c" to="d" numLanes="2" speed="30"/></edges>',
+        '<connections><connection from="A" to="B" fromLane="0" toLane="1"/>'
+        '<connection from="A" to="B" fromLane="1" toLane="2"/>'
+        '<connection from="R" to="B" fromLane="0" toLane="0"/>'
+        '<connection from="R" to="B" fromLane="1" toLane="0"/>'
+        '<connection from="B" to="C" fromLane="1" toLane="0"/>'
+        '<connection from="B" to="C" fromLane="2" toLane="1"/></connections>',
+    )
+    (zone,) = zones_of(net)
+    assert zone.kind is ZoneKind.ON_RAMP and zone.ramp_edge == "R"
+    assert zone.ramp_speed_mps == 20.0
+
+
+def test_sidewalks_are_not_where_the_ego_or_the_ramp_traffic_start(tmp_path: Path) -> None:
+    net = _netconvert(
+        tmp_path,
+        '<edges><edge id="A" from="a" to="b" numLanes="2" speed="30" sidewalkWidth="2"/>'
+        '<edge id="R" from="r" to="b" numLanes="1" speed="20" sidewalkWidth="2"/>'
+        '<edge id="B" from="b" to="c" numLanes="3" speed="30" sidewalkWidth="2"/>'
+        '<edge id="C" from="c" to="d" numLanes="2" speed="30" sidewalkWidth="2"/></edges>',
+        '<connections><connection from="A" to="B" fromLane="1" toLane="2"/>'
+        '<connection from="A" to="B" fromLane="2" toLane="3"/>'
+        '<connection from="R" to="B" fromLane="1" toLane="1"/>'
+        '<connection from="B" to="C" fromLane="2" toLane="1"/>'
+        '<connection from="B" to="C" fromLane="3" toLane="2"/></connections>',
+    )
+    (zone,) = zones_of(net)
+    assert zone.ramp_lane == 1  # lane 0 is the sidewalk
+    cfg = zone_scenario(net, demand_vph=(500.0, 150.0))
+    assert cfg.vehicles[0].lane == 1
+    r = sumo_erss.run(cfg)
+    assert r.status == "completed", r.reason
+
+
+@needs_game
+def test_a_dead_end_with_a_u_turn_is_not_a_lane_drop() -> None:
+    # DRT: a two-lane street ends, its left lane turns round onto the other carriageway
+    assert zones_of(GAME / "DRT" / "osm.net.xml") == []
+
+
+def test_sumo_args_may_hold_commas_and_short_options_are_checked(tmp_path: Path) -> None:
+    r = sumo_erss.run(
+        "merge",
+        overrides={"sim.duration_s": 10.0, "sim.sumo_outputs": "fcd",
+                   "sim.sumo_args": ["--fcd-output.attributes", "id,x,y,speed"]},
+    )  # fmt: skip
+    try:
+        assert r.status != "error", r.reason
+        text = r.sumo_files["fcd"].read_text()
+        assert 'speed="' in text and 'angle="' not in text  # only the attributes asked for
+    finally:
+        r.discard_sumo_files()
+    p = _cli("run", "merge", "--sumo-args=-W", cwd=tmp_path)
+    assert p.returncode == 2 and "-W is set by the co-simulation" in p.stderr

@@ -35,6 +35,8 @@ class MergeZone:
     target_lanes: tuple[str, ...]  # the lane the ego merges into
     left_lanes: int  # lanes left of the target lane where the merge lane ends
     ramp_edge: str | None  # the edge feeding the acceleration lane (on-ramps)
+    ramp_lane: int  # the index of the ramp lane (or, for a lane drop, of the merge lane)
+    # that leads into the acceleration lane: where the ego and the ramp traffic start
     merge_length_m: float  # length of the acceleration lane chain
     speed_limit_mps: float  # of the target lane, alongside the acceleration lane
     ramp_speed_mps: float  # of the ramp edge (or of the acceleration lane)
@@ -61,8 +63,17 @@ def _edges(lanes: tuple[str, ...]) -> tuple[str, ...]:
     return tuple(out)
 
 
+#: the acceleration lane is followed upstream at most this far, m
+_MERGE_REACH_M = 1500.0
+
+
+def _onward(lane: Any) -> list[Any]:
+    """The connections that lead on along the road (a U-turn does not)."""
+    return [c for c in lane.getOutgoing() if c.getDirection() != "t"]
+
+
 def _continues(lane: Any) -> bool:
-    return bool(lane.getOutgoing())
+    return bool(_onward(lane))
 
 
 def _left(lane: Any) -> Any | None:
@@ -105,6 +116,7 @@ def _zone(end_lane: Any) -> MergeZone:
         target_lanes=tuple(t.getID() for t in target),
         left_lanes=len(end_lane.getEdge().getLanes()) - end_lane.getIndex() - 2,
         ramp_edge=ramp.getID() if ramp is not None else None,
+        ramp_lane=_feeding_lane(merge[0], ramp),
         merge_length_m=length,
         speed_limit_mps=float(min(c.getSpeed() for c in core if c is not None)),
         ramp_speed_mps=float(ramp_speed),
@@ -117,7 +129,7 @@ def _acceleration_chain(end_lane: Any) -> tuple[list[Any], Any | None]:
     """The ending lane and its predecessors that run alongside the main road, upstream
     first; and the edge feeding the first of them (None: the lane starts with the road)."""
     chain = [end_lane]
-    while True:
+    while sum(lane.getLength() for lane in chain) < _MERGE_REACH_M:
         first = chain[0]
         preds = [p for p in first.getIncoming() if p not in chain]
         alongside = [p for p in preds if _left(p) is not None and _feeds_left(p, first)]
@@ -126,7 +138,8 @@ def _acceleration_chain(end_lane: Any) -> tuple[list[Any], Any | None]:
         chain.insert(0, alongside[0])
     first = chain[0]
     feeders = [p for p in first.getIncoming() if _left(p) is None or not _feeds_left(p, first)]
-    ramp = feeders[0].getEdge() if len(feeders) == 1 else None
+    feeder_edges = {p.getEdge() for p in feeders}  # a ramp of two lanes is one edge
+    ramp = feeder_edges.pop() if len(feeder_edges) == 1 else None
     beside = _left(first)
     if ramp is not None and beside is not None:
         main_preds = {p.getEdge().getID() for p in beside.getIncoming()}
@@ -135,10 +148,19 @@ def _acceleration_chain(end_lane: Any) -> tuple[list[Any], Any | None]:
     return chain, ramp
 
 
+def _feeding_lane(first: Any, ramp: Any | None) -> int:
+    """The index of the lane the ego starts in: the ramp's lane that leads into the first
+    acceleration lane (the rightmost such), or the first acceleration lane's own."""
+    if ramp is None:
+        return int(first.getIndex())
+    into = [p.getIndex() for p in first.getIncoming() if p.getEdge() is ramp and _is_drivable(p)]
+    return int(min(into)) if into else int(first.getIndex())
+
+
 def _feeds_left(pred: Any, lane: Any) -> bool:
     """``pred``'s left neighbour leads into ``lane``'s left neighbour (both run on)."""
     pl, ll = _left(pred), _left(lane)
-    return pl is not None and ll is not None and any(c.getToLane() is ll for c in pl.getOutgoing())
+    return pl is not None and ll is not None and any(c.getToLane() is ll for c in _onward(pl))
 
 
 def _extend_target(core: list[Any], ramp: Any | None) -> list[Any]:
@@ -154,7 +176,7 @@ def _extend_target(core: list[Any], ramp: Any | None) -> list[Any]:
         reach += preds[0].getLength()
     reach = 0.0
     while reach < _TARGET_REACH_M:
-        succs = [c.getToLane() for c in lanes[-1].getOutgoing()]
+        succs = [c.getToLane() for c in _onward(lanes[-1])]
         if len(succs) != 1 or succs[0] in lanes:
             break
         lanes.append(succs[0])

@@ -25,7 +25,10 @@ SUMO_ARGS_RESERVED: tuple[str, ...] = (
     "--lateral-resolution", "--time-to-teleport", "--remote-port", "--num-clients", "--scale",
     "--start", "--quit-on-end", "--fcd-output", "--tripinfo-output", "--summary-output",
     "--collision-output", "--lanechange-output", "--device.ssm.probability",
-    "--device.ssm.file", "--output-prefix", "--save-configuration", "--save-template",
+    "--device.ssm.file", "--device.ssm.measures", "--output-prefix", "--save-configuration",
+    "--save-template", "--no-step-log", "--no-warnings", "-W", "--duration-log.disable",
+    "--tripinfo-output.write-unfinished", "--delay", "-d", "--gui-settings-file", "-g",
+    "-S", "-Q",
 )  # fmt: skip
 VEHICLE_ROLES: tuple[str, ...] = ("ego", "main", "platoon", "obstacle")
 
@@ -53,7 +56,7 @@ def _check_sumo_args(args: tuple[str, ...]) -> None:
             raise ValueError(
                 f"sim.sumo_args: {name} is set by the co-simulation or would break it "
                 "(use sim.step_length_s, sim.sumo_outputs, ... instead); reserved: "
-                + ", ".join(o for o in SUMO_ARGS_RESERVED if o.startswith("--"))
+                + ", ".join(SUMO_ARGS_RESERVED)
             )
     if args and not args[0].startswith("-"):
         raise ValueError(f"sim.sumo_args: must start with an option (--name), got {args[0]!r}")
@@ -84,7 +87,8 @@ class SimConfig:
         check_range("sim", "step_length_s", self.step_length_s, 0.001, 1.0, unit="s")
         check_range("sim", "control_period_s", self.control_period_s, 0.001, 2.0, unit="s")
         check_range("sim", "duration_s", self.duration_s, 0.0, 7200.0, low_open=True, unit="s")
-        check_range("sim", "warmup_s", self.warmup_s, 0.0, 3600.0, unit="s")
+        # (a .sumocfg's begin becomes the warm-up: a peak-hour scenario may begin late)
+        check_range("sim", "warmup_s", self.warmup_s, 0.0, 86400.0, unit="s")
         check_range("sim", "lateral_resolution_m", self.lateral_resolution_m, 0.0, 4.0, unit="m")
         check_range(
             "sim", "observe_radius_m", self.observe_radius_m, 0.0, 1000.0, low_open=True, unit="m"

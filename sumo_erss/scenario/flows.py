@@ -40,15 +40,16 @@ def flows_xml(
     ]
     if main_vph_per_lane > 0:
         lines.append(
-            f'    <flow id="gen_main" type="{vtype}" route="gen_main" begin="0" end="7200" '
+            f'    <flow id="gen_main" type="{vtype}" route="gen_main" begin="0" end="100000" '
             f'vehsPerHour="{main_vph_per_lane * main_lanes:g}" departLane="random" '
             'departSpeed="max" departPos="base"/>'
         )
     if zone.ramp_edge is not None and ramp_vph > 0:
         lines.append(f'    <route id="gen_ramp" edges="{" ".join(zone.ego_route)}"/>')
         lines.append(
-            f'    <flow id="gen_ramp" type="{vtype}" route="gen_ramp" begin="0" end="7200" '
-            f'vehsPerHour="{ramp_vph:g}" departLane="0" departSpeed="max" departPos="base"/>'
+            f'    <flow id="gen_ramp" type="{vtype}" route="gen_ramp" begin="0" end="100000" '
+            f'vehsPerHour="{ramp_vph:g}" departLane="{zone.ramp_lane}" departSpeed="max" '
+            'departPos="base"/>'
         )
     lines.append("</routes>")
     return "\n".join(lines) + "\n"
@@ -61,7 +62,8 @@ def write_flows(net_file: Path, zone: MergeZone, main_vph_per_lane: float, ramp_
 
     net = read_net(net_file)
     first = zone.target_lanes[0].rsplit("_", 1)[0]
-    lanes = int(net.getEdge(first).getLaneNumber())  # type: ignore[attr-defined]
+    edge = net.getEdge(first)  # type: ignore[attr-defined]
+    lanes = sum(1 for lane in edge.getLanes() if lane.allows("passenger"))  # no sidewalks
     text = flows_xml(zone, lanes, main_vph_per_lane, ramp_vph)
     digest = hashlib.sha256(f"{net_file.resolve()}\n{text}".encode()).hexdigest()[:16]
     folder = Path(tempfile.gettempdir()) / "sumo-erss-flows"

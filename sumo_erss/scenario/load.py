@@ -157,14 +157,21 @@ def _schema_type(path: Sequence[str], raw: Mapping[str, Any]) -> Any:
     raise InputError(f"--set {key}: unknown key; allowed: {sections}")
 
 
-def apply_overrides(raw: dict[str, Any], overrides: Mapping[str, str]) -> dict[str, Any]:
-    """Apply dotted ``key=value`` overrides (values as strings) to a raw TOML dict."""
+def apply_overrides(
+    raw: dict[str, Any], overrides: Mapping[str, str | Sequence[str]]
+) -> dict[str, Any]:
+    """Apply dotted ``key=value`` overrides to a raw TOML dict: values as strings (a list
+    field splits at commas), or a list of strings for a list field (kept as it is, so an
+    item may hold a comma, e.g. a SUMO option's value)."""
     out = {k: (dict(v) if isinstance(v, dict) else v) for k, v in raw.items()}
     out["vehicles"] = [dict(v) for v in raw.get("vehicles", [])]
     for key, text in overrides.items():
         path = key.split(".")
         tp = _schema_type(path, out)
-        value = _parse_scalar(str(text), tp, key)
+        if isinstance(text, list | tuple) and typing.get_origin(tp) is tuple:
+            value: Any = [str(t) for t in text]
+        else:
+            value = _parse_scalar(str(text), tp, key)
         if len(path) == 1:
             out[path[0]] = value
         elif path[0] == "vehicles":
@@ -224,7 +231,9 @@ def read_toml(path: Path) -> dict[str, Any]:
 _TOP_KEYS = ("name", "description", "network", "additional", "seed", "background", "vehicles")
 
 
-def load_scenario(path: Path, overrides: Mapping[str, str] | None = None) -> ScenarioConfig:
+def load_scenario(
+    path: Path, overrides: Mapping[str, str | Sequence[str]] | None = None
+) -> ScenarioConfig:
     """Read ``path`` (TOML), apply overrides, validate, and resolve file paths."""
     path = Path(path)
     if not path.is_file():
@@ -296,7 +305,12 @@ def _fill_from_zone(data: dict[str, Any], path: Path) -> dict[str, Any]:
     vehicles = [dict(v) for v in data.get("vehicles", []) if isinstance(v, dict)]
     egos = [v for v in vehicles if v.get("role") == "ego"]
     _, pos, speed = ego_start(net, zone)
-    start = {"route": list(zone.ego_route), "lane": 0, "pos_m": pos, "speed_mps": speed}
+    start = {
+        "route": list(zone.ego_route),
+        "lane": zone.ramp_lane,
+        "pos_m": pos,
+        "speed_mps": speed,
+    }
     if not egos:
         vehicles.insert(0, {"id": "ego", "role": "ego", "type_id": "ego_car", **start})
     elif "route" not in egos[0]:

@@ -99,7 +99,7 @@ def zone_scenario(
 
         warmup_s = default_warmup_s(net_file, road) if files else 0.0
     ego = VehicleConfig(
-        id="ego", role="ego", type_id="ego_car", route=z.ego_route, lane=0, pos_m=pos,
+        id="ego", role="ego", type_id="ego_car", route=z.ego_route, lane=z.ramp_lane, pos_m=pos,
         speed_mps=speed,
     )  # fmt: skip
     return ScenarioConfig(
@@ -164,7 +164,7 @@ def zone_toml(cfg: ScenarioConfig) -> str:
             'role = "ego"',
             'type_id = "ego_car"',
             f"route = {_toml_list(ego.route)}",
-            "lane = 0",
+            f"lane = {ego.lane}",
             f"pos_m = {ego.pos_m:.2f}",
             f"speed_mps = {ego.speed_mps:.2f}",
             "",

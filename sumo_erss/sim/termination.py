@@ -18,6 +18,7 @@ from sumo_erss.sim.backend import Snapshot, SumoBackend, SumoError
 from sumo_erss.sim.step import Ending, RunState, Status, StepState
 
 _INSERT_TIMEOUT_S = 20.0  # SUMO retries an insertion every step while traffic blocks the spot
+_APPROACH_TIMEOUT_S = 120.0  # SUMO drives an ego that starts on a ramp at most this long
 
 
 class Termination:
@@ -47,7 +48,11 @@ class Termination:
     def check(self, sumo: SumoBackend, step: StepState) -> Ending | None:
         """The termination rules of one step, in order; None: the run goes on."""
         if self.run.ego_state is None or step.ego is None or self.run.plan is None:
-            return self.collision_before_entry(step) or self.never_inserted(step)
+            return (
+                self.collision_before_entry(step)
+                or self.never_inserted(sumo, step)
+                or self.never_reached_the_merge(sumo, step)
+            )
         return self.collision(step) or self.route_end(sumo, step) or self.merged_and_settled(step)
 
     def collision_before_entry(self, step: StepState) -> Ending | None:
@@ -55,11 +60,22 @@ class Termination:
             return Ending(Status.COLLISION, "collision before the ego entered")
         return None
 
-    def never_inserted(self, step: StepState) -> Ending | None:
-        """SUMO did not insert the ego within 20 s of its departure: an error."""
-        due = self.cfg.sim.warmup_s + self.cfg.ego.depart_s
-        if step.time_s > due + _INSERT_TIMEOUT_S:
+    def _due_s(self) -> float:
+        return self.cfg.sim.warmup_s + self.cfg.ego.depart_s
+
+    def never_inserted(self, sumo: SumoBackend, step: StepState) -> Ending | None:
+        """SUMO did not insert the ego within 20 s of its departure: an error. (An ego that
+        SUMO drives up a ramp before the takeover is inserted: see the next rule.)"""
+        late = step.time_s > self._due_s() + _INSERT_TIMEOUT_S
+        if late and self.cfg.ego.id not in sumo.present():
             raise SumoError(f"vehicle {self.cfg.ego.id!r} was never inserted")
+        return None
+
+    def never_reached_the_merge(self, sumo: SumoBackend, step: StepState) -> Ending | None:
+        """An ego that starts upstream (on a ramp) has not entered the acceleration lane
+        within ``_APPROACH_TIMEOUT_S`` of its departure (a queue on the ramp)."""
+        if step.time_s > self._due_s() + _APPROACH_TIMEOUT_S:
+            return Ending(Status.MERGE_FAILED, "the ego never reached the acceleration lane")
         return None
 
     def collision(self, step: StepState) -> Ending | None:
