@@ -299,3 +299,16 @@ def test_sumo_args_may_hold_commas_and_short_options_are_checked(tmp_path: Path)
         r.discard_sumo_files()
     p = _cli("run", "merge", "--sumo-args=-W", cwd=tmp_path)
     assert p.returncode == 2 and "-W is set by the co-simulation" in p.stderr
+
+
+def test_an_inspected_scenario_survives_quotes_and_spaces_in_its_paths(tmp_path: Path) -> None:
+    import shutil
+
+    folder = tmp_path / 'my "nets" \\ here'
+    folder.mkdir()
+    net = folder / "onramp.net.xml"
+    shutil.copy(ROOT / "networks" / "onramp" / "onramp.net.xml", net)
+    text = zone_toml(zone_scenario(net))
+    (tmp_path / "z.toml").write_text(text)
+    cfg = load(tmp_path / "z.toml")
+    assert cfg.network == net.resolve()

@@ -9,6 +9,7 @@ acceleration lane of a lane drop. The vehicle types are the package's own
 
 from __future__ import annotations
 
+import json
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -124,8 +125,13 @@ def zone_scenario(
     )
 
 
+def _q(text: object) -> str:
+    """A TOML basic string (JSON's escapes are TOML's: quotes, backslashes, control)."""
+    return json.dumps(str(text), ensure_ascii=False)
+
+
 def _toml_list(items: Sequence[str]) -> str:
-    return "[" + ", ".join(f'"{x}"' for x in items) + "]"
+    return "[" + ", ".join(_q(x) for x in items) + "]"
 
 
 def zone_toml(cfg: ScenarioConfig) -> str:
@@ -134,9 +140,9 @@ def zone_toml(cfg: ScenarioConfig) -> str:
     level = cfg.background.demand
     return "\n".join(
         [
-            f'name = "{cfg.name}"',
-            f'description = "{cfg.description}"',
-            f'network = "{cfg.network}"',
+            f"name = {_q(cfg.name)}",
+            f"description = {_q(cfg.description)}",
+            f"network = {_q(cfg.network)}",
             f"additional = {_toml_list([str(a) for a in cfg.additional])}",
             f"seed = {cfg.seed}",
             "",
@@ -152,12 +158,12 @@ def zone_toml(cfg: ScenarioConfig) -> str:
             f"left_lanes = {cfg.road.left_lanes}",
             "",
             "[background]",
-            f'demand = "{level}"',
+            f"demand = {_q(level)}",
             f"routes = {{ {level} = {_toml_list([str(f) for f in cfg.background.route_files])} }}",
             f"scale = {cfg.background.scale}",
             "",
             "[planner]",
-            f'name = "{cfg.planner.name}"',
+            f"name = {_q(cfg.planner.name)}",
             "",
             "[[vehicles]]",
             'id = "ego"',

@@ -245,6 +245,8 @@ def known_sumo_options() -> frozenset[str]:
 def check_sumo_args(args: tuple[str, ...], where: str = "sim.sumo_args") -> None:
     """Every ``--name`` in ``args`` is an option of the installed SUMO (ValueError naming
     the first one that is not, with the closest known names)."""
+    if not any(token.startswith("--") for token in args):
+        return  # nothing to look up: SUMO's option list is not read
     known = known_sumo_options()
     if not known:
         return  # no template (an old SUMO): SUMO itself will refuse a wrong option
