@@ -9,6 +9,7 @@ lane lies at d < 0 (to the right).
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -70,7 +71,7 @@ class MergeGeometry:
             return True
         if lane_id.startswith(":"):
             return lane_id[1:].rsplit("_", 2)[0] in self.corridor_nodes
-        return lane_id.rsplit("_", 1)[0] in self.corridor_edges
+        return edge_of(lane_id) in self.corridor_edges
 
     @property
     def marking_d_m(self) -> float:
@@ -82,16 +83,40 @@ class MergeGeometry:
         return int(np.floor(d_m / self.lane_width_m + 0.5))
 
 
-def read_net(net_file: Path) -> object:
-    """The network, read with sumolib (InputError naming the file if it cannot be)."""
-    import sumolib
+def edge_of(lane_id: str) -> str:
+    """The edge id of a (non-internal) lane id."""
+    return lane_id.rsplit("_", 1)[0]
 
+
+def lane_edges(lanes: Sequence[str]) -> tuple[str, ...]:
+    """The edges a chain of lanes runs along, in order, each once."""
+    out: list[str] = []
+    for lane in lanes:
+        edge = edge_of(lane)
+        if not out or out[-1] != edge:
+            out.append(edge)
+    return tuple(out)
+
+
+def read_net(net_file: Path) -> object:
+    """The network, read with sumolib (InputError naming the file if it cannot be). The
+    last few networks read are kept (a zone scenario, its preflight and the geometry all
+    read the same file); a file changed on disk is read again."""
+    net_file = Path(net_file)
     if not net_file.is_file():
         raise InputError(f"{net_file}: network file not found")
+    stat = net_file.stat()
+    return _read_net(str(net_file.resolve()), stat.st_mtime_ns, stat.st_size)
+
+
+@functools.lru_cache(maxsize=4)
+def _read_net(path: str, mtime_ns: int, size: int) -> object:
+    import sumolib
+
     try:
-        return sumolib.net.readNet(str(net_file), withInternal=False)
+        return sumolib.net.readNet(path, withInternal=False)
     except Exception as exc:  # sumolib raises xml.sax / ValueError / IndexError variants
-        raise InputError(f"{net_file}: not a readable SUMO network ({exc})") from exc
+        raise InputError(f"{path}: not a readable SUMO network ({exc})") from exc
 
 
 def _lane(net: object, net_file: Path, lane_id: str, field: str) -> object:

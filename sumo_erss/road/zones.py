@@ -16,6 +16,8 @@ from typing import Any
 
 import numpy as np
 
+from sumo_erss.road.merge import lane_edges, read_net
+
 #: how far the target lane is followed up- and downstream of the acceleration lane, m
 _TARGET_REACH_M = 400.0
 
@@ -47,20 +49,11 @@ class MergeZone:
     def ego_route(self) -> tuple[str, ...]:
         """Edges an ego merging here drives: the ramp, the acceleration lane's edges, then
         the target lane's edges downstream of them."""
-        merge_edges = _edges(self.merge_lanes)
-        tail = _edges(self.target_lanes)
+        merge_edges = lane_edges(self.merge_lanes)
+        tail = lane_edges(self.target_lanes)
         after = tail[tail.index(merge_edges[-1]) + 1 :] if merge_edges[-1] in tail else ()
         head = (self.ramp_edge,) if self.ramp_edge else ()
         return (*head, *merge_edges, *after)
-
-
-def _edges(lanes: tuple[str, ...]) -> tuple[str, ...]:
-    out: list[str] = []
-    for lane in lanes:
-        edge = lane.rsplit("_", 1)[0]
-        if not out or out[-1] != edge:
-            out.append(edge)
-    return tuple(out)
 
 
 #: the acceleration lane is followed upstream at most this far, m
@@ -200,6 +193,4 @@ def _max_curvature(shape: np.ndarray) -> float:
 
 def zones_of(net_file: Path) -> list[MergeZone]:
     """The merge zones of ``net_file`` (InputError if it cannot be read)."""
-    from sumo_erss.road.merge import read_net
-
     return find_merge_zones(read_net(net_file))

@@ -11,6 +11,7 @@ from __future__ import annotations
 import dataclasses
 import math
 
+from sumo_erss.road.merge import edge_of
 from sumo_erss.safety.rss import max_safe_rear_speed
 from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.sim.backend import LaneChangeMode, Snapshot, SpeedMode, SumoBackend, VehicleSnapshot
@@ -44,7 +45,7 @@ class EgoControl(StepListener):
         self.run = run
         self.ego_id = cfg.ego.id
         road = cfg.road
-        on_road = {lane.rsplit("_", 1)[0] for lane in (*road.merge_lanes, *road.target_lanes)}
+        on_road = {edge_of(lane) for lane in (*road.merge_lanes, *road.target_lanes)}
         # an ego that starts upstream (on a ramp) is SUMO's until it enters the merge lane
         self._enter_lanes = (
             frozenset(road.merge_lanes) if cfg.ego.route[0] not in on_road else frozenset()
