@@ -30,7 +30,6 @@ from sumo_erss.scenario.load import load_scenario
 from sumo_erss.scenario.preflight import preflight
 from sumo_erss.sim.cosim import CoSimulation, GuiOptions, sumo_output_files
 from sumo_erss.sim.step import StepListener
-from sumo_erss.sim.sumo_types import check_sumo_args
 from sumo_erss.version import __version__
 
 
@@ -191,11 +190,7 @@ def run(
     """
     cfg = load(scenario, planner=planner, seed=seed, overrides=overrides)
     planner_entry(cfg.planner.name)  # InputError on an unknown planner, before SUMO starts
-    preflight(cfg)  # the scenario against its network, vTypes and route files
-    try:
-        check_sumo_args(cfg.sim.sumo_args)
-    except ValueError as exc:
-        raise InputError(f"{cfg.source or 'scenario'}: {exc}") from None
+    preflight(cfg)  # the scenario against its network, vTypes, route files and SUMO
     backend = _check_run_options(gui, backend, listeners)
     sumo_dir = Path(tempfile.mkdtemp(prefix=SUMO_TMP_PREFIX)) if cfg.sim.sumo_outputs else None
     try:

@@ -102,3 +102,12 @@ def test_cli_refusals_exit_2_with_one_line(tmp_path: Path) -> None:
                "--out", "x", cwd=tmp_path)  # fmt: skip
     assert fmt.returncode == 2 and "xml, csv, parquet" in fmt.stderr
     assert not (tmp_path / "x").exists()
+
+
+def test_a_study_refuses_bad_sumo_args_before_any_run(tmp_path: Path) -> None:
+    with pytest.raises(InputError, match="did you mean --emission-output"):
+        sumo_erss.study(
+            scenarios="merge", planners="eramp-nc", seeds="1-2",
+            overrides={"sim.sumo_args": "--emision-output,x.xml"}, out=tmp_path / "s",
+        )  # fmt: skip
+    assert not (tmp_path / "s" / "runs.csv").exists()

@@ -18,6 +18,7 @@ from typing import Any
 
 from sumo_erss.errors import InputError
 from sumo_erss.scenario.config import ScenarioConfig, VehicleConfig
+from sumo_erss.scenario.sumo_options import check_sumo_args
 
 #: a departure speed this much above the lane's limit is a typo, not a study
 _SPEED_OVER_LIMIT = 1.5
@@ -193,6 +194,10 @@ def preflight(cfg: ScenarioConfig, cache: FileCache | None = None) -> None:
     src = cfg.source or cfg.network
     net = cache.net(cfg.network)
     _check_road(cfg, net)
+    try:
+        check_sumo_args(cfg.sim.sumo_args)
+    except ValueError as exc:
+        raise InputError(f"{src}: {exc}") from None
     roots = [cache.tree(p, "additional file") for p in cfg.additional]
     route_roots = []
     for route_file in cfg.background.route_files:
