@@ -501,5 +501,10 @@ def test_a_revoked_change_rolls_back_only_while_the_body_reaches_the_target_lane
     s = ctx.geometry.merge_end_s_m - 30.0
     into = EgoObs(s, -2.4, 0.0, 0.0, 0.0, -1, 4.8, 1.8)  # left edge at -1.5 m > marking
     clear = EgoObs(s, -3.1, 0.0, 0.0, 0.0, -1, 4.8, 1.8)  # left edge at -2.2 m
+    just_clear = EgoObs(s, -2.75, 0.0, 0.0, 0.0, -1, 4.8, 1.8)  # left edge 0.1 m short of it
+    assert ctx.geometry.marking_d_m == pytest.approx(-1.75, abs=0.01)
     assert return_speed(p.frame, into) > 0.5
     assert return_speed(p.frame, clear) == 0.0
+    # measured on the wheel's 110 m ramp: creeping on here ate the room of every later
+    # re-merge (light traffic, seeds 1-10: 7 completed with a 0.3 m margin, 8 without)
+    assert return_speed(p.frame, just_clear) == 0.0

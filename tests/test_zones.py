@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import subprocess
 import sys
 import tomllib
@@ -312,3 +313,20 @@ def test_an_inspected_scenario_survives_quotes_and_spaces_in_its_paths(tmp_path:
     (tmp_path / "z.toml").write_text(text)
     cfg = load(tmp_path / "z.toml")
     assert cfg.network == net.resolve()
+
+
+@pytest.mark.parametrize("planner", ["eramp-nc", "eramp-c"])
+def test_an_ego_standing_where_no_change_fits_says_so_and_the_run_ends(planner: str) -> None:
+    """A standing ego with less lane left than the steepest change from standstill needs
+    reports ``cannot_merge`` with the room it has, and the run ends at once as
+    ``merge_failed`` with that reason, instead of waiting out the duration."""
+    cfg = load("merge", planner=planner)
+    ego = dataclasses.replace(cfg.vehicles[0], route=("taper", "main_out"), pos_m=54.0,
+                              speed_mps=0.0)  # fmt: skip
+    cfg = dataclasses.replace(cfg, vehicles=(ego,))
+    r = sumo_erss.run(cfg)
+    assert r.status == "merge_failed"
+    assert r.reason.startswith("ego stuck at the lane end: the ego stands 0.0 m before"), r.reason
+    (event,) = [e for e in r.events if e["kind"] == "cannot_merge"]
+    assert float(event["t"]) < 3.0 and "needs 9.2 m" in event["reason"]
+    assert float(r.history["t"].max()) < 3.0  # not the 40 s duration

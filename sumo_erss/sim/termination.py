@@ -2,7 +2,7 @@
 
 Termination, checked every step in this order once the ego is on the road:
 :meth:`Termination.collision`, :meth:`Termination.route_end`,
-:meth:`Termination.merged_and_settled`; before it is:
+:meth:`Termination.merged_and_settled`, :meth:`Termination.stuck_at_lane_end`; before it is:
 :meth:`Termination.collision_before_entry` and :meth:`Termination.never_inserted` (an
 error). :meth:`Termination.left_network` applies every step, right after SUMO's step;
 :meth:`Termination.duration_reached` is the truncation at the end of the duration.
@@ -53,7 +53,12 @@ class Termination:
                 or self.never_inserted(sumo, step)
                 or self.never_reached_the_merge(sumo, step)
             )
-        return self.collision(step) or self.route_end(sumo, step) or self.merged_and_settled(step)
+        return (
+            self.collision(step)
+            or self.route_end(sumo, step)
+            or self.merged_and_settled(step)
+            or self.stuck_at_lane_end()
+        )
 
     def collision_before_entry(self, step: StepState) -> Ending | None:
         if step.geom_pairs or step.sumo_pairs:
@@ -105,6 +110,17 @@ class Termination:
         merged_at = self.run.merged_at_s
         if merged_at is not None and step.time_s - merged_at >= self.cfg.sim.post_merge_s:
             return Ending(Status.COMPLETED, "merged")
+        return None
+
+    def stuck_at_lane_end(self) -> Ending | None:
+        """The planner reports that the standing ego can no longer merge (``cannot_merge``:
+        too little lane is left for any change): waiting on would change nothing."""
+        plan = self.run.plan
+        for e in plan.events if plan is not None else ():
+            if e.kind == "cannot_merge":
+                return Ending(
+                    Status.MERGE_FAILED, f"ego stuck at the lane end: {e.as_dict()['reason']}"
+                )
         return None
 
     def duration_reached(self) -> Ending:

@@ -201,14 +201,26 @@ class Approach:
             cap = SpeedCap(SpeedRule.RETURN_TO_LANE, back)
         critical = cap.mps >= min(follow, stop) - 1e-9
         brake = None if critical else self.ctx.config.brake_comfort_mps2
-        events: tuple[PlanEvent, ...] = ()
-        if v < 0.1 and not self.state.waiting and ego.s_m >= f.s_stop() - 2.0:
-            self.state.waiting = True
-            why = reason or "no gap satisfies Definition 1"
-            events = (
-                PlanEvent(t, "waiting_for_gap", (("s_m", round(ego.s_m, 3)), ("reason", why))),
-            )
+        events = self._wait_events(t, ego, reason) if v < 0.1 else ()
         speed = SpeedCommand(max(cap.mps, 0.0), brake_limit_mps2=brake, rule=cap.rule)
         return Plan(LaneKeepPath(self.ctx.geometry.merge_lane_d_m), speed, self.state.phase, events)
+
+    def _wait_events(self, t: float, ego: EgoObs, reason: str) -> tuple[PlanEvent, ...]:
+        """A standing ego near the lane end says why it waits (once), or that it can no
+        longer merge: too little lane is left for even the steepest change from standstill
+        (the termination rule ``stuck_at_lane_end`` then ends the run)."""
+        f = self.frame
+        room, need = f.standstill_room_m(ego.s_m)
+        if room < need:
+            why = (
+                f"the ego stands {max(room, 0.0):.1f} m before the point where a lane change "
+                f"must end; a change from standstill needs {need:.1f} m"
+            )
+            return (PlanEvent(t, "cannot_merge", (("s_m", round(ego.s_m, 3)), ("reason", why))),)
+        if self.state.waiting or ego.s_m < f.s_stop() - 2.0:
+            return ()
+        self.state.waiting = True
+        why = reason or "no gap satisfies Definition 1"
+        return (PlanEvent(t, "waiting_for_gap", (("s_m", round(ego.s_m, 3)), ("reason", why))),)
 
     # ----------------------------------------------------------------- changing

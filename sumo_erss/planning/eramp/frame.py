@@ -81,6 +81,13 @@ class MergeFrame:
         room = max(self.s_hold() - s_m, 1e-6)
         return min(max(c.kappa_max_1pm, 2.0 * SETTLE_LOGIT / room), c.kappa_standstill_max_1pm)
 
+    def standstill_room_m(self, s_m: float) -> tuple[float, float]:
+        """(room, need) of a re-merge from standstill at ``s_m``, m: the lane left before
+        the point where the change must end, and the shortest change from standstill
+        (kappa_standstill_max). A standing ego with room < need can no longer merge."""
+        room = self.s_hold() - s_m
+        return room, 2.0 * SETTLE_LOGIT / self.ctx.config.kappa_standstill_max_1pm
+
     def standstill_speed(self, s_m: float | None = None) -> float:
         """Speed a re-merge from standstill aims at, m/s: reachable within the change and
         within the comfortable lateral acceleration at the change's slope."""

@@ -92,7 +92,7 @@ def return_speed(frame: MergeFrame, ego: EgoObs) -> float:
         return 0.0
     # still clear of the target lane (its body does not reach the marking): it may
     # stand where it is; creeping on would only eat up the lane a re-merge needs
-    if ego.d_m + 0.5 * ego.width_m <= g.marking_d_m - _LATERAL_CLEAR_M:
+    if ego.d_m + 0.5 * ego.width_m <= g.marking_d_m:
         return 0.0
     # up to the physical end of the lane (the margin before the drop is for merging)
     end = g.merge_end_s_m - 0.5 * frame.ego_size.length_m - 0.5
