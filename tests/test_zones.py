@@ -330,3 +330,41 @@ def test_an_ego_standing_where_no_change_fits_says_so_and_the_run_ends(planner: 
     (event,) = [e for e in r.events if e["kind"] == "cannot_merge"]
     assert float(event["t"]) < 3.0 and "needs 9.2 m" in event["reason"]
     assert float(r.history["t"].max()) < 3.0  # not the 40 s duration
+
+
+def _vehicles(route_file: Path) -> list[tuple[str, str, str, str]]:
+    import sumolib
+
+    return [
+        (v.id, v.type, v.depart, v.route[0].edges)
+        for v in sumolib.xml.parse(str(route_file), "vehicle")
+    ]
+
+
+@needs_game
+@pytest.mark.parametrize("side", ["east", "west"])
+def test_the_source_demand_is_the_games_own_demand_cut_to_the_network(
+    side: str, tmp_path: Path
+) -> None:
+    """routes/a10kw_*_source.rou.xml is what SUMO's cutRoutes.py makes of the A10KW game's
+    route files for the bundled cut (the command is in the file's header)."""
+    game = GAME / "A10KW"
+    files = [str(game / f"osm.{kind}{part}.rou.xml")
+             for kind in ("passenger", "truck") for part in ("", "_mw", "_mwb")]  # fmt: skip
+    out = tmp_path / "cut.rou.xml"
+    tool = GAME.parent / "route" / "cutRoutes.py"
+    net = ROOT / "networks" / f"a10kw_{side}" / f"a10kw_{side}.net.xml"
+    subprocess.run([sys.executable, str(tool), str(net), *files, "--orig-net",
+                    str(game / "osm.net.xml"), "--min-length", "1", "-o", str(out)],
+                   check=True, capture_output=True)  # fmt: skip
+    bundled = _vehicles(ROOT / "routes" / f"a10kw_{side}_source.rou.xml")
+    assert len(bundled) > 3000
+    assert bundled == _vehicles(out)
+
+
+def test_the_source_demand_runs_with_real_traffic_around_the_ego() -> None:
+    r = sumo_erss.run("a10kw-east", overrides={"background.demand": "source"})
+    assert r.status == "completed", r.reason
+    assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+    ids = set(r.history["tlead_id"].dropna()) | set(r.history["tfollow_id"].dropna())
+    assert sum(str(i).startswith(("veh", "truck")) for i in ids) >= 5

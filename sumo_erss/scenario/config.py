@@ -12,7 +12,7 @@ from sumo_erss.planning.config import PlannerConfig
 from sumo_erss.safety.params import RssParams
 from sumo_erss.vehicle.platoon import CaccParams
 
-DEMAND_LEVELS: tuple[str, ...] = ("none", "light", "medium", "heavy")
+DEMAND_LEVELS: tuple[str, ...] = ("none", "light", "medium", "heavy", "source")
 #: SUMO's own outputs a run can write (``sim.sumo_outputs``, ``--sumo-output``)
 SUMO_OUTPUTS: tuple[str, ...] = ("fcd", "tripinfo", "summary", "collision", "ssm", "lanechange")
 #: their file formats (``sim.sumo_output_format``); csv and parquet need SUMO >= 1.24
