@@ -110,7 +110,22 @@ def test_a_bad_cell_stops_the_study_before_any_run(
     with pytest.raises(InputError, match=message) as err:
         run_study(spec, tmp_path / "study", quiet=True)
     assert "\n" not in str(err.value)
-    assert not (tmp_path / "study").exists()
+    assert not (tmp_path / "study").exists()  # nor the log folder of the warmed workers
+    assert _my_workers() == []  # they started before the validation, and are gone
+
+
+def _my_workers() -> list[int]:
+    """Live study workers that are children of this test process (from /proc)."""
+    found = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+            cmd = (stat.parent / "cmdline").read_bytes()
+        except OSError:
+            continue
+        if int(fields[1]) == os.getpid() and fields[0] != "Z" and b"studies.worker" in cmd:
+            found.append(int(stat.parent.name))
+    return found
 
 
 def test_an_empty_axis_and_a_duplicate_are_rejected() -> None:
@@ -354,6 +369,7 @@ def test_another_grid_in_the_same_folder_is_refused(tmp_path: Path) -> None:
     run_study(StudySpec(("merge",), ("eramp-nc",), (1,)), out, quiet=True)
     with pytest.raises(InputError, match="other columns"):
         run_study(SPEC4, out, quiet=True)
+    assert _my_workers() == []
 
 
 def test_one_writer_per_folder(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -362,6 +378,7 @@ def test_one_writer_per_folder(tmp_path: Path, capsys: pytest.CaptureFixture[str
         argv = ["study", "run", "--scenario", "merge", "--planner", "eramp-nc", "--out", str(out)]
         assert main(argv) == 2
     assert "another study is writing" in capsys.readouterr().err
+    assert _my_workers() == []
 
 
 def test_keep_runs_writes_each_run_folder(tmp_path: Path) -> None:

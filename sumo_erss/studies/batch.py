@@ -9,11 +9,12 @@ raises :class:`StudyInterrupted` saying how to resume. docs/studies.md.
 
 from __future__ import annotations
 
+import shutil
 import signal
 import sys
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -128,6 +129,35 @@ def make_engine(
     return DaskEngine(dask, n, keep_dir)
 
 
+@dataclass(frozen=True)
+class _Warm:
+    """A local engine started before the grid is validated, and the folders it made."""
+
+    engine: LocalEngine
+    made: tuple[Path, ...]  # created for its logs, removed again if validation fails
+
+    def discard(self) -> None:
+        self.engine.close()
+        for path in self.made:
+            shutil.rmtree(path, ignore_errors=True)
+
+
+def _warm_local_engine(
+    make: Callable[[], Engine], dask: str | None, runs: int, out: Path
+) -> _Warm | None:
+    """Start the local workers before validating the grid: their interpreter start and
+    imports (about 0.4 s each) then overlap the validation (``resolve_cells``, about 20 ms
+    a cell) instead of following it. Dask clusters start only when there is work."""
+    if dask is not None:
+        return None
+    logs = out / "logs"
+    made = next((p for p in (out, logs) if not p.exists()), None)
+    engine = make()
+    assert isinstance(engine, LocalEngine)
+    engine.warm(runs)
+    return _Warm(engine, () if made is None else (made,))
+
+
 def _study_meta(spec: StudySpec, cells: int) -> dict[str, object]:
     """What ``study.json`` says about the study."""
     return {
@@ -148,18 +178,16 @@ def _run_cells(
     folder: StudyFolder,
     progress: Progress,
     out: Path,
-    workers: int | None,
-    dask: str | None,
-    keep_runs: bool,
+    engine: Engine | None,
+    make: Callable[[], Engine],
 ) -> Engine | None:
-    """Run the cells still to do on an engine, recording each row as it arrives; the
-    engine used (None: nothing to run). SIGINT / SIGTERM stop it: StudyInterrupted."""
-    engine: Engine | None = None
+    """Run the cells still to do on ``engine`` (made by ``make`` when None), recording
+    each row as it arrives; the engine used (None: nothing to run). SIGINT / SIGTERM stop
+    it: StudyInterrupted."""
     with _sigterm_as_interrupt():
         try:
             if todo:
-                keep = (out / "runs").resolve() if keep_runs else None
-                engine = make_engine(workers, dask, keep, out / "logs")
+                engine = engine or make()
                 for cell, answer in engine.results(todo):
                     row = answer["row"]
                     folder.record(row, answer.get("events", []))
@@ -188,25 +216,41 @@ def run_study(
     """Run (or resume) ``spec`` into ``out``; raises InputError before any run on bad
     input and StudyInterrupted on SIGINT / SIGTERM."""
     out = Path(out)
-    cells = resolve_cells(spec)
+    keep = (out / "runs").resolve() if keep_runs else None
+
+    def make() -> Engine:
+        return make_engine(workers, dask, keep, out / "logs")
+
+    warm = _warm_local_engine(make, dask, spec.size(), out)
+    try:
+        cells = resolve_cells(spec)
+    except BaseException:
+        if warm is not None:
+            warm.discard()
+        raise
     cols = columns(spec.param_columns)
     meta = _study_meta(spec, len(cells))
     order = [c.run_id for c in cells]
-    with StudyFolder(out, cols, meta) as folder:
-        todo = [c for c in cells if c.run_id not in folder.done]
-        skipped = len(cells) - len(todo)
-        progress = Progress(len(cells), skipped, quiet, stream)
-        try:
-            engine = _run_cells(todo, folder, progress, out, workers, dask, keep_runs)
-        finally:
-            folder.finalize(order)
-        description = engine.description if engine is not None else "nothing to run"
-        mine = set(order)
-        failed = sum(
-            folder.done[rid]["status"] in FAILED_STATUSES for rid in mine if rid in folder.done
-        )
-        others = len(folder.done.keys() - mine)
-        summary = write_summary(out, spec, mine)  # under the lock: no other writer now
+    engine: Engine | None = warm.engine if warm is not None else None
+    try:
+        with StudyFolder(out, cols, meta) as folder:
+            todo = [c for c in cells if c.run_id not in folder.done]
+            skipped = len(cells) - len(todo)
+            progress = Progress(len(cells), skipped, quiet, stream)
+            try:
+                engine = _run_cells(todo, folder, progress, out, engine, make)
+            finally:
+                folder.finalize(order)
+            description = engine.description if todo and engine else "nothing to run"
+            mine = set(order)
+            failed = sum(
+                folder.done[rid]["status"] in FAILED_STATUSES for rid in mine if rid in folder.done
+            )
+            others = len(folder.done.keys() - mine)
+            summary = write_summary(out, spec, mine)  # under the lock: no other writer now
+    finally:
+        if engine is not None:
+            engine.close()  # also a warmed engine that had nothing to run
     if others and not quiet:
         print(
             f"note: {out / RUNS_CSV} also holds {others} run(s) of another grid (other "

@@ -70,17 +70,32 @@ class LocalEngine:
         self._stopping = threading.Event()
         self._local = threading.local()
         self._runners: list[RunnerProcess] = []
+        self._idle: list[RunnerProcess] = []  # started by warm(), not yet bound to a thread
         self._lock = threading.Lock()
         self._pool: ThreadPoolExecutor | None = None
+
+    def _new_runner(self) -> RunnerProcess:
+        """A runner with its own log (under the lock)."""
+        index = len(self._runners)
+        log = None if self.log_dir is None else self.log_dir / f"worker-{index}.log"
+        runner = RunnerProcess(log)
+        self._runners.append(runner)
+        return runner
+
+    def warm(self, runs: int) -> None:
+        """Start the worker processes for ``runs`` runs now (at most ``workers``): their
+        interpreter start and imports then overlap the study's validation."""
+        with self._lock:
+            for _ in range(min(self.workers, runs) - len(self._runners)):
+                runner = self._new_runner()
+                runner.warm()
+                self._idle.append(runner)
 
     def _runner(self) -> RunnerProcess:
         runner: RunnerProcess | None = getattr(self._local, "runner", None)
         if runner is None:
             with self._lock:
-                index = len(self._runners)
-                log = None if self.log_dir is None else self.log_dir / f"worker-{index}.log"
-                runner = RunnerProcess(log)
-                self._runners.append(runner)
+                runner = self._idle.pop() if self._idle else self._new_runner()
             self._local.runner = runner
         return runner
 

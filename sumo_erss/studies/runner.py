@@ -70,6 +70,11 @@ class RunnerProcess:
         self._proc, self._buffer = proc, b""
         return proc
 
+    def warm(self) -> None:
+        """Start the worker now, so that its imports overlap the parent's own work."""
+        if self._proc is None or self._proc.poll() is not None:
+            self._start()
+
     @property
     def pid(self) -> int | None:
         return None if self._proc is None else self._proc.pid

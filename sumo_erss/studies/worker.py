@@ -98,6 +98,8 @@ def main() -> None:
     os.dup2(2, 1)  # whatever SUMO or a planner prints goes to stderr, not the protocol
     sys.stdout = sys.stderr
     # one numpy / BLAS thread per worker: a study parallelises over processes
+    import sumo_erss.runs  # noqa: F401  (imports paid before the first job arrives)
+
     serve(sys.stdin, answers)
 
 
