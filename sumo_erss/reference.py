@@ -111,6 +111,10 @@ KEY_DOCS: dict[str, str] = {
     "platoon.accel_max_mps2": "a connected car's acceleration limit",
     "platoon.brake_max_mps2": "a connected car's braking limit",
     "platoon.cruise_gain_1ps": "gain toward the desired speed with no predecessor",
+    "actuator.lag_s": "the ego's first-order actuator lag (Plexe, CACC literature: 0.2-0.5 s)",
+    "actuator.comfort_jerk_mps3": "comfort jerk at and above 20 m/s (ISO 15622 / 22179)",
+    "actuator.comfort_jerk_low_speed_mps3": "comfort jerk at and below 5 m/s (ISO 15622)",
+    "actuator.brake_jerk_mps3": "the brake system's ramp when braking is urgent (R157 / AEB)",
     "vehicles.id": "unique id (the ego is the vehicle with role ego)",
     "vehicles.role": (
         "ego, main (a main-lane vehicle), platoon (connected, front to back) or obstacle (scripted)"

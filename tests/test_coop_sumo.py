@@ -162,13 +162,13 @@ def test_merge_dense_v2v_delay_never_causes_a_collision(delay: float) -> None:
 
 
 def test_merge_dense_late_revoke_is_kept_in_sumo() -> None:
-    """merge-dense seed 3, eRAMP-NC: a re-merge from standstill behind bg_main.37 finds a
-    car's RSS ellipse on its path while the ego, creeping at 3.5 m/s, already heads 0.22 rad
-    toward the target lane (d = -2.43 m, past the point of no return). Abandoning such a
-    change left the ego across the lane at creep speed (a collision before the point of no
-    return existed); the change is kept and completes with no collision. (Until the
-    platoon's start positions were fixed this case was seed 15.)"""
-    r = sumo_erss.run("merge-dense", planner="eramp-nc", seed=3)
+    """merge-dense seed 25, eRAMP-NC: a re-merge from standstill behind bg_main.25 finds a
+    car's RSS ellipse on its path while the ego already heads toward the target lane, past
+    the point of no return. Abandoning such a change left the ego across the lane at creep
+    speed (a collision before the point of no return existed); the change is kept and
+    completes with no collision. (Seed 3 until the car had a brake lag, seed 15 before the
+    platoon's start positions were fixed; seeds 33, 36, 43, 48 and 56 keep one too.)"""
+    r = sumo_erss.run("merge-dense", planner="eramp-nc", seed=25)
     check_dense(r)
     assert r.status == "completed", r.reason
     kinds = [e["kind"] for e in r.events if e.get("vehicle") == "ego"]
@@ -187,7 +187,9 @@ def test_cooperative_re_merge_from_standstill_in_sumo() -> None:
     last = [e for e in ego_events if e["kind"] == "lane_change_decision"][-1]
     assert last["branch"] == "ahead_coop" and last["partners"] == ["p4"]
     assert last["v_e_star_mps"] < 5.0  # a re-merge from (near) standstill
-    waits = [e for e in ego_events if e["kind"] == "waiting_for_gap"]
-    assert waits and waits[-1]["t"] <= last["t"]  # it had stopped at the lane end
+    # it had stood at the lane end: it waited there, or tried a change from standstill
+    stood = [e for e in ego_events if e["t"] < last["t"] and (
+        e["kind"] == "waiting_for_gap" or e.get("from_standstill") is True)]  # fmt: skip
+    assert stood
     assert "cooperation_accepted" in [e["kind"] for e in ego_events]
     assert r.kpis["platoon_max_decel_mps2"] <= 4.0 + 1e-6

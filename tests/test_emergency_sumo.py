@@ -2,6 +2,7 @@
 
 import math
 
+import numpy as np
 import pytest
 
 import sumo_erss
@@ -185,14 +186,19 @@ def test_free_adjacent_lane_escape_without_stopping() -> None:
     assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
     decisions = [e for e in r.events if e["kind"] == "lane_change_decision"]
     assert [e["branch"] for e in decisions] == ["free"]
-    assert r.kpis["ego_min_speed_mps"] > 10.0  # was a full stop, waiting for the platoon
+    assert decisions[0]["from_standstill"] is False
+    # was a full stop, waiting for the platoon; the car's brake lag and ramp take it from
+    # 22 m/s down to about 8 m/s before the change begins (15 m/s with instant braking)
+    assert r.kpis["ego_min_speed_mps"] > 5.0
 
 
-@pytest.mark.parametrize("offset", [0.0, 30.0])
+@pytest.mark.parametrize("offset", [0.0, 25.0])
 def test_platoon_braking_kpis_cooperative_gentle_noncooperative_none(offset: float) -> None:
     """Under eRAMP-C the platoon starts braking within 0.5 s of the V2V request and never harder
     than a_brake^min = 4 m/s^2 (Definition 5.1; alongside the ego the CTG term used to brake
-    a member at 8 m/s^2); under eRAMP-NC it is never made to brake at all."""
+    a member at 8 m/s^2); under eRAMP-NC it is never made to brake at all. (With the car's
+    brake lag the ego decides later; 30 m further back the platoon is then past before a
+    request is due, so the second case is 25 m back.)"""
     overrides = {f"vehicles.p{i + 1}.pos_m": round(272.4 - 20.13 * i + offset, 2) for i in range(4)}
     c = sumo_erss.run("emergency-brake", planner="eramp-c", overrides=overrides)
     nc = sumo_erss.run("emergency-brake", planner="eramp-nc", overrides=overrides)
@@ -235,8 +241,11 @@ def test_cooperative_escape_keeps_the_a_brake_max_floor(scenario: str) -> None:
     changing = floor.notna() & (ego["phase"] == "changing")
     assert changing.sum() >= 1
     assert (floor[changing] == a_max).all()
-    # the tracker honours the floor: the next step's acceleration is at least that braking
+    # the tracker honours the floor: braking is urgent (the brake system's ramp, not the
+    # comfort jerk) and the car's deceleration builds up while the floor holds
     above = floor.notna() & (ego["speed"] > ego["target_speed"] + 0.05)
-    next_accel = ego["accel"].shift(-1)[above].dropna()
-    assert len(next_accel) >= 1
-    assert (next_accel <= -floor[next_accel.index] + 1e-6).all()
+    assert above.sum() >= 1
+    assert (ego["long_mode"].shift(-1)[above].dropna() == "urgent").all()  # next step acts
+    accel = ego["accel"].to_numpy()
+    idx = np.flatnonzero(above.to_numpy())
+    assert (accel[idx[1:]] <= accel[idx[1:] - 1] + 1e-9).all()

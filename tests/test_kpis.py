@@ -168,3 +168,28 @@ def test_one_contact_listed_by_both_vehicles_counts_once() -> None:
     # ego-p1 during steps 2-4, again at 7 (a new episode), and p2-p3 once
     assert contact_events(h, "collision_geom", DT) == 3
     assert contact_events(h[h["t"] < 5 * DT], "collision_geom", DT) == 2
+
+
+def test_jerk_kpis_by_hand() -> None:
+    """Per-step peak, the 1-s average and the comfort peak, on a profile built for each:
+    a 1 s comfort ramp 0 -> -2 m/s^2, an urgent step to -6 m/s^2 held 0.5 s, a release
+    jump to -4.5 (15 m/s^3, the brakes coming off: comfort mode, but within the settling
+    second) and a comfort ramp back to 0 at 1.5 m/s^3."""
+    n = 80
+    accel = np.zeros(n)
+    accel[10:21] = np.linspace(0.0, -2.0, 11)  # 2 m/s^3 for 1 s
+    accel[21:40] = -2.0
+    accel[40:45] = -6.0  # a 40 m/s^3 step, urgent
+    accel[45:76] = np.linspace(-4.5, 0.0, 31)  # 15 m/s^3 jump, then 1.5 m/s^3
+    mode = ["comfort"] * n
+    mode[40:45] = ["urgent"] * 5
+    d = np.full(n, -3.5)
+    k = compute_kpis(history(d, ["approach"] * n, accel=accel, long_mode=mode), DT)
+    assert k["max_jerk_mps3"] == pytest.approx(40.0)
+    assert k["max_jerk_1s_mps3"] == pytest.approx(4.0)  # 1 s from t=3.9: -2 -> -6
+    assert k["max_comfort_jerk_mps3"] == pytest.approx(2.0)  # the jump is not comfort
+    mode[40:45] = ["comfort"] * 5  # no urgent step: the 40 m/s^3 step counts
+    k2 = compute_kpis(history(d, ["approach"] * n, accel=accel, long_mode=mode), DT)
+    assert k2["max_comfort_jerk_mps3"] == pytest.approx(40.0)
+    native = compute_kpis(history(d, ["approach"] * n, accel=accel, long_mode=""), DT)
+    assert math.isnan(native["max_comfort_jerk_mps3"])

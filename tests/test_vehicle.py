@@ -8,6 +8,7 @@ import pytest
 from sumo_erss.planning.paths import LaneKeepPath, SigmoidPath
 from sumo_erss.planning.sigmoid import Sigmoid
 from sumo_erss.road.frenet import ReferenceLine
+from sumo_erss.vehicle.actuator import ActuatorParams, LongMode
 from sumo_erss.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
 from sumo_erss.vehicle.tracking import PathTracker, SpeedTracker, TrackingParams
 
@@ -101,11 +102,11 @@ def test_curved_lane_keeping() -> None:
 
 
 def test_speed_tracker_limits() -> None:
-    t = SpeedTracker(
-        TrackingParams(accel_limit_mps2=2.0, brake_limit_mps2=4.0, jerk_limit_mps3=100)
-    )
-    assert t.accel(10.0, 30.0, 0.0, 0.1) == 2.0
-    assert t.accel(30.0, 10.0, 0.0, 0.1) == -4.0
-    assert t.accel(20.0, 20.0, 0.0, 0.1) == 0.0
-    slow = SpeedTracker(TrackingParams(jerk_limit_mps3=5.0))
-    assert slow.accel(10.0, 30.0, 0.0, 0.1) == pytest.approx(0.5)
+    fast = ActuatorParams(comfort_jerk_mps3=100.0, comfort_jerk_low_speed_mps3=100.0,
+                          brake_jerk_mps3=100.0)  # fmt: skip
+    t = SpeedTracker(TrackingParams(accel_limit_mps2=2.0, brake_limit_mps2=4.0), fast, 3.0)
+    assert t.accel(10.0, 30.0, 0.0, 0.1)[0] == 2.0
+    assert t.accel(30.0, 10.0, 0.0, 0.1) == (-4.0, LongMode.URGENT)
+    assert t.accel(20.0, 20.0, 0.0, 0.1) == (0.0, LongMode.COMFORT)
+    slow = SpeedTracker(TrackingParams(), ActuatorParams(), 3.0)
+    assert slow.accel(12.5, 30.0, 0.0, 0.1)[0] == pytest.approx(0.5 * 0.1 * (2.5 + 5.0))

@@ -28,6 +28,10 @@ from sumo_erss.road.merge import merge_done
 PO_OVERSHOOT_M = 0.1
 PO_VLAT_DEADBAND_MPS = 0.05
 PO_AFTER_S = 5.0
+#: ISO 15622 / 22179 average the comfort jerk over 1 s
+JERK_WINDOW_S = 1.0
+#: comfort steps this soon after an urgent one still carry the brake release, s
+COMFORT_SETTLE_S = 1.0
 STEER_DEADBAND_RAD = math.radians(0.1)  # steering below this counts as straight
 
 #: A connected vehicle counts as braking below this acceleration, m/s^2 (CACC settling
@@ -195,6 +199,37 @@ def _max_jerk(h: RunHistory) -> float:
     return float(np.max(np.abs(np.diff(accel)))) / h.step_length_s if accel.size > 1 else NAN
 
 
+def _max_jerk_1s(h: RunHistory) -> float:
+    """The largest change of the ego's acceleration within 1 s, per second (ISO 15622's
+    jerk averaged over 1 s); NaN for a history shorter than 1 s."""
+    accel = h.ego_column("accel")
+    w = max(round(JERK_WINDOW_S / h.step_length_s), 1)
+    if accel.size <= w:
+        return NAN
+    return float(np.max(np.abs(accel[w:] - accel[:-w]))) / (w * h.step_length_s)
+
+
+def _max_comfort_jerk(h: RunHistory) -> float:
+    """Peak per-step jerk over the comfort steps (``long_mode`` comfort) that are at least
+    ``COMFORT_SETTLE_S`` after the last urgent one: the car's response to a released
+    emergency brake settles within that time (3 lag constants of 0.33 s). NaN when SUMO
+    drives the ego (it has no such mode) or no step qualifies."""
+    col = h.ego["long_mode"]
+    mode = np.where(col.isna(), "", col.astype(str)).astype(str)
+    accel = h.ego_column("accel")
+    if accel.size < 2 or not np.any(mode == "comfort"):
+        return NAN
+    t = h.t
+    urgent_t = np.where(mode == "urgent", t, -np.inf)
+    last_urgent = np.maximum.accumulate(urgent_t)
+    ok = (mode == "comfort") & (t - last_urgent >= COMFORT_SETTLE_S)
+    ok[0] = False  # a step's jerk is against the step before it
+    if not np.any(ok):
+        return NAN
+    jerk = np.abs(np.diff(accel, prepend=accel[0])) / h.step_length_s
+    return float(np.max(jerk[ok]))
+
+
 def _sideslip(h: RunHistory) -> float:
     # sideslip = atan2(vy, vx) is meaningless near standstill: only at >= 1 m/s
     ego = h.ego
@@ -270,7 +305,13 @@ METRICS: tuple[Metric, ...] = (
            lambda h: float(np.max(np.abs(h.ego["heading_error"])))),
     Metric("max_decel_mps2", "m/s^2", _C, "peak deceleration of the ego",
            lambda h: _max_decel(h.ego_column("accel"))),
-    Metric("max_jerk_mps3", "m/s^3", _C, "peak per-step jerk of the ego", _max_jerk),
+    Metric("max_jerk_mps3", "m/s^3", _C,
+           "peak per-step jerk of the ego (of the car's acceleration, after the lag)", _max_jerk),
+    Metric("max_jerk_1s_mps3", "m/s^3", _C,
+           "largest change of the ego's acceleration within 1 s, per s", _max_jerk_1s),
+    Metric("max_comfort_jerk_mps3", "m/s^3", _C,
+           "peak per-step jerk in comfort driving (>= 1 s after urgent braking)",
+           _max_comfort_jerk),
     Metric("platoon_max_speed_drop_mps", "m/s", _P,
            "largest speed drop of a platoon member from its first row",
            _platoon_metric(_speed_drop)),

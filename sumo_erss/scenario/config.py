@@ -10,6 +10,7 @@ from sumo_erss.checks import check_range
 from sumo_erss.comm.v2v import V2VConfig
 from sumo_erss.planning.config import PlannerConfig
 from sumo_erss.safety.params import RssParams
+from sumo_erss.vehicle.actuator import ActuatorParams
 from sumo_erss.vehicle.platoon import CaccParams
 
 DEMAND_LEVELS: tuple[str, ...] = ("none", "light", "medium", "heavy", "source")
@@ -258,6 +259,7 @@ class ScenarioConfig:
     rss: RssParams = field(default_factory=RssParams)
     v2v: V2VConfig = field(default_factory=V2VConfig)
     platoon: CaccParams = field(default_factory=CaccParams)
+    actuator: ActuatorParams = field(default_factory=ActuatorParams)
     source: Path | None = None
 
     def __post_init__(self) -> None:

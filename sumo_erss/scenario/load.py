@@ -30,6 +30,7 @@ from sumo_erss.scenario.config import (
     SimConfig,
     VehicleConfig,
 )
+from sumo_erss.vehicle.actuator import ActuatorParams
 from sumo_erss.vehicle.platoon import CaccParams
 
 _SECTIONS: dict[str, type] = {
@@ -39,6 +40,7 @@ _SECTIONS: dict[str, type] = {
     "rss": RssParams,
     "v2v": V2VConfig,
     "platoon": CaccParams,
+    "actuator": ActuatorParams,
 }
 
 
@@ -275,6 +277,7 @@ def load_scenario(
             rss=sections["rss"],
             v2v=sections["v2v"],
             platoon=sections["platoon"],
+            actuator=sections["actuator"],
             vehicles=vehicles,
             source=path.resolve(),
         )

@@ -226,9 +226,8 @@ class CoSimulation:
             accel_limit_mps2=cfg.planner.accel_mps2, brake_limit_mps2=cfg.rss.brake_max_mps2
         )
         tracker = PathTracker(self.geometry.reference, vehicle, tp)
-        return BicycleEgo(
-            cfg, vehicle, perception, self.takeovers, self.run_state, tracker, SpeedTracker(tp)
-        )
+        speed = SpeedTracker(tp, cfg.actuator, cfg.planner.brake_comfort_mps2)
+        return BicycleEgo(cfg, vehicle, perception, self.takeovers, self.run_state, tracker, speed)
 
     # ------------------------------------------------------------------ the loop
     def run(self) -> RunOutcome:

@@ -116,9 +116,10 @@ class BicycleEgo(EgoControl):
         speed: SpeedTracker,
     ) -> None:
         super().__init__(cfg, vehicle, perception, takeovers, run)
-        self.model = BicycleModel(vehicle, cfg.sim.substep_s)
+        self.model = BicycleModel(vehicle, cfg.sim.substep_s, cfg.actuator.lag_s)
         self.tracker = tracker
         self.speed = speed
+        self._last_cmd_mps2 = 0.0  # the previous acceleration command (before the lag)
 
     def before_step(self, sumo: SumoBackend, index: int, t_s: float) -> None:
         state = self.run.ego_state
@@ -132,14 +133,16 @@ class BicycleEgo(EgoControl):
             return
         dt = self.cfg.sim.step_length_s
         steer = self.tracker.steer(state, plan.path)
-        accel = self.speed.accel(
+        accel, mode = self.speed.accel(
             state.vx_mps,
             plan.speed.target_mps,
-            state.accel_mps2,
+            self._last_cmd_mps2,
             dt,
             plan.speed.brake_limit_mps2,
             plan.speed.brake_floor_mps2,
         )
+        self._last_cmd_mps2 = accel
+        self.run.long_mode = mode
         self.run.ego_state = self.model.step(state, steer, accel, dt)
 
     def _start_state(self, state: BicycleState, snap: Snapshot) -> BicycleState:

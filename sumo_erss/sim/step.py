@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Any
 
 from sumo_erss.planning.base import EgoObs, ObjectObs, Plan
 from sumo_erss.sim.backend import Snapshot
+from sumo_erss.vehicle.actuator import LongMode
 
 if TYPE_CHECKING:
     from sumo_erss.sim.backend import SumoBackend
@@ -87,6 +88,7 @@ class RunState:
     events: list[dict[str, Any]] = field(default_factory=list)  # the loop's own events
     sumo_time_s: float = 0.0  # wall time spent inside SUMO's step
     last_time_s: float = 0.0  # simulated time of the last step
+    long_mode: LongMode | None = None  # how the ego's last acceleration command was limited
 
 
 class StepListener:

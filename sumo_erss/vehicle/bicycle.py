@@ -148,11 +148,14 @@ def _derivatives(
 class BicycleModel:
     """Integrates :class:`BicycleState` under steering/acceleration commands."""
 
-    def __init__(self, params: BicycleParams, substep_s: float = 0.02) -> None:
+    def __init__(self, params: BicycleParams, substep_s: float = 0.02, lag_s: float = 0.0) -> None:
         if not math.isfinite(substep_s) or substep_s <= 0.0:
             raise ValueError(f"BicycleModel.substep_s: must be > 0 s, got {substep_s!r}")
+        if not math.isfinite(lag_s) or lag_s < 0.0:
+            raise ValueError(f"BicycleModel.lag_s: must be >= 0 s, got {lag_s!r}")
         self.params = params
         self.substep_s = substep_s
+        self.lag_s = lag_s
 
     def step(
         self, state: BicycleState, steer_cmd_rad: float, accel_cmd_mps2: float, dt_s: float
@@ -160,7 +163,9 @@ class BicycleModel:
         """Advance by ``dt_s`` (split into substeps) holding the commands.
 
         The steering angle follows the command at most at the rate limit and
-        stays within +/- max_steer; speed does not go below 0 (no reversing).
+        stays within +/- max_steer; the acceleration follows the command through a
+        first-order lag of ``lag_s`` (0: at once); speed does not go below 0 (no
+        reversing), and at standstill with no drive asked for the acceleration is 0.
         """
         p = self.params
         n = max(1, round(dt_s / self.substep_s))
@@ -176,10 +181,15 @@ class BicycleModel:
         )
         target = min(max(steer_cmd_rad, -p.max_steer_rad), p.max_steer_rad)
         max_ds = p.max_steer_rate_radps * h
-        a = accel_cmd_mps2
+        lag = 1.0 if self.lag_s <= 0.0 else 1.0 - math.exp(-h / self.lag_s)
+        a = state.accel_mps2
         for _ in range(n):
             steer += min(max(target - steer, -max_ds), max_ds)
-            if vx <= 0.0 and a <= 0.0:
+            if vx <= 0.0 and accel_cmd_mps2 <= 0.0:
+                vx, vy, r, a = 0.0, 0.0, 0.0, 0.0  # the brakes hold it
+                continue
+            a += lag * (accel_cmd_mps2 - a)
+            if vx <= 0.0 and a <= 0.0:  # starting: no drive yet
                 vx, vy, r = 0.0, 0.0, 0.0
                 continue
             k1 = _derivatives(p, yaw, vx, vy, r, steer, a)
@@ -195,6 +205,8 @@ class BicycleModel:
             r += h * k2[5]
             if vx < 0.0:
                 vx, vy, r = 0.0, 0.0, 0.0
+                if accel_cmd_mps2 <= 0.0:
+                    a = 0.0
         return replace(
             state,
             x_m=x,

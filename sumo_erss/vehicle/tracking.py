@@ -11,8 +11,9 @@ where ``e`` is the front axle's lateral error (m, + = left of the path),
 ``k_p`` the path curvature (1/m),
 ``K_us = m / L (lr / C_f - lf / C_r)`` the understeer gradient (rad s^2/m).
 
-Longitudinal: proportional speed tracking with acceleration, braking and jerk
-limits (``a = clip(k_v (v_ref - v), -brake, accel)``, rate-limited by jerk).
+Longitudinal: proportional speed tracking with acceleration and braking limits
+(``a = clip(k_v (v_ref - v), -brake, accel)``), rate-limited by the comfort jerk or the
+brake system's ramp (:mod:`sumo_erss.vehicle.actuator`).
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ from dataclasses import dataclass
 from sumo_erss.checks import check_finite_positive, check_range
 from sumo_erss.planning.paths import LateralPath
 from sumo_erss.road.frenet import ReferenceLine
+from sumo_erss.vehicle.actuator import ActuatorParams, LongMode
 from sumo_erss.vehicle.bicycle import BicycleParams, BicycleState
 
 
@@ -41,7 +43,6 @@ class TrackingParams:
     speed_gain_1ps: float = 0.8
     accel_limit_mps2: float = 2.5
     brake_limit_mps2: float = 8.0
-    jerk_limit_mps3: float = 10.0
 
     def __post_init__(self) -> None:
         for name in (
@@ -50,7 +51,6 @@ class TrackingParams:
             "speed_gain_1ps",
             "accel_limit_mps2",
             "brake_limit_mps2",
-            "jerk_limit_mps3",
         ):
             check_finite_positive(f"TrackingParams.{name}", getattr(self, name))
         check_range("TrackingParams", "yaw_damping_s", self.yaw_damping_s, 0.0, 100.0, unit="s")
@@ -98,37 +98,46 @@ class PathTracker:
 
 
 class SpeedTracker:
-    """Speed-profile tracking with acceleration, braking and jerk limits."""
+    """Speed-profile tracking: a proportional law, bounded by the acceleration and braking
+    limits, rate-limited by the jerk of :class:`~.actuator.ActuatorParams`."""
 
-    def __init__(self, params: TrackingParams) -> None:
+    def __init__(
+        self, params: TrackingParams, actuator: ActuatorParams, comfort_brake_mps2: float
+    ) -> None:
         self.params = params
+        self.actuator = actuator
+        self.comfort_brake_mps2 = comfort_brake_mps2
 
     def accel(
         self,
         speed_mps: float,
         target_mps: float,
-        last_accel_mps2: float,
+        last_cmd_mps2: float,
         dt_s: float,
         brake_limit_mps2: float | None = None,
         brake_at_least_mps2: float | None = None,
-    ) -> float:
-        """Acceleration command, m/s^2 (negative = braking).
+    ) -> tuple[float, LongMode]:
+        """The acceleration command (m/s^2, negative = braking) and how it was limited.
 
-        ``brake_at_least_mps2`` is the RSS proper response: while the speed is
-        above the target the command is at least that deceleration, with no jerk
-        delay (a proportional law alone brakes too gently near the target).
+        ``brake_at_least_mps2`` is the RSS proper response: while the speed is above the
+        target the command is at least that deceleration (a proportional law alone brakes
+        too gently near the target). Braking is urgent under such a floor or when more
+        than comfortable braking is asked for; then the command ramps at the brake
+        system's jerk, otherwise at the comfort jerk of the current speed. No branch skips
+        the rate limit (``last_cmd_mps2`` is the previous step's command).
         """
         g = self.params
         brake = g.brake_limit_mps2 if brake_limit_mps2 is None else brake_limit_mps2
         a = min(max(g.speed_gain_1ps * (target_mps - speed_mps), -brake), g.accel_limit_mps2)
-        if target_mps <= 0.0 and speed_mps < 0.5:
-            a = -brake  # hold at standstill
-        if brake_at_least_mps2 is not None and speed_mps > target_mps + 0.05:
-            return min(a, -min(brake_at_least_mps2, g.brake_limit_mps2))
-        dj = g.jerk_limit_mps3 * dt_s
-        # braking harder than the jerk limit allows is never delayed by more than one step
-        if a < last_accel_mps2 - dj and a > -brake + 1e-9:
-            a = last_accel_mps2 - dj
-        elif a > last_accel_mps2 + dj:
-            a = last_accel_mps2 + dj
-        return a
+        floor = brake_at_least_mps2 is not None and speed_mps > target_mps + 0.05
+        if floor and brake_at_least_mps2 is not None:
+            a = min(a, -min(brake_at_least_mps2, g.brake_limit_mps2))
+        hard = -self.comfort_brake_mps2 - 1e-9
+        # urgent: an RSS floor, harder than comfortable braking asked for, or the release
+        # of such braking (the brakes come off as fast as they went on)
+        urgent = floor or a < hard or (last_cmd_mps2 < hard and a > last_cmd_mps2)
+        comfort = self.actuator.comfort_jerk(speed_mps) * dt_s
+        ramp = self.actuator.brake_jerk_mps3 * dt_s if urgent else comfort
+        up = ramp if urgent and last_cmd_mps2 < 0.0 else comfort
+        a = min(max(a, last_cmd_mps2 - ramp), last_cmd_mps2 + up)
+        return a, LongMode.URGENT if urgent else LongMode.COMFORT

@@ -83,9 +83,11 @@ class MergeFrame:
 
     def standstill_room_m(self, s_m: float) -> tuple[float, float]:
         """(room, need) of a re-merge from standstill at ``s_m``, m: the lane left before
-        the point where the change must end, and the shortest change from standstill
-        (kappa_standstill_max). A standing ego with room < need can no longer merge."""
-        room = self.s_hold() - s_m
+        the point where the change must end (the lane drop: a vehicle standing in the
+        lane is passed with a path that clears it, which the path choice checks), and the
+        shortest change from standstill (kappa_standstill_max). A standing ego with room <
+        need can no longer merge."""
+        room = self.s_drop() - s_m
         return room, 2.0 * SETTLE_LOGIT / self.ctx.config.kappa_standstill_max_1pm
 
     def standstill_speed(self, s_m: float | None = None) -> float:

@@ -62,12 +62,26 @@ class LaneChange:
         if outcome.accepted:
             plan = coop.cooperative_brakes(self._changing_nc(t, ego, objects, target))
             return dataclasses.replace(plan, events=(*outcome.events, *plan.events))
-        # waiting for the replies: keep the lane (the sigmoid starts after rho_ct); from
-        # standstill the ego stays put until the partner has agreed
+        return self._awaiting_replies(ego, objects)
+
+    def _awaiting_replies(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> Plan:
+        """Waiting for the replies: keep the lane (the sigmoid starts after rho_ct); from
+        standstill the ego stays put until the partner has agreed. The fail-safe caps
+        still apply while it waits (RSS rule 1 ahead, the stop before the lane end), so a
+        fallback never starts from a speed at which the stop no longer fits."""
+        f = self.frame
         path = SigmoidPath(self.state.sigmoid) if self.state.sigmoid else LaneKeepPath(ego.d_m)
         wait = SpeedCap(SpeedRule.STANDSTILL, 0.0) if self.state.from_standstill else None
         wait = wait or SpeedCap(SpeedRule.COOPERATION, self.state.v_star_mps)
-        speed = SpeedCommand(wait.mps, brake_limit_mps2=self.ctx.rss.brake_min_mps2, rule=wait.rule)
+        cap = binding(
+            [
+                wait,
+                SpeedCap(SpeedRule.STOP_AT_LANE_END, stop_speed(f, ego.s_m, ego.speed_mps)),
+                SpeedCap(SpeedRule.RSS_FOLLOW, follow_speed(f, ego, ego.lane, objects)),
+            ]
+        )
+        brake = self.ctx.rss.brake_min_mps2 if cap is wait else None  # None: critical
+        speed = SpeedCommand(cap.mps, brake_limit_mps2=brake, rule=cap.rule)
         return Plan(path, speed, self.state.phase)
 
     def _fall_back(
