@@ -14,14 +14,14 @@ def test_all_planners_registered() -> None:
 
 @pytest.mark.parametrize("planner", ["cmp", "gmp"])
 def test_baseline_merges_on_merge(planner: str) -> None:
+    """The baselines merge on the paper's merge scenario, without a collision and with a
+    gentle steering (half the model's 10 deg clamp; measured at most 2.9 deg)."""
     r = sumo_erss.run("merge", planner=planner)
-    assert r.status in ("completed", "collision", "merge_failed", "timeout")
-    assert r.status != "error", r.reason
+    assert r.status == "completed", r.reason
     k = r.kpis
-    if r.status == "completed":
-        assert math.isfinite(k["merge_length_m"]) and k["merge_length_m"] > 0
-        assert k["avg_merge_speed_mps"] == pytest.approx(k["merge_length_m"] / k["merge_time_s"])
-    assert math.isfinite(k["max_abs_steer_deg"]) and k["max_abs_steer_deg"] <= 10.0 + 1e-9
+    assert k["collisions_geom"] == 0 and k["collisions_sumo"] == 0
+    assert math.isfinite(k["merge_length_m"]) and k["merge_length_m"] > 0
+    assert 0.0 < k["max_abs_steer_deg"] <= 5.0
 
 
 def test_gmp_slows_down_in_front_of_a_field_cmp_does_not() -> None:

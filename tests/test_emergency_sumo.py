@@ -16,12 +16,17 @@ def test_emergency_brake_no_collision_and_escape(planner: str) -> None:
     assert kinds.index("obstacle_brake") < kinds.index("longitudinal_danger")
     assert r.status == "completed", r.reason
     assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
-    assert r.kpis["max_abs_steer_deg"] <= 10.0
+    assert r.kpis["max_abs_steer_deg"] <= GENTLE_STEER_DEG
     assert r.kpis["max_abs_sideslip_rad"] <= 0.02
     assert r.kpis["steer_sign_changes"] == 1  # no steering oscillation
     ego = r.history[r.history["role"] == "ego"]
     assert abs(ego["d"].iloc[-1]) < 0.2  # in the platoon's lane, past the stopped obstacle
     assert r.kpis["platoon_min_gap_m"] >= 2.0
+
+
+#: the escapes are gentle: far from the model's 10 deg steering clamp (which a bound of 10
+#: would only restate); measured at most 1.96 deg over the emergency variations
+GENTLE_STEER_DEG = 5.0
 
 
 def test_cooperation_keeps_the_ego_fast_and_the_platoon_brakes_gently() -> None:
@@ -36,7 +41,8 @@ def test_cooperation_keeps_the_ego_fast_and_the_platoon_brakes_gently() -> None:
     platoon = c.history[c.history["role"] == "platoon"]
     dv = platoon.groupby("id")["speed"].diff().dropna() / 0.1
     assert dv.min() >= -c.config.rss.brake_min_mps2 - 0.3  # type: ignore[union-attr]
-    assert c.kpis["max_abs_sideslip_rad"] <= 0.02 and c.kpis["max_abs_steer_deg"] <= 10.0
+    assert c.kpis["max_abs_sideslip_rad"] <= 0.02
+    assert c.kpis["max_abs_steer_deg"] <= GENTLE_STEER_DEG
 
 
 def test_cooperation_failure_falls_back_without_collision() -> None:
@@ -80,7 +86,7 @@ def test_swerve_and_static_obstacles_no_collision(scenario: str, planner: str) -
     r = sumo_erss.run(scenario, planner=planner)
     assert r.status == "completed", r.reason
     assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
-    assert r.kpis["max_abs_steer_deg"] <= 10.0
+    assert r.kpis["max_abs_steer_deg"] <= GENTLE_STEER_DEG
     assert r.kpis["max_abs_sideslip_rad"] <= 0.02
     assert r.kpis["steer_sign_changes"] == 1  # one lane change, no steering oscillation
 
@@ -129,7 +135,7 @@ def test_staggered_static_obstacles_are_passed_between(spacing: float, planner: 
     assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
     assert r.kpis["path_oscillation"] is False
     assert r.kpis["max_abs_sideslip_rad"] <= 0.02
-    assert r.kpis["max_abs_steer_deg"] <= 10.0
+    assert r.kpis["max_abs_steer_deg"] <= GENTLE_STEER_DEG
     decisions = [e for e in r.events if e["kind"] == "lane_change_decision"]
     # one sigmoid, begun before o1 (a first decision may be revoked once while the ego
     # slows down toward the Definition 3 speed: the risk check assumes constant speed)
@@ -159,7 +165,7 @@ def test_platoon_position_variations(planner: str) -> None:
         assert r.status == "completed", (offset, r.reason)
         assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0, offset
         assert r.kpis["max_abs_sideslip_rad"] <= 0.02, offset
-        assert r.kpis["max_abs_steer_deg"] <= 10.0, offset
+        assert r.kpis["max_abs_steer_deg"] <= GENTLE_STEER_DEG, offset
         assert r.kpis["platoon_min_gap_m"] >= 2.0, offset
 
 
@@ -173,7 +179,8 @@ def test_three_lane_emergency_stays_out_of_the_far_lane(planner: str) -> None:
     ego = r.history[r.history["role"] == "ego"]
     assert abs(ego["d"].iloc[-1]) < 0.2  # settled in the platoon's (middle) lane
     assert ego["d"].max() < 1.75  # never past the middle lane's left marking
-    assert r.kpis["max_abs_sideslip_rad"] <= 0.02 and r.kpis["max_abs_steer_deg"] <= 10.0
+    assert r.kpis["max_abs_sideslip_rad"] <= 0.02
+    assert r.kpis["max_abs_steer_deg"] <= GENTLE_STEER_DEG
 
 
 def test_free_adjacent_lane_escape_without_stopping() -> None:

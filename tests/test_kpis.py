@@ -61,16 +61,58 @@ def test_columns_complete() -> None:
     assert set(k) == set(KPI_COLUMNS)
 
 
-def test_merge_interval_and_ams() -> None:
+def test_the_merge_interval_is_geometric_and_the_same_for_every_planner() -> None:
+    """It starts once the ego has moved 0.2 m toward the target lane: for this sigmoid
+    (centre at 7.5 s, slope 2 1/s, 3.5 m wide) at t = 7.5 - ln(16.5) / 2 = 6.098 s, the
+    step at 6.1 s, whenever the planner says it decided; T_LC^dec is its own column."""
     h = sigmoid_merge()
     i0, i1 = merge_interval(h)  # type: ignore[misc]
-    assert i0 == 50
+    assert i0 == 61
     assert abs(h["d"].iloc[i1]) < 0.2 and abs(h["d"].iloc[i1 - 1]) >= 0.2
     k = compute_kpis(h, DT)
-    assert k["merge_time_s"] == pytest.approx((i1 - i0) * DT)
-    assert k["merge_length_m"] == pytest.approx((i1 - i0) * DT * 20.0)
-    assert k["avg_merge_speed_mps"] == pytest.approx(k["merge_length_m"] / k["merge_time_s"])
+    assert k["t_lc_dec_s"] == pytest.approx(5.0)
+    assert k["t_merge_start_s"] == pytest.approx(6.1)
+    assert k["merge_time_s"] == pytest.approx((i1 - 61) * DT)
+    assert k["merge_length_m"] == pytest.approx((i1 - 61) * DT * 20.0)
     assert k["path_oscillation"] is False
+    # an earlier decision (2 s before, as eRAMP's) does not lengthen the interval
+    early = h.copy()
+    early.loc[30:50, "phase"] = "changing"
+    k_early = compute_kpis(early, DT)
+    assert k_early["t_lc_dec_s"] == pytest.approx(3.0)
+    for name in ("merge_length_m", "merge_time_s", "t_merge_start_s", "t_merge_end_s"):
+        assert k_early[name] == pytest.approx(k[name]), name
+
+
+def test_times_are_after_the_takeover() -> None:
+    h = sigmoid_merge()
+    late = h.assign(t=h["t"] + 60.0)  # taken over at t = 60 s
+    k, k_late = compute_kpis(h, DT), compute_kpis(late, DT)
+    for name in ("t_lc_dec_s", "t_merge_start_s", "t_merge_end_s"):
+        assert k_late[name] == pytest.approx(k[name]), name
+
+
+def test_a_revoked_try_and_a_stop_do_not_count_in_the_interval() -> None:
+    """A first try that moves 0.6 m toward the target lane and back, then a stop, then the
+    change: the interval starts with the final change's first 0.2 m."""
+    n = 260
+    d = np.full(n, -3.5)
+    d[20:40] = -3.5 + 0.6 * np.sin(np.linspace(0.0, np.pi, 20))  # out and back
+    t = np.arange(n) * DT
+    d[150:] = -3.5 + 3.5 / (1.0 + np.exp(-2.0 * (t[150:] - 18.0)))
+    speed = np.full(n, 5.0)
+    speed[100:150] = 0.0  # it stood from 10 s to 15 s
+    phase = ["approach"] * 20 + ["changing"] * 20 + ["approach"] * 60 + ["changing"] * 160
+    h = history(d, phase, speed=5.0)
+    h["speed"] = speed
+    # the final approach begins after the stop, at d(15 s) = -3.4913 m: 0.2 m on at
+    # 18 - ln(15.77) / 2 = 16.621 s
+    i0, _ = merge_interval(h)  # type: ignore[misc]
+    assert i0 == 167
+    # no stop: the out-and-back still ends the try; 0.2 m from -3.5 m at
+    # 18 - ln(16.5) / 2 = 16.598 s
+    still = history(d, phase, speed=5.0)
+    assert merge_interval(still)[0] == 166  # type: ignore[index]
 
 
 def test_overshoot_triggers_path_oscillation() -> None:

@@ -1,9 +1,12 @@
 """KPIs of the README's output section, computed from the recorded history alone.
 
 The history is the trajectory table (``sim/recorder.py`` columns). The merge
-interval starts at the lane-change decision T_LC^dec (the first step of the
-last ``changing`` phase before the merge ends) and ends at the first later
-step with ``|d - d_target| < 0.2 m`` and ``|heading - lane heading| < 1 deg``.
+interval is geometric and the same for every planner: it starts at the first step
+at which the ego has moved 0.2 m toward the target lane in its final approach
+(:func:`lateral_start`) and ends at the first step, after the last ``changing``
+phase began (T_LC^dec, its own column), with ``|d - d_target| < 0.2 m`` and
+``|heading - lane heading| < 1 deg``. Times are after the takeover (the ego's first
+row).
 A KPI that does not apply is NaN (an empty CSV cell), never 0.
 
 ``min_rss_margin_m`` / ``rss_violation_s`` follow RSS responsibility: the gap to
@@ -28,6 +31,10 @@ from sumo_erss.road.merge import merge_done
 PO_OVERSHOOT_M = 0.1
 PO_VLAT_DEADBAND_MPS = 0.05
 PO_AFTER_S = 5.0
+#: the merge interval starts once the ego has moved this far toward the target lane, m
+MERGE_START_D_M = 0.2
+#: a lane change that stops (below this speed) has ended; a change from there is new, m/s
+STANDSTILL_MPS = 0.1
 #: ISO 15622 / 22179 average the comfort jerk over 1 s
 JERK_WINDOW_S = 1.0
 #: comfort steps this soon after an urgent one still carry the brake release, s
@@ -76,8 +83,9 @@ def steer_sign_changes(steer_rad: np.ndarray, deadband_rad: float = STEER_DEADBA
     return int(np.count_nonzero(np.diff(signs)))
 
 
-def merge_interval(ego: pd.DataFrame, d_target_m: float = 0.0) -> tuple[int, int] | None:
-    """Row positions (start, end) of the merge interval in ``ego``, or None."""
+def _decision_and_end(ego: pd.DataFrame, d_target_m: float) -> tuple[int, int] | None:
+    """Row positions of T_LC^dec (the first step of the last ``changing`` run before the
+    merge ends) and of the merge's end (the first later step that is merge-done)."""
     phase = ego["phase"].to_numpy()
     d = ego["d"].to_numpy(dtype=float)
     herr = ego["heading_error"].to_numpy(dtype=float)
@@ -91,14 +99,49 @@ def merge_interval(ego: pd.DataFrame, d_target_m: float = 0.0) -> tuple[int, int
     if ends.size == 0:
         return None
     end = int(ends[0])
-    # start: the first step of the last contiguous changing run before the end
     idx = np.nonzero(changing[:end])[0]
     if idx.size == 0:
         return None
-    start = int(idx[-1])
-    while start > 0 and changing[start - 1]:
-        start -= 1
-    return start, end
+    dec = int(idx[-1])
+    while dec > 0 and changing[dec - 1]:
+        dec -= 1
+    return dec, end
+
+
+def lateral_start(d: np.ndarray, speed: np.ndarray, end: int, d_target_m: float) -> int:
+    """The geometric start of the merge that ends at row ``end``, the same for every
+    planner: the first step at which the ego has moved more than ``MERGE_START_D_M``
+    toward the target lane from the farthest point of its final approach (its last step
+    there). The final approach goes back
+    from the end until the ego stood (below ``STANDSTILL_MPS``) or had moved away from the
+    target lane by more than ``MERGE_START_D_M`` (a revoked change); a weave smaller than
+    that is part of the approach."""
+    off = np.abs(d[: end + 1] - d_target_m)
+    j, peak = end, off[end]
+    while j > 0 and speed[j - 1] >= STANDSTILL_MPS and off[j - 1] >= peak - MERGE_START_D_M:
+        j -= 1
+        peak = max(peak, off[j])
+    # from the approach's farthest point (its last step there), the first 0.2 m
+    far = j + int(np.flatnonzero(off[j:] >= peak - 1e-9)[-1])
+    moved = np.nonzero(off[far:] < peak - MERGE_START_D_M)[0]
+    return far + int(moved[0]) if moved.size else end
+
+
+def merge_window(ego: pd.DataFrame, d_target_m: float = 0.0) -> tuple[int, int, int] | None:
+    """Row positions (T_LC^dec, geometric start, end) of the merge, or None."""
+    found = _decision_and_end(ego, d_target_m)
+    if found is None:
+        return None
+    dec, end = found
+    d, speed = ego["d"].to_numpy(dtype=float), ego["speed"].to_numpy(dtype=float)
+    start = lateral_start(d, speed, end, d_target_m)
+    return dec, min(start, end), end
+
+
+def merge_interval(ego: pd.DataFrame, d_target_m: float = 0.0) -> tuple[int, int] | None:
+    """Row positions (start, end) of the merge interval in ``ego``, or None."""
+    w = merge_window(ego, d_target_m)
+    return None if w is None else (w[1], w[2])
 
 
 def _path_curvature(x: np.ndarray, y: np.ndarray, t: np.ndarray) -> np.ndarray:
@@ -162,6 +205,12 @@ def _merge_metric(
         return NAN if m is None else value(m, h)
 
     return compute
+
+
+def _decision_time(h: RunHistory) -> float:
+    """T_LC^dec after the takeover (the ego's first row), s; NaN without a merge."""
+    w = merge_window(h.ego, h.d_target_m)
+    return NAN if w is None else float(h.t[w[0]] - h.t[0])
 
 
 def _max_curvature(m: _MergeStats, h: RunHistory) -> float:
@@ -278,10 +327,13 @@ METRICS: tuple[Metric, ...] = (
     Metric("lateral_overshoot_m", "m", _M,
            "overshoot beyond the target-lane centre, up to 5 s after the merge",
            _merge_metric(lambda m, h: m.overshoot_m)),
-    Metric("t_lc_dec_s", "s", _M, "start of the merge interval (T_LC^dec)",
-           _merge_metric(lambda m, h: float(h.t[m.i0]))),
-    Metric("t_merge_end_s", "s", _M, "end of the merge interval",
-           _merge_metric(lambda m, h: float(h.t[m.i1]))),
+    Metric("t_lc_dec_s", "s", _M, "T_LC^dec, the lane-change decision, after the takeover",
+           _decision_time),
+    Metric("t_merge_start_s", "s", _M,
+           "start of the merge interval (0.2 m of lateral motion), after the takeover",
+           _merge_metric(lambda m, h: float(h.t[m.i0] - h.t[0]))),
+    Metric("t_merge_end_s", "s", _M, "end of the merge interval, after the takeover",
+           _merge_metric(lambda m, h: float(h.t[m.i1] - h.t[0]))),
     Metric("min_ttc_s", "s", _S, "lowest TTC of any controlled vehicle to its leader/follower",
            lambda h: _finite_min(h.frame["lead_ttc_s"], h.frame["follow_ttc_s"])),
     Metric("min_gap_m", "m", _S, "smallest bumper gap of any controlled vehicle",
