@@ -396,7 +396,9 @@ def build_parser() -> argparse.ArgumentParser:
     rss.add_argument("--v-rear", type=float, default=25.0, help="rear speed, m/s")
     rss.add_argument("--v-front", type=float, default=20.0, help="front speed, m/s")
     rss.add_argument("--v-lat", type=float, default=0.5, help="approach lateral speed, m/s")
-    rss.add_argument("--preset", default="default", help="default | conservative | aggressive")
+    rss.add_argument(
+        "--preset", default="erss-ramp-paper", help="a preset of rss.preset (docs/errata.md, 8)"
+    )
     rss.add_argument("--response-time", type=float, default=None, help="rho_rt, s")
     rss.add_argument("--delay", type=float, default=None, help="rho_cd, s")
     rss.set_defaults(func=_cmd_rss)

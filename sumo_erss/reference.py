@@ -97,6 +97,7 @@ KEY_DOCS: dict[str, str] = {
     "rss.lat_accel_max_mps2": "lateral acceleration during the response time",
     "rss.lat_brake_min_mps2": "lateral braking afterwards",
     "rss.lateral_margin_m": "mu, the lateral fluctuation margin",
+    "rss.preset": "a named parameter set (docs/errata.md, 8); the section's own keys override it",
     "v2v.delay_s": "one-way delivery delay of every message",
     "v2v.loss_prob": "probability that a message is lost",
     "v2v.cooperation_prob": "probability that a responsive partner accepts a request",
@@ -226,6 +227,7 @@ def _sections() -> list[tuple[str, type, dict[str, Any]]]:
 
 def _choices() -> dict[str, tuple[str, ...]]:
     from sumo_erss.planning.config import LaneChangeTrigger
+    from sumo_erss.safety.params import RSS_PRESETS
     from sumo_erss.scenario.config import (
         DEMAND_LEVELS,
         SUMO_OUTPUT_FORMATS,
@@ -235,6 +237,7 @@ def _choices() -> dict[str, tuple[str, ...]]:
 
     return {
         "background.demand": DEMAND_LEVELS,
+        "rss.preset": tuple(RSS_PRESETS),
         "vehicles.role": VEHICLE_ROLES,
         "sim.sumo_outputs": SUMO_OUTPUTS,
         "sim.sumo_output_format": SUMO_OUTPUT_FORMATS,

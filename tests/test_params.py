@@ -47,10 +47,18 @@ def test_frozen_and_with_revalidates() -> None:
 
 
 def test_presets() -> None:
-    assert set(RSS_PRESETS) == {"default", "conservative", "aggressive"}
-    assert rss_preset("conservative").response_time_s > rss_preset("aggressive").response_time_s
-    with pytest.raises(ValueError, match="allowed: default, conservative, aggressive"):
+    assert set(RSS_PRESETS) == {
+        "erss-ramp-paper", "ad-rss-default", "ieee9304756-conservative", "ieee9304756-aggressive"
+    }  # fmt: skip
+    assert rss_preset("erss-ramp-paper") == RssParams()  # the defaults are the paper's set
+    assert rss_preset("ad-rss-default").response_time_s == 1.0
+    assert all(p.source for p in RSS_PRESETS.values())
+    p = RssParams.from_preset("ieee9304756-aggressive", brake_max_mps2=9.0)
+    assert (p.preset, p.response_time_s, p.brake_max_mps2) == ("ieee9304756-aggressive", 0.53, 9.0)
+    with pytest.raises(ValueError, match="allowed: erss-ramp-paper, ad-rss-default"):
         rss_preset("reckless")
+    with pytest.raises(ValueError, match="rss.preset"):
+        RssParams(preset="reckless")
 
 
 @pytest.mark.parametrize(("length", "width"), [(0.0, 1.8), (4.5, -1.0), (math.nan, 1.8)])

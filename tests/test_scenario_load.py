@@ -119,3 +119,29 @@ def test_two_egos_rejected(tmp_path: Path, root: Path) -> None:
 def test_unknown_scenario_name() -> None:
     with pytest.raises(InputError, match=r"scenario: unknown name 'mrege'; allowed: .*merge"):
         resolve("mrege")
+
+
+def test_rss_presets_load_and_explicit_keys_override_them(tmp_path: Path) -> None:
+    from sumo_erss.safety.params import RssParams, rss_preset
+
+    merge = resolve("merge")
+    assert load_scenario(merge).rss == RssParams(preset="erss-ramp-paper")
+    ad = load_scenario(merge, {"rss.preset": "ad-rss-default"}).rss
+    assert (ad.preset, ad.response_time_s, ad.comm_delay_s) == ("ad-rss-default", 1.0, 0.0)
+    # the preset from the command line replaces the file's [rss]; its own keys still win
+    mixed = load_scenario(
+        merge, {"rss.brake_max_mps2": "9", "rss.preset": "ieee9304756-aggressive"}
+    ).rss
+    assert mixed == rss_preset("ieee9304756-aggressive").with_(
+        brake_max_mps2=9.0, preset="ieee9304756-aggressive"
+    )
+    # in a file: the preset, then the table's own keys
+    text = merge.read_text(encoding="utf-8").replace(
+        'preset = "erss-ramp-paper"', 'preset = "ad-rss-default"\nresponse_time_s = 0.7'
+    )
+    f = tmp_path / "m.toml"
+    f.write_text(text.replace('"../', f'"{merge.parent.parent}/'), encoding="utf-8")
+    own = load_scenario(f).rss
+    assert (own.preset, own.response_time_s, own.accel_max_mps2) == ("ad-rss-default", 0.7, 3.5)
+    with pytest.raises(InputError, match=r"rss.preset: unknown name 'nope'; allowed: erss-ramp"):
+        load_scenario(merge, {"rss.preset": "nope"})

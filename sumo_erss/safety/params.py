@@ -6,7 +6,7 @@ All times in s, accelerations as positive magnitudes in m/s^2, lengths in m.
 from __future__ import annotations
 
 from dataclasses import dataclass, fields, replace
-from typing import Self
+from typing import Any, Self
 
 from sumo_erss.checks import check_range
 
@@ -15,9 +15,9 @@ from sumo_erss.checks import check_range
 class RssParams:
     """Responsibility-Sensitive Safety parameters of one vehicle.
 
-    Defaults: response time 0.83 s and V2V delay 0.5 ms are the paper's
-    (Lemma 1 text); the accelerations and the lateral margin are ad-rss-lib's
-    defaults.
+    Defaults: the ``erss-ramp-paper`` preset (:data:`RSS_PRESETS`): response time
+    0.83 s and V2V delay 0.5 ms are the paper's (Lemma 1 text); the accelerations and
+    the lateral margin are ad-rss-lib's defaults.
 
     Attributes:
         response_time_s: rho_rt, reaction time to an emergency, s.
@@ -32,6 +32,9 @@ class RssParams:
             response time, m/s^2.
         lat_brake_min_mps2: a_brake^lat,min, lateral braking afterwards, m/s^2 (> 0).
         lateral_margin_m: mu, lateral fluctuation margin, m.
+        preset: the name of the preset (:data:`RSS_PRESETS`) the values started from, a
+            label ("" for none): :meth:`from_preset` and the scenario loader apply its
+            values, and keys given explicitly override them.
     """
 
     response_time_s: float = 0.83
@@ -42,8 +45,13 @@ class RssParams:
     lat_accel_max_mps2: float = 0.2
     lat_brake_min_mps2: float = 0.8
     lateral_margin_m: float = 0.1
+    preset: str = ""
 
     def __post_init__(self) -> None:
+        if self.preset and self.preset not in RSS_PRESETS:
+            raise ValueError(
+                f"rss.preset: unknown name {self.preset!r}; allowed: {', '.join(RSS_PRESETS)}"
+            )
         check_range(
             type(self).__name__, "response_time_s", self.response_time_s, 0.0, 10.0, unit="s"
         )
@@ -104,49 +112,74 @@ class RssParams:
     def field_names(cls) -> tuple[str, ...]:
         return tuple(f.name for f in fields(cls))
 
-    def with_(self, **changes: float) -> Self:
+    @classmethod
+    def from_preset(cls, name: str, **changes: Any) -> RssParams:
+        """The preset's values with ``changes`` applied, labelled with its name."""
+        return replace(replace(rss_preset(name), **changes), preset=name)
+
+    def with_(self, **changes: Any) -> Self:
         """A copy with some fields changed (validated again)."""
         return replace(self, **changes)
 
-    @classmethod
-    def conservative(cls) -> RssParams:
-        """A cautious set: human-like 2 s response, gentle guaranteed braking."""
-        return cls(
-            response_time_s=2.0,
-            accel_max_mps2=3.5,
-            brake_min_mps2=3.0,
-            brake_max_mps2=8.0,
-            lat_accel_max_mps2=0.2,
-            lat_brake_min_mps2=0.8,
-            lateral_margin_m=0.3,
-        )
 
-    @classmethod
-    def aggressive(cls) -> RssParams:
-        """A permissive set close to the HighD-calibrated values of Naumann et al."""
-        return cls(
-            response_time_s=0.5,
-            accel_max_mps2=2.0,
-            brake_min_mps2=6.0,
-            brake_max_mps2=9.0,
-            lat_accel_max_mps2=0.1,
-            lat_brake_min_mps2=1.0,
-            lateral_margin_m=0.05,
-        )
+@dataclass(frozen=True, slots=True)
+class RssPreset:
+    """A named RSS parameter set and where its values come from (docs/errata.md, item 8)."""
+
+    params: RssParams
+    source: str
 
 
-RSS_PRESETS: tuple[str, ...] = ("default", "conservative", "aggressive")
+#: The named RSS parameter sets (``rss.preset``). One set applies to every vehicle (the
+#: ego assumes its own parameters for the others), so a source's separate response time
+#: for other road users is not used.
+RSS_PRESETS: dict[str, RssPreset] = {
+    "erss-ramp-paper": RssPreset(
+        RssParams(),
+        "the paper's response time 0.83 s and V2V delay 0.5 ms (Lemma 1's text); the paper "
+        "states no accelerations: ad-rss-lib's defaults (an assumption)",
+    ),
+    "ad-rss-default": RssPreset(
+        RssParams(response_time_s=1.0, comm_delay_s=0.0),
+        "ad-rss-lib's suggested starting values (doc/ad_rss/Appendix-ParameterDiscussion.md): "
+        "rho_ego 1 s (rho_other 2 s not used), a_accel^max 3.5, a_brake^min 4, a_brake^max 8, "
+        "lateral 0.2 / 0.8 m/s^2, margin 0.1 m; no V2V delay",
+    ),
+    "ieee9304756-conservative": RssPreset(
+        RssParams(
+            response_time_s=1.94,
+            comm_delay_s=0.0,
+            accel_max_mps2=5.91,
+            brake_min_mps2=4.13,
+            brake_max_mps2=9.50,
+            lat_accel_max_mps2=0.45,
+            lat_brake_min_mps2=0.86,
+            lateral_margin_m=0.07,
+        ),
+        "the conservative set calibrated on cut-ins in IEEE Xplore document 9304756 (values as "
+        "listed by github.com/joehutcheson/minf-part1, constants.py); no V2V delay",
+    ),
+    "ieee9304756-aggressive": RssPreset(
+        RssParams(
+            response_time_s=0.53,
+            comm_delay_s=0.0,
+            accel_max_mps2=4.10,
+            brake_min_mps2=4.64,
+            brake_max_mps2=8.03,
+            lat_accel_max_mps2=0.43,
+            lat_brake_min_mps2=0.96,
+            lateral_margin_m=0.07,
+        ),
+        "the aggressive set of the same calibration (IEEE Xplore document 9304756); no V2V delay",
+    ),
+}
 
 
 def rss_preset(name: str) -> RssParams:
-    """The named preset: one of RSS_PRESETS."""
-    if name == "default":
-        return RssParams()
-    if name == "conservative":
-        return RssParams.conservative()
-    if name == "aggressive":
-        return RssParams.aggressive()
-    raise ValueError(f"rss preset: unknown name {name!r}; allowed: {', '.join(RSS_PRESETS)}")
+    """The named preset's parameters: a key of RSS_PRESETS."""
+    if name not in RSS_PRESETS:
+        raise ValueError(f"rss.preset: unknown name {name!r}; allowed: {', '.join(RSS_PRESETS)}")
+    return RSS_PRESETS[name].params
 
 
 @dataclass(frozen=True, slots=True)

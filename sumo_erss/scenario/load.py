@@ -22,7 +22,7 @@ from typing import Any
 from sumo_erss.comm.v2v import V2VConfig
 from sumo_erss.errors import InputError
 from sumo_erss.planning.config import PlannerConfig
-from sumo_erss.safety.params import RssParams
+from sumo_erss.safety.params import RSS_PRESETS, RssParams, rss_preset
 from sumo_erss.scenario.config import (
     BackgroundConfig,
     RoadConfig,
@@ -104,9 +104,24 @@ def _coerce(value: Any, tp: Any, where: str, file: Path) -> Any:
     raise InputError(f"{file}: {where}: unsupported value {value!r}")
 
 
+def _with_preset(data: Mapping[str, Any], file: Path) -> Mapping[str, Any]:
+    """[rss]: the preset's values, then the keys the table gives itself."""
+    name = data.get("preset")
+    if not name:
+        return data
+    if not isinstance(name, str) or name not in RSS_PRESETS:
+        raise InputError(
+            f"{file}: rss.preset: unknown name {name!r}; allowed: {', '.join(RSS_PRESETS)}"
+        )
+    base = {f.name: getattr(rss_preset(name), f.name) for f in dataclasses.fields(RssParams)}
+    return {**base, **data}
+
+
 def _build(cls: type, data: Mapping[str, Any], where: str, file: Path) -> Any:
     if not isinstance(data, Mapping):
         raise InputError(f"{file}: [{where}] must be a table")
+    if cls is RssParams:
+        data = _with_preset(data, file)
     hints = typing.get_type_hints(cls)
     names = [f.name for f in dataclasses.fields(cls)]
     unknown = sorted(set(data) - set(names))
@@ -167,8 +182,13 @@ def apply_overrides(
     item may hold a comma, e.g. a SUMO option's value)."""
     out = {k: (dict(v) if isinstance(v, dict) else v) for k, v in raw.items()}
     out["vehicles"] = [dict(v) for v in raw.get("vehicles", [])]
-    for key, text in overrides.items():
+    # a preset given on the command line replaces the file's [rss] values (its own keys,
+    # given too, still override it): applied first
+    for key, text in sorted(overrides.items(), key=lambda kv: kv[0] != "rss.preset"):
         path = key.split(".")
+        if key == "rss.preset":
+            out["rss"] = {"preset": str(text)}
+            continue
         tp = _schema_type(path, out)
         if isinstance(text, list | tuple) and typing.get_origin(tp) is tuple:
             value: Any = [str(t) for t in text]
