@@ -114,8 +114,12 @@ KEY_DOCS: dict[str, str] = {
     "platoon.cruise_gain_1ps": "gain toward the desired speed with no predecessor",
     "actuator.lag_s": "the ego's first-order actuator lag (Plexe, CACC literature: 0.2-0.5 s)",
     "actuator.comfort_jerk_mps3": "comfort jerk at and above 20 m/s (ISO 15622 / 22179)",
-    "actuator.comfort_jerk_low_speed_mps3": "comfort jerk at and below 5 m/s (ISO 15622)",
-    "actuator.brake_jerk_mps3": "the brake system's ramp when braking is urgent (R157 / AEB)",
+    "actuator.comfort_jerk_low_speed_mps3": (
+        "comfort jerk at and below 5 m/s (ISO 15622); >= comfort_jerk_mps3"
+    ),
+    "actuator.brake_jerk_mps3": (
+        "the brake system's ramp when braking is urgent (R157 / AEB); >= the comfort jerks"
+    ),
     "vehicles.id": "unique id (the ego is the vehicle with role ego)",
     "vehicles.role": (
         "ego, main (a main-lane vehicle), platoon (connected, front to back) or obstacle (scripted)"
@@ -208,6 +212,19 @@ _COMPANIONS: dict[str, Callable[[Any], dict[str, Any]]] = {
         "kappa_min_1pm": min(max(v, 1e-12), 0.05),
     },
     "rss.brake_min_mps2": lambda v: {"brake_max_mps2": 20.0},
+    # the comfort jerks and the brake jerk are ordered: probe each with the others apart
+    "actuator.comfort_jerk_mps3": lambda v: {
+        "comfort_jerk_low_speed_mps3": 100.0,
+        "brake_jerk_mps3": 100.0,
+    },
+    "actuator.comfort_jerk_low_speed_mps3": lambda v: {
+        "comfort_jerk_mps3": min(max(v, 1e-9), 1e-6),
+        "brake_jerk_mps3": 100.0,
+    },
+    "actuator.brake_jerk_mps3": lambda v: {
+        "comfort_jerk_mps3": min(max(v, 1e-9), 1e-6),
+        "comfort_jerk_low_speed_mps3": min(max(v, 1e-9), 1e-6),
+    },
     "rss.brake_max_mps2": lambda v: {"brake_min_mps2": min(v, 4.0)},
 }
 

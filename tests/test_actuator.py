@@ -39,9 +39,10 @@ def test_no_branch_skips_the_rate_limit() -> None:
     assert t.accel(30.0, 0.0, 0.0, DT) == (pytest.approx(-1.2), LongMode.URGENT)
     # an RSS floor of 4 m/s^2 near the target: urgent ramp too, not a jump to -4
     assert t.accel(20.0, 19.9, -1.0, DT, None, 4.0) == (pytest.approx(-2.2), LongMode.URGENT)
-    # a comfortable stop at low speed: comfort jerk (5 m/s^3 below 5 m/s), no hard hold
+    # a comfortable stop at low speed: at least the 0.4 m/s^2 that ends a stop, within the
+    # comfort jerk (5 m/s^3 below 5 m/s), no hard hold at the brake limit
     cmd, mode = t.accel(0.4, 0.0, 0.0, DT, 3.0)
-    assert mode is LongMode.COMFORT and cmd == pytest.approx(-0.32)
+    assert mode is LongMode.COMFORT and cmd == pytest.approx(-0.4)
 
 
 def test_urgent_braking_is_released_at_the_brake_jerk() -> None:
@@ -75,8 +76,7 @@ def _proper_response_distance(v0: float, a0: float, lag_s: float, delay_steps: i
     """Distance from the moment the danger appears until standstill: the old command a0
     stays for ``delay_steps`` control periods, then the RSS floor a_brake^min applies.
     The car brakes no harder than a_brake^min (the weakest car Lemma 1 allows)."""
-    act = ActuatorParams(lag_s=lag_s)
-    t = _tracker(act, brake=RSS.brake_min_mps2)
+    t = _tracker(ActuatorParams(), brake=RSS.brake_min_mps2)  # the lag is the car's
     m = BicycleModel(BicycleParams(), 0.02, lag_s)
     s = BicycleState(0.0, 0.0, 0.0, v0, accel_mps2=a0)
     cmd = a0
@@ -117,18 +117,40 @@ def test_the_budget_is_not_free() -> None:
 def test_comfort_driving_keeps_the_car_within_the_comfort_jerk(
     targets: list[float], v0: float
 ) -> None:
-    """Comfort targets (braking limited to the comfortable 3 m/s^2), held 2 s each: the
-    car's acceleration (after the lag) changes at most at the comfort jerk of its speed."""
+    """Comfort targets held 2 s each: the car's acceleration (after the lag) changes at
+    most at the comfort jerk of its speed at that step (2.5 m/s^3 at speed, not just the
+    5 m/s^3 low-speed bound); the stop's last step to 0 is within 0.4 m/s^2 / 0.1 s."""
     act = ActuatorParams()
     t = _tracker(act)
     m = BicycleModel(BicycleParams(), 0.02, act.lag_s)
     s = BicycleState(0.0, 0.0, 0.0, v0)
-    cmd, accel = 0.0, [0.0]
+    cmd = 0.0
     for target in targets:
         for _ in range(20):
-            cmd, mode = t.accel(s.vx_mps, target, cmd, DT, 3.0)
-            assert mode is LongMode.COMFORT
+            cmd, _ = t.accel(s.vx_mps, target, cmd, DT, 3.0)
+            before = s
             s = m.step(s, 0.0, cmd, DT)
-            accel.append(s.accel_mps2)
-    jerk = np.abs(np.diff(accel)) / DT
-    assert float(np.max(jerk)) <= act.comfort_jerk_low_speed_mps3 + 1e-9
+            jerk = abs(s.accel_mps2 - before.accel_mps2) / DT
+            if s.vx_mps == 0.0:  # stopped in this step: the brakes hold, accel to 0
+                assert jerk <= 4.0 + 1e-9
+                continue
+            lowest = min(before.vx_mps, s.vx_mps)
+            assert jerk <= act.comfort_jerk(lowest) + 0.05, (before, s)
+
+
+def test_a_stop_from_creep_speed_ends_and_does_not_creep_for_seconds() -> None:
+    """From 1 m/s with target 0 the car stands within 2.5 s and 1.2 m (the proportional
+    law alone took 11 s to reach 0), and the last step to standstill stays within the
+    comfort jerk."""
+    act = ActuatorParams()
+    t = _tracker(act)
+    m = BicycleModel(BicycleParams(), 0.02, act.lag_s)
+    s = BicycleState(0.0, 0.0, 0.0, 1.0)
+    cmd, accel, k = 0.0, [0.0], 0
+    while s.vx_mps > 0.0 and k < 300:
+        cmd, _ = t.accel(s.vx_mps, 0.0, cmd, DT, 3.0)
+        s = m.step(s, 0.0, cmd, DT)
+        accel.append(s.accel_mps2)
+        k += 1
+    assert k * DT <= 2.5 and s.x_m <= 1.2
+    assert float(np.max(np.abs(np.diff(accel)))) / DT <= act.comfort_jerk_low_speed_mps3 + 1e-9

@@ -211,7 +211,8 @@ def test_platoon_braking_kpis_cooperative_gentle_noncooperative_none(offset: flo
     nc = sumo_erss.run("emergency-brake", planner="eramp-nc", overrides=overrides)
     danger = next(e["t"] for e in c.events if e["kind"] == "longitudinal_danger")
     asked = next(e["t"] for e in c.events if e["kind"] == "cooperation_request")
-    assert danger <= asked <= c.kpis["platoon_first_brake_s"] <= asked + 0.5
+    t0 = float(c.history.loc[c.history["role"] == "ego", "t"].iloc[0])  # KPIs: after takeover
+    assert danger <= asked <= c.kpis["platoon_first_brake_s"] + t0 <= asked + 0.5
     assert 3.0 < c.kpis["platoon_max_decel_mps2"] <= 4.0 + 1e-6
     assert math.isnan(nc.kpis["platoon_first_brake_s"])
     assert nc.kpis["platoon_max_decel_mps2"] < 0.5

@@ -493,3 +493,59 @@ def test_a_resumed_study_still_reports_its_failed_runs(tmp_path: Path, user_plan
     assert run_study(spec, out, quiet=True).failed == 1
     again = run_study(spec, out, quiet=True)
     assert again.ran == 0 and again.failed == 1  # exit code 1 again, not 0
+
+
+def test_a_failing_grid_leaves_another_studys_folder_alone(tmp_path: Path) -> None:
+    """The workers start (and make their log folder) before the grid is validated; a grid
+    that then fails removes only what they made, never a folder with someone's results."""
+    out = tmp_path / "s"
+    out.mkdir()
+    (out / "runs.csv").write_text("run_id\n", encoding="utf-8")
+    bad = StudySpec(("merge",), ("eramp-nc",), (1,), axes=(Axis("v2v.loss_prob", (7.0,)),))
+    with pytest.raises(InputError, match="loss_prob"):
+        run_study(bad, out, workers=1, quiet=True)
+    assert sorted(p.name for p in out.iterdir()) == ["runs.csv"]
+    assert _my_workers() == []
+
+
+def test_an_out_that_is_a_file_is_bad_input(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    f = tmp_path / "taken"
+    f.write_text("x", encoding="utf-8")
+    argv = ["study", "run", "--scenario", "merge", "--planner", "eramp-nc", "--out", str(f)]
+    assert main(argv) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "--out" in err
+    assert _my_workers() == []
+
+
+def test_a_broken_install_is_the_reason_in_every_row(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """The worker imports the package before its first job; if that fails, each row says
+    why (not "worker process died")."""
+    fake = tmp_path / "fake" / "libsumo"
+    fake.mkdir(parents=True)
+    (fake / "__init__.py").write_text('raise ImportError("simulated broken install")\n')
+    monkeypatch.setenv("PYTHONPATH", str(fake.parent))
+    spec = StudySpec(("merge",), ("eramp-nc",), (1, 2))
+    run_study(spec, tmp_path / "s", workers=1, quiet=True)
+    runs = pd.read_csv(tmp_path / "s" / "runs.csv")
+    assert (runs["status"] == "error").all()
+    assert runs["reason"].str.contains("simulated broken install").all()
+
+
+def test_a_worker_that_dies_on_import_says_why(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """pandas itself broken: the worker cannot even build an error row; the parent's row
+    names the worker's last log line."""
+    fake = tmp_path / "fake" / "pandas"
+    fake.mkdir(parents=True)
+    (fake / "__init__.py").write_text('raise ImportError("simulated broken pandas")\n')
+    monkeypatch.setenv("PYTHONPATH", str(fake.parent))
+    run_study(StudySpec(("merge",), ("eramp-nc",), (1,)), tmp_path / "s", workers=1, quiet=True)
+    row = pd.read_csv(tmp_path / "s" / "runs.csv").iloc[0]
+    assert row["status"] == "error" and "worker process died" in row["reason"]
+    assert "simulated broken pandas" in row["reason"]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+import re
 import subprocess
 import sys
 import tomllib
@@ -326,19 +327,24 @@ def test_an_ego_standing_where_no_change_fits_says_so_and_the_run_ends(planner: 
     cfg = dataclasses.replace(cfg, vehicles=(ego,))
     r = sumo_erss.run(cfg)
     assert r.status == "merge_failed"
-    assert r.reason.startswith("ego stuck at the lane end: the ego stands 0.0 m before"), r.reason
+    # its centre (front bumper at 54 m of the 56 m taper) is past the last point a change
+    # may end (5 m margin and half the car before the lane end)
+    assert re.match(r"ego stuck at the lane end: the ego stands 3\.\d m past", r.reason), r.reason
     (event,) = [e for e in r.events if e["kind"] == "cannot_merge"]
     assert float(event["t"]) < 3.0 and "needs 9.2 m" in event["reason"]
     assert float(r.history["t"].max()) < 3.0  # not the 40 s duration
 
 
-def _vehicles(route_file: Path) -> list[tuple[str, str, str, str]]:
-    import sumolib
+def _vehicles(route_file: Path) -> list[dict[str, str]]:
+    """Every vType's and vehicle's attributes (a vehicle's with its route's edges)."""
+    import xml.etree.ElementTree as ET
 
-    return [
-        (v.id, v.type, v.depart, v.route[0].edges)
-        for v in sumolib.xml.parse(str(route_file), "vehicle")
-    ]
+    root = ET.parse(route_file).getroot()
+    out = [dict(t.attrib) for t in root.iter("vType")]
+    for v in root.iter("vehicle"):
+        route = v.find("route")
+        out.append({**v.attrib, "edges": "" if route is None else route.get("edges", "")})
+    return out
 
 
 @needs_game

@@ -299,9 +299,15 @@ def _speed_drop(platoon: pd.DataFrame) -> float:
     return float(drops.max())
 
 
-def _first_brake(platoon: pd.DataFrame) -> float:
+def _first_brake(h: RunHistory) -> float:
+    """When a platoon member first brakes harder than 0.5 m/s^2, s after the takeover."""
+    platoon = h.platoon
+    if platoon.empty:
+        return NAN
     braking = platoon["accel"].to_numpy(dtype=float) < PLATOON_BRAKE_MPS2
-    return float(platoon["t"].to_numpy(dtype=float)[braking].min()) if braking.any() else NAN
+    if not braking.any():
+        return NAN
+    return float(platoon["t"].to_numpy(dtype=float)[braking].min() - h.t[0])
 
 
 def _max_decel(accel: np.ndarray) -> float:
@@ -360,7 +366,7 @@ METRICS: tuple[Metric, ...] = (
     Metric("max_jerk_mps3", "m/s^3", _C,
            "peak per-step jerk of the ego (of the car's acceleration, after the lag)", _max_jerk),
     Metric("max_jerk_1s_mps3", "m/s^3", _C,
-           "largest change of the ego's acceleration within 1 s, per s", _max_jerk_1s),
+           "jerk averaged over 1 s: the largest a(t + 1 s) - a(t) in size, per s", _max_jerk_1s),
     Metric("max_comfort_jerk_mps3", "m/s^3", _C,
            "peak per-step jerk in comfort driving (>= 1 s after urgent braking)",
            _max_comfort_jerk),
@@ -370,8 +376,8 @@ METRICS: tuple[Metric, ...] = (
     Metric("platoon_min_gap_m", "m", _P, "smallest gap of a platoon member to its leader",
            _platoon_metric(lambda p: _finite_min(p["lead_gap_m"]))),
     Metric("platoon_first_brake_s", "s", _P,
-           "first time a member brakes harder than 0.5 m/s^2 (empty if none does)",
-           _platoon_metric(_first_brake)),
+           "first time a member brakes harder than 0.5 m/s^2, after the takeover (empty if none)",
+           _first_brake),
     Metric("platoon_max_decel_mps2", "m/s^2", _P, "peak deceleration of a platoon member",
            _platoon_metric(lambda p: _max_decel(p["accel"].to_numpy(dtype=float)))),
     Metric("ego_min_speed_mps", "m/s", _C, "lowest ego speed",

@@ -166,6 +166,9 @@ class PlannerContext:
     # from a cooperation request to the partner's first braking: the V2V delay, its
     # response delay and two control periods (the reply's and the command's), s
     coop_reaction_s: float = 0.0
+    # how much later than an instant a_brake^max the ego's brakes stop it, as time at its
+    # speed: the actuator lag plus the brake ramp's b_max / (2 j) (docs/vehicle.md), s
+    brake_delay_s: float = 0.0
 
 
 class Planner(Protocol):

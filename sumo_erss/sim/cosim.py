@@ -151,6 +151,9 @@ def planner_context(
         coop_reaction_s=(
             cfg.v2v.delay_s + cfg.v2v.response_delay_s + 2.0 * cfg.sim.control_period_s
         ),
+        brake_delay_s=(
+            cfg.actuator.lag_s + cfg.rss.brake_max_mps2 / (2.0 * cfg.actuator.brake_jerk_mps3)
+        ),
     )
 
 

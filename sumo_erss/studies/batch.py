@@ -9,7 +9,7 @@ raises :class:`StudyInterrupted` saying how to resume. docs/studies.md.
 
 from __future__ import annotations
 
-import shutil
+import contextlib
 import signal
 import sys
 import threading
@@ -134,12 +134,19 @@ class _Warm:
     """A local engine started before the grid is validated, and the folders it made."""
 
     engine: LocalEngine
-    made: tuple[Path, ...]  # created for its logs, removed again if validation fails
+    made: tuple[Path, ...]  # folders created for its logs, deepest first
 
     def discard(self) -> None:
+        """Stop the workers and remove what they created: their empty log files and the
+        folders made for them, only while empty (another study may write there now)."""
         self.engine.close()
+        for log in self.engine.log_files():
+            with contextlib.suppress(OSError):
+                if log.stat().st_size == 0:
+                    log.unlink()
         for path in self.made:
-            shutil.rmtree(path, ignore_errors=True)
+            with contextlib.suppress(OSError):
+                path.rmdir()  # only an empty folder
 
 
 def _warm_local_engine(
@@ -147,15 +154,22 @@ def _warm_local_engine(
 ) -> _Warm | None:
     """Start the local workers before validating the grid: their interpreter start and
     imports (about 0.4 s each) then overlap the validation (``resolve_cells``, about 20 ms
-    a cell) instead of following it. Dask clusters start only when there is work."""
+    a cell) instead of following it. Dask clusters start only when there is work. Best
+    effort: if a worker or its log cannot be started here, the study starts them later
+    (and reports what stops them there)."""
     if dask is not None:
         return None
     logs = out / "logs"
-    made = next((p for p in (out, logs) if not p.exists()), None)
+    made = tuple(p for p in (logs, out) if not p.exists())
     engine = make()
     assert isinstance(engine, LocalEngine)
-    engine.warm(runs)
-    return _Warm(engine, () if made is None else (made,))
+    warm = _Warm(engine, made)
+    try:
+        engine.warm(runs)
+    except OSError:
+        warm.discard()
+        return None
+    return warm
 
 
 def _study_meta(spec: StudySpec, cells: int) -> dict[str, object]:

@@ -91,6 +91,11 @@ class LocalEngine:
                 runner.warm()
                 self._idle.append(runner)
 
+    def log_files(self) -> list[Path]:
+        """The workers' log files (those that have one)."""
+        with self._lock:
+            return [r.log_path for r in self._runners if r.log_path is not None]
+
     def _runner(self) -> RunnerProcess:
         runner: RunnerProcess | None = getattr(self._local, "runner", None)
         if runner is None:

@@ -119,8 +119,23 @@ class RunnerProcess:
             code = proc.wait()
             self._proc = None
             reason = f"worker process died ({_signal_name(code)}) during the run"
+            last = self._last_log_line()
+            if last:
+                reason += f"; its log ends: {last}"
             status = "error"
         return self._failed(payload, status, reason, t0)
+
+    def _last_log_line(self) -> str:
+        """The last line the worker wrote to its log (a traceback's error line), or ""."""
+        if self.log_path is None or self._log is None:
+            return ""
+        with contextlib.suppress(OSError):
+            self._log.flush()
+            with open(self.log_path, "rb") as f:
+                f.seek(max(f.seek(0, os.SEEK_END) - 4096, 0))
+                lines = [x.strip() for x in f.read().decode("utf-8", "replace").splitlines()]
+            return next((x for x in reversed(lines) if x), "")[:200]
+        return ""
 
     def _failed(
         self, payload: Mapping[str, Any], status: str, reason: str, t0: float

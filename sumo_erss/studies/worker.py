@@ -42,13 +42,18 @@ def _write_run_folder(result: Any, keep_dir: Path, run_id: str) -> None:
         result.discard_sumo_files()
 
 
-def execute(job: dict[str, Any], env: dict[str, str]) -> dict[str, Any]:
-    """Run one cell; every outcome of the run itself is a row (never raises)."""
+def execute(
+    job: dict[str, Any], env: dict[str, str], import_error: str | None = None
+) -> dict[str, Any]:
+    """Run one cell; every outcome of the run itself is a row (never raises).
+    ``import_error``: why the package could not be imported when the worker started."""
     from sumo_erss.studies.rows import make_row
 
     payload = job["cell"]
     t0 = time.perf_counter()
     try:
+        if import_error is not None:
+            raise ImportError(import_error)
         from sumo_erss.runs import run
 
         result = run(
@@ -79,14 +84,14 @@ def execute(job: dict[str, Any], env: dict[str, str]) -> dict[str, Any]:
     return {"row": row, "events": events}
 
 
-def serve(jobs: TextIO, answers: TextIO) -> None:
+def serve(jobs: TextIO, answers: TextIO, import_error: str | None = None) -> None:
     from sumo_erss.studies.rows import versions
 
     env = versions()
     for line in jobs:
         if not line.strip():
             continue
-        answer = execute(json.loads(line), env)
+        answer = execute(json.loads(line), env, import_error)
         answers.write(json.dumps(answer, default=str) + "\n")
         answers.flush()
 
@@ -97,10 +102,14 @@ def main() -> None:
     answers = os.fdopen(os.dup(1), "w", buffering=1, encoding="utf-8")
     os.dup2(2, 1)  # whatever SUMO or a planner prints goes to stderr, not the protocol
     sys.stdout = sys.stderr
-    # one numpy / BLAS thread per worker: a study parallelises over processes
-    import sumo_erss.runs  # noqa: F401  (imports paid before the first job arrives)
-
-    serve(sys.stdin, answers)
+    # the imports are paid before the first job arrives; a failure is reported in the
+    # rows of the jobs (the worker's environment sets one numpy / BLAS thread)
+    import_error = None
+    try:
+        import sumo_erss.runs  # noqa: F401
+    except Exception as exc:  # a broken install: each row says why
+        import_error = f"{type(exc).__name__}: {exc}"
+    serve(sys.stdin, answers, import_error)
 
 
 if __name__ == "__main__":

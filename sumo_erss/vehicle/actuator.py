@@ -16,7 +16,6 @@ The recorded acceleration is the car's (after the lag), not the command.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from enum import StrEnum
 
@@ -44,7 +43,9 @@ class ActuatorParams:
     brake_jerk_mps3: float = 12.0
 
     def __post_init__(self) -> None:
-        check_range("actuator", "lag_s", self.lag_s, 0.0, 2.0, unit="s")
+        # up to 0.5 s: the range the literature gives, and the one tests/test_actuator.py
+        # shows RSS's response time covers (a 1 s lag overruns Lemma 1's distance)
+        check_range("actuator", "lag_s", self.lag_s, 0.0, 0.5, unit="s")
         for name in ("comfort_jerk_mps3", "comfort_jerk_low_speed_mps3", "brake_jerk_mps3"):
             check_range("actuator", name, getattr(self, name), 0.0, 100.0, unit="m/s^3",
                         low_open=True)  # fmt: skip
@@ -66,7 +67,3 @@ class ActuatorParams:
         return self.comfort_jerk_low_speed_mps3 + w * (
             self.comfort_jerk_mps3 - self.comfort_jerk_low_speed_mps3
         )
-
-    def lag_factor(self, dt_s: float) -> float:
-        """The share of the gap to the command closed in ``dt_s`` (exact first order)."""
-        return 1.0 if self.lag_s <= 0.0 else 1.0 - math.exp(-dt_s / self.lag_s)

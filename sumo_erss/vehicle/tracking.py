@@ -27,6 +27,10 @@ from sumo_erss.road.frenet import ReferenceLine
 from sumo_erss.vehicle.actuator import ActuatorParams, LongMode
 from sumo_erss.vehicle.bicycle import BicycleParams, BicycleState
 
+#: the least braking at the end of a stop, m/s^2 (0.4 m/s^2 to 0 in one 0.1 s step is a
+#: jerk of 4 m/s^3, within the low-speed comfort jerk)
+STOP_DECEL_MPS2 = 0.4
+
 
 def wrap_angle(a: float) -> float:
     """Angle wrapped to (-pi, pi], rad."""
@@ -129,6 +133,11 @@ class SpeedTracker:
         g = self.params
         brake = g.brake_limit_mps2 if brake_limit_mps2 is None else brake_limit_mps2
         a = min(max(g.speed_gain_1ps * (target_mps - speed_mps), -brake), g.accel_limit_mps2)
+        if target_mps <= 0.0 < speed_mps:
+            # a stop ends: the proportional law alone fades out and creeps for seconds;
+            # the last part brakes at least STOP_DECEL_MPS2 (the step to 0 at standstill
+            # stays within the comfort jerk)
+            a = min(a, -min(STOP_DECEL_MPS2, brake))
         floor = brake_at_least_mps2 is not None and speed_mps > target_mps + 0.05
         if floor and brake_at_least_mps2 is not None:
             a = min(a, -min(brake_at_least_mps2, g.brake_limit_mps2))

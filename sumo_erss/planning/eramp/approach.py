@@ -212,9 +212,10 @@ class Approach:
         f = self.frame
         room, need = f.standstill_room_m(ego.s_m)
         if room < need:
+            where = f"{room:.1f} m before" if room >= 0.0 else f"{-room:.1f} m past"
             why = (
-                f"the ego stands {max(room, 0.0):.1f} m before the point where a lane change "
-                f"must end; a change from standstill needs {need:.1f} m"
+                f"the ego stands {where} the point where a lane change must end; a change "
+                f"from standstill needs {need:.1f} m"
             )
             return (PlanEvent(t, "cannot_merge", (("s_m", round(ego.s_m, 3)), ("reason", why))),)
         if self.state.waiting or ego.s_m < f.s_stop() - 2.0:

@@ -202,8 +202,8 @@ class LaneChange:
         After a re-merge from standstill the ego accelerates toward the standstill speed as
         far as RSS rule 1 to the vehicles it merges behind allows now (that speed only
         grows as they pull away, and it keeps the ego outside their RSS ellipses). In the
-        lane being left it never hits its vehicle ahead (able to stop at a_brake^max)
-        until laterally clear of it.
+        lane being left it never hits its vehicle ahead (able to stop at a_brake^max after
+        its brakes' delay) until laterally clear of it.
         """
         f = self.frame
         v_hold = self.state.v_star_mps

@@ -115,8 +115,9 @@ def escape_speed(frame: MergeFrame, ego: EgoObs, objects: tuple[ObjectObs, ...])
 
     Against the nearest vehicle ahead in that lane that the ego still overlaps
     laterally: the speed from which the ego stops 1 m short of it at
-    a_brake^max. (Holding RSS rule 1 there would freeze an ego that is
-    escaping a stopped obstacle right ahead: it must move to get out.)
+    a_brake^max, its brakes' delay (``brake_delay_s``: lag and ramp) included. (Holding
+    RSS rule 1 there would freeze an ego that is escaping a stopped obstacle right ahead:
+    it must move to get out.)
     """
     overlapping = [
         o
@@ -127,5 +128,8 @@ def escape_speed(frame: MergeFrame, ego: EgoObs, objects: tuple[ObjectObs, ...])
     if front is None:
         return math.inf
     gap = front.s_m - ego.s_m - 0.5 * (ego.length_m + front.length_m) - 1.0
-    stop = front.speed_mps**2 / (2.0 * frame.ctx.rss.brake_max_mps2)
-    return math.sqrt(2.0 * frame.ctx.rss.brake_max_mps2 * max(gap + stop, 0.0))
+    b = frame.ctx.rss.brake_max_mps2
+    room = max(gap + front.speed_mps**2 / (2.0 * b), 0.0)
+    # v^2 / (2 b) + v * delay <= room
+    delay = frame.ctx.brake_delay_s
+    return b * (math.sqrt(delay * delay + 2.0 * room / b) - delay)
