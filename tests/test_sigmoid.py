@@ -1,5 +1,6 @@
 """Sigmoid path: derivatives, curvature, and selection under (10a)-(10c)."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -12,7 +13,6 @@ from sumo_erss.planning.sigmoid import (
     Sigmoid,
     SigmoidConstraints,
     kappa_for_lateral_accel,
-    satisfies,
     select_sigmoid,
 )
 
@@ -75,6 +75,36 @@ def base_constraints(**kw: object) -> SigmoidConstraints:
     )
     args.update(kw)
     return SigmoidConstraints(**args)  # type: ignore[arg-type]
+
+
+def satisfies(sig: Sigmoid, c: SigmoidConstraints, tol: float = 1e-6) -> bool:
+    """(10a)-(10c) checked on the sampled path itself, not with the module's own checks:
+    the path starts at the ego (within 1 % of the width: the start condition), ends in the
+    target-lane centre, the body stays on the road and starts on its side of the marking
+    and of the obstacle bound, the slope read off the path is within the bounds, and P_c
+    is in the (10c) window."""
+    w = sig.width_m
+    left = w > 0
+    x = np.linspace(c.x_start_m, sig.end_m + 50.0, 20001)
+    y = sig.lateral(x)
+    body_low, body_high = float(np.min(y)) - c.half_width_m, float(np.max(y)) + c.half_width_m
+    start, end = float(y[0]), sig.bias_m + w
+    kappa = 4.0 * float(np.max(np.abs(np.gradient(y, x)))) / abs(w)  # max f' = W kappa / 4
+    side = (lambda a, b: a <= b + tol) if left else (lambda a, b: a >= b - tol)
+    beyond = (lambda a, b: a > b - tol) if left else (lambda a, b: a < b + tol)
+    b_obs, t_obs = c.b_max_obstacle_m, c.target_min_obstacle_m
+    return (
+        abs(start - c.y_start_m) <= 0.01 * abs(w) + tol
+        and abs(end - c.y_target_m) <= tol
+        and body_low > c.y_low_m - tol
+        and body_high <= c.y_high_m + tol
+        and side(c.y_start_m, c.y_lane_m)
+        and beyond(c.y_target_m, c.y_lane_m)
+        and (not math.isfinite(b_obs) or side(c.y_start_m, b_obs))
+        and (not math.isfinite(t_obs) or beyond(c.y_target_m, t_obs))
+        and c.kappa_min_1pm - 1e-3 <= kappa <= c.kappa_max_1pm + 1e-3
+        and c.p_c_min_m - tol <= sig.center_m <= c.p_c_max_m + tol
+    )
 
 
 def test_select_feasible_earliest_center() -> None:
@@ -161,3 +191,18 @@ def test_sigmoid_validation() -> None:
         Sigmoid(3.5, 0.0, 0.0, 0.0)
     with pytest.raises(ValueError, match="kappa_min"):
         base_constraints(kappa_min_1pm=0.6, kappa_max_1pm=0.5)
+
+
+def test_the_path_check_catches_a_wrong_sigmoid() -> None:
+    """The check above can fail: a sigmoid that starts before the ego (P_c too early), one
+    too steep, one ending off the lane centre and one outside the (10c) window do."""
+    c = base_constraints(p_c_min_m=10.0, p_c_max_m=200.0, x_obstacle_m=100.0, d_long_m=20.0)
+    sig = select_sigmoid(c).sigmoid
+    assert sig is not None and satisfies(sig, c)
+    for bad in (
+        dataclasses.replace(sig, center_m=sig.center_m - 5.0),
+        dataclasses.replace(sig, slope_1pm=0.6, center_m=sig.center_m + 50.0),
+        dataclasses.replace(sig, width_m=3.0),
+        dataclasses.replace(sig, center_m=250.0),
+    ):
+        assert not satisfies(bad, c), bad

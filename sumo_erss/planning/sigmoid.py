@@ -198,30 +198,6 @@ def lateral_violation(c: SigmoidConstraints) -> str:
     return ""
 
 
-def satisfies(sig: Sigmoid, c: SigmoidConstraints, tol: float = 1e-9) -> bool:
-    """Whether ``sig`` meets (10a)-(10c), the slope bounds and the start condition."""
-    probe = SigmoidConstraints(
-        x_start_m=c.x_start_m,
-        y_start_m=sig.bias_m,
-        y_target_m=sig.bias_m + sig.width_m,
-        y_lane_m=c.y_lane_m,
-        y_low_m=c.y_low_m,
-        y_high_m=c.y_high_m,
-        half_width_m=c.half_width_m,
-        b_max_obstacle_m=c.b_max_obstacle_m,
-        target_min_obstacle_m=c.target_min_obstacle_m,
-        kappa_min_1pm=c.kappa_min_1pm,
-        kappa_max_1pm=c.kappa_max_1pm,
-    )
-    if lateral_violation(probe):
-        return False
-    if not c.kappa_min_1pm - tol <= sig.slope_1pm <= c.kappa_max_1pm + tol:
-        return False
-    if not c.p_c_min_m - tol <= sig.center_m <= c.p_c_max_m + tol:
-        return False
-    return sig.center_m >= c.x_start_m + SETTLE_LOGIT / sig.slope_1pm - tol
-
-
 def select_sigmoid(c: SigmoidConstraints) -> SigmoidResult:
     """Pick (W, kappa, P_c, b) under (10a)-(10c) or say why it is infeasible.
 
