@@ -61,3 +61,30 @@ def test_eramp_c_merges_fastest_and_eramp_does_not_oscillate(tmp_path: Path) -> 
     assert f"eRAMP-C vs GMP: {dl:.1f} % shorter merge length and {dt:.1f} % less" in md
     agrees = ml.idxmin() == mt.idxmin() == "eramp-c"
     assert ("DIFFERS from the paper" in md) is not agrees
+
+
+def test_merge_paper_and_the_sensitivity_sweep(tmp_path: Path) -> None:
+    """reproduce also runs `merge-paper` and sweeps it over every RSS preset and both initial
+    ego speeds. Where ineq_1 (computed by the code) needs more than the planner's speed cap
+    to merge ahead of the main-lane car, eRAMP-NC must have merged behind it."""
+    from sumo_erss.safety.params import RSS_PRESETS
+    from sumo_erss.studies.reproduce import SWEEP_SPEEDS_MPS, _speed_cap_mps
+
+    reproduce(tmp_path, seeds=(1,), planners=("eramp-nc", "eramp-c"), figures=False)
+    tp = pd.read_csv(tmp_path / "table1_paper.csv")
+    assert set(tp["planner"]) == {"eramp-nc", "eramp-c"}
+    run = pd.read_csv(tmp_path / "runs" / "merge-paper" / "eramp-c" / "seed1" / "kpis.csv")
+    assert tp.set_index("planner").loc["eramp-c", "merge_time_s"] == pytest.approx(
+        run.iloc[0]["merge_time_s"]
+    )
+    sweep = pd.read_csv(tmp_path / "sensitivity.csv")
+    assert len(sweep) == len(RSS_PRESETS) * len(SWEEP_SPEEDS_MPS)
+    cap = _speed_cap_mps()
+    for _, r in sweep.iterrows():
+        if r["ahead_needs_mps"] > cap:
+            assert r["eramp_nc_branch"] == "behind", r
+    # the presets differ: the conservative one needs a much faster ego to merge ahead
+    needs = sweep.groupby("rss_preset")["ahead_needs_mps"].first()
+    assert needs["ieee9304756-conservative"] > needs["ieee9304756-aggressive"] + 10.0
+    md = (tmp_path / "table1.md").read_text(encoding="utf-8")
+    assert "# Table I - lane merge (`merge-paper`)" in md and "# Sensitivity" in md

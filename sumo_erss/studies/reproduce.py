@@ -10,6 +10,7 @@ Every run is written to ``DIR/runs/<study>/<planner>/seed<N>/``; the tables
 
 from __future__ import annotations
 
+import itertools
 import shutil
 import tempfile
 from collections.abc import Sequence
@@ -21,6 +22,7 @@ import pandas as pd
 from sumo_erss.errors import InputError
 from sumo_erss.metrics.export import ensure_writable, replace_folder
 from sumo_erss.runs import run
+from sumo_erss.safety.params import VehicleSize
 
 PLANNERS: tuple[str, ...] = ("cmp", "gmp", "eramp-nc", "eramp-c", "sumo")
 
@@ -146,9 +148,9 @@ def _table1_differences(t: pd.DataFrame) -> list[str]:
     return diffs
 
 
-def _table1_md(t: pd.DataFrame) -> str:
+def _table1_md(t: pd.DataFrame, scenario: str = "merge") -> str:
     lines = [
-        "# Table I - lane merge (`merge`), ours next to the paper",
+        f"# Table I - lane merge (`{scenario}`), ours next to the paper",
         "",
         "| planner | ML ours | ML paper | diff | MT ours | MT paper | diff | AMS ours | AMS paper "
         "| C ours | C paper | PO ours | PO paper | completed | collisions |",
@@ -191,6 +193,101 @@ def _table1_md(t: pd.DataFrame) -> str:
     return "\n".join(lines) + "\n"
 
 
+#: the initial ego speeds of the sensitivity sweep: ``merge``'s and the paper's (CMP's)
+SWEEP_SPEEDS_MPS: tuple[float, ...] = (20.0, 22.22)
+_PF = ("cmp", "gmp", "eramp-nc", "eramp-c")
+
+
+def _ahead_speed_needed(preset: str, ego_speed_mps: float) -> float:
+    """ineq_1 at merge-paper's start: the least v_e* that lets the ego merge ahead of the
+    main-lane car (``safety.erss.merge_ahead_noncoop``, rho_lc and positions from the
+    scenario), m/s; inf if no speed up to 100 m/s does."""
+    from sumo_erss.runs import load
+    from sumo_erss.safety import erss
+    from sumo_erss.safety.params import rss_preset
+
+    cfg = load("merge-paper")
+    ego, main = cfg.ego, next(v for v in cfg.vehicles if v.id == "main")
+    rss = rss_preset(preset)
+    size = VehicleSize()
+    e = erss.LongState(ego.pos_m - 0.5 * size.length_m, ego_speed_mps, rss, size)
+    o = erss.LongState(main.pos_m - 0.5 * size.length_m, main.speed_mps, rss, size)
+    r = erss.merge_ahead_noncoop(e, o, cfg.planner.rho_lc_s, 100.0)
+    return float(r.speed_mps) if bool(r.feasible) else float("inf")
+
+
+def _speed_cap_mps() -> float:
+    """merge-paper's speed cap: the desired speed, at most the target lane's limit."""
+    from sumo_erss.road.merge import merge_geometry
+    from sumo_erss.runs import load
+
+    cfg = load("merge-paper")
+    g = merge_geometry(
+        cfg.network, cfg.road.target_lanes, cfg.road.merge_lanes, cfg.road.left_lanes
+    )
+    return min(cfg.planner.desired_speed_mps, g.speed_limit_mps)
+
+
+def sensitivity(planners: Sequence[str], seed: int) -> pd.DataFrame:
+    """merge-paper under every RSS preset and both initial ego speeds: ML, MT and AMS of
+    each potential-field planner, eRAMP-NC's branch, and the speed ineq_1 would need."""
+    from sumo_erss.safety.params import RSS_PRESETS
+
+    rows = []
+    for preset in RSS_PRESETS:
+        for v0 in SWEEP_SPEEDS_MPS:
+            row: dict[str, Any] = {"rss_preset": preset, "ego_speed_mps": v0}
+            for planner in (p for p in _PF if p in planners):
+                ov = {"rss.preset": preset, "vehicles.ego.speed_mps": v0, **_overrides(planner)}
+                r = run("merge-paper", planner=planner, seed=seed, overrides=ov)
+                row[f"{planner}_ml_m"] = r.kpis["merge_length_m"]
+                row[f"{planner}_mt_s"] = r.kpis["merge_time_s"]
+                row[f"{planner}_ams_mps"] = r.kpis["avg_merge_speed_mps"]
+                if planner == "eramp-nc":
+                    dec = [e for e in r.events if e["kind"] == "lane_change_decision"]
+                    row["eramp_nc_branch"] = str(dec[-1]["branch"]) if dec else ""
+            row["ahead_needs_mps"] = _ahead_speed_needed(preset, v0)
+            rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def _paper_order(row: pd.Series, metric: str) -> bool:
+    """eRAMP-C < eRAMP-NC < GMP < CMP in ``metric`` (``ml_m`` or ``mt_s``)."""
+    vals = [row.get(f"{p}_{metric}", float("nan")) for p in ("eramp-c", "eramp-nc", "gmp", "cmp")]
+    return all(a == a and b == b and a < b for a, b in itertools.pairwise(vals))
+
+
+def _sensitivity_md(sweep: pd.DataFrame) -> str:
+    lines = [
+        "# Sensitivity: `merge-paper` over the RSS presets and the initial ego speed",
+        "",
+        "The paper's ordering is eRAMP-C < eRAMP-NC < GMP < CMP in both ML and MT, with",
+        "eRAMP-NC merging *ahead* of the main-lane car (AMS 26.72 m/s). `ahead needs` is the",
+        "least ego speed at which `ineq_1` (Definition 1.1) lets it merge ahead at the start,",
+        f"from the code; the planner's speed cap is {_speed_cap_mps():.0f} m/s",
+        "(`planner.desired_speed_mps`, at most the lane's limit).",
+        "",
+        "| preset | v0 m/s | ML e-C / e-NC / GMP / CMP | MT e-C / e-NC / GMP / CMP | "
+        "e-NC branch | ahead needs m/s | paper's ML order | paper's MT order |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for _, r in sweep.iterrows():
+        ml = " / ".join(_fmt(r.get(f"{p}_ml_m"), 1) for p in ("eramp-c", "eramp-nc", "gmp", "cmp"))
+        mt = " / ".join(_fmt(r.get(f"{p}_mt_s"), 1) for p in ("eramp-c", "eramp-nc", "gmp", "cmp"))
+        lines.append(
+            f"| {r['rss_preset']} | {r['ego_speed_mps']:.2f} | {ml} | {mt} | "
+            f"{r.get('eramp_nc_branch', '')} | {_fmt(float(r['ahead_needs_mps']), 1)} | "
+            f"{_fmt(_paper_order(r, 'ml_m'))} | {_fmt(_paper_order(r, 'mt_s'))} |"
+        )
+    lines += [
+        "",
+        "Where `ahead needs` is above the cap, Definition 1 cannot merge ahead of the",
+        "main-lane car at the start and eRAMP-NC merges behind it, slower and shorter than",
+        "the paper's: that, not the comfort bounds, sets its ML and MT here.",
+    ]
+    return "\n".join(lines) + "\n"
+
+
 def _emergency_md(t: pd.DataFrame) -> str:
     lines = [
         "# Emergency study (`emergency-brake`)",
@@ -229,8 +326,8 @@ def _emergency_md(t: pd.DataFrame) -> str:
 
 #: what ``reproduce`` writes into its folder (and may therefore replace there)
 _OWNED = frozenset(
-    {"runs", "merge_runs.csv", "emergency_runs.csv", "table1.csv", "table1.md",
-     "emergency.csv", "emergency.md"}
+    {"runs", "merge_runs.csv", "merge_paper_runs.csv", "emergency_runs.csv", "table1.csv",
+     "table1_paper.csv", "sensitivity.csv", "table1.md", "emergency.csv", "emergency.md"}
 )  # fmt: skip
 
 
@@ -271,20 +368,29 @@ def _reproduce_into(
     out: Path, seeds: Sequence[int], planners: Sequence[str], figures: bool
 ) -> dict[str, Path]:
     merge = _run_all("merge", "merge", planners, seeds, out)
+    paper = _run_all("merge-paper", "merge-paper", planners, seeds, out)
     emergency = _run_all("emergency-brake", "emergency", planners, seeds, out)
     merge.to_csv(out / "merge_runs.csv", index=False)
+    paper.to_csv(out / "merge_paper_runs.csv", index=False)
     emergency.to_csv(out / "emergency_runs.csv", index=False)
     t1 = _summarise(merge, TABLE1_COLUMNS)
+    tp = _summarise(paper, TABLE1_COLUMNS)
     te = _summarise(emergency, EMERGENCY_COLUMNS)
+    sweep = sensitivity(planners, seeds[0])
     files = {
         "table1.csv": out / "table1.csv",
+        "table1_paper.csv": out / "table1_paper.csv",
+        "sensitivity.csv": out / "sensitivity.csv",
         "table1.md": out / "table1.md",
         "emergency.csv": out / "emergency.csv",
         "emergency.md": out / "emergency.md",
     }
     t1.to_csv(files["table1.csv"], index=False, float_format="%.6g")
+    tp.to_csv(files["table1_paper.csv"], index=False, float_format="%.6g")
+    sweep.to_csv(files["sensitivity.csv"], index=False, float_format="%.6g")
     te.to_csv(files["emergency.csv"], index=False, float_format="%.6g")
-    files["table1.md"].write_text(_table1_md(t1), encoding="utf-8")
+    md = _table1_md(t1) + "\n" + _table1_md(tp, "merge-paper") + "\n" + _sensitivity_md(sweep)
+    files["table1.md"].write_text(md, encoding="utf-8")
     files["emergency.md"].write_text(_emergency_md(te), encoding="utf-8")
     if figures:
         from sumo_erss.viz.figures import plot_study
