@@ -8,6 +8,14 @@ Of the family of Rasekhipour et al. 2017 and Li et al. 2022. The potential is
 ``       + w(s) 0.5 (y - y_target)^2``  (attraction to the target lane, growing from zero
 at ``attract_from_m`` before the end of the acceleration lane to ``attract_gain`` at it).
 
+The attraction is these methods' lane-change intention (the desired-lane term of
+Rasekhipour et al. 2017's road potential; the lane-change field of Ji et al. 2023): it
+also switches on in full once the current lane is blocked, i.e. once a vehicle ahead in
+the ego's own lane puts the look-ahead point inside its field (above the field's
+threshold ``eps``). Without it an ego on the lane centre behind a braking car on the same
+centre feels no lateral push at all (the Gaussian's lateral gradient is zero there) and
+runs into it; with it the descent takes the free adjacent lane, as the methods intend.
+
 The path follows the potential's negative lateral gradient at a look-ahead point
 ``x_la = s + v T_la``: the commanded lateral offset is
 ``d_cmd = d - clip(alpha dU/dy(x_la, d), +-step_max)``, tracked by the same Stanley
@@ -17,6 +25,7 @@ oscillates or collides is an outcome to report, not something arranged.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -81,6 +90,7 @@ class PotentialFieldBase:
         )
         self.phase = Phase.APPROACH
         self.speed_mps: float | None = None
+        self.blocked = False  # the current lane has been blocked: the attraction is on
 
     def _upper_markings(self) -> tuple[float, ...]:
         g = self.ctx.geometry
@@ -115,6 +125,17 @@ class PotentialFieldBase:
             d_lat_m=np.full(len(near), self.p.obstacle_sy_m) * k,
         )
 
+    def _lane_blocked(self, x: float, obs: Observation) -> bool:
+        """A vehicle ahead in the ego's own lane has the look-ahead point in its field."""
+        ego = obs.ego
+        own = [o for o in obs.objects if o.lane == ego.lane and o.s_m > ego.s_m]
+        if ego.lane >= TARGET_LANE or not own:
+            return False
+        field = self._lookahead_field(dataclasses.replace(obs, objects=tuple(own)))
+        if field is None:
+            return False
+        return float(obstacle_field(x, ego.d_m, field, self.fields)[0]) > self.fields.eps
+
     def _grad_y(self, x: float, y: float, obs: Observation) -> float:
         gy = float(road_field(y, self.road, self.fields)[1])
         field = self._lookahead_field(obs)
@@ -123,7 +144,8 @@ class PotentialFieldBase:
         g = self.ctx.geometry
         to_end = g.merge_end_s_m - obs.ego.s_m
         w = self.p.attract_gain_1pm2 * min(max(1.0 - to_end / self.p.attract_from_m, 0.0), 1.0)
-        if obs.ego.lane >= TARGET_LANE or self.phase != Phase.APPROACH:
+        self.blocked = self.blocked or self._lane_blocked(x, obs)
+        if obs.ego.lane >= TARGET_LANE or self.phase != Phase.APPROACH or self.blocked:
             w = max(w, self.p.attract_gain_1pm2)
         return gy + w * (y - 0.0)
 
