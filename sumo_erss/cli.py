@@ -6,6 +6,7 @@ Exit codes: 0 ok, 1 a run failed (its status says why), 2 bad input.
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import shlex
 import signal
@@ -249,15 +250,18 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
-    from sumo_erss.studies.bench import run_bench
+    from sumo_erss.studies.bench import bench_json, run_bench
 
     rows = run_bench(quick=args.quick)
     print(f"{'measure':<26} {'value':>9}  {'target':<8} {'met':<4} detail")
     for r in rows:
         print(
-            f"{r.name:<26} {r.value:>8.2f}{r.unit:<1}  {r.target:<8} "
+            f"{r.name:<26} {r.value:>8.2f}{r.unit:<2} {r.target:<8} "
             f"{'yes' if r.met else 'no':<4} {r.detail}"
         )
+    out = Path(args.json)
+    out.write_text(json.dumps(bench_json(rows), indent=2) + "\n", encoding="utf-8")
+    print(f"wrote {out}")
     return 0
 
 
@@ -490,6 +494,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     b = sub.add_parser("bench", help="performance ratios (docs/performance.md), side by side")
     b.add_argument("--quick", action="store_true", help="one repetition, fewer runs")
+    b.add_argument("--json", default="bench.json", help="where to write the rows (bench.json)")
     b.set_defaults(func=_cmd_bench)
     return parser
 

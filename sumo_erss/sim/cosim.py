@@ -67,6 +67,8 @@ class RunOutcome:
     sim_time_s: float = 0.0
     sumo_time_s: float = 0.0
     merged: bool = False
+    loop_time_s: float = 0.0  # the stepping loop alone (no SUMO start-up or close), s
+    after_warmup_s: float = 0.0  # the loop's part after the warm-up, s
 
 
 def sumo_output_files(cfg: ScenarioConfig, folder: Path) -> tuple[tuple[str, Path], ...]:
@@ -185,6 +187,9 @@ class CoSimulation:
             settings.write_text(gui_settings_xml(self.geometry, delay), encoding="utf-8")
         self.options = sumo_options(cfg, backend, gui, output_dir, settings)
         self.run_state = run = RunState()
+        self._loop_s = 0.0  # wall time of the stepping loop alone, s
+        self._after_warmup_s = 0.0  # ... of its part after the warm-up, s
+        self._warm_at = 0.0
         self.takeovers = Takeovers()
         self.fleet = ConnectedFleet(cfg, V2VBus(cfg.v2v, cfg.seed), cfg.ego.id)
         self.obstacles = ScriptedObstacles(cfg)
@@ -237,7 +242,11 @@ class CoSimulation:
         started = time.perf_counter()
         try:
             with SumoBackend(self.options) as sumo:
+                t_loop = time.perf_counter()
                 end = self._loop(sumo)
+                done = time.perf_counter()
+                self._loop_s = done - t_loop
+                self._after_warmup_s = done - self._warm_at
                 for vid in self.takeovers.ids():
                     if vid in sumo.present():
                         self.takeovers.release(sumo, vid)
@@ -250,7 +259,11 @@ class CoSimulation:
 
     def _loop(self, sumo: SumoBackend) -> Ending:
         run, dt = self.run_state, self.cfg.sim.step_length_s
+        warm_k = round(self.cfg.sim.warmup_s / dt)
+        self._warm_at = time.perf_counter()
         for k in range(self.cfg.sim.steps):
+            if k == warm_k:
+                self._warm_at = time.perf_counter()  # the loop after the warm-up starts
             for part in self.before:
                 part.before_step(sumo, k, k * dt)
             t0 = time.perf_counter()
@@ -289,4 +302,6 @@ class CoSimulation:
             sim_time_s=run.last_time_s,
             sumo_time_s=run.sumo_time_s,
             merged=run.merged_at_s is not None,
+            loop_time_s=self._loop_s,
+            after_warmup_s=self._after_warmup_s,
         )

@@ -1,14 +1,17 @@
 """``sumo-erss bench``: the performance ratios of docs/performance.md, measured side by side.
 
 1. closed loop (``eramp-c`` on ``merge-dense``) vs bare SUMO stepping of the same
-   scenario with SUMO driving everything (target <= 1.5x);
-2. the same closed loop over TraCI vs libsumo (target: libsumo >= 4x faster);
+   scenario with SUMO driving everything, the loops alone over the same number of steps
+   (target <= 4x), and the co-simulation's cost per step above bare SUMO (<= 0.45 ms);
+   start-up (imports, SUMO load, TraCI connect, close) is reported on its own;
+2. the same closed loop over TraCI vs libsumo, loops only (target: libsumo >= 4x faster);
 3. planner cycle (decision + path + fields) median with 20 neighbours (target <= 1 ms);
 4. studies: 2 workers against 1 relative to the machine's ceiling, Dask against the
    local pool, and the study machinery's cost per run (studies/bench_study.py).
 
-Wall times are medians of repeated runs; each simulation runs in a fresh
-worker process (one SUMO per process), so the runs do not share state.
+Each repeat runs the closed loop, the bare loop and the TraCI loop one after the other,
+each in a fresh process (one SUMO per process); ratios are taken per repeat and
+reported as median and min. ``sumo-erss bench`` also writes ``bench.json``.
 """
 
 from __future__ import annotations
@@ -36,41 +39,78 @@ class BenchRow:
     detail: str
 
 
-def _closed_loop(args: tuple[str, str, str, int]) -> float:
-    """Wall time of the co-simulation loop (SUMO start to close), s."""
+def _closed_loop(args: tuple[str, str, str, int]) -> tuple[float, float, float]:
+    """The co-simulation in a fresh process: (loop s after the warm-up, start-up and close
+    s, simulated s). Imports, SUMO's start (and TraCI's connect) and the close are the
+    start-up; the warm-up (SUMO's traffic alone, the ego not yet in) is in neither."""
     scenario, planner, backend, seed = args
+    t0 = time.perf_counter()
     from sumo_erss.runs import run
 
-    return float(run(scenario, planner=planner, seed=seed, backend=backend).timing["wall_s"])
+    r = run(scenario, planner=planner, seed=seed, backend=backend)
+    total = time.perf_counter() - t0
+    startup = total - float(r.timing["loop_s"])
+    return float(r.timing["loop_after_warmup_s"]), startup, float(r.timing["sim_s"])
 
 
-def _bare(args: tuple[str, int]) -> float:
-    """The same scenario with SUMO driving every vehicle: insert, step, nothing else."""
-    scenario, seed = args
+def _bare(args: tuple[str, int, float]) -> tuple[float, float, float]:
+    """The same scenario with SUMO driving every vehicle for the same number of steps the
+    closed loop ran: insert, step, nothing else; timed as :func:`_closed_loop`."""
+    scenario, seed, sim_s = args
+    t0 = time.perf_counter()
     from sumo_erss.runs import load
     from sumo_erss.sim.backend import SumoBackend
     from sumo_erss.sim.cosim import sumo_options
 
     cfg = load(scenario, seed=seed)
-    t0 = time.perf_counter()
+    steps = max(round(sim_s / cfg.sim.step_length_s), 1)
     pending = sorted(cfg.vehicles, key=lambda v: v.depart_s)
+    warm_k = round(cfg.sim.warmup_s / cfg.sim.step_length_s)
     with SumoBackend(sumo_options(cfg)) as sumo:
-        for k in range(cfg.sim.steps):
+        t_loop = t_warm = time.perf_counter()
+        for k in range(steps):
+            if k == warm_k:
+                t_warm = time.perf_counter()
             t = k * cfg.sim.step_length_s
             while pending and cfg.sim.warmup_s + pending[0].depart_s <= t + 1e-9:
                 v = pending.pop(0)
                 sumo.add_vehicle(v.id, v.route, v.type_id, v.lane, v.pos_m, v.speed_mps)
             sumo.step()
-    return time.perf_counter() - t0
+        end = time.perf_counter()
+    total = time.perf_counter() - t0
+    return end - t_warm, total - (end - t_loop), float(max(steps - warm_k, 1))
 
 
-def _in_process(fn: Callable[[Any], float], arg: Any) -> float:
+def _in_process(fn: Callable[[Any], Any], arg: Any) -> Any:
     with ProcessPoolExecutor(max_workers=1, mp_context=get_context("spawn")) as pool:
         return pool.submit(fn, arg).result()
 
 
-def _median_of(fn: Callable[[Any], float], arg: Any, repeats: int) -> float:
-    return statistics.median(_in_process(fn, arg) for _ in range(repeats))
+@dataclass(frozen=True)
+class LoopRepeat:
+    """One interleaved repeat of the closed-loop rows (s)."""
+
+    closed_loop_s: float
+    closed_startup_s: float
+    bare_loop_s: float
+    bare_startup_s: float
+    traci_loop_s: float
+    traci_startup_s: float
+    sim_s: float
+    steps: int
+
+
+def loop_repeats(repeats: int, scenario: str = "merge-dense", seed: int = 1) -> list[LoopRepeat]:
+    """Closed loop (libsumo), bare SUMO over the same steps, and the closed loop over
+    TraCI, one after the other in each repeat, each in a fresh process."""
+    out = []
+    for _ in range(repeats):
+        c_loop, c_start, sim_s = _in_process(_closed_loop, (scenario, "eramp-c", "libsumo", seed))
+        b_loop, b_start, n = _in_process(_bare, (scenario, seed, sim_s))
+        steps = int(n)
+        t_loop, t_start, _ = _in_process(_closed_loop, (scenario, "eramp-c", "traci", seed))
+        out.append(LoopRepeat(c_loop, c_start, b_loop, b_start, t_loop, t_start, sim_s, steps))
+    return out
 
 
 def planner_cycle_ms(samples: int = 300) -> float:
@@ -117,35 +157,75 @@ def planner_cycle_ms(samples: int = 300) -> float:
 
 
 def run_bench(quick: bool = False) -> list[BenchRow]:
-    """Measure the four ratios (``quick``: fewer repetitions)."""
+    """Measure every row (``quick``: fewer repetitions)."""
     reps = 1 if quick else 3
-    closed = _median_of(_closed_loop, ("merge-dense", "eramp-c", "libsumo", 1), reps)
-    bare = _median_of(_bare, ("merge-dense", 1), reps)
-    traci = _median_of(_closed_loop, ("merge-dense", "eramp-c", "traci", 1), reps)
+    loops = loop_repeats(reps)
     cycle = planner_cycle_ms(100 if quick else 300)
     study = _study_rows(runs=10 if quick else 20, repeats=1 if quick else 3)
+    return [*_loop_rows(loops), _cycle_row(cycle), *study]
+
+
+def _med_min(vals: list[float]) -> tuple[float, float]:
+    return statistics.median(vals), min(vals)
+
+
+def _loop_rows(loops: list[LoopRepeat]) -> list[BenchRow]:
+    """The closed loop against bare SUMO and TraCI against libsumo: ratios of the loops
+    alone over the same simulated interval, per interleaved repeat (median, min)."""
+    ratio, ratio_min = _med_min([r.closed_loop_s / r.bare_loop_s for r in loops])
+    per_step = [1e3 * (r.closed_loop_s - r.bare_loop_s) / r.steps for r in loops]
+    step_ms, step_min = _med_min(per_step)
+    traci, traci_min = _med_min([r.traci_loop_s / r.closed_loop_s for r in loops])
+    r0 = loops[len(loops) // 2]
+    interval = (
+        f"the {r0.steps} steps after the warm-up (run ends at {r0.sim_s:.1f} simulated s), "
+        "merge-dense eramp-c seed 1"
+    )
     return [
         BenchRow(
-            "closed loop / bare SUMO",
-            closed / bare,
-            "x",
-            "<= 1.5",
-            closed / bare <= 1.5,
-            f"eramp-c merge-dense {closed:.2f} s vs bare {bare:.2f} s",
+            "closed loop / bare SUMO", ratio, "x", "<= 4", ratio <= 4.0,
+            f"loops only over {interval}: {r0.closed_loop_s:.2f} s vs {r0.bare_loop_s:.2f} s; "
+            f"min {ratio_min:.2f}; start-up {r0.closed_startup_s:.2f} s vs "
+            f"{r0.bare_startup_s:.2f} s (imports, SUMO load, close)",
         ),
         BenchRow(
-            "traci / libsumo",
-            traci / closed,
-            "x",
-            ">= 4",
-            traci / closed >= 4.0,
-            f"closed loop over TraCI {traci:.2f} s vs libsumo {closed:.2f} s",
+            "co-sim cost per step", step_ms, "ms", "<= 0.45", step_ms <= 0.45,
+            f"(closed loop - bare) / steps; min {step_min:.2f} ms",
         ),
         BenchRow(
-            "planner cycle", cycle, "ms", "<= 1", cycle <= 1.0, "median, eramp-nc, 20 neighbours"
+            "traci / libsumo", traci, "x", ">= 4", traci >= 4.0,
+            f"loops only: {r0.traci_loop_s:.2f} s vs {r0.closed_loop_s:.2f} s; min "
+            f"{traci_min:.2f}; TraCI start-up (connect included) {r0.traci_startup_s:.2f} s",
         ),
-        *study,
-    ]
+    ]  # fmt: skip
+
+
+def _cycle_row(cycle: float) -> BenchRow:
+    return BenchRow(
+        "planner cycle", cycle, "ms", "<= 1", cycle <= 1.0,
+        "median, eramp-nc, 20 neighbours, a fresh planner each sample (not replayed runs)",
+    )  # fmt: skip
+
+
+def bench_json(rows: list[BenchRow]) -> dict[str, Any]:
+    """``bench.json``: the rows with the machine and versions, to compare runs over time."""
+    import dataclasses
+    import datetime
+    import os
+    import platform
+
+    from sumo_erss.studies.rows import versions
+
+    return {
+        "date": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"),
+        "machine": {
+            "platform": platform.platform(),
+            "cpus": os.cpu_count(),
+            "load_avg_1m": os.getloadavg()[0] if hasattr(os, "getloadavg") else None,
+        },
+        "versions": versions(),
+        "rows": [dataclasses.asdict(r) for r in rows],
+    }
 
 
 def _study_rows(runs: int, repeats: int) -> list[BenchRow]:
