@@ -23,6 +23,7 @@ from sumo_erss.errors import InputError
 from sumo_erss.metrics.export import ensure_writable, replace_folder
 from sumo_erss.runs import run
 from sumo_erss.safety.params import VehicleSize
+from sumo_erss.scenario.config import ScenarioConfig
 
 PLANNERS: tuple[str, ...] = ("cmp", "gmp", "eramp-nc", "eramp-c", "sumo")
 
@@ -196,17 +197,17 @@ def _table1_md(t: pd.DataFrame, scenario: str = "merge") -> str:
 #: the initial ego speeds of the sensitivity sweep: ``merge``'s and the paper's (CMP's)
 SWEEP_SPEEDS_MPS: tuple[float, ...] = (20.0, 22.22)
 _PF = ("cmp", "gmp", "eramp-nc", "eramp-c")
+#: the paper's Table I order, shortest / fastest first
+_PAPER_ORDER = ("eramp-c", "eramp-nc", "gmp", "cmp")
 
 
-def _ahead_speed_needed(preset: str, ego_speed_mps: float) -> float:
-    """ineq_1 at merge-paper's start: the least v_e* that lets the ego merge ahead of the
-    main-lane car (``safety.erss.merge_ahead_noncoop``, rho_lc and positions from the
-    scenario), m/s; inf if no speed up to 100 m/s does."""
-    from sumo_erss.runs import load
+def _ahead_speed_needed(cfg: ScenarioConfig, preset: str, ego_speed_mps: float) -> float:
+    """ineq_1 at the start of ``cfg`` (merge-paper): the least v_e* that lets the ego merge
+    ahead of the main-lane car (``safety.erss.merge_ahead_noncoop``, rho_lc and positions
+    from the scenario), m/s; inf if no speed up to 100 m/s does."""
     from sumo_erss.safety import erss
     from sumo_erss.safety.params import rss_preset
 
-    cfg = load("merge-paper")
     ego, main = cfg.ego, next(v for v in cfg.vehicles if v.id == "main")
     rss = rss_preset(preset)
     size = VehicleSize()
@@ -231,8 +232,10 @@ def _speed_cap_mps() -> float:
 def sensitivity(planners: Sequence[str], seed: int) -> pd.DataFrame:
     """merge-paper under every RSS preset and both initial ego speeds: ML, MT and AMS of
     each potential-field planner, eRAMP-NC's branch, and the speed ineq_1 would need."""
+    from sumo_erss.runs import load
     from sumo_erss.safety.params import RSS_PRESETS
 
+    cfg = load("merge-paper")
     rows = []
     for preset in RSS_PRESETS:
         for v0 in SWEEP_SPEEDS_MPS:
@@ -246,14 +249,14 @@ def sensitivity(planners: Sequence[str], seed: int) -> pd.DataFrame:
                 if planner == "eramp-nc":
                     dec = [e for e in r.events if e["kind"] == "lane_change_decision"]
                     row["eramp_nc_branch"] = str(dec[-1]["branch"]) if dec else ""
-            row["ahead_needs_mps"] = _ahead_speed_needed(preset, v0)
+            row["ahead_needs_mps"] = _ahead_speed_needed(cfg, preset, v0)
             rows.append(row)
     return pd.DataFrame(rows)
 
 
 def _paper_order(row: pd.Series, metric: str) -> bool:
     """eRAMP-C < eRAMP-NC < GMP < CMP in ``metric`` (``ml_m`` or ``mt_s``)."""
-    vals = [row.get(f"{p}_{metric}", float("nan")) for p in ("eramp-c", "eramp-nc", "gmp", "cmp")]
+    vals = [row.get(f"{p}_{metric}", float("nan")) for p in _PAPER_ORDER]
     return all(a == a and b == b and a < b for a, b in itertools.pairwise(vals))
 
 
@@ -272,8 +275,8 @@ def _sensitivity_md(sweep: pd.DataFrame) -> str:
         "|---|---|---|---|---|---|---|---|",
     ]
     for _, r in sweep.iterrows():
-        ml = " / ".join(_fmt(r.get(f"{p}_ml_m"), 1) for p in ("eramp-c", "eramp-nc", "gmp", "cmp"))
-        mt = " / ".join(_fmt(r.get(f"{p}_mt_s"), 1) for p in ("eramp-c", "eramp-nc", "gmp", "cmp"))
+        ml = " / ".join(_fmt(r.get(f"{p}_ml_m"), 1) for p in _PAPER_ORDER)
+        mt = " / ".join(_fmt(r.get(f"{p}_mt_s"), 1) for p in _PAPER_ORDER)
         lines.append(
             f"| {r['rss_preset']} | {r['ego_speed_mps']:.2f} | {ml} | {mt} | "
             f"{r.get('eramp_nc_branch', '')} | {_fmt(float(r['ahead_needs_mps']), 1)} | "
