@@ -63,9 +63,9 @@ def _cmd_planners(args: argparse.Namespace) -> int:
 
 
 def _cmd_kpis(args: argparse.Namespace) -> int:
-    from sumo_erss.metrics.kpis import METRICS
+    from sumo_erss.metrics.kpis import ALL_METRICS
 
-    for m in METRICS:
+    for m in ALL_METRICS:
         print(f"{m.name:<28} {m.unit:<7} {m.group.value:<8} {m.description}")
     return 0
 

@@ -65,6 +65,8 @@ KEY_DOCS: dict[str, str] = {
     "sim.sumo_outputs": "SUMO's own outputs into the run folder's sumo/ (docs/sumo-outputs.md)",
     "sim.sumo_output_format": "their file format (csv and parquet: SUMO >= 1.24)",
     "sim.sumo_args": "other SUMO options, checked against SUMO's option list",
+    "sim.traffic_kpis": "the traffic KPIs from SUMO's tripinfo, SSM device and induction "
+    "loops (docs/kpis.md)",
     "road.target_lanes": "lane ids of the lane the ego merges into, upstream first",
     "road.merge_lanes": "lane ids of the acceleration (ending) lane, upstream first",
     "road.left_lanes": "main-road lanes left of the target lane",
@@ -75,6 +77,12 @@ KEY_DOCS: dict[str, str] = {
     "background.demand": "the demand level: its route file in background.routes",
     "background.routes": "a table level = route file, or a list of route files",
     "background.scale": "SUMO's --scale of that demand",
+    "background.connected_share": "the seeded share of SUMO-inserted vehicles that are "
+    "V2V-equipped: they beacon and answer eramp-c's requests (docs/v2v.md)",
+    "background.non_responsive_share": "of those, the share that never answers",
+    "background.rss_preset": "the RSS preset SUMO-driven vehicles are judged by in the "
+    "responsibility monitor; empty: the scenario's [rss] (docs/responsibility.md)",
+    "background.rss_presets": "a table vType = preset that overrides rss_preset per vType",
     "planner.name": "the planner (sumo-erss planners, or package.module:Class)",
     "planner.sensor_range_m": "how far the ego sees",
     "planner.rho_lc_s": "rho_lc, the longest lane change",
@@ -254,6 +262,7 @@ def _choices() -> dict[str, tuple[str, ...]]:
 
     return {
         "background.demand": DEMAND_LEVELS,
+        "background.rss_preset": ("", *RSS_PRESETS),
         "rss.preset": tuple(RSS_PRESETS),
         "vehicles.role": VEHICLE_ROLES,
         "sim.sumo_outputs": SUMO_OUTPUTS,

@@ -64,6 +64,9 @@ class RunResult:
     #: SUMO's own output files by kind (``sim.sumo_outputs``), in a temporary folder until
     #: :meth:`write` copies them into the run folder's ``sumo/``
     sumo_files: Mapping[str, Path] = field(default_factory=dict)
+    #: the RSS monitor's totals (vehicle-km) and the background's dangerous episodes per
+    #: vehicle-km by the responsible vehicle's vType (``run.json``'s ``traffic``)
+    traffic: Mapping[str, Any] = field(default_factory=dict)
 
     @property
     def ok(self) -> bool:
@@ -90,6 +93,7 @@ class RunResult:
             "timing": dict(self.timing),
             "versions": _versions(),
             "config": dataclasses.asdict(self.config) if self.config is not None else None,
+            "traffic": dict(self.traffic),
             "events": [dict(e) for e in self.events],
         }
 
@@ -211,6 +215,8 @@ def run(
     if sumo_dir is not None and not files:
         shutil.rmtree(sumo_dir, ignore_errors=True)  # SUMO did not start: nothing to keep
     kpis = compute_kpis(outcome.history, cfg.sim.step_length_s)
+    kpis.update(outcome.traffic.get("kpis", {}))
+    traffic = {k: v for k, v in outcome.traffic.items() if k != "kpis"}
     wall = outcome.wall_time_s
     return RunResult(
         scenario=cfg.name,
@@ -231,6 +237,7 @@ def run(
             "sim_s_per_wall_s": outcome.sim_time_s / wall if wall > 0 else float("nan"),
         },
         sumo_files=files,
+        traffic=traffic,
     )
 
 

@@ -26,6 +26,7 @@ import numpy as np
 import pandas as pd
 
 from sumo_erss.metrics.registry import Metric, MetricGroup, RunHistory, Value, compute_all
+from sumo_erss.metrics.traffic import TRAFFIC_METRICS, traffic_metric_rows
 from sumo_erss.road.merge import merge_done
 
 PO_OVERSHOOT_M = 0.1
@@ -243,6 +244,35 @@ def _rss_violation(h: RunHistory) -> float:
     return float(np.count_nonzero(margins < 0.0) * h.step_length_s)
 
 
+def _id_lists(frame: pd.DataFrame, column: str) -> list[list[str]]:
+    """A ';'-joined id column as lists (an absent column or an empty cell: none)."""
+    if column not in frame:
+        return [[] for _ in range(len(frame))]
+    return [x.split(";") if isinstance(x, str) and x else [] for x in frame[column]]
+
+
+def _ego_danger_rows(h: RunHistory) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per ego row: in an RSS-dangerous situation; the ego responsible; another vehicle
+    responsible (the RSS monitor's columns, docs/responsibility.md)."""
+    with_ = _id_lists(h.ego, "rss_danger_with")
+    resp = _id_lists(h.ego, "rss_responsible")
+    ids = h.ego["id"].astype(str).tolist()
+    return (
+        np.array([bool(w) for w in with_], dtype=bool),
+        np.array([vid in r for vid, r in zip(ids, resp, strict=True)], dtype=bool),
+        np.array([any(x != vid for x in r) for vid, r in zip(ids, resp, strict=True)], dtype=bool),
+    )
+
+
+def _danger_time(which: int) -> Callable[[RunHistory], float]:
+    def compute(h: RunHistory) -> float:
+        rows = h.memo("ego_danger", _ego_danger_rows)
+        assert isinstance(rows, tuple)
+        return round(float(np.count_nonzero(rows[which]) * h.step_length_s), 6)
+
+    return compute
+
+
 def _max_jerk(h: RunHistory) -> float:
     accel = h.ego_column("accel")
     return float(np.max(np.abs(np.diff(accel)))) / h.step_length_s if accel.size > 1 else NAN
@@ -347,6 +377,14 @@ METRICS: tuple[Metric, ...] = (
     Metric("min_rss_margin_m", "m", _S,
            "smallest gap minus D_rss^long the ego is responsible for", _min_rss_margin),
     Metric("rss_violation_s", "s", _S, "time with a negative such margin", _rss_violation),
+    Metric("rss_dangerous_s", "s", _S,
+           "time the ego is in an RSS-dangerous situation with any vehicle (both "
+           "longitudinally and laterally unsafe)", _danger_time(0)),
+    Metric("ego_responsible_s", "s", _S,
+           "of that, time the ego is responsible (RSS blame: no proper response)",
+           _danger_time(1)),
+    Metric("others_responsible_s", "s", _S,
+           "of that, time another vehicle is responsible", _danger_time(2)),
     Metric("collisions_sumo", "count", _S, "SUMO collision episodes (once per pair)",
            lambda h: contact_events(h.frame, "collision_sumo", h.step_length_s)),
     Metric("collisions_geom", "count", _S, "footprint-overlap episodes (once per pair)",
@@ -385,11 +423,15 @@ METRICS: tuple[Metric, ...] = (
 )  # fmt: skip
 
 #: The KPI columns, in order (kpis.csv adds scenario, planner, seed, status first).
-KPI_COLUMNS: tuple[str, ...] = tuple(m.name for m in METRICS)
+#: Every KPI column: the history's metrics, then the traffic KPIs (metrics/traffic.py).
+ALL_METRICS: tuple[Metric, ...] = (*METRICS, *traffic_metric_rows())
+KPI_COLUMNS: tuple[str, ...] = tuple(m.name for m in ALL_METRICS)
 
 
 def compute_kpis(
     history: pd.DataFrame, step_length_s: float, d_target_m: float = 0.0
 ) -> dict[str, Any]:
     """All KPIs of one run from its history (one row per step per controlled vehicle)."""
-    return compute_all(METRICS, RunHistory(history, step_length_s, d_target_m, merge_interval))
+    kpis = compute_all(METRICS, RunHistory(history, step_length_s, d_target_m, merge_interval))
+    # the traffic KPIs come from SUMO's outputs (metrics/traffic.py), not the history
+    return {**kpis, **{name: NAN for name, _, _ in TRAFFIC_METRICS}}

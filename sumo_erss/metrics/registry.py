@@ -27,6 +27,7 @@ class MetricGroup(StrEnum):
     SAFETY = "safety"
     COMFORT = "comfort"
     PLATOON = "platoon"
+    TRAFFIC = "traffic"
 
 
 @dataclass(frozen=True)

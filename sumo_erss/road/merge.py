@@ -219,3 +219,32 @@ def fill_time_s(net_file: Path, lanes: Sequence[str]) -> float:
             ) from None
         total += float(ln.getLength()) / max(float(ln.getSpeed()), 1.0)
     return total
+
+
+#: the throughput section lies this far past the end of the acceleration lane, m
+THROUGHPUT_AFTER_M = 20.0
+
+
+def throughput_section(net_file: Path, geometry: MergeGeometry) -> tuple[tuple[str, float], ...]:
+    """Where to count the traffic through the merge: ``(lane id, position)`` on every lane
+    of the main-road edge that carries the target lane :data:`THROUGHPUT_AFTER_M` past the
+    acceleration lane's end (the chain's last lane end if it is shorter)."""
+    net = read_net(net_file)
+    want = geometry.merge_end_s_m + THROUGHPUT_AFTER_M
+    s0 = 0.0
+    lanes = [_lane(net, net_file, lid, "target_lanes") for lid in geometry.target_lanes]
+    for i, ln in enumerate(lanes):
+        shape = np.array(ln.getShape(), dtype=np.float64)  # type: ignore[attr-defined]
+        shape_m = float(np.sum(np.hypot(*np.diff(shape, axis=0).T)))
+        length = float(ln.getLength())  # type: ignore[attr-defined]
+        if want <= s0 + shape_m or i == len(lanes) - 1:
+            frac = min(max((want - s0) / max(shape_m, 1e-6), 0.0), 1.0)
+            pos = min(frac * length, max(length - 0.5, 0.0))
+            edge = ln.getEdge()  # type: ignore[attr-defined]
+            return tuple(
+                (str(other.getID()), min(pos, max(float(other.getLength()) - 0.5, 0.0)))
+                for other in edge.getLanes()
+                if other.allows("passenger")
+            )
+        s0 += shape_m
+    return ()

@@ -8,6 +8,8 @@ vehicle's lateral braking distance is added (classic RSS / ad-rss-lib).
 
 from __future__ import annotations
 
+from typing import Protocol
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -16,8 +18,28 @@ from sumo_erss.safety.params import RssParams
 FloatArray = NDArray[np.float64]
 
 
+class RssTerms(Protocol):
+    """What Lemmas 1 and 2 read of a vehicle's RSS parameters: an :class:`RssParams`, or
+    the same fields as arrays (one entry per vehicle, ``safety/responsibility.py``)."""
+
+    @property
+    def total_delay_s(self) -> float | FloatArray: ...
+    @property
+    def accel_max_mps2(self) -> float | FloatArray: ...
+    @property
+    def brake_min_mps2(self) -> float | FloatArray: ...
+    @property
+    def brake_max_mps2(self) -> float | FloatArray: ...
+    @property
+    def lat_accel_max_mps2(self) -> float | FloatArray: ...
+    @property
+    def lat_brake_min_mps2(self) -> float | FloatArray: ...
+    @property
+    def lateral_margin_m(self) -> float | FloatArray: ...
+
+
 def longitudinal_kinematic_term(
-    v_rear: ArrayLike, v_front: ArrayLike, rear: RssParams, front: RssParams
+    v_rear: ArrayLike, v_front: ArrayLike, rear: RssTerms, front: RssTerms
 ) -> FloatArray:
     """The unclamped kinematic part of Lemma 1 (`long_rss`), m.
 
@@ -42,8 +64,8 @@ def longitudinal_kinematic_term(
 def safe_longitudinal_distance(
     v_rear: ArrayLike,
     v_front: ArrayLike,
-    rear: RssParams,
-    front: RssParams,
+    rear: RssTerms,
+    front: RssTerms,
     length_rear_m: ArrayLike = 0.0,
     length_front_m: ArrayLike = 0.0,
 ) -> FloatArray:
@@ -70,7 +92,7 @@ def safe_longitudinal_distance(
     return result
 
 
-def _lateral_travel(v: FloatArray, toward_sign: float, params: RssParams) -> FloatArray:
+def _lateral_travel(v: FloatArray, toward_sign: float, params: RssTerms) -> FloatArray:
     """Lateral displacement toward the other vehicle (sign ``toward_sign``), m.
 
     The vehicle accelerates toward the other at ``lat_accel_max`` during
@@ -90,8 +112,8 @@ def _lateral_travel(v: FloatArray, toward_sign: float, params: RssParams) -> Flo
 def safe_lateral_distance(
     v_lat_left: ArrayLike,
     v_lat_right: ArrayLike,
-    left: RssParams,
-    right: RssParams,
+    left: RssTerms,
+    right: RssTerms,
     width_left_m: ArrayLike = 0.0,
     width_right_m: ArrayLike = 0.0,
 ) -> FloatArray:
@@ -113,7 +135,7 @@ def safe_lateral_distance(
     half = 0.5 * (
         np.asarray(width_left_m, dtype=np.float64) + np.asarray(width_right_m, dtype=np.float64)
     )
-    mu = max(left.lateral_margin_m, right.lateral_margin_m)
+    mu = np.maximum(left.lateral_margin_m, right.lateral_margin_m)
     kin = _lateral_travel(vl, 1.0, left) + _lateral_travel(vr, -1.0, right)
     result: FloatArray = half + mu + np.maximum(kin, 0.0)
     return result

@@ -9,7 +9,7 @@ from pathlib import Path
 from sumo_erss.checks import check_range
 from sumo_erss.comm.v2v import V2VConfig
 from sumo_erss.planning.config import PlannerConfig
-from sumo_erss.safety.params import RssParams
+from sumo_erss.safety.params import RSS_PRESETS, RssParams
 from sumo_erss.vehicle.actuator import ActuatorParams
 from sumo_erss.vehicle.platoon import CaccParams
 
@@ -83,8 +83,13 @@ class SimConfig:
     sumo_outputs: tuple[str, ...] = ()
     sumo_output_format: str = "xml"
     sumo_args: tuple[str, ...] = ()
+    #: the traffic-level KPIs from SUMO's tripinfo, SSM device and induction loops
+    #: (docs/kpis.md); off saves SUMO the SSM device in every vehicle
+    traffic_kpis: bool = True
 
     def __post_init__(self) -> None:
+        if not isinstance(self.traffic_kpis, bool):
+            raise ValueError(f"sim.traffic_kpis: must be true or false, got {self.traffic_kpis!r}")
         check_range("sim", "step_length_s", self.step_length_s, 0.001, 1.0, unit="s")
         check_range("sim", "control_period_s", self.control_period_s, 0.001, 2.0, unit="s")
         check_range("sim", "duration_s", self.duration_s, 0.0, 7200.0, low_open=True, unit="s")
@@ -151,9 +156,28 @@ class BackgroundConfig:
     demand: str = "none"
     routes: tuple[tuple[str, Path], ...] = ()
     scale: float = 1.0
+    #: the seeded share of SUMO-inserted vehicles that are V2V-equipped (docs/v2v.md)
+    connected_share: float = 0.0
+    #: of those, the share that never answers a request
+    non_responsive_share: float = 0.0
+    #: the RSS preset the responsibility monitor judges SUMO-driven vehicles by; "" for
+    #: the scenario's own [rss] values (what the ego assumes of them)
+    rss_preset: str = ""
+    #: per vType id, a preset that replaces ``rss_preset`` for that type
+    rss_presets: tuple[tuple[str, str], ...] = ()
 
     def __post_init__(self) -> None:
         check_range("background", "scale", self.scale, 0.0, 100.0, low_open=True)
+        check_range("background", "connected_share", self.connected_share, 0.0, 1.0)
+        check_range("background", "non_responsive_share", self.non_responsive_share, 0.0, 1.0)
+        for key, name in (
+            ("rss_preset", self.rss_preset),
+            *((f"rss_presets.{vt}", p) for vt, p in self.rss_presets),
+        ):
+            if name and name not in RSS_PRESETS:
+                raise ValueError(
+                    f"background.{key}: unknown preset {name!r}; allowed: {', '.join(RSS_PRESETS)}"
+                )
         if self.demand not in DEMAND_LEVELS:
             raise ValueError(
                 f"background.demand: must be one of {', '.join(DEMAND_LEVELS)}, got {self.demand!r}"

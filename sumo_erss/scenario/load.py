@@ -155,10 +155,8 @@ def _schema_type(path: Sequence[str], raw: Mapping[str, Any]) -> Any:
             return hints[path[1]]
         allowed = ", ".join(f.name for f in dataclasses.fields(cls))
         raise InputError(f"--set {key}: unknown key; allowed under {head}: {allowed}")
-    if head == "background" and len(path) == 2 and path[1] == "demand":
-        return str
-    if head == "background" and len(path) == 2 and path[1] == "scale":
-        return float
+    if head == "background" and len(path) == 2 and path[1] in _BACKGROUND_SCALARS:
+        return _BACKGROUND_SCALARS[path[1]]
     if head == "vehicles" and len(path) == 3:
         ids = [v.get("id") for v in raw.get("vehicles", [])]
         if path[1] not in ids:
@@ -169,7 +167,12 @@ def _schema_type(path: Sequence[str], raw: Mapping[str, Any]) -> Any:
         allowed = ", ".join(f.name for f in dataclasses.fields(VehicleConfig) if f.name != "id")
         raise InputError(f"--set {key}: unknown key; allowed under vehicles.<id>: {allowed}")
     sections = ", ".join(
-        [*top, *_SECTIONS, "background.demand", "background.scale", "vehicles.<id>.<field>"]
+        [
+            *top,
+            *_SECTIONS,
+            *(f"background.{k}" for k in _BACKGROUND_SCALARS),
+            "vehicles.<id>.<field>",
+        ]
     )
     raise InputError(f"--set {key}: unknown key; allowed: {sections}")
 
@@ -367,10 +370,11 @@ def _background(bg: object, base: Path, path: Path) -> BackgroundConfig:
     """The ``[background]`` table: the demand level and its route files."""
     if not isinstance(bg, Mapping):
         raise InputError(f"{path}: [background] must be a table")
-    unknown = sorted(set(bg) - {"demand", "routes", "scale"})
+    keys = {"routes", "rss_presets", *_BACKGROUND_SCALARS}
+    unknown = sorted(set(bg) - keys)
     if unknown:
         raise InputError(
-            f"{path}: [background] unknown key {unknown[0]!r}; allowed: demand, routes, scale"
+            f"{path}: [background] unknown key {unknown[0]!r}; allowed: {', '.join(sorted(keys))}"
         )
     routes_raw = bg.get("routes", {})
     if not isinstance(routes_raw, Mapping):
@@ -380,12 +384,33 @@ def _background(bg: object, base: Path, path: Path) -> BackgroundConfig:
         for level, files in routes_raw.items()
         for f in (files if isinstance(files, list) else [files])
     )
-    scale = bg.get("scale", 1.0)
-    if isinstance(scale, bool) or not isinstance(scale, int | float | str):
-        raise InputError(f"{path}: background.scale: must be a number, got {scale!r}")
+    values: dict[str, Any] = {}
+    for key, tp in _BACKGROUND_SCALARS.items():
+        if key not in bg:
+            continue
+        value = bg[key]
+        if tp is float and (isinstance(value, bool) or not isinstance(value, int | float | str)):
+            raise InputError(f"{path}: background.{key}: must be a number, got {value!r}")
+        if tp is str and not isinstance(value, str):
+            raise InputError(f"{path}: background.{key}: must be a string, got {value!r}")
+        try:
+            values[key] = tp(value)
+        except ValueError:
+            raise InputError(f"{path}: background.{key}: must be a number, got {value!r}") from None
+    presets = bg.get("rss_presets", {})
+    if not isinstance(presets, Mapping) or not all(isinstance(v, str) for v in presets.values()):
+        raise InputError(f"{path}: background.rss_presets must be a table vType = preset name")
     try:
-        return BackgroundConfig(
-            demand=str(bg.get("demand", "none")), routes=routes, scale=float(scale)
-        )
+        return BackgroundConfig(routes=routes, rss_presets=tuple(sorted(presets.items())), **values)
     except ValueError as exc:
         raise InputError(f"{path}: {exc}") from None
+
+
+#: the [background] keys that take one value (and can be set with --set)
+_BACKGROUND_SCALARS: dict[str, type] = {
+    "demand": str,
+    "scale": float,
+    "connected_share": float,
+    "non_responsive_share": float,
+    "rss_preset": str,
+}

@@ -29,6 +29,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from sumo_erss.comm.v2v import V2VBus
+from sumo_erss.metrics.traffic import dangerous_by_type, traffic_kpis
 from sumo_erss.planning.base import PlannerContext, SteeringLimits
 from sumo_erss.planning.registry import make_planner, planner_entry
 from sumo_erss.road.merge import MergeGeometry, merge_geometry
@@ -43,10 +44,12 @@ from sumo_erss.sim.fleet import ConnectedFleet
 from sumo_erss.sim.insertion import Insertion
 from sumo_erss.sim.perception import Perception
 from sumo_erss.sim.recorder import HistoryRecorder
+from sumo_erss.sim.rss_monitor import RssMonitor
 from sumo_erss.sim.scripted import ScriptedObstacles
 from sumo_erss.sim.step import Ending, RunState, Status, StepListener, StepState
 from sumo_erss.sim.takeover import Takeovers
 from sumo_erss.sim.termination import Termination
+from sumo_erss.sim.traffic_outputs import TrafficOutputs, traffic_outputs
 from sumo_erss.sim.v2v_round import V2VRound
 from sumo_erss.vehicle.bicycle import BicycleParams
 from sumo_erss.vehicle.tracking import PathTracker, SpeedTracker, TrackingParams
@@ -69,6 +72,8 @@ class RunOutcome:
     merged: bool = False
     loop_time_s: float = 0.0  # the stepping loop alone (no SUMO start-up or close), s
     after_warmup_s: float = 0.0  # the loop's part after the warm-up, s
+    #: the traffic KPIs (``kpis``), the RSS monitor's totals and the dangerous rate by type
+    traffic: dict[str, Any] = field(default_factory=dict)
 
 
 def sumo_output_files(cfg: ScenarioConfig, folder: Path) -> tuple[tuple[str, Path], ...]:
@@ -109,14 +114,19 @@ def sumo_options(
     gui: bool | GuiOptions = False,
     output_dir: Path | None = None,
     gui_settings: Path | None = None,
+    traffic: TrafficOutputs | None = None,
 ) -> SumoOptions:
     outputs = sumo_output_files(cfg, output_dir) if output_dir is not None else ()
+    additional = cfg.additional
+    if traffic is not None:
+        outputs = (*outputs, *traffic.outputs)
+        additional = (*additional, *((traffic.additional,) if traffic.additional else ()))
     view = gui if isinstance(gui, GuiOptions) else GuiOptions()
     return SumoOptions(
         net_file=cfg.network,
         route_files=cfg.background.route_files,
         scale=cfg.background.scale,
-        additional_files=cfg.additional,
+        additional_files=additional,
         step_length_s=cfg.sim.step_length_s,
         seed=cfg.seed,
         lateral_resolution_m=cfg.sim.lateral_resolution_m,
@@ -176,7 +186,8 @@ class CoSimulation:
             cfg.network, cfg.road.target_lanes, cfg.road.merge_lanes, cfg.road.left_lanes
         )
         vehicle = BicycleParams()
-        self.planner = make_planner(planner_name, planner_context(cfg, self.geometry, vehicle))
+        context = planner_context(cfg, self.geometry, vehicle)
+        self.planner = make_planner(planner_name, context)
         native = not planner_entry(planner_name).drives_ego  # SUMO drives the ego
         settings = None
         self._gui_dir: Path | None = None
@@ -185,7 +196,11 @@ class CoSimulation:
             self._gui_dir = folder = Path(tempfile.mkdtemp(prefix="sumo-erss-gui-"))
             settings = folder / "view.xml"
             settings.write_text(gui_settings_xml(self.geometry, delay), encoding="utf-8")
-        self.options = sumo_options(cfg, backend, gui, output_dir, settings)
+        user_files = dict(sumo_output_files(cfg, output_dir)) if output_dir is not None else {}
+        self.traffic_files = (
+            traffic_outputs(cfg, self.geometry, user_files) if cfg.sim.traffic_kpis else None
+        )
+        self.options = sumo_options(cfg, backend, gui, output_dir, settings, self.traffic_files)
         self.run_state = run = RunState()
         self._loop_s = 0.0  # wall time of the stepping loop alone, s
         self._after_warmup_s = 0.0  # ... of its part after the warm-up, s
@@ -199,6 +214,7 @@ class CoSimulation:
         )
         self.ego = self._ego_control(cfg, vehicle, perception, native)
         self.collisions = CollisionCheck(ego_id, vehicle, run, self.geometry.on_corridor)
+        self.rss_monitor = RssMonitor(cfg, context.rss, ego_id)
         self.history = HistoryRecorder(
             self.geometry, vehicle, cfg.rss, ego_id, self.fleet.roles, native, run
         )
@@ -221,6 +237,7 @@ class CoSimulation:
                 run,
             ),
             self.collisions,
+            self.rss_monitor,
             self.history,
             *listeners,
         )
@@ -290,13 +307,15 @@ class CoSimulation:
             + self.fleet.events()
             + self.obstacles.events
             + self.collisions.geom_log.events
-            + self.collisions.sumo_log.events,
+            + self.collisions.sumo_log.events
+            + self.rss_monitor.events(),
             key=lambda e: float(e["t"]),
         )
+        history = self.history.recorder.frame()
         return RunOutcome(
             status=end.status,
             reason=end.reason,
-            history=self.history.recorder.frame(),
+            history=history,
             events=events,
             wall_time_s=wall_s,
             sim_time_s=run.last_time_s,
@@ -304,4 +323,23 @@ class CoSimulation:
             merged=run.merged_at_s is not None,
             loop_time_s=self._loop_s,
             after_warmup_s=self._after_warmup_s,
+            traffic=self._traffic(events, history),
         )
+
+    def _traffic(self, events: list[dict[str, Any]], history: pd.DataFrame) -> dict[str, Any]:
+        """The traffic KPIs (metrics/traffic.py) and the RSS monitor's totals; SUMO has
+        closed, so its outputs are complete. Our temporary outputs are deleted."""
+        totals: dict[str, Any] = dict(self.rss_monitor.summary())
+        cfg = self.cfg
+        ours = frozenset({cfg.ego.id, *(v.id for v in cfg.vehicles)})
+        ego_rows = history["t"][history["id"] == cfg.ego.id]
+        t_from = float(ego_rows.iloc[0]) if len(ego_rows) else cfg.sim.warmup_s
+        km = float(totals["background_vehicle_km"])
+        files = self.traffic_files.files if self.traffic_files is not None else {}
+        totals["kpis"] = traffic_kpis(
+            files, events, cfg.ego.id, ours, km, t_from, self.run_state.last_time_s
+        )
+        totals["dangerous_per_veh_km_by_type"] = dangerous_by_type(events, ours, km)
+        if self.traffic_files is not None:
+            self.traffic_files.discard()
+        return totals

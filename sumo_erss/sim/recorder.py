@@ -68,6 +68,8 @@ TRAJECTORY_COLUMNS: tuple[str, ...] = (
     "tfollow_rss_margin_m",
     "collision_geom",
     "collision_sumo",
+    "rss_danger_with",
+    "rss_responsible",
 )
 
 
@@ -100,6 +102,16 @@ def _pair_columns(
         out[f"{name}_ttc_s"] = m.ttc_s if m else math.nan
         out[f"{name}_rss_margin_m"] = m.rss_margin_m if m else math.nan
     return out
+
+
+def _danger_columns(step: StepState, vid: str) -> dict[str, str]:
+    """The RSS monitor's columns of one row: the vehicles ``vid`` is in a dangerous
+    situation with, and every vehicle responsible in those situations (';'-joined)."""
+    mine = [g for g in step.dangers if vid in (g.a, g.b)]
+    return {
+        "rss_danger_with": ";".join(sorted(g.b if g.a == vid else g.a for g in mine)),
+        "rss_responsible": ";".join(sorted({r for g in mine for r in g.responsible})),
+    }
 
 
 def _partners(pairs: set[Pair], vid: str) -> str:
@@ -184,6 +196,7 @@ class HistoryRecorder(StepListener):
             **_pair_columns(lead, follow),
             collision_geom=_partners(step.geom_pairs, me.id),
             collision_sumo=_partners(step.sumo_pairs, me.id),
+            **_danger_columns(step, me.id),
         )
 
     def _record_ego(self, step: StepState, st: BicycleState, ego: EgoObs, plan: Plan) -> None:
@@ -218,4 +231,5 @@ class HistoryRecorder(StepListener):
             **_pair_columns(*target, prefix="t"),
             collision_geom=";".join(sorted(step.ego_hits)),
             collision_sumo=_partners(step.sumo_pairs, self.ego_id),
+            **_danger_columns(step, self.ego_id),
         )

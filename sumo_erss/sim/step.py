@@ -16,6 +16,7 @@ from enum import StrEnum
 from typing import TYPE_CHECKING, Any
 
 from sumo_erss.planning.base import EgoObs, ObjectObs, Plan
+from sumo_erss.safety.responsibility import Danger
 from sumo_erss.sim.backend import Snapshot
 from sumo_erss.vehicle.actuator import LongMode
 
@@ -72,6 +73,8 @@ class StepState:
     #: every overlapping pair of a controlled vehicle, and SUMO's collision pairs
     geom_pairs: set[Pair] = field(default_factory=set)
     sumo_pairs: set[Pair] = field(default_factory=set)
+    #: the pairs in an RSS-dangerous situation and who is responsible (RSS monitor)
+    dangers: tuple[Danger, ...] = ()
 
     @property
     def time_s(self) -> float:

@@ -1,0 +1,188 @@
+"""Traffic-level KPIs: the ego's effect on the traffic around it (docs/kpis.md).
+
+Read from SUMO's own outputs (``sim/traffic_outputs.py``), not computed by hand:
+
+* ``bg_time_loss_s_mean``: tripinfo's ``timeLoss``, averaged over the SUMO-driven
+  vehicles whose trip overlaps the ego's time on the road (from its takeover to the end;
+  vehicles still driving at the end are written by SUMO as unfinished);
+* ``bg_ssm_min_ttc_s``: the lowest ``minTTC`` the SSM device logged for a SUMO-driven
+  vehicle after the takeover (SUMO logs a conflict only below its TTC threshold, 3 s by
+  default: NaN means no such conflict);
+* ``merge_throughput_vph``: the vehicles the induction loops just past the merge counted
+  from the takeover to the end, per hour;
+
+and from the RSS monitor's events (``safety/responsibility.py``):
+
+* ``traffic_dangerous_per_veh_km``: RSS-dangerous episodes between two SUMO-driven
+  vehicles per vehicle-km they drove on the corridor; :func:`dangerous_by_type` splits
+  them by the responsible vehicle's vType (``run.json``'s ``traffic``).
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+from typing import Any
+
+from sumo_erss.metrics.registry import Metric, MetricGroup
+
+NAN = float("nan")
+
+#: The traffic KPI columns and what they are (kpis.csv, after the history's KPIs).
+TRAFFIC_METRICS: tuple[tuple[str, str, str], ...] = (
+    ("traffic_dangerous_per_veh_km", "1/km",
+     "RSS-dangerous episodes between SUMO-driven vehicles per vehicle-km they drove"),
+    ("bg_time_loss_s_mean", "s",
+     "tripinfo timeLoss of the SUMO-driven vehicles on the road with the ego, mean"),
+    ("bg_ssm_min_ttc_s", "s",
+     "lowest SSM minTTC of a SUMO-driven vehicle after the takeover (NaN: none below 3 s)"),
+    ("merge_throughput_vph", "veh/h",
+     "vehicles through the loops just past the merge after the takeover, per hour"),
+)  # fmt: skip
+
+
+def traffic_metric_rows() -> tuple[Metric, ...]:
+    """The traffic KPIs as registry entries (for the KPI reference; computed here, not
+    from the history)."""
+    return tuple(
+        Metric(name, unit, MetricGroup.TRAFFIC, text, _not_from_history)
+        for name, unit, text in TRAFFIC_METRICS
+    )
+
+
+def _not_from_history(_h: object) -> float:
+    return NAN
+
+
+def _rows(path: Path, element: str) -> list[dict[str, str]]:
+    """Every ``element`` of a SUMO output as attribute dicts: XML, or SUMO's CSV /
+    Parquet (columns ``<element>_<attribute>``)."""
+    if not path.is_file():
+        return []
+    if path.suffix == ".xml":
+        try:
+            return [dict(e.attrib) for e in ET.parse(path).getroot().iter(element)]
+        except ET.ParseError:
+            return []
+    import pandas as pd
+
+    frame = pd.read_csv(path, sep=";") if path.suffix == ".csv" else pd.read_parquet(path)
+    prefix = f"{element}_"
+    cols = {c: c[len(prefix) :] for c in frame.columns if str(c).startswith(prefix)}
+    return [
+        {cols[c]: str(v) for c, v in row.items() if c in cols}
+        for row in frame[list(cols)].to_dict("records")
+    ]
+
+
+def _float(text: str | None) -> float:
+    try:
+        return float(text) if text not in (None, "", "NA") else NAN
+    except ValueError:
+        return NAN
+
+
+def time_loss_mean(tripinfo: Path, ours: frozenset[str], t_from_s: float) -> float:
+    losses = [
+        _float(r.get("timeLoss"))
+        for r in _rows(tripinfo, "tripinfo")
+        if r.get("id") not in ours
+        and (_float(r.get("arrival")) < 0 or _float(r.get("arrival")) >= t_from_s)
+    ]
+    losses = [x for x in losses if math.isfinite(x)]
+    return sum(losses) / len(losses) if losses else NAN
+
+
+def ssm_min_ttc(ssm: Path, ego_id: str, ours: frozenset[str], t_from_s: float) -> float:
+    if not ssm.is_file():
+        return NAN
+    best = NAN
+    if ssm.suffix == ".xml":
+        try:
+            conflicts = ET.parse(ssm).getroot().iter("conflict")
+        except ET.ParseError:
+            return NAN
+        for c in conflicts:
+            if c.get("ego") in ours:
+                continue
+            ttc = c.find("minTTC")
+            if ttc is None or _float(ttc.get("time")) < t_from_s:
+                continue
+            value = _float(ttc.get("value"))
+            if math.isfinite(value) and not value >= best:
+                best = value
+        return best
+    rows = _rows(ssm, "conflict")
+    values = [
+        _float(r.get("minTTC_value"))
+        for r in rows
+        if r.get("ego") not in ours and _float(r.get("minTTC_time")) >= t_from_s
+    ]
+    finite = [v for v in values if math.isfinite(v)]
+    del ego_id
+    return min(finite) if finite else NAN
+
+
+def throughput_vph(loops: Path, t_from_s: float, t_end_s: float) -> float:
+    n = 0
+    for r in _rows(loops, "interval"):
+        if _float(r.get("begin")) >= t_from_s - 1e-9:
+            n += int(_float(r.get("nVehContrib")) or 0)
+    span = t_end_s - t_from_s
+    return n / span * 3600.0 if span > 0 else NAN
+
+
+def _background(ep: Mapping[str, Any], ours: frozenset[str]) -> bool:
+    return not any(v in ours for v in ep["vehicles"])
+
+
+def dangerous_per_veh_km(
+    events: Iterable[Mapping[str, Any]], ours: frozenset[str], background_km: float
+) -> float:
+    n = sum(1 for e in events if e.get("kind") == "rss_dangerous" and _background(e, ours))
+    return n / background_km if background_km > 0 else NAN
+
+
+def dangerous_by_type(
+    events: Iterable[Mapping[str, Any]], ours: frozenset[str], background_km: float
+) -> dict[str, float]:
+    """Background dangerous episodes per vehicle-km, by the responsible vehicle's vType
+    (``none`` for an episode nobody was responsible in)."""
+    counts: dict[str, int] = {}
+    for e in events:
+        if e.get("kind") != "rss_dangerous" or not _background(e, ours):
+            continue
+        types = e.get("types", {})
+        for key in sorted({types.get(v, "?") for v in e["responsible"]}) or ["none"]:
+            counts[key] = counts.get(key, 0) + 1
+    if background_km <= 0:
+        return {}
+    return {k: round(n / background_km, 6) for k, n in sorted(counts.items())}
+
+
+def traffic_kpis(
+    files: Mapping[str, Path],
+    events: Iterable[Mapping[str, Any]],
+    ego_id: str,
+    ours: frozenset[str],
+    background_km: float,
+    t_from_s: float,
+    t_end_s: float,
+) -> dict[str, float]:
+    """Every traffic KPI of a run (NaN where its output is missing)."""
+    events = list(events)
+    out = {
+        "traffic_dangerous_per_veh_km": dangerous_per_veh_km(events, ours, background_km),
+        "bg_time_loss_s_mean": NAN,
+        "bg_ssm_min_ttc_s": NAN,
+        "merge_throughput_vph": NAN,
+    }
+    if "tripinfo" in files:
+        out["bg_time_loss_s_mean"] = time_loss_mean(files["tripinfo"], ours, t_from_s)
+    if "ssm" in files:
+        out["bg_ssm_min_ttc_s"] = ssm_min_ttc(files["ssm"], ego_id, ours, t_from_s)
+    if "loops" in files:
+        out["merge_throughput_vph"] = throughput_vph(files["loops"], t_from_s, t_end_s)
+    return {k: (round(v, 6) if math.isfinite(v) else NAN) for k, v in out.items()}

@@ -1,0 +1,92 @@
+"""The loop's RSS responsibility monitor over all traffic on the corridor.
+
+Once per control period it hands every perceived vehicle (the ego, the connected and
+scripted vehicles, SUMO's) to :class:`~sumo_erss.safety.responsibility.ResponsibilityMonitor`
+with that vehicle's RSS parameters: the ego's own (the planner's, V2V delay included),
+the scenario's for the vehicles we command, and for SUMO-driven vehicles
+``background.rss_presets[vType]``, else ``background.rss_preset``, else the scenario's
+(what the ego assumes of them). The step's dangerous pairs go into
+``StepState.dangers`` for the history (docs/responsibility.md).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, Any
+
+from sumo_erss.safety.params import RssParams, rss_preset
+from sumo_erss.safety.responsibility import Danger, ResponsibilityMonitor, Traffic
+from sumo_erss.scenario.config import ScenarioConfig
+from sumo_erss.sim.step import StepListener, StepState
+
+if TYPE_CHECKING:
+    from sumo_erss.sim.backend import SumoBackend
+
+
+class RssMonitor(StepListener):
+    """Fills in ``StepState.dangers`` each step (judged once per control period)."""
+
+    def __init__(self, cfg: ScenarioConfig, ego_rss: RssParams, ego_id: str) -> None:
+        self.ego_id = ego_id
+        self.every = cfg.sim.control_every
+        self.monitor = ResponsibilityMonitor(cfg.sim.control_period_s, cfg.sim.observe_radius_m)
+        self.ego_rss = ego_rss
+        self.controlled = {v.id for v in cfg.vehicles}
+        self.scenario_rss = cfg.rss
+        bg = cfg.background
+        self.background_rss = rss_preset(bg.rss_preset) if bg.rss_preset else cfg.rss
+        self.by_type = {vt: rss_preset(name) for vt, name in bg.rss_presets}
+        self._last: tuple[Danger, ...] = ()
+        self.background_m = 0.0  # distance the SUMO-driven vehicles drove on the corridor, m
+
+    def params(self, vid: str, vtype: str) -> RssParams:
+        """The RSS parameters the vehicle is judged by."""
+        if vid == self.ego_id:
+            return self.ego_rss
+        if vid in self.controlled:
+            return self.scenario_rss
+        return self.by_type.get(vtype, self.background_rss)
+
+    def after_step(self, sumo: SumoBackend, step: StepState) -> None:
+        if step.index % self.every:
+            step.dangers = self._last
+            return
+        rows = []
+        params = []
+        period = self.monitor.period_s
+        for o in step.tracks.values():
+            if o.id != self.ego_id and o.id not in self.controlled:
+                self.background_m += max(o.speed_mps, 0.0) * period
+            v = step.snap.vehicles.get(o.id)
+            vtype = v.type_id if v is not None else ""
+            psi = o.heading_error_rad
+            speed = o.speed_mps / math.cos(psi) if o.id == self.ego_id else o.speed_mps
+            rows.append(
+                (
+                    o.id,
+                    vtype,
+                    o.s_m,
+                    o.d_m,
+                    o.length_m,
+                    o.width_m,
+                    speed * math.cos(psi),
+                    speed * math.sin(psi),
+                )
+            )
+            params.append(self.params(o.id, vtype))
+        agreed = frozenset(
+            frozenset((vid, self.ego_id)) for vid, c in step.commands.items() if c.cooperating
+        )
+        self._last = self.monitor.update(step.time_s, Traffic.build(rows, params), agreed)
+        step.dangers = self._last
+
+    def events(self) -> list[dict[str, Any]]:
+        """Every dangerous episode (the open ones closed at the end of the run)."""
+        return self.monitor.finish()
+
+    def summary(self) -> dict[str, float]:
+        """Totals the traffic KPIs need."""
+        return {
+            "monitored_vehicle_km": round(self.monitor.vehicle_m / 1000.0, 6),
+            "background_vehicle_km": round(self.background_m / 1000.0, 6),
+        }

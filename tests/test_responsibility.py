@@ -1,0 +1,283 @@
+"""The RSS responsibility monitor (safety/responsibility.py) on hand-built situations,
+against the RSS definitions and against ad-rss-lib's own situation checking and response
+resolving (tests/adrss_situation.py)."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+from adrss_situation import Car, adrss_verdict
+
+from sumo_erss.safety.params import RssParams
+from sumo_erss.safety.responsibility import (
+    Danger,
+    DangerMode,
+    ResponsibilityMonitor,
+    Traffic,
+    pair_safety,
+    pattern_travel_m,
+)
+
+DT = 0.1
+LANE_W = 3.2
+
+
+def car(s: float, d: float = 0.0, v: float = 25.0, v_lat: float = 0.0, **kw: float) -> Car:
+    p: dict[str, float] = {
+        "length_m": 4.5,
+        "width_m": 1.8,
+        "response_time_s": 1.0,
+        "accel_max_mps2": 2.0,
+        "brake_min_mps2": 4.0,
+        "brake_max_mps2": 8.0,
+        "lat_accel_max_mps2": 0.2,
+        "lat_brake_min_mps2": 0.8,
+        "lateral_margin_m": 0.1,
+    }
+    p.update(kw)
+    return Car(s_m=s, d_m=d, v_lon_mps=v, v_lat_mps=v_lat, **p)
+
+
+def params(c: Car) -> RssParams:
+    return RssParams(
+        response_time_s=c.response_time_s,
+        comm_delay_s=0.0,
+        accel_max_mps2=c.accel_max_mps2,
+        brake_min_mps2=c.brake_min_mps2,
+        brake_max_mps2=c.brake_max_mps2,
+        lat_accel_max_mps2=c.lat_accel_max_mps2,
+        lat_brake_min_mps2=c.lat_brake_min_mps2,
+        lateral_margin_m=c.lateral_margin_m,
+    )
+
+
+def traffic(cars: dict[str, Car]) -> Traffic:
+    rows = [
+        (vid, "t", c.s_m, c.d_m, c.length_m, c.width_m, c.v_lon_mps, c.v_lat_mps)
+        for vid, c in cars.items()
+    ]
+    return Traffic.build(rows, [params(c) for c in cars.values()])
+
+
+def move(c: Car, a_lon: float = 0.0, a_lat: float = 0.0, jump_d: float | None = None) -> Car:
+    """One step of constant accelerations (speeds not below 0 along the road)."""
+    v = max(c.v_lon_mps + a_lon * DT, 0.0)
+    v_lat = c.v_lat_mps + a_lat * DT
+    d = c.d_m + 0.5 * (c.v_lat_mps + v_lat) * DT if jump_d is None else jump_d
+    return dataclasses.replace(
+        c, s_m=c.s_m + 0.5 * (c.v_lon_mps + v) * DT, v_lon_mps=v, d_m=d, v_lat_mps=v_lat
+    )
+
+
+def run(
+    cars: dict[str, Car], steps: int, policy, agreed: frozenset[frozenset[str]] = frozenset()
+) -> tuple[ResponsibilityMonitor, list[tuple[Danger, ...]]]:
+    mon = ResponsibilityMonitor(DT, 300.0)
+    out = []
+    for k in range(steps):
+        out.append(mon.update(k * DT, traffic(cars), agreed))
+        cars = policy(k, cars)
+    mon.finish()
+    return mon, out
+
+
+def blamed(dangers: list[tuple[Danger, ...]]) -> dict[str, int]:
+    n: dict[str, int] = {}
+    for step in dangers:
+        for g in step:
+            for v in g.responsible:
+                n[v] = n.get(v, 0) + 1
+    return n
+
+
+# ---------------------------------------------------------------------- hand-built verdicts
+def test_a_cut_in_ahead_blames_the_car_that_cut_in_not_the_one_behind() -> None:
+    """B drives in lane 0; A, 15 m ahead in lane 1, jumps into lane 0 in one step (a SUMO
+    lane change): longitudinally unsafe before, laterally unsafe after - A's cut-in."""
+    cars = {"A": car(115.0, d=LANE_W, v=25.0), "B": car(100.0, v=25.0)}
+
+    def policy(k: int, cs: dict[str, Car]) -> dict[str, Car]:
+        a = move(cs["A"], jump_d=0.0 if k == 4 else None)
+        return {"A": a, "B": move(cs["B"])}  # B does not even brake
+
+    mon, dangers = run(cars, 30, policy)
+    assert all(not d for d in dangers[:5])
+    assert dangers[5] and dangers[5][0].mode is DangerMode.LATERAL
+    assert blamed(dangers) == {"A": 25}
+    (ev,) = mon.events
+    assert ev["cause"] == ["A"] and ev["responsible"] == ["A"] and ev["mode"] == "lateral"
+
+
+def test_a_rear_car_that_does_not_brake_is_blamed_after_its_response_time() -> None:
+    """Same lane, 90 m apart at 25 m/s (safe: Lemma 1 asks 78.1 m + 4.5). The front car
+    brakes at 6 m/s^2 (< a_brake^max, its right): the gap becomes unsafe, longitudinal
+    mode. A rear car that keeps its speed is responsible once its response time has
+    passed; one that brakes at a_brake^min after it never is; the front never is."""
+    start = {"F": car(190.0, v=25.0), "R": car(100.0, v=25.0)}
+    last_safe = [math.inf]
+
+    def front_brakes(rear_brakes: bool):
+        def policy(k: int, cs: dict[str, Car]) -> dict[str, Car]:
+            late = rear_brakes and k * DT >= last_safe[0] + 1.0 - 1e-9
+            return {"F": move(cs["F"], a_lon=-6.0), "R": move(cs["R"], -4.0 if late else 0.0)}
+
+        return policy
+
+    _, coasting = run(start, 40, front_brakes(False))
+    k0 = next(k for k, d in enumerate(coasting) if d)
+    assert coasting[k0][0].mode is DangerMode.LONGITUDINAL
+    last_safe[0] = (k0 - 1) * DT
+    blame_steps = [k for k, d in enumerate(coasting) if d and "R" in d[0].responsible]
+    assert blame_steps and blame_steps[0] * DT > last_safe[0] + 1.0 - 1e-9  # not before rho
+    assert "F" not in blamed(coasting)
+    _, proper = run(start, 40, front_brakes(True))
+    assert any(proper) and blamed(proper) == {}
+
+
+def test_a_lateral_squeeze_blames_the_car_that_drifts_over() -> None:
+    """Side by side in adjacent lanes (laterally safe, longitudinally unsafe); A drifts
+    toward B at 0.6 m/s and keeps going: A is responsible, B never."""
+    cars = {"A": car(100.0, d=LANE_W, v=25.0), "B": car(101.0, v=25.0)}
+
+    def policy(k: int, cs: dict[str, Car]) -> dict[str, Car]:
+        a = cs["A"]
+        a = dataclasses.replace(a, v_lat_mps=-0.6) if k >= 3 else a
+        return {"A": move(a), "B": move(cs["B"])}
+
+    mon, dangers = run(cars, 40, policy)
+    k0 = next(k for k, d in enumerate(dangers) if d)
+    assert dangers[k0][0].mode is DangerMode.LATERAL
+    assert set(blamed(dangers)) == {"A"}
+    assert mon.events[0]["cause"] == ["A"]
+
+
+def test_a_lane_change_that_stops_in_its_own_lane_is_not_blamed() -> None:
+    """A changes from lane 2 to lane 1 (1 m/s laterally, then brakes laterally at 1 m/s^2)
+    next to a car in lane 0: it gets laterally unsafe for a while but stays within its
+    pattern's reach (Lemma 2 assumed it could stop there): nobody is responsible."""
+    cars = {"A": car(100.0, d=2 * LANE_W, v=25.0), "B": car(103.0, v=25.0)}
+
+    def policy(k: int, cs: dict[str, Car]) -> dict[str, Car]:
+        a = cs["A"]
+        if k == 0:
+            a = dataclasses.replace(a, v_lat_mps=-1.0)
+        moving = a.v_lat_mps < 0.0 and a.d_m > LANE_W + 0.5
+        a_lat = 0.0 if moving else (1.0 if a.v_lat_mps < 0.0 else 0.0)
+        return {"A": move(a, a_lat=a_lat), "B": move(cs["B"])}
+
+    _, dangers = run(cars, 60, policy)
+    assert any(dangers)  # the pattern check is exercised
+    assert blamed(dangers) == {}
+
+
+def test_a_front_car_braking_harder_than_its_maximum_is_blamed() -> None:
+    cars = {"F": car(130.0, v=20.0, brake_max_mps2=6.0), "R": car(100.0, v=20.0)}
+
+    def policy(k: int, cs: dict[str, Car]) -> dict[str, Car]:
+        return {"F": move(cs["F"], a_lon=-9.0), "R": move(cs["R"], a_lon=-4.0)}
+
+    _, dangers = run(cars, 25, policy)
+    assert "F" in blamed(dangers) and "R" not in blamed(dangers)
+
+
+def test_a_cooperative_agreement_turns_the_cut_in_into_the_partners_gap() -> None:
+    cars = {"A": car(115.0, d=LANE_W, v=25.0), "B": car(100.0, v=25.0)}
+
+    def policy(k: int, cs: dict[str, Car]) -> dict[str, Car]:
+        return {"A": move(cs["A"], jump_d=0.0 if k == 4 else None), "B": move(cs["B"], -4.0)}
+
+    _, dangers = run(cars, 30, policy, agreed=frozenset({frozenset({"A", "B"})}))
+    assert dangers[5][0].mode is DangerMode.COOPERATIVE
+    assert blamed(dangers) == {}
+
+
+def test_pattern_travel_is_the_lateral_reach_lemma_2_assumes() -> None:
+    # accelerate 1 s at 0.2 from 1 m/s, then brake at 0.8: 1.1 + 1.2^2 / 1.6
+    assert pattern_travel_m(1.0, math.inf, 1.0, 0.2, 0.8) == pytest.approx(1.1 + 0.9)
+    assert pattern_travel_m(1.0, 0.5, 1.0, 0.2, 0.8) == pytest.approx(0.5 + 0.025)
+    assert pattern_travel_m(-1.0, math.inf, 1.0, 0.2, 0.8) == pytest.approx(-0.9)
+
+
+# ---------------------------------------------------------------------- against ad-rss-lib
+def _random_pair(rng: np.random.Generator) -> tuple[Car, Car]:
+    lane_a, lane_b = rng.integers(0, 3, size=2)
+    kw = {
+        "response_time_s": float(rng.uniform(0.3, 2.0)),
+        "accel_max_mps2": float(rng.uniform(0.5, 4.0)),
+        "brake_min_mps2": float(rng.uniform(2.0, 5.0)),
+        "lat_accel_max_mps2": float(rng.uniform(0.1, 0.5)),
+        "lat_brake_min_mps2": float(rng.uniform(0.5, 1.5)),
+    }
+    a = car(
+        100.0,
+        d=float(lane_a * LANE_W + rng.uniform(-0.6, 0.6)),
+        v=float(rng.uniform(0.0, 35.0)),
+        v_lat=float(rng.uniform(-1.5, 1.5)),
+        **kw,
+    )
+    b = car(
+        100.0 + float(rng.uniform(-120.0, 120.0)),
+        d=float(lane_b * LANE_W + rng.uniform(-0.6, 0.6)),
+        v=float(rng.uniform(0.0, 35.0)),
+        v_lat=float(rng.uniform(-1.5, 1.5)),
+        brake_max_mps2=float(rng.uniform(5.0, 10.0)),
+    )
+    return a, b
+
+
+def test_safe_and_dangerous_states_match_ad_rss_situation_checking() -> None:
+    rng = np.random.default_rng(20261215)
+    checked = dangerous = 0
+    for _ in range(300):
+        a, b = _random_pair(rng)
+        ref = adrss_verdict(a, b, LANE_W, 3)
+        ps = pair_safety(traffic({"a": a, "b": b}), 300.0)
+        # a margin of a few mm either side is ad-rss's 1 mm rounding, not a disagreement
+        if min(
+            abs(ref.long_current_distance_m - ref.long_safe_distance_m),
+            abs(ref.lateral_distance_m - min(ref.lat_left_safe_distance_m,
+                                             ref.lat_right_safe_distance_m)),
+        ) < 0.01:  # fmt: skip
+            continue
+        checked += 1
+        assert bool(ps.lon_safe[0]) == ref.longitudinal_safe, (a, b)
+        assert bool(ps.lat_safe[0]) == ref.lateral_safe, (a, b)
+        assert bool(ps.dangerous[0]) == ref.dangerous
+        dangerous += ref.dangerous
+    assert checked >= 150 and 20 <= dangerous <= checked - 20
+
+
+@pytest.mark.parametrize("case", ["following", "cut_in", "squeeze"])
+def test_the_required_response_matches_ad_rss_response_resolving(case: str) -> None:
+    """The step before a pair turns dangerous tells ad-rss (and us) which response is due:
+    laterally unsafe before -> the rear vehicle brakes (longitudinal); longitudinally unsafe
+    before -> lateral responses, no longitudinal braking."""
+    if case == "following":  # same lane, the gap shrinks below Lemma 1's
+        before, now = (
+            (car(100.0, v=25.0), car(190.0, v=25.0)),
+            (car(100.0, v=25.0), car(160.0, v=25.0)),
+        )
+    elif case == "cut_in":  # the other moves from lane 1 in front of the ego
+        before, now = (
+            (car(100.0, v=25.0), car(112.0, d=LANE_W, v=25.0)),
+            (car(100.0, v=25.0), car(112.0, d=LANE_W - 1.4, v=25.0, v_lat=-1.0)),
+        )
+    else:  # side by side, the other drifts over at 1 m/s
+        before, now = (car(100.0, v=25.0), car(101.0, d=LANE_W, v=25.0)), (
+            car(100.0, v=25.0), car(101.0, d=LANE_W - 0.4, v=25.0, v_lat=-1.0))  # fmt: skip
+    ref = adrss_verdict(*now, LANE_W, 3, prior=[before])
+    mon = ResponsibilityMonitor(DT, 300.0)
+    assert mon.update(0.0, traffic({"ego": before[0], "other": before[1]})) == ()
+    (g,) = mon.update(DT, traffic({"ego": now[0], "other": now[1]}))
+    assert ref.dangerous
+    if case == "following":
+        assert g.mode is DangerMode.LONGITUDINAL
+        assert ref.ego_long_response == "brake_min"  # the ego is the rear
+        assert ref.ego_lat_left_response == ref.ego_lat_right_response == "none"
+    else:
+        assert g.mode is DangerMode.LATERAL
+        assert ref.ego_long_response == "none"
+        assert "brake_min" in (ref.ego_lat_left_response, ref.ego_lat_right_response)
