@@ -49,3 +49,14 @@ def test_traffic_kpis_off_leaves_them_empty() -> None:
     r = api.run("merge-dense", planner="sumo", seed=1, overrides={"sim.traffic_kpis": "false"})
     assert math.isnan(r.kpis["bg_time_loss_s_mean"]) and math.isnan(r.kpis["merge_throughput_vph"])
     assert r.kpis["ego_responsible_s"] > 1.0  # the monitor does not need SUMO's outputs
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("planner", ["eramp-c", "eramp-nc"])
+def test_eramp_is_never_responsible_on_merge_dense_seeds_1_to_20(planner: str) -> None:
+    blamed = {}
+    for seed in range(1, 21):
+        r = api.run("merge-dense", planner=planner, seed=seed)
+        if r.kpis["ego_responsible_s"] > 0.0:
+            blamed[seed] = r.kpis["ego_responsible_s"]
+    assert blamed == {}

@@ -132,6 +132,8 @@ class Approach:
             return broken
         if risk > self.fields.eps:  # commit strictly outside every RSS ellipse
             return f"path enters an RSS ellipse (field {risk:.3f})"
+        if self.risk.enters_danger(path, ego, v_go, objects, horizon):
+            return "path enters an RSS-dangerous situation"
         self.state.phase, self.state.sigmoid, self.state.v_star_mps = Phase.CHANGING, sig, v_go
         self.state.from_standstill = standstill
         self.state.waiting = False

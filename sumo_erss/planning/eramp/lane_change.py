@@ -28,6 +28,10 @@ from sumo_erss.planning.paths import LaneKeepPath, SigmoidPath
 from sumo_erss.planning.sigmoid import Sigmoid
 from sumo_erss.road.merge import MERGE_LANE, TARGET_LANE, is_merged
 
+#: the ego has not begun its lateral motion while within this of the sigmoid's start
+#: offset, m (the merge interval's start, metrics/kpis.py)
+LATERAL_START_M = 0.2
+
 
 class LaneChange:
     """The CHANGING phase of one planner (``state`` is the planner's, shared)."""
@@ -123,12 +127,16 @@ class LaneChange:
         horizon = max((sig.end_m - ego.s_m) / v, 0.0)
         exempt = frozenset() if self.coop is None else self.coop.exempt_ids(target)
         checked = [o for o in target if o.id not in exempt]
-        risk = self.risk.risk(
+        risk, danger = self.risk.evaluate(
             path, ego, v, tuple(o for o in objects if o.id not in exempt), horizon
         )
         kept: tuple[PlanEvent, ...] = ()
         if not crossed:
             bad, kept = self._still_tenable(t, ego, checked, sig, v, risk)
+            if not bad and danger and abs(ego.d_m - sig.bias_m) < LATERAL_START_M:
+                # the lateral motion has not begun: starting it now would be the ego's
+                # cut-in by RSS (risk.enters_danger); nothing has moved yet to revoke
+                bad = "path enters an RSS-dangerous situation"
             if bad:
                 return self._revoke(t, ego, objects, risk, bad)
         return self._changing_speed(ego, objects, path, checked, risk, kept, crossed)

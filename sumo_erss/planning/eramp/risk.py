@@ -67,9 +67,36 @@ class RiskCheck:
         horizon_s: float,
     ) -> float:
         """Max obstacle potential along the path over the horizon (constant speeds)."""
+        return self.evaluate(path, ego, speed, objects, horizon_s)[0]
+
+    def enters_danger(
+        self,
+        path: LateralPath,
+        ego: EgoObs,
+        speed: float,
+        objects: tuple[ObjectObs, ...],
+        horizon_s: float,
+    ) -> bool:
+        """The path, at constant speeds, puts the ego into an RSS-dangerous situation with
+        some vehicle: at a sample both longitudinally (Lemma 1, whichever is behind) and
+        laterally (Lemma 2, the path's lateral speed) unsafe. The field's ellipses lie
+        inside that rectangle, so a path outside every ellipse can still cross its corners
+        (a car just ahead in the target lane pulling away, one closing from behind): a
+        lane change started there is the ego's cut-in by RSS (docs/responsibility.md)."""
+        return self.evaluate(path, ego, speed, objects, horizon_s)[1]
+
+    def evaluate(
+        self,
+        path: LateralPath,
+        ego: EgoObs,
+        speed: float,
+        objects: tuple[ObjectObs, ...],
+        horizon_s: float,
+    ) -> tuple[float, bool]:
+        """:meth:`risk` and :meth:`enters_danger` in one pass."""
         obs = self._in_view(ego, objects)
         if not obs or horizon_s <= 0.0:
-            return 0.0
+            return 0.0, False
         # samples <= 0.2 s apart (16 at least, 150 at most): a fast vehicle passing a slow
         # ego must not slip between two samples
         n = min(max(math.ceil(horizon_s / _RISK_SAMPLE_S) + 1, 16), 150)
@@ -84,19 +111,24 @@ class RiskCheck:
         d_o = np.array([o.d_m for o in obs])
         d_e_rel, toward, ego_w = self._lateral_view(d_e, slope * speed, np.arctan(slope), d_o)
         d_lat = safe_lateral_distance(toward, 0.0, rss_p, rss_p, ego_w, widths)
+        d_behind = safe_longitudinal_distance(speed, v_o, rss_p, rss_p, ego_len, lengths)
+        d_ahead = safe_longitudinal_distance(v_o, speed, rss_p, rss_p, lengths, ego_len)
         field = Obstacles(
             x_m=np.array([o.s_m for o in obs]),
             y_m=d_o,
             yaw_rad=np.zeros(len(obs)),
-            d_long_behind_m=safe_longitudinal_distance(speed, v_o, rss_p, rss_p, ego_len, lengths),
-            d_long_ahead_m=safe_longitudinal_distance(v_o, speed, rss_p, rss_p, lengths, ego_len),
+            d_long_behind_m=d_behind,
+            d_long_ahead_m=d_ahead,
             d_lat_m=d_lat.max(axis=0),
         )
         # the ego at time tau seen against each obstacle predicted to tau (shift by -v_o tau)
         x_rel = s_e - v_o[None, :] * tau
         y_rel = np.broadcast_to(d_e_rel, x_rel.shape)
         p, _, _ = obstacle_field(x_rel, y_rel, field, self.fields, per_obstacle=True, d_lat_m=d_lat)
-        return float(np.max(p))
+        gap = np.array([o.s_m for o in obs])[None, :] - x_rel  # obstacle centre - ego's, m
+        lon_unsafe = np.where(gap >= 0.0, gap < d_behind[None, :], -gap < d_ahead[None, :])
+        lat_unsafe = np.abs(y_rel - d_o[None, :]) < d_lat
+        return float(np.max(p)), bool(np.any(lon_unsafe & lat_unsafe))
 
     def _lateral_view(
         self, d_e: FloatArray, v_lat: FloatArray, psi: FloatArray, d_o: FloatArray
@@ -141,8 +173,10 @@ class RiskCheck:
         horizon_s: float,
     ) -> bool:
         """The risk check before committing: the path enters some vehicle's RSS ellipse
-        (field > eps). Revoking needs risk_factor * eps, so the two never chatter."""
-        return self.risk(path, ego, speed, objects, horizon_s) > self.fields.eps
+        (field > eps) or an RSS-dangerous situation (:meth:`enters_danger`). Revoking
+        needs risk_factor * eps, so the two never chatter."""
+        risk, danger = self.evaluate(path, ego, speed, objects, horizon_s)
+        return danger or risk > self.fields.eps
 
     def sigmoid_risk(
         self, sig: Sigmoid, ego: EgoObs, speed: float, objects: tuple[ObjectObs, ...]
