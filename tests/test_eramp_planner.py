@@ -214,7 +214,7 @@ def coop_ctx(ctx: PlannerContext, rho_ct_s: float) -> PlannerContext:
 
 
 def member(vid: str, s: float, v: float) -> ObjectObs:
-    return ObjectObs(vid, s, 0.0, v, 0.0, 4.8, 1.8, 0, connected=True)
+    return ObjectObs(vid, s, 0.0, v, 0.0, 4.8, 1.8, 0, connected=True, platoon=True)
 
 
 def test_cooperative_planner_asks_the_member_behind_to_brake(ctx: PlannerContext) -> None:

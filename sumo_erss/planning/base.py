@@ -49,6 +49,9 @@ class ObjectObs:
     lane: int
     connected: bool = False
     heading_error_rad: float = 0.0  # yaw relative to the road (a car changing lanes), rad
+    #: one of the scenario's own connected vehicles (its platoon, Definitions 3-5), not
+    #: V2V-equipped background traffic (background.connected_share)
+    platoon: bool = False
 
 
 @dataclass(frozen=True, slots=True)

@@ -72,6 +72,7 @@ class RunOutcome:
     merged: bool = False
     loop_time_s: float = 0.0  # the stepping loop alone (no SUMO start-up or close), s
     after_warmup_s: float = 0.0  # the loop's part after the warm-up, s
+    monitor_s: float = 0.0  # the RSS monitor's part of the loop, s
     #: the traffic KPIs (``kpis``), the RSS monitor's totals and the dangerous rate by type
     traffic: dict[str, Any] = field(default_factory=dict)
 
@@ -210,7 +211,7 @@ class CoSimulation:
         self.obstacles = ScriptedObstacles(cfg)
         ego_id = cfg.ego.id
         perception = Perception(
-            self.geometry, vehicle, cfg.road.left_lanes, ego_id, self.fleet.ids, run
+            self.geometry, vehicle, cfg.road.left_lanes, ego_id, self.fleet, run, self.fleet.ids
         )
         self.ego = self._ego_control(cfg, vehicle, perception, native)
         self.collisions = CollisionCheck(ego_id, vehicle, run, self.geometry.on_corridor)
@@ -235,6 +236,7 @@ class CoSimulation:
                 cfg.sim.control_every,
                 cfg.sim.step_length_s,
                 run,
+                self.takeovers,
             ),
             self.collisions,
             self.rss_monitor,
@@ -323,6 +325,7 @@ class CoSimulation:
             merged=run.merged_at_s is not None,
             loop_time_s=self._loop_s,
             after_warmup_s=self._after_warmup_s,
+            monitor_s=self.rss_monitor.wall_s,
             traffic=self._traffic(events, history),
         )
 

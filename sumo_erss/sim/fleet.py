@@ -4,12 +4,27 @@ Each step the loop calls :meth:`ConnectedFleet.exchange` (deliver due
 messages, let the agents answer) and :meth:`ConnectedFleet.command` (one speed
 command per connected vehicle, from its agent's acceleration). Positions are
 the merge geometry's lane coordinates (``ObjectObs``).
+
+Two kinds of connected vehicles:
+
+* the scenario's (``vehicles`` with role ``platoon`` or connected ``main``): taken over
+  on entry and driven by their CACC agent throughout;
+* connected background traffic (``background.connected_share``, docs/v2v.md): a seeded
+  share of the SUMO-inserted vehicles is V2V-equipped. SUMO drives them; they beacon and
+  answer eramp-c's requests as Definition 2's partners do. Only while a cooperation
+  holds do we command their speed (lane kept); then they are handed back to SUMO with
+  their original modes. ``background.non_responsive_share`` of them never answer.
+  Whether a vehicle is equipped is drawn from the scenario's seed and its id alone, so
+  every planner meets the same equipped vehicles on a seed.
 """
 
 from __future__ import annotations
 
 import math
+import zlib
 from dataclasses import dataclass
+
+import numpy as np
 
 from sumo_erss.comm.v2v import Delivered, Message, StateBeacon, V2VBus
 from sumo_erss.planning.base import ObjectObs
@@ -20,6 +35,11 @@ from sumo_erss.vehicle.connected import ConnectedAgent
 
 #: lateral clearance below which a vehicle ahead counts as in a connected car's path, m
 _IN_PATH_MARGIN_M = 0.2
+#: sumo-gui colours of connected background vehicles: responsive, non-responsive
+EQUIPPED_RGBA = (0, 170, 255, 255)
+SILENT_RGBA = (150, 90, 255, 255)
+#: the history's role of a connected background vehicle while it cooperates
+BACKGROUND_ROLE = "connected_bg"
 
 
 def in_path(o: ObjectObs, me: ObjectObs) -> bool:
@@ -59,6 +79,13 @@ class ConnectedFleet:
             for v in cfg.connected
         }
         self.adopted: set[str] = set()
+        self._cfg = cfg
+        bg = cfg.background
+        self._share, self._silent_share = bg.connected_share, bg.non_responsive_share
+        self._ours = frozenset({ego_id, *(v.id for v in cfg.vehicles)})
+        self.background: dict[str, ConnectedAgent] = {}  # equipped SUMO-driven vehicles
+        self._judged: set[str] = set()
+        self._commanded: set[str] = set()  # background vehicles we command now
         self.beacons: dict[str, StateBeacon] = {}
         self._beacon_every = max(round(cfg.v2v.beacon_period_s / cfg.sim.step_length_s), 1)
         self.observe_radius_m = min(cfg.sim.observe_radius_m, 150.0)
@@ -66,6 +93,33 @@ class ConnectedFleet:
     @property
     def ids(self) -> frozenset[str]:
         return frozenset(self.agents)
+
+    def __contains__(self, vid: object) -> bool:
+        """Is ``vid`` V2V-equipped (the scenario's or background)?"""
+        return vid in self.agents or vid in self.background
+
+    def _all_agents(self) -> dict[str, ConnectedAgent]:
+        return {**self.agents, **self.background} if self.background else self.agents
+
+    def equip(self, sumo: SumoBackend, seen: frozenset[str] | set[str]) -> None:
+        """Draw, once per SUMO-inserted vehicle seen, whether it is V2V-equipped."""
+        if self._share <= 0.0:
+            return
+        for vid in sorted(set(seen) - self._judged - self._ours):
+            self._judged.add(vid)
+            rng = np.random.default_rng([self._cfg.seed, zlib.crc32(vid.encode())])
+            equipped, silent = rng.random() < self._share, rng.random() < self._silent_share
+            if not equipped:
+                continue
+            self.background[vid] = ConnectedAgent(
+                vid,
+                self._cfg.platoon,
+                0.0,  # never cruises on its own: SUMO drives it outside a cooperation
+                self._cfg.v2v.response_delay_s,
+                self.bus.responds(vid) and not silent,
+            )
+            self.roles[vid] = BACKGROUND_ROLE
+            sumo.set_color(vid, SILENT_RGBA if silent else EQUIPPED_RGBA)
 
     def adopt(self, sumo: SumoBackend, present: frozenset[str], takeovers: Takeovers) -> None:
         """Take over every connected vehicle that has entered: lane kept, speed ours."""
@@ -88,7 +142,7 @@ class ConnectedFleet:
             for item in delivered.get("*", []):
                 if isinstance(item.message, StateBeacon):
                     self.beacons[item.message.sender] = item.message
-            for vid, agent in self.agents.items():
+            for vid, agent in self._all_agents().items():
                 agent.receive(now_s, delivered.get(vid, []), self.bus.decide)
                 for msg in agent.outbox(now_s):
                     self.bus.send(msg)
@@ -102,7 +156,7 @@ class ConnectedFleet:
     def send_beacons(self, step: int, now_s: float, tracks: dict[str, ObjectObs]) -> None:
         if step % self._beacon_every:
             return
-        for vid in (self.ego_id, *sorted(self.adopted)):
+        for vid in (self.ego_id, *sorted(self.adopted), *sorted(self.background)):
             o = tracks.get(vid)
             if o is not None:
                 self.bus.send(
@@ -110,35 +164,67 @@ class ConnectedFleet:
                 )
 
     def command(
-        self, sumo: SumoBackend, now_s: float, tracks: dict[str, ObjectObs], dt_s: float
+        self,
+        sumo: SumoBackend,
+        now_s: float,
+        tracks: dict[str, ObjectObs],
+        dt_s: float,
+        takeovers: Takeovers | None = None,
     ) -> dict[str, Command]:
-        """One speed command per adopted vehicle (CACC/ACC plus any cooperation)."""
+        """One speed command per adopted vehicle (CACC/ACC plus any cooperation), and per
+        connected background vehicle while it cooperates."""
         out: dict[str, Command] = {}
         for vid in sorted(self.adopted):
             me = tracks.get(vid)
-            if me is None:
-                continue
-            ahead = [
-                o
-                for o in tracks.values()
-                if o.id != vid and o.s_m > me.s_m and (o.lane == me.lane or in_path(o, me))
-            ]
-            pred = min(ahead, key=lambda o: o.s_m) if ahead else None
-            beacon = self.beacons.get(pred.id) if pred is not None else None
-            agent = self.agents[vid]
-            a = agent.accel(
-                now_s,
-                me.speed_mps,
-                me.length_m,
-                None if pred is None else pred.s_m - me.s_m,
-                0.0 if pred is None else pred.speed_mps,
-                None if beacon is None else beacon.accel_mps2,
-                0.0 if pred is None else pred.length_m,
-            )
-            v_cmd = max(me.speed_mps + a * dt_s, 0.0)
-            sumo.set_speed(vid, v_cmd)
-            out[vid] = Command(a, v_cmd, pred.id if pred else "", agent.cooperation is not None)
+            if me is not None:
+                out[vid] = self._command(sumo, now_s, tracks, dt_s, me, self.agents[vid])
+        for vid, agent in sorted(self.background.items()):
+            me = tracks.get(vid)
+            if agent.cooperation is not None and me is not None and takeovers is not None:
+                if vid not in self._commanded:
+                    takeovers.take(sumo, vid, BACKGROUND_ROLE, SpeedMode.controlled(),
+                                   LaneChangeMode.none())  # fmt: skip
+                    self._commanded.add(vid)
+                out[vid] = self._command(sumo, now_s, tracks, dt_s, me, agent)
+            elif vid in self._commanded:  # the cooperation ended: back to SUMO
+                self._commanded.discard(vid)
+                if takeovers is not None and vid in sumo.present():
+                    takeovers.release(sumo, vid)
         return out
 
+    def _command(
+        self,
+        sumo: SumoBackend,
+        now_s: float,
+        tracks: dict[str, ObjectObs],
+        dt_s: float,
+        me: ObjectObs,
+        agent: ConnectedAgent,
+    ) -> Command:
+        vid = me.id
+        ahead = [
+            o
+            for o in tracks.values()
+            if o.id != vid and o.s_m > me.s_m and (o.lane == me.lane or in_path(o, me))
+        ]
+        pred = min(ahead, key=lambda o: o.s_m) if ahead else None
+        beacon = self.beacons.get(pred.id) if pred is not None else None
+        a = agent.accel(
+            now_s,
+            me.speed_mps,
+            me.length_m,
+            None if pred is None else pred.s_m - me.s_m,
+            0.0 if pred is None else pred.speed_mps,
+            None if beacon is None else beacon.accel_mps2,
+            0.0 if pred is None else pred.length_m,
+        )
+        v_cmd = max(me.speed_mps + a * dt_s, 0.0)
+        sumo.set_speed(vid, v_cmd)
+        return Command(a, v_cmd, pred.id if pred else "", agent.cooperation is not None)
+
     def events(self) -> list[dict[str, object]]:
-        return [e for agent in self.agents.values() for e in agent.log]
+        equipped = [
+            {"t": 0.0, "kind": "connected_background", "vehicles": sorted(self.background),
+             "non_responsive": sorted(v for v, a in self.background.items() if not a.responsive)}
+        ] if self.background else []  # fmt: skip
+        return equipped + [e for agent in self._all_agents().values() for e in agent.log]

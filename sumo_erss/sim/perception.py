@@ -8,6 +8,7 @@ vehicles' from SUMO.
 from __future__ import annotations
 
 import math
+from collections.abc import Container
 
 import numpy as np
 
@@ -28,14 +29,16 @@ class Perception(StepListener):
         vehicle: BicycleParams,
         left_lanes: int,
         ego_id: str,
-        connected: frozenset[str],
+        connected: Container[str],
         run: RunState,
+        platoon: Container[str] = frozenset(),
     ) -> None:
         self.geometry = geometry
         self.vehicle = vehicle
         self.left_lanes = left_lanes
         self.ego_id = ego_id
-        self.connected = connected
+        self.connected = connected  # V2V-equipped: the scenario's and background ones
+        self.platoon = platoon  # the scenario's own connected vehicles
         self.run = run
 
     def after_step(self, sumo: SumoBackend, step: StepState) -> None:
@@ -92,6 +95,7 @@ class Perception(StepListener):
                     lane,
                     v.id in self.connected,
                     wrap_angle(v.heading_rad - float(g.reference.heading_at(float(si)))),
+                    v.id in self.platoon,
                 )
             )
         return tuple(out)

@@ -9,6 +9,7 @@ from sumo_erss.planning.base import Observation, Planner
 from sumo_erss.sim.backend import SumoBackend
 from sumo_erss.sim.fleet import ConnectedFleet
 from sumo_erss.sim.step import RunState, StepListener, StepState
+from sumo_erss.sim.takeover import Takeovers
 
 
 class V2VRound(StepListener):
@@ -22,6 +23,7 @@ class V2VRound(StepListener):
         control_every: int,
         step_length_s: float,
         run: RunState,
+        takeovers: Takeovers | None = None,
     ) -> None:
         self.planner = planner
         self.fleet = fleet
@@ -29,6 +31,7 @@ class V2VRound(StepListener):
         self.control_every = control_every
         self.step_length_s = step_length_s
         self.run = run
+        self.takeovers = takeovers
         self._inbox: list[Delivered] = []  # what reached the ego since it last planned
 
     def after_step(self, sumo: SumoBackend, step: StepState) -> None:
@@ -46,4 +49,4 @@ class V2VRound(StepListener):
                 if ev.kind == "merge_complete" and run.merged_at_s is None:
                     run.merged_at_s = ev.time_s
         self.fleet.send_beacons(step.index, t, step.tracks)
-        step.commands = self.fleet.command(sumo, t, step.tracks, self.step_length_s)
+        step.commands = self.fleet.command(sumo, t, step.tracks, self.step_length_s, self.takeovers)

@@ -160,7 +160,7 @@ class EmergencyRules:
         members = [
             o
             for o in objects
-            if o.connected
+            if o.platoon
             and o.lane != ego.lane
             and abs(o.s_m - ego.s_m) <= self.frame.ctx.config.sensor_range_m
         ]
