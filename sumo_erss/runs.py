@@ -234,6 +234,7 @@ def run(
             "sumo_s": outcome.sumo_time_s,
             "loop_s": outcome.loop_time_s,
             "loop_after_warmup_s": outcome.after_warmup_s,
+            "monitor_s": outcome.monitor_s,
             "sim_s_per_wall_s": outcome.sim_time_s / wall if wall > 0 else float("nan"),
         },
         sumo_files=files,

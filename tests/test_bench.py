@@ -18,6 +18,7 @@ def test_bench_quick_reports_all_ratios() -> None:
     assert [r.name for r in rows] == [
         "closed loop / bare SUMO",
         "co-sim cost per step",
+        "RSS monitor / closed loop",
         "traci / libsumo",
         "planner cycle",
         "study 2 workers / ceiling",

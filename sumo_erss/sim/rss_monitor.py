@@ -12,6 +12,7 @@ the scenario's for the vehicles we command, and for SUMO-driven vehicles
 from __future__ import annotations
 
 import math
+import time
 from typing import TYPE_CHECKING, Any
 
 from sumo_erss.safety.params import RssParams, rss_preset
@@ -38,6 +39,7 @@ class RssMonitor(StepListener):
         self.by_type = {vt: rss_preset(name) for vt, name in bg.rss_presets}
         self._last: tuple[Danger, ...] = ()
         self.background_m = 0.0  # distance the SUMO-driven vehicles drove on the corridor, m
+        self.wall_s = 0.0  # wall time spent judging (sumo-erss bench), s
 
     def params(self, vid: str, vtype: str) -> RssParams:
         """The RSS parameters the vehicle is judged by."""
@@ -51,6 +53,11 @@ class RssMonitor(StepListener):
         if step.index % self.every:
             step.dangers = self._last
             return
+        t0 = time.perf_counter()
+        self._judge(step)
+        self.wall_s += time.perf_counter() - t0
+
+    def _judge(self, step: StepState) -> None:
         rows = []
         params = []
         period = self.monitor.period_s

@@ -39,10 +39,11 @@ class BenchRow:
     detail: str
 
 
-def _closed_loop(args: tuple[str, str, str, int]) -> tuple[float, float, float]:
+def _closed_loop(args: tuple[str, str, str, int]) -> tuple[float, float, float, float]:
     """The co-simulation in a fresh process: (loop s after the warm-up, start-up and close
-    s, simulated s). Imports, SUMO's start (and TraCI's connect) and the close are the
-    start-up; the warm-up (SUMO's traffic alone, the ego not yet in) is in neither."""
+    s, simulated s, the RSS monitor's s). Imports, SUMO's start (and TraCI's connect) and
+    the close are the start-up; the warm-up (SUMO's traffic alone, the ego not yet in) is
+    in neither."""
     scenario, planner, backend, seed = args
     t0 = time.perf_counter()
     from sumo_erss.runs import run
@@ -50,7 +51,8 @@ def _closed_loop(args: tuple[str, str, str, int]) -> tuple[float, float, float]:
     r = run(scenario, planner=planner, seed=seed, backend=backend)
     total = time.perf_counter() - t0
     startup = total - float(r.timing["loop_s"])
-    return float(r.timing["loop_after_warmup_s"]), startup, float(r.timing["sim_s"])
+    loop = float(r.timing["loop_after_warmup_s"])
+    return loop, startup, float(r.timing["sim_s"]), float(r.timing["monitor_s"])
 
 
 def _bare(args: tuple[str, int, float]) -> tuple[float, float, float]:
@@ -98,6 +100,7 @@ class LoopRepeat:
     traci_startup_s: float
     sim_s: float
     steps: int
+    monitor_s: float = 0.0  # the RSS monitor's share of the libsumo closed loop, s
 
 
 def loop_repeats(repeats: int, scenario: str = "merge-dense", seed: int = 1) -> list[LoopRepeat]:
@@ -105,11 +108,13 @@ def loop_repeats(repeats: int, scenario: str = "merge-dense", seed: int = 1) -> 
     TraCI, one after the other in each repeat, each in a fresh process."""
     out = []
     for _ in range(repeats):
-        c_loop, c_start, sim_s = _in_process(_closed_loop, (scenario, "eramp-c", "libsumo", seed))
+        c_loop, c_start, sim_s, mon = _in_process(
+            _closed_loop, (scenario, "eramp-c", "libsumo", seed)
+        )
         b_loop, b_start, n = _in_process(_bare, (scenario, seed, sim_s))
         steps = int(n)
-        t_loop, t_start, _ = _in_process(_closed_loop, (scenario, "eramp-c", "traci", seed))
-        out.append(LoopRepeat(c_loop, c_start, b_loop, b_start, t_loop, t_start, sim_s, steps))
+        t_loop, t_start, _, _ = _in_process(_closed_loop, (scenario, "eramp-c", "traci", seed))
+        out.append(LoopRepeat(c_loop, c_start, b_loop, b_start, t_loop, t_start, sim_s, steps, mon))
     return out
 
 
@@ -176,6 +181,7 @@ def _loop_rows(loops: list[LoopRepeat]) -> list[BenchRow]:
     per_step = [1e3 * (r.closed_loop_s - r.bare_loop_s) / r.steps for r in loops]
     step_ms, step_min = _med_min(per_step)
     traci, traci_min = _med_min([r.traci_loop_s / r.closed_loop_s for r in loops])
+    mon, mon_min = _med_min([r.monitor_s / r.closed_loop_s for r in loops])
     r0 = loops[len(loops) // 2]
     interval = (
         f"the {r0.steps} steps after the warm-up (run ends at {r0.sim_s:.1f} simulated s), "
@@ -191,6 +197,11 @@ def _loop_rows(loops: list[LoopRepeat]) -> list[BenchRow]:
         BenchRow(
             "co-sim cost per step", step_ms, "ms", "<= 0.45", step_ms <= 0.45,
             f"(closed loop - bare) / steps; min {step_min:.2f} ms",
+        ),
+        BenchRow(
+            "RSS monitor / closed loop", mon, "x", "<= 0.2", mon <= 0.2,
+            f"the monitor's wall time inside the libsumo loop after the warm-up, every pair "
+            f"judged each control period; min {mon_min:.3f}",
         ),
         BenchRow(
             "traci / libsumo", traci, "x", ">= 4", traci >= 4.0,

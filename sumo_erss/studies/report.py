@@ -8,6 +8,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+import pandas as pd
+
 from sumo_erss.errors import InputError
 from sumo_erss.studies.table import STUDY_JSON, read_runs
 
@@ -47,10 +49,15 @@ def write_report(out: Path, formats: Sequence[str] = ("png",)) -> list[Path]:
     params = [k for k in meta.get("grid", {}) if k in runs.columns]
     summary = summarise(runs, params)
     figures: list[Path] = []
-    figures += box_plots(runs, None, out, formats)
-    for key in params:
-        figures += box_plots(runs, key, out, formats)
-        figures += completion_plot(runs, key, out, formats)
+    scenarios = [str(s) for s in pd.unique(runs["scenario"])]
+    # one set of figures per scenario when a study has several (their KPIs do not mix)
+    for scenario in scenarios:
+        sub = runs[runs["scenario"] == scenario] if len(scenarios) > 1 else runs
+        tag = scenario if len(scenarios) > 1 else ""
+        figures += box_plots(sub, None, out, formats, tag)
+        for key in params:
+            figures += box_plots(sub, key, out, formats, tag)
+            figures += completion_plot(sub, key, out, formats, tag)
     lines = [
         f"# Study {meta.get('name', out.name)}",
         "",
@@ -81,6 +88,8 @@ def write_report(out: Path, formats: Sequence[str] = ("png",)) -> list[Path]:
         "merge_time_s_ci95_hi",
         "min_rss_margin_m_median",
         "platoon_max_speed_drop_mps_mean",
+        "ego_responsible_s_mean",
+        "others_responsible_s_mean",
     ]
     lines.append("| " + " | ".join(cols) + " |")
     lines.append("|" + "---|" * len(cols))

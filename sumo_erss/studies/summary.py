@@ -25,6 +25,11 @@ SUMMARY_KPIS: tuple[str, ...] = (
     "min_rss_margin_m",
     "min_ttc_s",
     "platoon_max_speed_drop_mps",
+    "rss_dangerous_s",
+    "ego_responsible_s",
+    "others_responsible_s",
+    "bg_time_loss_s_mean",
+    "merge_throughput_vph",
 )
 
 # two-sided 95 % quantiles of Student's t for 1..30 degrees of freedom
@@ -93,6 +98,7 @@ def summarise(runs: pd.DataFrame, param_columns: Sequence[str]) -> pd.DataFrame:
             min_ttc_inf_runs=int(np.isinf(pd.to_numeric(g["min_ttc_s"], errors="coerce")).sum()),
         )
         for k in SUMMARY_KPIS:
-            row.update(_stats(g[k], k))
+            # (a table written before a KPI existed lacks its column: NaN statistics)
+            row.update(_stats(g[k] if k in g else pd.Series(np.nan, index=g.index), k))
         rows.append(row)
     return pd.DataFrame(rows)

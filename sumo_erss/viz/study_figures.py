@@ -25,9 +25,10 @@ def _subset(runs: pd.DataFrame, column: str | None, value: Any) -> pd.DataFrame:
 
 
 def box_plots(
-    runs: pd.DataFrame, column: str | None, out: Path, formats: Sequence[str]
+    runs: pd.DataFrame, column: str | None, out: Path, formats: Sequence[str], tag: str = ""
 ) -> list[Path]:
-    """ML and MT of the completed runs, one box per planner and swept value."""
+    """ML and MT of the completed runs, one box per planner and swept value (``tag``: a
+    scenario's name, in the title and the file name, when a study has several)."""
     plt = _pyplot()
     planners = list(pd.unique(runs["planner"]))
     values = _axis_values(runs, column)
@@ -61,12 +62,14 @@ def box_plots(
         ax.set_ylabel(_KPI_LABELS[kpi])
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-    fig.suptitle(f"completed runs by planner{'' if column is None else ' over ' + column}")
-    return _save(plt, fig, out / f"box_{(column or 'all').replace('.', '_')}", formats)
+    over = "" if column is None else " over " + column
+    fig.suptitle(f"{tag + ': ' if tag else ''}completed runs by planner{over}")
+    stem = f"box_{(column or 'all').replace('.', '_')}{'_' + tag if tag else ''}"
+    return _save(plt, fig, out / stem, formats)
 
 
 def completion_plot(
-    runs: pd.DataFrame, column: str, out: Path, formats: Sequence[str]
+    runs: pd.DataFrame, column: str, out: Path, formats: Sequence[str], tag: str = ""
 ) -> list[Path]:
     """Share of runs that completed, per planner, against one swept key."""
     plt = _pyplot()
@@ -84,7 +87,10 @@ def completion_plot(
     ax.set_ylabel("completed share of runs (-)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
-    return _save(plt, fig, out / f"completion_{column.replace('.', '_')}", formats)
+    if tag:
+        ax.set_title(tag)
+    stem = f"completion_{column.replace('.', '_')}{'_' + tag if tag else ''}"
+    return _save(plt, fig, out / stem, formats)
 
 
 def _save(plt: Any, fig: Any, stem: Path, formats: Sequence[str]) -> list[Path]:
