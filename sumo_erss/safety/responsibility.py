@@ -70,29 +70,6 @@ LAT_INTENT_MPS = 0.2
 _CODE_BITS = 31
 
 
-@dataclass(frozen=True, slots=True)
-class RssArrays:
-    """RSS parameters as arrays, one entry per vehicle (what :mod:`.rss` reads)."""
-
-    total_delay_s: FloatArray
-    accel_max_mps2: FloatArray
-    brake_min_mps2: FloatArray
-    brake_max_mps2: FloatArray
-    lat_accel_max_mps2: FloatArray
-    lat_brake_min_mps2: FloatArray
-    lateral_margin_m: FloatArray
-
-    @classmethod
-    def of(cls, params: Sequence[RssParams]) -> RssArrays:
-        def col(name: str) -> FloatArray:
-            return np.array([getattr(p, name) for p in params], dtype=np.float64)
-
-        return cls(*(col(f) for f in _RSS_FIELDS))
-
-    def take(self, index: IntArray) -> RssArrays:
-        return RssArrays(*(getattr(self, f)[index] for f in _RSS_FIELDS))
-
-
 _RSS_FIELDS = (
     "total_delay_s",
     "accel_max_mps2",
@@ -102,6 +79,61 @@ _RSS_FIELDS = (
     "lat_brake_min_mps2",
     "lateral_margin_m",
 )
+
+
+@dataclass(frozen=True, slots=True)
+class RssArrays:
+    """RSS parameters as arrays, one row per vehicle, one column per field (what
+    :mod:`.rss` reads, as attributes)."""
+
+    table: FloatArray  # (n, len(_RSS_FIELDS))
+
+    @staticmethod
+    def row(p: RssParams) -> tuple[float, ...]:
+        return tuple(float(getattr(p, f)) for f in _RSS_FIELDS)
+
+    @classmethod
+    def of(cls, params: Sequence[RssParams]) -> RssArrays:
+        return cls.of_rows([cls.row(p) for p in params])
+
+    @classmethod
+    def of_rows(cls, rows: Sequence[tuple[float, ...]]) -> RssArrays:
+        table = np.array(rows, dtype=np.float64).reshape(len(rows), len(_RSS_FIELDS))
+        return cls(table)
+
+    def take(self, index: IntArray) -> RssArrays:
+        return RssArrays(self.table[index])
+
+    def __len__(self) -> int:
+        return len(self.table)
+
+    @property
+    def total_delay_s(self) -> FloatArray:
+        return self.table[:, 0]
+
+    @property
+    def accel_max_mps2(self) -> FloatArray:
+        return self.table[:, 1]
+
+    @property
+    def brake_min_mps2(self) -> FloatArray:
+        return self.table[:, 2]
+
+    @property
+    def brake_max_mps2(self) -> FloatArray:
+        return self.table[:, 3]
+
+    @property
+    def lat_accel_max_mps2(self) -> FloatArray:
+        return self.table[:, 4]
+
+    @property
+    def lat_brake_min_mps2(self) -> FloatArray:
+        return self.table[:, 5]
+
+    @property
+    def lateral_margin_m(self) -> FloatArray:
+        return self.table[:, 6]
 
 
 @dataclass(frozen=True, slots=True)
@@ -124,18 +156,20 @@ class Traffic:
         for name in ("s_m", "d_m", "length_m", "width_m", "v_lon_mps", "v_lat_mps"):
             if len(getattr(self, name)) != n:
                 raise ValueError(f"Traffic.{name}: needs {n} entries (one per id)")
-        if len(self.types) != n or len(self.rss.total_delay_s) != n:
+        if len(self.types) != n or len(self.rss) != n:
             raise ValueError(f"Traffic.types / rss: need {n} entries (one per id)")
 
     @classmethod
     def build(cls, rows: Sequence[tuple[str, str, float, float, float, float, float, float]],
-              params: Sequence[RssParams]) -> Traffic:  # fmt: skip
-        """From ``(id, type, s, d, length, width, v_lon, v_lat)`` rows and their parameters."""
-        cols: list[tuple[Any, ...]] = list(zip(*rows, strict=True)) if rows else [()] * 8
-        s, d, length, width, v_lon, v_lat = (np.array(c, dtype=np.float64) for c in cols[2:])
+              params: Sequence[RssParams | tuple[float, ...]]) -> Traffic:  # fmt: skip
+        """From ``(id, type, s, d, length, width, v_lon, v_lat)`` rows and their parameters
+        (each an :class:`RssParams` or its :meth:`RssArrays.row`)."""
+        n = len(rows)
+        num = np.array([r[2:] for r in rows], dtype=np.float64).reshape(n, 6)
+        rss = RssArrays.of_rows([p if isinstance(p, tuple) else RssArrays.row(p) for p in params])
         return cls(
-            tuple(cols[0]), tuple(cols[1]), s, d, length, width, v_lon, v_lat,
-            RssArrays.of(params),
+            tuple(r[0] for r in rows), tuple(r[1] for r in rows),
+            num[:, 0], num[:, 1], num[:, 2], num[:, 3], num[:, 4], num[:, 5], rss,
         )  # fmt: skip
 
 
@@ -282,6 +316,7 @@ class ResponsibilityMonitor:
         self._codes: dict[str, int] = {}
         self._seen: _Seen | None = None
         self._open: dict[int, _Episode] = {}
+        self._index: dict[str, int] = {}  # this period's vehicle -> row
 
     def _code(self, vid: str) -> int:
         return self._codes.setdefault(vid, len(self._codes))
@@ -299,6 +334,7 @@ class ResponsibilityMonitor:
         danger = ps.dangerous
         found: list[Danger] = []
         now_open: dict[int, _Episode] = {}
+        self._index = {vid: i for i, vid in enumerate(tr.ids)}
         for k in np.flatnonzero(danger).tolist():
             key = int(keys[k])
             ep = self._open.get(key)
@@ -402,7 +438,7 @@ class ResponsibilityMonitor:
         )
 
     def _judge(self, t_s: float, tr: Traffic, ep: _Episode, agreed: bool) -> Danger:
-        index = {ep.a: tr.ids.index(ep.a), ep.b: tr.ids.index(ep.b)}
+        index = {ep.a: self._index[ep.a], ep.b: self._index[ep.b]}
         tau = t_s - ep.safe_s
         blamed: set[str] = set()
         rss = tr.rss

@@ -16,7 +16,7 @@ import time
 from typing import TYPE_CHECKING, Any
 
 from sumo_erss.safety.params import RssParams, rss_preset
-from sumo_erss.safety.responsibility import Danger, ResponsibilityMonitor, Traffic
+from sumo_erss.safety.responsibility import Danger, ResponsibilityMonitor, RssArrays, Traffic
 from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.sim.step import StepListener, StepState
 
@@ -39,7 +39,9 @@ class RssMonitor(StepListener):
         self.by_type = {vt: rss_preset(name) for vt, name in bg.rss_presets}
         self._last: tuple[Danger, ...] = ()
         self.background_m = 0.0  # distance the SUMO-driven vehicles drove on the corridor, m
-        self.wall_s = 0.0  # wall time spent judging (sumo-erss bench), s
+        self.wall_s = 0.0  # wall time spent judging after the warm-up (sumo-erss bench), s
+        self._warm_k = round(cfg.sim.warmup_s / cfg.sim.step_length_s)
+        self._rows: dict[str, tuple[float, ...]] = {}  # each vehicle's parameters, once
 
     def params(self, vid: str, vtype: str) -> RssParams:
         """The RSS parameters the vehicle is judged by."""
@@ -55,11 +57,12 @@ class RssMonitor(StepListener):
             return
         t0 = time.perf_counter()
         self._judge(step)
-        self.wall_s += time.perf_counter() - t0
+        if step.index >= self._warm_k:  # (the bench compares it with the loop after it)
+            self.wall_s += time.perf_counter() - t0
 
     def _judge(self, step: StepState) -> None:
         rows = []
-        params = []
+        params: list[tuple[float, ...]] = []
         period = self.monitor.period_s
         for o in step.tracks.values():
             if o.id != self.ego_id and o.id not in self.controlled:
@@ -80,7 +83,10 @@ class RssMonitor(StepListener):
                     speed * math.sin(psi),
                 )
             )
-            params.append(self.params(o.id, vtype))
+            row = self._rows.get(o.id)
+            if row is None:
+                row = self._rows[o.id] = RssArrays.row(self.params(o.id, vtype))
+            params.append(row)
         agreed = frozenset(
             frozenset((vid, self.ego_id)) for vid, c in step.commands.items() if c.cooperating
         )
