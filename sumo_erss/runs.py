@@ -235,6 +235,8 @@ def run(
             "loop_s": outcome.loop_time_s,
             "loop_after_warmup_s": outcome.after_warmup_s,
             "monitor_s": outcome.monitor_s,
+            "fleet_s": outcome.fleet_s,
+            "connected_steps": float(outcome.connected_steps),
             "sim_s_per_wall_s": outcome.sim_time_s / wall if wall > 0 else float("nan"),
         },
         sumo_files=files,

@@ -4,12 +4,16 @@ import math
 
 import pytest
 
-from sumo_erss.studies.bench import planner_cycle_ms, run_bench
+from sumo_erss.studies.bench import run_bench
+from sumo_erss.studies.bench_parts import planner_replay
 
 
-def test_planner_cycle_is_measured() -> None:
-    ms = planner_cycle_ms(samples=20)
-    assert math.isfinite(ms) and ms > 0.0
+def test_the_planner_is_timed_on_replayed_runs_through_every_phase() -> None:
+    rt = planner_replay(("merge-dense", "eramp-c", (1,), 1))
+    assert rt.decisions_match  # the replay reproduces the recorded run's phases
+    assert {"changing", "merged"} <= set(rt.by_phase_ms)  # seed 1 commits at once
+    assert all(t > 0.0 for ts in rt.by_phase_ms.values() for t in ts)
+    assert rt.neighbours_changing >= 5  # merge-dense traffic, not an empty road
 
 
 @pytest.mark.slow
@@ -20,10 +24,15 @@ def test_bench_quick_reports_all_ratios() -> None:
         "co-sim cost per step",
         "RSS monitor / closed loop",
         "traci / libsumo",
-        "planner cycle",
+        "plan() in the lane change, median",
+        "plan() in the lane change, p99",
+        "connected / background vehicle",
         "study 2 workers / ceiling",
         "dask local / pool",
         "study / serial run()",
+        "peak RSS of one run",
+        "import sumo_erss",
+        "sumo-erss --help",
     ]
     assert all(math.isfinite(r.value) and r.value > 0 for r in rows)
 

@@ -73,6 +73,8 @@ class RunOutcome:
     loop_time_s: float = 0.0  # the stepping loop alone (no SUMO start-up or close), s
     after_warmup_s: float = 0.0  # the loop's part after the warm-up, s
     monitor_s: float = 0.0  # the RSS monitor's part of the loop, s
+    fleet_s: float = 0.0  # the connected vehicles' V2V and commands, s
+    connected_steps: int = 0  # connected vehicles commanded, summed over the steps
     #: the traffic KPIs (``kpis``), the RSS monitor's totals and the dangerous rate by type
     traffic: dict[str, Any] = field(default_factory=dict)
 
@@ -326,6 +328,8 @@ class CoSimulation:
             loop_time_s=self._loop_s,
             after_warmup_s=self._after_warmup_s,
             monitor_s=self.rss_monitor.wall_s,
+            fleet_s=run.fleet_time_s,
+            connected_steps=run.connected_steps,
             traffic=self._traffic(events, history),
         )
 

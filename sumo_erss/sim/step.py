@@ -92,6 +92,8 @@ class RunState:
     sumo_time_s: float = 0.0  # wall time spent inside SUMO's step
     last_time_s: float = 0.0  # simulated time of the last step
     long_mode: LongMode | None = None  # how the ego's last acceleration command was limited
+    fleet_time_s: float = 0.0  # wall time of the connected vehicles' V2V and commands
+    connected_steps: int = 0  # connected vehicles commanded, summed over the steps
 
 
 class StepListener:

@@ -4,6 +4,8 @@ and each connected vehicle gets its speed command."""
 
 from __future__ import annotations
 
+import time
+
 from sumo_erss.comm.v2v import Delivered
 from sumo_erss.planning.base import Observation, Planner
 from sumo_erss.sim.backend import SumoBackend
@@ -36,7 +38,9 @@ class V2VRound(StepListener):
 
     def after_step(self, sumo: SumoBackend, step: StepState) -> None:
         t = step.time_s
+        t0 = time.perf_counter()
         self._inbox.extend(self.fleet.exchange(t))
+        fleet_s = time.perf_counter() - t0
         run = self.run
         if step.ego is not None and (run.plan is None or step.index % self.control_every == 0):
             obs = Observation(t, step.ego, step.objects, tuple(self._inbox))
@@ -48,5 +52,8 @@ class V2VRound(StepListener):
                 run.events.append({"vehicle": self.ego_id, **ev.as_dict()})
                 if ev.kind == "merge_complete" and run.merged_at_s is None:
                     run.merged_at_s = ev.time_s
+        t0 = time.perf_counter()
         self.fleet.send_beacons(step.index, t, step.tracks)
         step.commands = self.fleet.command(sumo, t, step.tracks, self.step_length_s, self.takeovers)
+        run.fleet_time_s += fleet_s + time.perf_counter() - t0  # (sumo-erss bench)
+        run.connected_steps += len(step.commands)

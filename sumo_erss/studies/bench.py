@@ -5,7 +5,10 @@
    (target <= 4x), and the co-simulation's cost per step above bare SUMO (<= 0.45 ms);
    start-up (imports, SUMO load, TraCI connect, close) is reported on its own;
 2. the same closed loop over TraCI vs libsumo, loops only (target: libsumo >= 4x faster);
-3. planner cycle (decision + path + fields) median with 20 neighbours (target <= 1 ms);
+3. eramp-c's ``plan()`` on observations replayed from real merge-dense runs, median and
+   p99 in the lane change (targets 0.3 / 1 ms); each connected vehicle's cost against a
+   background vehicle's (<= 5x); one run's peak memory (<= 110 MiB); the import time of
+   the package and of the CLI's help (<= 0.1 / 0.15 s) (studies/bench_parts.py);
 4. studies: 2 workers against 1 relative to the machine's ceiling, Dask against the
    local pool, and the study machinery's cost per run (studies/bench_study.py).
 
@@ -23,8 +26,6 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from multiprocessing import get_context
 from typing import Any
-
-import numpy as np
 
 
 @dataclass(frozen=True)
@@ -118,56 +119,77 @@ def loop_repeats(repeats: int, scenario: str = "merge-dense", seed: int = 1) -> 
     return out
 
 
-def planner_cycle_ms(samples: int = 300) -> float:
-    """Median planner cycle (eramp-nc decision + sigmoid + field risk), 20 neighbours, ms."""
-    from pathlib import Path
-
-    from sumo_erss.planning.base import EgoObs, ObjectObs, Observation, PlannerContext
-    from sumo_erss.planning.config import PlannerConfig
-    from sumo_erss.planning.eramp import ERampPlanner
-    from sumo_erss.road.merge import merge_geometry
-    from sumo_erss.safety.params import RssParams, VehicleSize
-    from sumo_erss.scenario.catalogue import scenarios_dir
-
-    net = Path(scenarios_dir()).parent / "networks" / "onramp" / "onramp.net.xml"
-    geo = merge_geometry(
-        net, ["main_in_0", "merge_1", "taper_1", "main_out_0"], ["merge_0", "taper_0"]
-    )
-    ctx = PlannerContext(geo, PlannerConfig(), RssParams(), VehicleSize(4.8, 1.8), 0.1)
-    rng = np.random.default_rng(1)
-    objs = []
-    for i in range(20):
-        lane = int(rng.integers(0, 2))
-        objs.append(
-            ObjectObs(
-                f"c{i}",
-                700.0 + float(rng.uniform(0, 200)),
-                3.5 * lane,
-                float(rng.uniform(20, 30)),
-                0.0,
-                4.6,
-                1.8,
-                lane,
-            )
-        )
-    ego = EgoObs(760.0, -3.5, 22.0, 0.0, 0.0, -1, 4.8, 1.8)
-    times = []
-    for _ in range(samples):
-        planner = ERampPlanner()
-        planner.initialize(ctx)
-        t0 = time.perf_counter()
-        planner.plan(Observation(0.0, ego, tuple(objs)))
-        times.append(time.perf_counter() - t0)
-    return float(np.median(times) * 1e3)
-
-
 def run_bench(quick: bool = False) -> list[BenchRow]:
     """Measure every row (``quick``: fewer repetitions)."""
     reps = 1 if quick else 3
     loops = loop_repeats(reps)
-    cycle = planner_cycle_ms(100 if quick else 300)
+    planner = _planner_rows(seeds=(1,) if quick else (1, 2, 3), repeats=1 if quick else 3)
+    connected = _connected_row(reps)
+    parts = _memory_and_import_rows(repeats=2 if quick else 5)
     study = _study_rows(runs=10 if quick else 20, repeats=1 if quick else 3)
-    return [*_loop_rows(loops), _cycle_row(cycle), *study]
+    return [*_loop_rows(loops), *planner, connected, *study, *parts]
+
+
+def _planner_rows(seeds: tuple[int, ...], repeats: int) -> list[BenchRow]:
+    """eramp-c's plan() on observations replayed from merge-dense runs, by phase."""
+    from sumo_erss.studies.bench_parts import median, p99, planner_replay
+
+    rt = _in_process(planner_replay, ("merge-dense", "eramp-c", seeds, repeats))
+    lc = rt.by_phase_ms.get("changing", [])
+    med, tail = median(lc), p99(lc)
+    phases = ", ".join(
+        f"{ph} {median(v):.2f}/{p99(v):.2f}" for ph, v in sorted(rt.by_phase_ms.items())
+    )
+    where = (
+        f"eramp-c on merge-dense seeds {','.join(map(str, seeds))} replayed {repeats}x "
+        f"({len(lc)} lane-change calls, median {rt.neighbours_changing:.0f} neighbours; "
+        f"replay plans the recorded phases: {rt.decisions_match})"
+    )
+    return [
+        BenchRow("plan() in the lane change, median", med, "ms", "<= 0.3", med <= 0.3,
+                 f"{where}; median/p99 ms by phase: {phases}"),
+        BenchRow("plan() in the lane change, p99", tail, "ms", "<= 1", tail <= 1.0, where),
+    ]  # fmt: skip
+
+
+def _connected_row(repeats: int) -> BenchRow:
+    """Each connected vehicle's cost per step (its V2V and command in the loop, plus its
+    context subscription in SUMO) against a background vehicle's (bare SUMO per vehicle)."""
+    from sumo_erss.studies.bench_parts import bare_with_subscriptions, connected_cost
+
+    ratios, details = [], ""
+    for _ in range(repeats):
+        c = _in_process(connected_cost, ("merge-dense", 1))
+        bare = _in_process(bare_with_subscriptions, ("merge-dense", 1, c["sim_s"], False))
+        subs = _in_process(bare_with_subscriptions, ("merge-dense", 1, c["sim_s"], True))
+        fleet_us = 1e6 * c["fleet_s"] / max(c["connected_steps"], 1.0)
+        sub_us = 1e6 * (subs["loop_s"] - bare["loop_s"]) / max(subs["connected_steps"], 1.0)
+        bg_us = 1e6 * bare["loop_s"] / max(bare["vehicle_steps"], 1.0)
+        ratios.append((fleet_us + sub_us) / bg_us)
+        details = (
+            f"per vehicle-step: V2V + command {fleet_us:.1f} us, its context subscription "
+            f"{sub_us:.1f} us, a background vehicle in bare SUMO {bg_us:.1f} us"
+        )
+    ratio, ratio_min = _med_min(ratios)
+    return BenchRow("connected / background vehicle", ratio, "x", "<= 5", ratio <= 5.0,
+                    f"{details}; min {ratio_min:.1f}x; merge-dense eramp-c seed 1")  # fmt: skip
+
+
+def _memory_and_import_rows(repeats: int) -> list[BenchRow]:
+    from sumo_erss.studies.bench_parts import import_times_s, peak_memory_mib
+
+    mem = _in_process(peak_memory_mib, ("merge-dense", "eramp-c", 1))
+    imp = import_times_s(repeats)
+    return [
+        BenchRow("peak RSS of one run", mem["peak_mib"], "MiB", "<= 110", mem["peak_mib"] <= 110,
+                 f"merge-dense eramp-c seed 1 in a fresh process; import pandas alone "
+                 f"{mem['pandas_mib']:.0f} MiB"),
+        BenchRow("import sumo_erss", imp["import_s"], "s", "<= 0.1", imp["import_s"] <= 0.1,
+                 f"fresh interpreter, above `python -c pass` ({imp['python_s']:.3f} s), "
+                 f"min of {repeats}"),
+        BenchRow("sumo-erss --help", imp["help_s"], "s", "<= 0.15", imp["help_s"] <= 0.15,
+                 f"python -m sumo_erss --help, the same way, min of {repeats}"),
+    ]  # fmt: skip
 
 
 def _med_min(vals: list[float]) -> tuple[float, float]:
@@ -209,13 +231,6 @@ def _loop_rows(loops: list[LoopRepeat]) -> list[BenchRow]:
             f"{traci_min:.2f}; TraCI start-up (connect included) {r0.traci_startup_s:.2f} s",
         ),
     ]  # fmt: skip
-
-
-def _cycle_row(cycle: float) -> BenchRow:
-    return BenchRow(
-        "planner cycle", cycle, "ms", "<= 1", cycle <= 1.0,
-        "median, eramp-nc, 20 neighbours, a fresh planner each sample (not replayed runs)",
-    )  # fmt: skip
 
 
 def bench_json(rows: list[BenchRow]) -> dict[str, Any]:

@@ -1,0 +1,178 @@
+"""``sumo-erss bench``'s rows about parts of a run (docs/performance.md): the planner on
+replayed observations, each connected vehicle's cost, one run's peak memory and the
+import time. Each measurement runs in a fresh process (bench.py's ``_in_process``)."""
+
+from __future__ import annotations
+
+import os
+import statistics
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class ReplayTiming:
+    """``plan()`` wall times per phase (ms) over observations replayed from real runs."""
+
+    by_phase_ms: dict[str, list[float]]
+    neighbours_changing: float  # median vehicles perceived during the lane change
+    decisions_match: bool  # the replay planned the phases the recorded run planned
+
+
+def record_observations(scenario: str, planner: str, seed: int) -> tuple[Any, Any, list[Any]]:
+    """Run ``scenario`` once and keep every Observation the planner was given (with its
+    V2V deliveries): (config, simulation, observations)."""
+    from sumo_erss.runs import load
+    from sumo_erss.sim.cosim import CoSimulation
+
+    cfg = load(scenario, planner=planner, seed=seed)
+    sim = CoSimulation(cfg, planner)
+    recorded: list[Any] = []
+    phases: list[str] = []
+    inner = sim.planner.plan
+
+    def plan(obs: Any) -> Any:
+        recorded.append(obs)
+        out = inner(obs)
+        phases.append(str(out.phase))
+        return out
+
+    sim.planner.plan = plan  # type: ignore[method-assign]
+    sim.run()
+    sim.recorded_phases = phases  # type: ignore[attr-defined]
+    return cfg, sim, recorded
+
+
+def planner_replay(args: tuple[str, str, tuple[int, ...], int]) -> ReplayTiming:
+    """Time a fresh planner on the observations of real runs, in their order (the planner
+    keeps its state, so every phase is reached as it was: approach, waiting for replies,
+    the lane change, merged), ``repeats`` times per seed."""
+    scenario, planner_name, seeds, repeats = args
+    from sumo_erss.planning.registry import make_planner
+    from sumo_erss.sim.cosim import planner_context
+    from sumo_erss.vehicle.bicycle import BicycleParams
+
+    by_phase: dict[str, list[float]] = {}
+    neighbours: list[int] = []
+    match = True
+    for seed in seeds:
+        cfg, sim, observations = record_observations(scenario, planner_name, seed)
+        for _ in range(repeats):
+            planner = make_planner(
+                planner_name, planner_context(cfg, sim.geometry, BicycleParams())
+            )
+            phases = []
+            for obs in observations:
+                t0 = time.perf_counter()
+                plan = planner.plan(obs)
+                dt_ms = (time.perf_counter() - t0) * 1e3
+                phase = str(plan.phase)
+                phases.append(phase)
+                by_phase.setdefault(phase, []).append(dt_ms)
+                if phase == "changing":
+                    neighbours.append(len(obs.objects))
+            match = match and phases == sim.recorded_phases
+    return ReplayTiming(by_phase, float(np.median(neighbours)) if neighbours else 0.0, match)
+
+
+def connected_cost(args: tuple[str, int]) -> dict[str, float]:
+    """Per vehicle and step: a connected vehicle's cost (its V2V, CACC command and context
+    subscription) and a background vehicle's (bare SUMO stepping per vehicle), s."""
+    scenario, seed = args
+    from sumo_erss.runs import run
+
+    r = run(scenario, planner="eramp-c", seed=seed)
+    fleet_s, steps = float(r.timing["fleet_s"]), float(r.timing["connected_steps"])
+    return {"fleet_s": fleet_s, "connected_steps": steps, "sim_s": float(r.timing["sim_s"])}
+
+
+def bare_with_subscriptions(args: tuple[str, int, float, bool]) -> dict[str, float]:
+    """Bare SUMO stepping of the scenario to ``sim_s`` (SUMO drives everything); with
+    ``observe``, each connected vehicle carries the 150 m context subscription the fleet
+    gives it. Returns the loop's wall time, the vehicle-steps and the connected steps."""
+    scenario, seed, sim_s, observe = args
+    from sumo_erss.runs import load
+    from sumo_erss.sim.backend import SumoBackend
+    from sumo_erss.sim.cosim import sumo_options
+
+    cfg = load(scenario, seed=seed)
+    steps = max(round(sim_s / cfg.sim.step_length_s), 1)
+    pending = sorted(cfg.vehicles, key=lambda v: v.depart_s)
+    connected = {v.id for v in cfg.connected}
+    observed: set[str] = set()
+    vehicle_steps = connected_steps = 0
+    loop_s = 0.0
+    with SumoBackend(sumo_options(cfg)) as sumo:
+        count = sumo.api.vehicle.getIDCount
+        for k in range(steps):
+            t = k * cfg.sim.step_length_s
+            while pending and cfg.sim.warmup_s + pending[0].depart_s <= t + 1e-9:
+                v = pending.pop(0)
+                sumo.add_vehicle(v.id, v.route, v.type_id, v.lane, v.pos_m, v.speed_mps)
+            t0 = time.perf_counter()
+            sumo.step()
+            loop_s += time.perf_counter() - t0
+            if observe:
+                for vid in connected - observed:
+                    if vid in sumo.present():
+                        sumo.observe(vid, 150.0)
+                        observed.add(vid)
+            n = int(count())  # counted outside the timed step
+            vehicle_steps += n
+            connected_steps += len(observed) if observe else 0
+    return {"loop_s": loop_s, "vehicle_steps": float(vehicle_steps),
+            "connected_steps": float(connected_steps)}  # fmt: skip
+
+
+def peak_memory_mib(args: tuple[str, str, int]) -> dict[str, float]:
+    """One run's peak resident memory, and how much ``import pandas`` alone adds, MiB."""
+    import resource
+
+    scenario, planner, seed = args
+
+    def rss_mib() -> float:
+        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+    base = rss_mib()
+    import pandas  # noqa: F401  (its share of the peak)
+
+    with_pandas = rss_mib()
+    from sumo_erss.runs import run
+
+    run(scenario, planner=planner, seed=seed)
+    return {"peak_mib": rss_mib(), "pandas_mib": with_pandas - base}
+
+
+def import_times_s(repeats: int = 5) -> dict[str, float]:
+    """Wall time of ``import sumo_erss`` and ``sumo-erss --help`` in fresh interpreters,
+    above a bare ``python -c pass`` (min over the repeats), s."""
+
+    def wall(cmd: list[str]) -> float:
+        best = float("inf")
+        env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1"}
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            subprocess.run(cmd, check=True, capture_output=True, env=env)
+            best = min(best, time.perf_counter() - t0)
+        return best
+
+    py = sys.executable
+    bare = wall([py, "-c", "pass"])
+    return {
+        "import_s": wall([py, "-c", "import sumo_erss"]) - bare,
+        "help_s": wall([py, "-m", "sumo_erss", "--help"]) - bare,
+        "python_s": bare,
+    }
+
+
+def p99(values: list[float]) -> float:
+    return float(np.percentile(values, 99)) if values else float("nan")
+
+
+def median(values: list[float]) -> float:
+    return statistics.median(values) if values else float("nan")
