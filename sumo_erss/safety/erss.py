@@ -57,8 +57,10 @@ Choices where the paper leaves something open (each is tested):
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -88,6 +90,13 @@ class LongState:
     length_m: ArrayLike | None = None
 
     def __post_init__(self) -> None:
+        if isinstance(self.x_m, float | int) and isinstance(self.v_mps, float | int):
+            # one vehicle (the planner's usual case): the same checks without numpy
+            if not math.isfinite(self.x_m):
+                raise ValueError(f"LongState.x_m: must be finite, got {self.x_m!r}")
+            if not math.isfinite(self.v_mps) or self.v_mps < 0.0:
+                raise ValueError(f"LongState.v_mps: must be finite and >= 0, got {self.v_mps!r}")
+            return
         v = np.asarray(self.v_mps, dtype=np.float64)
         x = np.asarray(self.x_m, dtype=np.float64)
         if not np.all(np.isfinite(x)):
@@ -152,6 +161,8 @@ def boundary(
     """
     lo_a = np.asarray(lo, dtype=np.float64)
     hi_a = np.asarray(hi, dtype=np.float64)
+    if lo_a.ndim == 0 and hi_a.ndim == 0:
+        return _boundary_scalar(g, float(lo_a), float(hi_a), increasing)
     lo_a, hi_a = np.broadcast_arrays(lo_a, hi_a)
     lo_a, hi_a = lo_a.copy(), hi_a.copy()
     inner, outer = (hi_a, lo_a) if increasing else (lo_a, hi_a)
@@ -169,6 +180,35 @@ def boundary(
             b = np.where(ok, b, mid)
     edge = b if increasing else a
     speed = np.where(already, outer, np.where(feasible, edge, inner))
+    return np.asarray(speed, dtype=np.float64), np.asarray(feasible, dtype=np.bool_)
+
+
+def _boundary_scalar(
+    g: Callable[[FloatArray], FloatArray], lo: float, hi: float, increasing: bool
+) -> tuple[FloatArray, BoolArray]:
+    """:func:`boundary` for one speed range: the same bisection in Python floats (the same
+    IEEE arithmetic, so the same result), without numpy's per-call cost on 0-d arrays."""
+
+    def ok(v: float) -> bool:
+        return bool(g(cast(FloatArray, np.float64(v))) >= 0.0)
+
+    inner, outer = (hi, lo) if increasing else (lo, hi)
+    feasible = ok(inner)
+    already = ok(outer)
+    a, b = lo, hi
+    for _ in range(_BISECT_ITERATIONS):
+        mid = 0.5 * (a + b)
+        if ok(mid):
+            if increasing:
+                b = mid
+            else:
+                a = mid
+        elif increasing:
+            a = mid
+        else:
+            b = mid
+    edge = b if increasing else a
+    speed = outer if already else (edge if feasible else inner)
     return np.asarray(speed, dtype=np.float64), np.asarray(feasible, dtype=np.bool_)
 
 
