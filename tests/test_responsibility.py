@@ -281,3 +281,23 @@ def test_the_required_response_matches_ad_rss_response_resolving(case: str) -> N
         assert g.mode is DangerMode.LATERAL
         assert ref.ego_long_response == "none"
         assert "brake_min" in (ref.ego_lat_left_response, ref.ego_lat_right_response)
+
+
+def test_after_an_overtake_the_car_now_behind_owes_the_response() -> None:
+    """A (30 m/s) passes B (20 m/s) 2 m to its side (laterally unsafe all along): while A
+    is behind, A must brake; once it is ahead it owes nothing, and B, now behind, owes the
+    rear's response from the moment they swapped."""
+    cars = {"A": car(100.0, d=2.0, v=30.0), "B": car(130.0, v=20.0)}
+    ahead: list[bool] = []
+
+    def policy(k: int, cs: dict[str, Car]) -> dict[str, Car]:
+        ahead.append(cs["A"].s_m > cs["B"].s_m)
+        return {"A": move(cs["A"]), "B": move(cs["B"])}
+
+    _, dangers = run(cars, 80, policy)
+    a_blamed = [k for k, d in enumerate(dangers) if d and "A" in d[0].responsible]
+    b_blamed = [k for k, d in enumerate(dangers) if d and "B" in d[0].responsible]
+    assert a_blamed and all(not ahead[k] for k in a_blamed)
+    assert b_blamed and all(ahead[k] for k in b_blamed)
+    swap = ahead.index(True)
+    assert b_blamed[0] * DT >= swap * DT + 1.0 - 1e-9  # B's response time runs from the swap

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+from pathlib import Path
 
 import pytest
 
@@ -60,3 +61,18 @@ def test_eramp_is_never_responsible_on_merge_dense_seeds_1_to_20(planner: str) -
         if r.kpis["ego_responsible_s"] > 0.0:
             blamed[seed] = r.kpis["ego_responsible_s"]
     assert blamed == {}
+
+
+def test_the_traffic_outputs_folder_is_created_by_the_run_and_removed_after_it(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import tempfile
+
+    from sumo_erss.sim.cosim import CoSimulation
+
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))  # this test's own temp folder
+    sim = CoSimulation(api.load("merge-dense", seed=1), "sumo")
+    assert not list(tmp_path.glob("sumo-erss-traffic-*"))  # built, not run: nothing on disk
+    outcome = sim.run()
+    assert not list(tmp_path.glob("sumo-erss-traffic-*"))
+    assert math.isfinite(outcome.traffic["kpis"]["merge_throughput_vph"])

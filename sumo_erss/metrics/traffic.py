@@ -69,12 +69,11 @@ def _rows(path: Path, element: str) -> list[dict[str, str]]:
     import pandas as pd
 
     frame = pd.read_csv(path, sep=";") if path.suffix == ".csv" else pd.read_parquet(path)
+    # SUMO prefixes the element's own attributes (tripinfo_timeLoss, conflict_ego) but not
+    # those of its children (minTTC_value): strip the prefix, keep every column
     prefix = f"{element}_"
-    cols = {c: c[len(prefix) :] for c in frame.columns if str(c).startswith(prefix)}
-    return [
-        {cols[c]: str(v) for c, v in row.items() if c in cols}
-        for row in frame[list(cols)].to_dict("records")
-    ]
+    cols = {c: str(c)[len(prefix) :] if str(c).startswith(prefix) else str(c) for c in frame}
+    return [{cols[c]: str(v) for c, v in row.items()} for row in frame.to_dict("records")]
 
 
 def _float(text: str | None) -> float:
@@ -126,11 +125,16 @@ def ssm_min_ttc(ssm: Path, ego_id: str, ours: frozenset[str], t_from_s: float) -
 
 
 def throughput_vph(loops: Path, t_from_s: float, t_end_s: float) -> float:
+    """Vehicles the loops counted in the whole intervals from the takeover on, per hour of
+    those intervals (the takeover's partial interval is left out of both)."""
     n = 0
+    begin, end = math.inf, -math.inf
     for r in _rows(loops, "interval"):
-        if _float(r.get("begin")) >= t_from_s - 1e-9:
-            n += int(_float(r.get("nVehContrib")) or 0)
-    span = t_end_s - t_from_s
+        b, e, count = _float(r.get("begin")), _float(r.get("end")), _float(r.get("nVehContrib"))
+        if b >= t_from_s - 1e-9 and math.isfinite(count):
+            n += int(count)
+            begin, end = min(begin, b), max(end, min(e, t_end_s))
+    span = end - begin
     return n / span * 3600.0 if span > 0 else NAN
 
 

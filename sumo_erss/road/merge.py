@@ -231,11 +231,12 @@ def throughput_section(net_file: Path, geometry: MergeGeometry) -> tuple[tuple[s
     acceleration lane's end (the chain's last lane end if it is shorter)."""
     net = read_net(net_file)
     want = geometry.merge_end_s_m + THROUGHPUT_AFTER_M
-    s0 = 0.0
     lanes = [_lane(net, net_file, lid, "target_lanes") for lid in geometry.target_lanes]
     for i, ln in enumerate(lanes):
         shape = np.array(ln.getShape(), dtype=np.float64)  # type: ignore[attr-defined]
         shape_m = float(np.sum(np.hypot(*np.diff(shape, axis=0).T)))
+        # where the lane starts on the reference line (junctions lie between the lanes)
+        s0 = float(geometry.reference.to_frenet(shape[0, 0], shape[0, 1])[0])
         length = float(ln.getLength())  # type: ignore[attr-defined]
         if want <= s0 + shape_m or i == len(lanes) - 1:
             frac = min(max((want - s0) / max(shape_m, 1e-6), 0.0), 1.0)
@@ -246,5 +247,4 @@ def throughput_section(net_file: Path, geometry: MergeGeometry) -> tuple[tuple[s
                 for other in edge.getLanes()
                 if other.allows("passenger")
             )
-        s0 += shape_m
     return ()

@@ -161,7 +161,9 @@ def boundary(
     """
     lo_a = np.asarray(lo, dtype=np.float64)
     hi_a = np.asarray(hi, dtype=np.float64)
-    if lo_a.ndim == 0 and hi_a.ndim == 0:
+    if lo_a.ndim == 0 and hi_a.ndim == 0 and np.ndim(g(lo_a)) == 0:
+        # one speed range and a g of one vehicle (g may close over arrays: then the
+        # vectorised bisection below)
         return _boundary_scalar(g, float(lo_a), float(hi_a), increasing)
     lo_a, hi_a = np.broadcast_arrays(lo_a, hi_a)
     lo_a, hi_a = lo_a.copy(), hi_a.copy()

@@ -260,6 +260,7 @@ class _Episode:
     lat0_mps: dict[str, float]  # ... and its lateral speed toward the other
     types: dict[str, str]
     toward: dict[str, float]  # each vehicle's direction toward the other (+1: left)
+    lon_s: float = math.nan  # start of the longitudinal envelope (safe_s; reset on a swap)
     last_s: float = 0.0
     responsible_s: dict[str, float] = field(default_factory=dict)
 
@@ -435,15 +436,23 @@ class ResponsibilityMonitor:
             {v: side[v] * before[v][2] for v in (a, b)},
             {a: tr.types[i], b: tr.types[j]},
             side,
+            safe_s,
         )
 
     def _judge(self, t_s: float, tr: Traffic, ep: _Episode, agreed: bool) -> Danger:
         index = {ep.a: self._index[ep.a], ep.b: self._index[ep.b]}
-        tau = t_s - ep.safe_s
         blamed: set[str] = set()
         rss = tr.rss
+        r, f = index[ep.rear], index[ep.front]
+        if tr.s_m[r] > tr.s_m[f]:
+            # they swapped (one overtook the other): the one now behind owes the rear's
+            # response, judged from here with the speeds they have now
+            ep.rear, ep.front = ep.front, ep.rear
+            r, f = f, r
+            ep.lon_s = t_s
+            ep.v0_rear_mps, ep.v0_front_mps = float(tr.v_lon_mps[r]), float(tr.v_lon_mps[f])
+        tau = t_s - ep.lon_s
         if ep.mode is not DangerMode.LATERAL:
-            r, f = index[ep.rear], index[ep.front]
             rho = float(rss.total_delay_s[r])
             v_rear_max = max(
                 ep.v0_rear_mps

@@ -19,6 +19,7 @@ A run ends in a :class:`RunOutcome`; KPIs are computed afterwards from the histo
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import shutil
 import tempfile
@@ -117,13 +118,9 @@ def sumo_options(
     gui: bool | GuiOptions = False,
     output_dir: Path | None = None,
     gui_settings: Path | None = None,
-    traffic: TrafficOutputs | None = None,
 ) -> SumoOptions:
     outputs = sumo_output_files(cfg, output_dir) if output_dir is not None else ()
     additional = cfg.additional
-    if traffic is not None:
-        outputs = (*outputs, *traffic.outputs)
-        additional = (*additional, *((traffic.additional,) if traffic.additional else ()))
     view = gui if isinstance(gui, GuiOptions) else GuiOptions()
     return SumoOptions(
         net_file=cfg.network,
@@ -199,11 +196,11 @@ class CoSimulation:
             self._gui_dir = folder = Path(tempfile.mkdtemp(prefix="sumo-erss-gui-"))
             settings = folder / "view.xml"
             settings.write_text(gui_settings_xml(self.geometry, delay), encoding="utf-8")
-        user_files = dict(sumo_output_files(cfg, output_dir)) if output_dir is not None else {}
-        self.traffic_files = (
-            traffic_outputs(cfg, self.geometry, user_files) if cfg.sim.traffic_kpis else None
-        )
-        self.options = sumo_options(cfg, backend, gui, output_dir, settings, self.traffic_files)
+        self._output_dir = output_dir
+        # the traffic KPIs' SUMO outputs get their temporary folder when the run starts
+        # (run()), so a simulation built but never run leaves nothing behind
+        self.traffic_files: TrafficOutputs | None = None
+        self.options = sumo_options(cfg, backend, gui, output_dir, settings)
         self.run_state = run = RunState()
         self._loop_s = 0.0  # wall time of the stepping loop alone, s
         self._after_warmup_s = 0.0  # ... of its part after the warm-up, s
@@ -262,6 +259,31 @@ class CoSimulation:
     def run(self) -> RunOutcome:
         started = time.perf_counter()
         try:
+            if self.cfg.sim.traffic_kpis:
+                out = self._output_dir
+                user = dict(sumo_output_files(self.cfg, out)) if out is not None else {}
+                self.traffic_files = traffic_outputs(self.cfg, self.geometry, user)
+                self.options = dataclasses.replace(
+                    self.options,
+                    outputs=(*self.options.outputs, *self.traffic_files.outputs),
+                    additional_files=(
+                        *self.options.additional_files,
+                        *(
+                            (self.traffic_files.additional,)
+                            if self.traffic_files.additional
+                            else ()
+                        ),
+                    ),
+                )
+            return self._run(started)
+        finally:
+            if self._gui_dir is not None:
+                shutil.rmtree(self._gui_dir, ignore_errors=True)
+            if self.traffic_files is not None:  # (after the KPIs were read from it)
+                self.traffic_files.discard()
+
+    def _run(self, started: float) -> RunOutcome:
+        try:
             with SumoBackend(self.options) as sumo:
                 t_loop = time.perf_counter()
                 end = self._loop(sumo)
@@ -273,9 +295,6 @@ class CoSimulation:
                         self.takeovers.release(sumo, vid)
         except SumoError as exc:
             end = Ending(Status.ERROR, str(exc))
-        finally:
-            if self._gui_dir is not None:
-                shutil.rmtree(self._gui_dir, ignore_errors=True)
         return self._outcome(end, time.perf_counter() - started)
 
     def _loop(self, sumo: SumoBackend) -> Ending:
@@ -347,6 +366,4 @@ class CoSimulation:
             files, events, cfg.ego.id, ours, km, t_from, self.run_state.last_time_s
         )
         totals["dangerous_per_veh_km_by_type"] = dangerous_by_type(events, ours, km)
-        if self.traffic_files is not None:
-            self.traffic_files.discard()
         return totals

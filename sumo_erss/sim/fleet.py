@@ -180,6 +180,7 @@ class ConnectedFleet:
                 out[vid] = self._command(sumo, now_s, tracks, dt_s, me, self.agents[vid])
         for vid, agent in sorted(self.background.items()):
             me = tracks.get(vid)
+            agent.expire(now_s)  # a timed-out partner goes back to SUMO, not to CACC
             if agent.cooperation is not None and me is not None and takeovers is not None:
                 if vid not in self._commanded:
                     takeovers.take(sumo, vid, BACKGROUND_ROLE, SpeedMode.controlled(),

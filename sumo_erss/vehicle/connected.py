@@ -128,6 +128,20 @@ class ConnectedAgent:
                 )
         return out
 
+    def expire(self, now_s: float) -> None:
+        """End a cooperation held longer than ``hold_timeout_s``."""
+        coop = self.cooperation
+        if coop is not None and now_s - coop.since_s > self.hold_timeout_s:
+            self.log.append(
+                {
+                    "t": round(now_s, 6),
+                    "kind": "cooperation_timeout",
+                    "vehicle": self.vid,
+                    "request_id": coop.request_id,
+                }
+            )
+            self.cooperation = None
+
     def accel(
         self,
         now_s: float,
@@ -140,17 +154,8 @@ class ConnectedAgent:
     ) -> float:
         """Acceleration command for this step, m/s^2."""
         p = self.params
+        self.expire(now_s)
         coop = self.cooperation
-        if coop is not None and now_s - coop.since_s > self.hold_timeout_s:
-            self.log.append(
-                {
-                    "t": round(now_s, 6),
-                    "kind": "cooperation_timeout",
-                    "vehicle": self.vid,
-                    "request_id": coop.request_id,
-                }
-            )
-            self.cooperation = coop = None
         if coop is None:
             return cacc_accel(
                 p,

@@ -125,14 +125,14 @@ class Approach:
             return reason
         path = SigmoidPath(sig)
         horizon = (sig.end_m - ego.s_m) / v_go
-        risk = self.risk.risk(path, ego, v_go, objects, horizon)
+        risk, danger = self.risk.evaluate(path, ego, v_go, objects, horizon)
         t_cp = max((sig.center_m - ego.s_m) / v_go, 0.0)
         broken = self.gaps.recheck(self.state.gap, ego, target, t_cp, horizon)
         if broken:
             return broken
         if risk > self.fields.eps:  # commit strictly outside every RSS ellipse
             return f"path enters an RSS ellipse (field {risk:.3f})"
-        if self.risk.enters_danger(path, ego, v_go, objects, horizon):
+        if danger:
             return "path enters an RSS-dangerous situation"
         self.state.phase, self.state.sigmoid, self.state.v_star_mps = Phase.CHANGING, sig, v_go
         self.state.from_standstill = standstill

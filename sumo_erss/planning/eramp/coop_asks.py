@@ -48,7 +48,7 @@ class PartnerAsks:
         spacing = self.ctx.platoon_spacing
         if spacing is None or self.ctx.config.lane_change_trigger != LaneChangeTrigger.DANGER:
             return 0.0
-        if not partner.connected:
+        if not partner.platoon:  # (an equipped background car keeps no CTG to the ego)
             return 0.0
         return float(
             erss_coop.ctg_spacing_m(

@@ -142,7 +142,7 @@ class CoopOptions:
             abs(a.target_speed_mps - next(o.speed_mps for o in target if o.id == a.vehicle))
             for a in asks
         )
-        splits = bool(behind and ahead and behind[-1].connected and ahead[0].connected)
+        splits = bool(behind and ahead and behind[-1].platoon and ahead[0].platoon)
         return CoopOption(
             branch,
             asks,
