@@ -155,26 +155,27 @@ def test_merge_dense_twenty_seeds() -> None:
 @pytest.mark.slow
 @pytest.mark.parametrize("delay", [0.05, 0.3])
 def test_merge_dense_v2v_delay_never_causes_a_collision(delay: float) -> None:
-    """20 seeds of merge-dense with a slow link: no collision, the platoon spacing kept and
-    eRAMP-C still merges in every seed it merges in with the fast link but one (at 0.3 s,
-    seed 10). There the partner's reply comes 0.7 s after the request instead of 0.2 s;
-    by then the committed path would cut in where classic RSS finds a target-lane car too
-    close, so the ego revokes before its lateral motion begins (risk.enters_danger) rather
-    than be responsible for a cut-in; three such tries, then no gap before the lane end.
-    (Before that rule: 20/20 at 0.3 s, the first v_o* asked 14.9 m/s instead of 16.2 m/s,
-    the platoon's speed drop 10.2 m/s instead of 9.0 m/s.)"""
+    """20 seeds of merge-dense with a slow link: no collision, the platoon spacing kept, the
+    ego never RSS-responsible, and eRAMP-C merges in every seed it merges in with the fast
+    link but two (at 0.3 s). Seed 17 failed on both links until the rectangle rule
+    (risk.enters_danger) let the fast link merge; on the slow one it still stops at the
+    lane end. In seed 10 the partner's reply comes 0.7 s after the request instead of
+    0.2 s; by then the committed path would cut in where classic RSS finds a target-lane
+    car too close, so the ego revokes before its lateral motion begins rather than be
+    responsible for a cut-in (three tries, then no gap). Before that rule, at 0.3 s: 19/20
+    as on the fast link, the first v_o* asked 14.9 m/s instead of 16.2 m/s, the
+    platoon's speed drop 10.2 m/s instead of 9.0 m/s."""
     lost = []
     for seed in range(1, 21):
         r = sumo_erss.run(
             "merge-dense", planner="eramp-c", seed=seed, overrides={"v2v.delay_s": delay}
         )
         check_dense(r)
-        if r.status != "completed" and dense(seed).status == "completed":
-            lost.append(seed)
-            reasons = {e.get("reason") for e in r.events if e["kind"] == "lane_change_revoked"}
-            assert "path enters an RSS-dangerous situation" in reasons, (seed, r.reason)
         assert r.kpis["ego_responsible_s"] == 0.0, seed
-    assert len(lost) <= 1, lost
+        if r.status != "completed" and dense(seed).status == "completed":
+            assert r.status == "merge_failed", (seed, r.status, r.reason)
+            lost.append(seed)
+    assert len(lost) <= 2, lost
 
 
 def test_merge_dense_late_revoke_is_kept_in_sumo() -> None:
