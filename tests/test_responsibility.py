@@ -301,3 +301,67 @@ def test_after_an_overtake_the_car_now_behind_owes_the_response() -> None:
     assert b_blamed and all(ahead[k] for k in b_blamed)
     swap = ahead.index(True)
     assert b_blamed[0] * DT >= swap * DT + 1.0 - 1e-9  # B's response time runs from the swap
+
+
+def test_recorded_situations_of_a_real_run_match_ad_rss() -> None:
+    """Pairs recorded from a real merge-dense run (every vehicle the monitor judged, at
+    every 2nd control period after the takeover: every dangerous pair and 1 in 40 of the
+    others) against ad-rss-lib's situation checking: the same longitudinal, lateral and
+    dangerous states. The corridor is taken as straight lanes (ad-rss's road model here);
+    both sides get the same lane coordinates."""
+    import sumo_erss.api as api
+    from sumo_erss.sim.rss_monitor import RssMonitor
+    from sumo_erss.sim.step import StepListener
+
+    cfg = api.load("merge-dense", planner="eramp-c", seed=1)
+    judge = RssMonitor(cfg, cfg.rss, cfg.ego.id)
+    recorded: list[Traffic] = []
+
+    class Record(StepListener):
+        def after_step(self, sumo: object, step: object) -> None:
+            if step.ego is not None and step.index % 2 == 0:  # type: ignore[attr-defined]
+                recorded.append(judge.traffic(step))  # type: ignore[arg-type]
+
+    api.run(cfg, listeners=[Record()])
+    assert len(recorded) >= 10
+    from sumo_erss.road.merge import merge_geometry
+
+    r = cfg.road
+    w = merge_geometry(cfg.network, r.target_lanes, r.merge_lanes, r.left_lanes).lane_width_m
+    checked = dangerous = 0
+    for tr in recorded:
+        ps = pair_safety(tr, 300.0)
+        for k in range(len(ps.i)):
+            if not (ps.dangerous[k] or k % 40 == 0):
+                continue
+            i, j = int(ps.i[k]), int(ps.j[k])
+            cars = []
+            for x in (i, j):
+                p = tr.rss.table[x]
+                cars.append(
+                    Car(
+                        s_m=float(tr.s_m[x]), d_m=float(tr.d_m[x]) + w,  # merge lane = lane 0
+                        length_m=float(tr.length_m[x]), width_m=float(tr.width_m[x]),
+                        v_lon_mps=max(float(tr.v_lon_mps[x]), 0.0),
+                        v_lat_mps=float(tr.v_lat_mps[x]), response_time_s=float(p[0]),
+                        accel_max_mps2=float(p[1]), brake_min_mps2=float(p[2]),
+                        brake_max_mps2=float(p[3]), lat_accel_max_mps2=float(p[4]),
+                        lat_brake_min_mps2=float(p[5]), lateral_margin_m=float(p[6]),
+                    )
+                )  # fmt: skip
+            if not all(-0.5 * w < c.d_m < 2.5 * w for c in cars):
+                continue  # beyond the three lanes of the ad-rss road
+            ref = adrss_verdict(cars[0], cars[1], w, 3)
+            near = min(
+                abs(ref.long_current_distance_m - ref.long_safe_distance_m),
+                abs(ref.lateral_distance_m
+                    - min(ref.lat_left_safe_distance_m, ref.lat_right_safe_distance_m)),
+            )  # fmt: skip
+            if near < 0.01:
+                continue
+            checked += 1
+            dangerous += ref.dangerous
+            assert bool(ps.lon_safe[k]) == ref.longitudinal_safe, (tr.ids[i], tr.ids[j])
+            assert bool(ps.lat_safe[k]) == ref.lateral_safe, (tr.ids[i], tr.ids[j])
+            assert bool(ps.dangerous[k]) == ref.dangerous
+    assert checked >= 100 and dangerous >= 10, (checked, dangerous)

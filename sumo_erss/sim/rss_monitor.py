@@ -61,12 +61,22 @@ class RssMonitor(StepListener):
             self.wall_s += time.perf_counter() - t0
 
     def _judge(self, step: StepState) -> None:
-        rows = []
-        params: list[tuple[float, ...]] = []
         period = self.monitor.period_s
         for o in step.tracks.values():
             if o.id != self.ego_id and o.id not in self.controlled:
                 self.background_m += max(o.speed_mps, 0.0) * period
+        agreed = frozenset(
+            frozenset((vid, self.ego_id)) for vid, c in step.commands.items() if c.cooperating
+        )
+        self._last = self.monitor.update(step.time_s, self.traffic(step), agreed)
+        step.dangers = self._last
+
+    def traffic(self, step: StepState) -> Traffic:
+        """The step's perceived vehicles as the monitor judges them (lane coordinates,
+        speeds along and across the road, each vehicle's RSS parameters)."""
+        rows = []
+        params: list[tuple[float, ...]] = []
+        for o in step.tracks.values():
             v = step.snap.vehicles.get(o.id)
             vtype = v.type_id if v is not None else ""
             psi = o.heading_error_rad
@@ -87,11 +97,7 @@ class RssMonitor(StepListener):
             if row is None:
                 row = self._rows[o.id] = RssArrays.row(self.params(o.id, vtype))
             params.append(row)
-        agreed = frozenset(
-            frozenset((vid, self.ego_id)) for vid, c in step.commands.items() if c.cooperating
-        )
-        self._last = self.monitor.update(step.time_s, Traffic.build(rows, params), agreed)
-        step.dangers = self._last
+        return Traffic.build(rows, params)
 
     def events(self) -> list[dict[str, Any]]:
         """Every dangerous episode (the open ones closed at the end of the run)."""
