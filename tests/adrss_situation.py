@@ -356,7 +356,8 @@ def closed_form_long_safe_distance(
     return max(d, 0.0)
 
 
-def _car(s: float, d: float = 0.0, v: float = 25.0, v_lat: float = 0.0, **kw: float) -> Car:
+def car(s: float, d: float = 0.0, v: float = 25.0, v_lat: float = 0.0, **kw: float) -> Car:
+    """A 4.5 x 1.8 m car at (s, d) with ad-rss-like parameters (``kw`` overrides)."""
     params: dict[str, float] = {
         "length_m": 4.5,
         "width_m": 1.8,
@@ -389,7 +390,7 @@ def _self_test() -> None:
     length = 4.5
 
     # 1. same lane, ego's front bumper 20 m behind the other's rear bumper
-    v1 = adrss_verdict(_car(0.0), _car(20.0 + length))
+    v1 = adrss_verdict(car(0.0), car(20.0 + length))
     _show("1 same lane, 20 m gap", v1)
     assert not v1.longitudinal_safe and not v1.lateral_safe and v1.dangerous
     assert v1.ego_long_response == "brake_min"
@@ -398,7 +399,7 @@ def _self_test() -> None:
     assert v1.long_accel_max_mps2 == -4.0 and v1.long_accel_min_mps2 == -8.0
 
     # 2. same lane, 200 m gap
-    v2 = adrss_verdict(_car(0.0), _car(200.0 + length))
+    v2 = adrss_verdict(car(0.0), car(200.0 + length))
     _show("2 same lane, 200 m gap", v2)
     assert v2.longitudinal_safe and not v2.dangerous and v2.response_is_safe
     assert (v2.ego_long_response, v2.ego_lat_left_response, v2.ego_lat_right_response) == (
@@ -408,7 +409,7 @@ def _self_test() -> None:
     )
 
     # 3. adjacent lanes side by side, no lateral speed (gap 3.2 - 1.8 = 1.4 m)
-    v3 = adrss_verdict(_car(0.0, d=0.0), _car(0.0, d=w))
+    v3 = adrss_verdict(car(0.0, d=0.0), car(0.0, d=w))
     _show("3 adjacent, side by side", v3)
     assert v3.lateral_position == "at_right"  # the ego (lane 0) is right of the other
     assert not v3.longitudinal_safe and v3.lateral_safe and not v3.dangerous
@@ -416,31 +417,31 @@ def _self_test() -> None:
     assert v3.ego_long_response == "none" and v3.response_is_safe
 
     # 4. the other (left lane) moves right, toward the ego, at 1 m/s
-    v4 = adrss_verdict(_car(0.0, d=0.0), _car(0.0, d=w, v_lat=-1.0))
+    v4 = adrss_verdict(car(0.0, d=0.0), car(0.0, d=w, v_lat=-1.0))
     _show("4 adjacent, other closing 1 m/s", v4)
     assert not v4.lateral_safe and v4.dangerous and not v4.lat_left_safe and v4.lat_right_safe
     assert v4.ego_lat_left_response == "brake_min" and v4.ego_lat_right_response == "none"
     # no history: dangerous at first sight, so the longitudinal brake stays as well
     assert v4.ego_long_response == "brake_min"
     # same with the ego on the left: the response moves to the ego's right side
-    v4m = adrss_verdict(_car(0.0, d=w), _car(0.0, d=0.0, v_lat=1.0))
+    v4m = adrss_verdict(car(0.0, d=w), car(0.0, d=0.0, v_lat=1.0))
     _show("4m mirrored (ego left)", v4m)
     assert v4m.dangerous and v4m.ego_lat_right_response == "brake_min"
     assert v4m.ego_lat_left_response == "none"
     # moving away instead: lateral safe
-    v4a = adrss_verdict(_car(0.0, d=0.0), _car(0.0, d=w, v_lat=1.0))
+    v4a = adrss_verdict(car(0.0, d=0.0), car(0.0, d=w, v_lat=1.0))
     assert v4a.lateral_safe and not v4a.dangerous
     # with a history in which the pair was laterally safe (other two lanes away), RSS's
     # responsibility rule (t_b = t_b,lat) removes the longitudinal brake: lateral only
     v4h = adrss_verdict(
-        _car(0.0, d=0.0), _car(0.0, d=w, v_lat=-1.0), prior=[(_car(0.0), _car(0.0, d=2 * w))]
+        car(0.0, d=0.0), car(0.0, d=w, v_lat=-1.0), prior=[(car(0.0), car(0.0, d=2 * w))]
     )
     _show("4h with lateral-safe history", v4h)
     assert v4h.dangerous and v4h.ego_long_response == "none"
     assert v4h.ego_lat_left_response == "brake_min"
 
     # 5. ego in front, the other (rear) 10 m behind: dangerous, but the rear must brake
-    v5 = adrss_verdict(_car(10.0 + length), _car(0.0))
+    v5 = adrss_verdict(car(10.0 + length), car(0.0))
     _show("5 ego in front, 10 m gap", v5)
     assert v5.longitudinal_position == "in_front"
     assert v5.dangerous and not v5.longitudinal_safe and v5.ego_long_response == "none"
@@ -448,16 +449,16 @@ def _self_test() -> None:
 
     # 6. other straddling the lane marking (d = w/2): it occupies two lane segments and
     # overlaps the ego laterally, the ego sticking out on the right
-    v6 = adrss_verdict(_car(0.0), _car(15.0 + length, d=0.5 * w))
+    v6 = adrss_verdict(car(0.0), car(15.0 + length, d=0.5 * w))
     _show("6 other straddling the marking", v6)
     assert v6.lateral_position == "overlap_right" and v6.dangerous
     assert v6.ego_long_response == "brake_min"
 
     # the three-stage pipeline gives the same verdicts
     for ego, other in [
-        (_car(0.0), _car(20.0 + length)),
-        (_car(0.0, d=0.0), _car(0.0, d=w, v_lat=-1.0)),
-        (_car(10.0 + length), _car(0.0)),
+        (car(0.0), car(20.0 + length)),
+        (car(0.0, d=0.0), car(0.0, d=w, v_lat=-1.0)),
+        (car(10.0 + length), car(0.0)),
     ]:
         assert adrss_verdict(ego, other, stages=True) == adrss_verdict(ego, other)
 
@@ -485,8 +486,8 @@ def _self_test() -> None:
         flips: dict[bool, str] = {True: "", False: ""}
         for ego_rear in (True, False):
             for off in offsets:
-                rear = _car(0.0, v=v_r, **p)
-                front = _car(d + off + length, v=v_f, **p)
+                rear = car(0.0, v=v_r, **p)
+                front = car(d + off + length, v=v_f, **p)
                 v = adrss_verdict(rear, front) if ego_rear else adrss_verdict(front, rear)
                 assert abs(v.long_safe_distance_m - d) < 1e-9, (v.long_safe_distance_m, d)
                 assert abs(v.long_current_distance_m - (d + off)) < 1e-9
@@ -504,7 +505,7 @@ def _self_test() -> None:
 
     print("lateral threshold check, gap = d + (-0.05, 0.0005, 0.002, 0.05) m:")
     for v_ego_lat, v_other_lat in [(0.0, -1.0), (0.3, -0.2), (0.0, -0.5), (0.4, 0.0), (-0.1, 0.0)]:
-        ego, other = _car(0.0, v_lat=v_ego_lat), _car(0.0, d=w, v_lat=v_other_lat)
+        ego, other = car(0.0, v_lat=v_ego_lat), car(0.0, d=w, v_lat=v_other_lat)
         d_lat = lat_safe_distance(
             -v_other_lat,  # left = other; ad-rss lateral speeds are positive to the right
             -v_ego_lat,

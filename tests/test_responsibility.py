@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 import pytest
-from adrss_situation import Car, adrss_verdict
+from adrss_situation import Car, adrss_verdict, car
 
 from sumo_erss.safety.params import RssParams
 from sumo_erss.safety.responsibility import (
@@ -23,22 +23,6 @@ from sumo_erss.safety.responsibility import (
 
 DT = 0.1
 LANE_W = 3.2
-
-
-def car(s: float, d: float = 0.0, v: float = 25.0, v_lat: float = 0.0, **kw: float) -> Car:
-    p: dict[str, float] = {
-        "length_m": 4.5,
-        "width_m": 1.8,
-        "response_time_s": 1.0,
-        "accel_max_mps2": 2.0,
-        "brake_min_mps2": 4.0,
-        "brake_max_mps2": 8.0,
-        "lat_accel_max_mps2": 0.2,
-        "lat_brake_min_mps2": 0.8,
-        "lateral_margin_m": 0.1,
-    }
-    p.update(kw)
-    return Car(s_m=s, d_m=d, v_lon_mps=v, v_lat_mps=v_lat, **p)
 
 
 def params(c: Car) -> RssParams:

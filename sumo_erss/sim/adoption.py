@@ -25,5 +25,5 @@ class Adoption(StepListener):
             present = sumo.present()
             self.fleet.adopt(sumo, present, self.takeovers)
             self.obstacles.adopt(sumo, present, self.takeovers)
-        self.fleet.equip(sumo, set(step.snap.vehicles))  # connected background traffic
+        self.fleet.equip(sumo, step.snap.vehicles.keys())  # connected background traffic
         step.scripted = self.obstacles.command(sumo, step.snap)

@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 import zlib
+from collections.abc import Iterable
 from dataclasses import dataclass
 
 import numpy as np
@@ -101,7 +102,7 @@ class ConnectedFleet:
     def _all_agents(self) -> dict[str, ConnectedAgent]:
         return {**self.agents, **self.background} if self.background else self.agents
 
-    def equip(self, sumo: SumoBackend, seen: frozenset[str] | set[str]) -> None:
+    def equip(self, sumo: SumoBackend, seen: Iterable[str]) -> None:
         """Draw, once per SUMO-inserted vehicle seen, whether it is V2V-equipped."""
         if self._share <= 0.0:
             return
