@@ -210,3 +210,23 @@ def test_cooperative_re_merge_from_standstill_in_sumo() -> None:
     assert stood
     assert "cooperation_accepted" in [e["kind"] for e in ego_events]
     assert r.kpis["platoon_max_decel_mps2"] <= 4.0 + 1e-6
+
+
+def test_sigmoid_starts_once_the_partner_accepts(coop: RunResult) -> None:
+    """The change starts when the partner has accepted (a V2V round trip, 0.2 s here),
+    not after a fixed wait of rho_ct: by T_LC^dec + rho_ct the ego has already moved
+    laterally (a start after rho_ct would have it at the sigmoid's 1 % point, 3.5 cm,
+    less the actuator's lag), and the partner's agreed braking covers that earlier
+    centre point: the ego is never the responsible one (the dangerous moments of a
+    cooperation are the partner's agreed approach, DangerMode.COOPERATIVE)."""
+    dec = next(e for e in coop.events if e["kind"] == "lane_change_decision")
+    acc = next(e for e in coop.events if e["kind"] == "cooperation_accepted")
+    start = next(e for e in coop.events if e["kind"] == "sigmoid_start")
+    assert start["on"] == "acceptance" and float(start["t"]) == float(acc["t"])
+    assert float(start["p_c_m"]) < float(dec["p_c_m"]) - 5.0
+    ego = coop.history[coop.history["id"] == "ego"].set_index("t")
+    rho_ct = coop.config.planner.rho_ct_s  # type: ignore[union-attr]
+    d0 = float(ego["d"].loc[float(dec["t"])])
+    d_then = float(ego["d"][ego.index >= float(dec["t"]) + rho_ct - 1e-6].iloc[0])
+    assert abs(d_then - d0) > 0.1
+    assert coop.kpis["ego_responsible_s"] == 0.0 and coop.kpis["collisions_geom"] == 0

@@ -13,7 +13,10 @@ target-lane vehicles to cooperate with, at its current speed:
   two-member opening of Definition 5.1.B applied to a merge, with Definition 2's
   distances.
 
-The sigmoid is planned from where the ego will be after rho_ct. A waiting ego (at
+The sigmoid is planned from where the ego will be after rho_ct; once every partner has
+accepted (usually well before rho_ct) :meth:`CoopOptions.restart` moves its start to the
+ego's position then, when the same gap with the same partners still holds from there and
+asks no more of them than they agreed to. A waiting ego (at
 standstill, Definition 1.3) may ask the connected car behind it to brake for a re-merge
 from standstill (an extension, docs/errata.md).
 """
@@ -50,6 +53,14 @@ class CoopOption:
     front: str | None
     splits_platoon: bool  # connected vehicles on both sides of the gap
     standstill: bool = False  # the ego starts from (near) standstill and accelerates
+
+
+def _harder(a: PartnerAsk, b: PartnerAsk) -> PartnerAsk:
+    """The harder of two asks of one partner: a braking partner's lower target speed, an
+    accelerating partner's higher (``a`` when they are equal)."""
+    if a.response == "brake":
+        return b if b.target_speed_mps < a.target_speed_mps else a
+    return b if b.target_speed_mps > a.target_speed_mps else a
 
 
 class CoopOptions:
@@ -100,6 +111,73 @@ class CoopOptions:
                     self._consider(ego, start, objects, target, Branch.BEHIND_COOP, None, o, v_e, k)
                 )
         return [o for o in out if o is not None]
+
+    def _here(
+        self,
+        ego: EgoObs,
+        objects: tuple[ObjectObs, ...],
+        target: list[ObjectObs],
+        option: CoopOption,
+    ) -> CoopOption | None:
+        """``option``'s gap and partners planned from the ego's position now (the sigmoid
+        chosen afresh under (10a)-(10c), the unshielded vehicles and the risk field
+        re-checked); None if that fails, a partner has gone, or it is a re-merge from
+        standstill (always planned from the ego's position)."""
+        if option.standstill:
+            return None
+        ids = [o.id for o in target]
+        brake = next((a.vehicle for a in option.asks if a.response == "brake"), None)
+        accel = next((a.vehicle for a in option.asks if a.response == "accelerate"), None)
+        if any(p is not None and p not in ids for p in (brake, accel)):
+            return None
+        rear = target[ids.index(brake)] if brake is not None else None
+        front = target[ids.index(accel)] if accel is not None else None
+        if rear is not None:
+            k_split = ids.index(rear.id) + 1
+        elif front is not None:
+            k_split = ids.index(front.id)
+        else:
+            return None
+        v_e = option.ego_speed_mps
+        return self._consider(ego, ego, objects, target, option.branch, rear, front, v_e, k_split)
+
+    def covering(
+        self,
+        ego: EgoObs,
+        objects: tuple[ObjectObs, ...],
+        target: list[ObjectObs],
+        option: CoopOption,
+    ) -> CoopOption:
+        """``option`` with asks that also cover a sigmoid started at once: where the same
+        merge planned from the ego's position now is open, each partner is asked for the
+        harder of the two targets (a braking partner the lower speed, an accelerating one
+        the higher), so that :meth:`restart` can start the change as soon as the partners
+        accept; otherwise ``option`` unchanged (the sigmoid then starts after rho_ct)."""
+        now = self._here(ego, objects, target, option)
+        if now is None:
+            return option
+        harder = {a.vehicle: a for a in now.asks}
+        asks = tuple(
+            _harder(a, harder[a.vehicle]) if a.vehicle in harder else a for a in option.asks
+        )
+        return dataclasses.replace(option, asks=asks)
+
+    def restart(
+        self,
+        ego: EgoObs,
+        objects: tuple[ObjectObs, ...],
+        target: list[ObjectObs],
+        agreed: CoopOption,
+    ) -> CoopOption | None:
+        """``agreed`` re-planned from the ego's position now (the partners have accepted);
+        None when that fails or it would ask a partner for more than it agreed to."""
+        new = self._here(ego, objects, target, agreed)
+        if new is None:
+            return None
+        old = {a.vehicle: a for a in agreed.asks}
+        if any(_harder(old[a.vehicle], a) is not old[a.vehicle] for a in new.asks):
+            return None
+        return new
 
     def _consider(
         self,

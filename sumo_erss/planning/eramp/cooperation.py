@@ -57,6 +57,7 @@ class Cooperation:
         self._accepted: set[int] = set()
         self._active = False
         self._shielded: frozenset[str] = frozenset()
+        self._option: CoopOption | None = None  # the option the requests are for
         self._next_id = 1
 
     @property
@@ -79,6 +80,7 @@ class Cooperation:
         if not options:
             return None
         best = min(options, key=lambda o: (len(o.asks), o.splits_platoon, o.change_mps))
+        best = self.options.covering(ego, objects, target, best)
         reqs = []
         for ask in best.asks:
             reqs.append(
@@ -96,7 +98,7 @@ class Cooperation:
             )
             self._next_id += 1
         self._requests, self._accepted, self._active = tuple(reqs), set(), False
-        self._shielded = best.shielded
+        self._shielded, self._option = best.shielded, best
         return CoopDecision(best, tuple(reqs), self._decision_events(t, ego, best, reqs))
 
     @staticmethod
@@ -163,6 +165,15 @@ class Cooperation:
             )
         return ReplyOutcome()
 
+    def restart(
+        self, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
+    ) -> CoopOption | None:
+        """The agreed option re-planned from the ego's position now (all partners have
+        accepted): :meth:`CoopOptions.restart`; None keeps the sigmoid planned at T_LC^dec."""
+        if not self._active or self._option is None:
+            return None
+        return self.options.restart(ego, objects, target, self._option)
+
     def cooperative_brakes(self, plan: Plan) -> Plan:
         """While the partner cooperates the ego brakes at most a_brake^min for a comfort
         target, but a safety floor of the base plan (the a_brake^max escape of Definitions
@@ -196,6 +207,6 @@ class Cooperation:
         new request for rho_ct."""
         reqs = self._requests
         self._requests, self._accepted, self._active = (), set(), False
-        self._shielded = frozenset()
+        self._shielded, self._option = frozenset(), None
         self.quiet_until_s = t + self.ctx.config.rho_ct_s
         return tuple(CooperationEnd(self.ctx.ego_id, r.receiver, t, r.request_id) for r in reqs)

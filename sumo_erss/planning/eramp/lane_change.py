@@ -64,12 +64,35 @@ class LaneChange:
         if outcome.fallback_reason:
             return self._fall_back(t, ego, objects, target, outcome.fallback_reason)
         if outcome.accepted:
+            restart = self._start_now(t, ego, objects, target)
             plan = coop.cooperative_brakes(self._changing_nc(t, ego, objects, target))
-            return dataclasses.replace(plan, events=(*outcome.events, *plan.events))
+            return dataclasses.replace(plan, events=(*outcome.events, *restart, *plan.events))
         return self._awaiting_replies(ego, objects)
 
+    def _start_now(
+        self, t: float, ego: EgoObs, objects: tuple[ObjectObs, ...], target: list[ObjectObs]
+    ) -> tuple[PlanEvent, ...]:
+        """The partners have accepted: the sigmoid starts here rather than where the ego
+        would be after rho_ct (:meth:`Cooperation.restart`), if the lateral motion has not
+        begun and the re-planned change holds; the event says which start was kept."""
+        sig, coop = self.state.sigmoid, self.coop
+        if coop is None or sig is None or abs(ego.d_m - sig.bias_m) >= LATERAL_START_M:
+            return ()
+        new = coop.restart(ego, objects, target)
+        if new is None or new.sigmoid.center_m >= sig.center_m:
+            return (PlanEvent(t, "sigmoid_start", (("on", "after_rho_ct"),)),)
+        self.state.sigmoid = new.sigmoid
+        details = (
+            ("on", "acceptance"),
+            ("p_c_m", round(new.sigmoid.center_m, 3)),
+            ("kappa_1pm", round(new.sigmoid.slope_1pm, 5)),
+            ("s_m", round(ego.s_m, 3)),
+        )
+        return (PlanEvent(t, "sigmoid_start", details),)
+
     def _awaiting_replies(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> Plan:
-        """Waiting for the replies: keep the lane (the sigmoid starts after rho_ct); from
+        """Waiting for the replies: keep the lane (the sigmoid planned at T_LC^dec starts
+        after rho_ct; an acceptance re-plans it from where the ego is then); from
         standstill the ego stays put until the partner has agreed. The fail-safe caps
         still apply while it waits (RSS rule 1 ahead, the stop before the lane end), so a
         fallback never starts from a speed at which the stop no longer fits."""
