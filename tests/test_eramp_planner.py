@@ -226,7 +226,12 @@ def test_cooperative_planner_asks_the_member_behind_to_brake(ctx: PlannerContext
     assert isinstance(req, CooperationRequest)
     assert req.receiver == "m" and req.response == "brake"
     assert req.target_speed_mps < 16.0
-    assert 16.0 - req.target_speed_mps <= ctx.rss.brake_min_mps2 * ctx.config.rho_ct_s + 1e-9
+    # the partner can shed no more speed at a_brake^min than before the ego's CP
+    # (docs/errata.md, 10), and the ask covers a change started at once: the earlier CP
+    # needs a lower speed than rho_ct's fixed wait would (measured 11.6 m/s, not 12.8)
+    t_cp_s = (req.p_c_m - 760.0) / 20.0
+    assert 16.0 - req.target_speed_mps <= ctx.rss.brake_min_mps2 * t_cp_s
+    assert 16.0 - req.target_speed_mps > ctx.rss.brake_min_mps2 * ctx.config.rho_ct_s
     assert p.phase == "changing"
 
 
