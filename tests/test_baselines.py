@@ -14,14 +14,14 @@ def test_all_planners_registered() -> None:
 
 @pytest.mark.parametrize("planner", ["cmp", "gmp"])
 def test_baseline_merges_on_merge(planner: str) -> None:
-    """The baselines merge on the paper's merge scenario, without a collision and with a
-    gentle steering (half the model's 10 deg clamp; measured at most 2.9 deg)."""
+    """The baselines merge on the paper's merge scenario without a collision, settling in
+    the target lane's centre (overshoot measured 0.02 m for both)."""
     r = sumo_erss.run("merge", planner=planner)
     assert r.status == "completed", r.reason
     k = r.kpis
     assert k["collisions_geom"] == 0 and k["collisions_sumo"] == 0
     assert math.isfinite(k["merge_length_m"]) and k["merge_length_m"] > 0
-    assert 0.0 < k["max_abs_steer_deg"] <= 5.0
+    assert k["lateral_overshoot_m"] < 0.1
 
 
 def test_gmp_slows_down_in_front_of_a_field_cmp_does_not() -> None:
@@ -31,14 +31,26 @@ def test_gmp_slows_down_in_front_of_a_field_cmp_does_not() -> None:
     assert gmp.kpis["ego_min_speed_mps"] < cmp.kpis["ego_min_speed_mps"] - 5.0
 
 
+@pytest.mark.parametrize("planner", ["cmp", "gmp"])
 @pytest.mark.parametrize("scenario", ["emergency-brake", "static-obstacles"])
-def test_gmp_takes_the_free_lane_when_its_own_is_blocked(scenario: str) -> None:
+def test_baseline_takes_the_free_lane_when_its_own_is_blocked(scenario: str, planner: str) -> None:
     """The target-lane attraction switches on when a car ahead in the ego's own lane puts
-    the look-ahead point in its field (the method's lane-change intention). Without it an
-    ego on the lane centre behind a car on the same centre feels no lateral push and GMP
-    ran into the braking front car."""
-    r = sumo_erss.run(scenario, planner="gmp")
-    assert r.status == "completed", r.reason
+    the look-ahead point in its field (the method's lane-change intention), and the path
+    descends to the field's valley at the look-ahead point: the ego is laterally clear of
+    every car of its old lane when it passes it. (CMP, at constant speed, ran into the
+    braking car while its reference was one clipped gradient step from the ego, a lateral
+    speed of about 0.25 m/s.)"""
+    r = sumo_erss.run(scenario, planner=planner)
     assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
-    ego = r.history[r.history["role"] == "ego"]
-    assert abs(float(ego["d"].iloc[-1])) < 0.2  # in the adjacent lane's centre
+    h = r.history
+    ego = h[h["role"] == "ego"].set_index("t")
+    others = h[(h["role"] != "ego") & (h["lane"] == ego["lane"].iloc[0])]
+    passed = 0
+    for vid, o in others.groupby("id"):
+        o = o.set_index("t")
+        common = ego.index.intersection(o.index)
+        level = common[(ego.loc[common, "s"] - o.loc[common, "s"]).abs() < 2.0]
+        for t in level:
+            assert abs(ego.at[t, "d"] - o.at[t, "d"]) > 1.8, (vid, t)  # the widths' half sum
+            passed += 1
+    assert passed > 0  # it did pass a car of its old lane

@@ -16,11 +16,18 @@ threshold ``eps``). Without it an ego on the lane centre behind a braking car on
 centre feels no lateral push at all (the Gaussian's lateral gradient is zero there) and
 runs into it; with it the descent takes the free adjacent lane, as the methods intend.
 
-The path follows the potential's negative lateral gradient at a look-ahead point
-``x_la = s + v T_la``: the commanded lateral offset is
-``d_cmd = d - clip(alpha dU/dy(x_la, d), +-step_max)``, tracked by the same Stanley
-controller as eRAMP. The speed is held constant (the initial speed). Whether it
-oscillates or collides is an outcome to report, not something arranged.
+The path descends the potential at a look-ahead point ``x_la = s + v T_la``: steepest
+descent in y from the ego's offset runs to a local minimum ``y*`` of ``U(x_la, .)`` (the
+valley a potential-field path settles in; an MPC on the field over T_la, as in
+Rasekhipour et al. 2017, ends there too), and the path handed to the tracker is the line
+from the ego toward ``(x_la, y*)``, slope ``(y* - d) / (v T_la)`` (at most ``slope_max``),
+which the same Stanley controller as eRAMP steers onto. Where the valley moves - a
+field that passes, the attraction switching on, two minima trading places - the path
+follows it. (A reference one clipped gradient step from the ego, ``d - clip(alpha dU/dy,
++-0.35 m)``, as an earlier version had, makes the descent a first-order lag toward a
+point 0.35 m away: about 0.25 m/s sideways, too slow to leave a lane ahead of a braking
+car, and never an overshoot.) The speed is held constant (the initial speed). Whether
+it oscillates or collides is an outcome to report, not something arranged.
 """
 
 from __future__ import annotations
@@ -45,7 +52,7 @@ from sumo_erss.planning.fields import (
     obstacle_field,
     road_field,
 )
-from sumo_erss.planning.paths import LaneKeepPath
+from sumo_erss.planning.paths import HeadingPath
 from sumo_erss.road.merge import TARGET_LANE
 
 
@@ -62,8 +69,9 @@ class CmpParams:
     attract_gain_1pm2: float = 2.0
     attract_from_m: float = 200.0
     lookahead_s: float = 1.5
-    descent_gain_m2: float = 0.5
-    step_max_m: float = 0.35
+    grid_m: float = 0.05
+    reach_min_m: float = 5.0
+    slope_max: float = 0.5
 
 
 class PotentialFieldBase:
@@ -136,25 +144,39 @@ class PotentialFieldBase:
             return False
         return float(obstacle_field(x, ego.d_m, field, self.fields)[0]) > self.fields.eps
 
-    def _grad_y(self, x: float, y: float, obs: Observation) -> float:
-        gy = float(road_field(y, self.road, self.fields)[1])
-        field = self._lookahead_field(obs)
-        if field is not None:
-            gy += float(obstacle_field(x, y, field, self.fields)[2])
+    def _attraction(self, x: float, obs: Observation) -> float:
+        """The target-lane attraction's gain w now, 1/m^2 (module docstring)."""
         g = self.ctx.geometry
         to_end = g.merge_end_s_m - obs.ego.s_m
         w = self.p.attract_gain_1pm2 * min(max(1.0 - to_end / self.p.attract_from_m, 0.0), 1.0)
         self.blocked = self.blocked or self._lane_blocked(x, obs)
         if obs.ego.lane >= TARGET_LANE or self.phase != Phase.APPROACH or self.blocked:
             w = max(w, self.p.attract_gain_1pm2)
-        return gy + w * (y - 0.0)
+        return w
 
-    def _lateral(self, obs: Observation) -> float:
+    def _descent_target(self, x: float, obs: Observation) -> float:
+        """The local minimum of ``U(x, .)`` that steepest descent from the ego's offset
+        reaches, m: downhill on a grid of ``grid_m`` across the road."""
+        g = self.ctx.geometry
+        lo, hi = g.road_low_d_m + 0.5 * self.p.grid_m, g.road_high_d_m - 0.5 * self.p.grid_m
+        ys = np.arange(lo, hi + 1e-9, self.p.grid_m)
+        u = road_field(ys, self.road, self.fields)[0] + 0.5 * self._attraction(x, obs) * ys**2
+        field = self._lookahead_field(obs)
+        if field is not None:
+            u = u + obstacle_field(x, ys, field, self.fields)[0]
+        i = int(np.clip(np.searchsorted(ys, obs.ego.d_m), 1, ys.size - 2))
+        step = -1 if u[i - 1] < u[i + 1] else 1
+        while 0 < i < ys.size - 1 and u[i + step] < u[i]:
+            i += step
+        return float(ys[i])
+
+    def _lateral(self, obs: Observation) -> HeadingPath:
+        """The line from the ego toward the descent's minimum at the look-ahead point."""
         ego = obs.ego
-        x_la = ego.s_m + ego.speed_mps * self.p.lookahead_s
-        gy = self._grad_y(x_la, ego.d_m, obs)
-        step = float(np.clip(self.p.descent_gain_m2 * gy, -self.p.step_max_m, self.p.step_max_m))
-        return ego.d_m - step
+        reach = max(ego.speed_mps * self.p.lookahead_s, self.p.reach_min_m)
+        target = self._descent_target(ego.s_m + reach, obs)
+        slope = float(np.clip((target - ego.d_m) / reach, -self.p.slope_max, self.p.slope_max))
+        return HeadingPath(ego.s_m, ego.d_m, slope)
 
     def _phase(self, obs: Observation) -> tuple[PlanEvent, ...]:
         ego = obs.ego
@@ -185,7 +207,7 @@ class PotentialFieldBase:
     def plan(self, obs: Observation) -> Plan:
         events = self._phase(obs)
         speed = SpeedCommand(self._speed(obs))
-        return Plan(LaneKeepPath(self._lateral(obs)), speed, self.phase, events)
+        return Plan(self._lateral(obs), speed, self.phase, events)
 
 
 class CmpPlanner(PotentialFieldBase):

@@ -22,7 +22,6 @@ import numpy as np
 from sumo_erss.planning.base import Observation, Plan, SpeedCommand
 from sumo_erss.planning.cmp import CmpParams, PotentialFieldBase
 from sumo_erss.planning.fields import obstacle_field
-from sumo_erss.planning.paths import LaneKeepPath
 
 
 @dataclass(frozen=True, slots=True)
@@ -63,4 +62,4 @@ class GmpPlanner(PotentialFieldBase):
     def plan(self, obs: Observation) -> Plan:
         events = self._phase(obs)
         speed = SpeedCommand(self._speed(obs))
-        return Plan(LaneKeepPath(self._lateral(obs)), speed, self.phase, events)
+        return Plan(self._lateral(obs), speed, self.phase, events)

@@ -33,6 +33,25 @@ class LaneKeepPath:
 
 
 @dataclass(frozen=True, slots=True)
+class HeadingPath:
+    """A straight line through (``s0_m``, ``d0_m``) with slope ``slope`` (dd/ds): the
+    direction a potential-field planner's descent points in (planning/cmp.py)."""
+
+    s0_m: float
+    d0_m: float
+    slope: float
+
+    def d(self, s: float) -> float:
+        return self.d0_m + self.slope * (s - self.s0_m)
+
+    def dd_ds(self, s: float) -> float:
+        return self.slope
+
+    def d2d_ds2(self, s: float) -> float:
+        return 0.0
+
+
+@dataclass(frozen=True, slots=True)
 class SigmoidPath:
     """A sigmoid lane change d(s) = f_sig(s)."""
 
