@@ -88,3 +88,35 @@ def test_merge_paper_and_the_sensitivity_sweep(tmp_path: Path) -> None:
     assert needs["ieee9304756-conservative"] > needs["ieee9304756-aggressive"] + 10.0
     md = (tmp_path / "table1.md").read_text(encoding="utf-8")
     assert "# Table I - lane merge (`merge-paper`)" in md and "# Sensitivity" in md
+
+
+def test_every_difference_from_table_i_says_why(tmp_path: Path) -> None:
+    """table1.md lists each KPI more than 20 % off the paper's with a reason read off the
+    run: eRAMP-NC's branch and the ineq_1 speed it would need to merge ahead, the
+    sigmoid's slope and the merge length it implies, the baselines' overshoot."""
+    import math
+
+    from sumo_erss.studies.reproduce import _INTERVAL_LOGIT, PAPER_TABLE1
+
+    pf = ("cmp", "eramp-nc", "eramp-c")
+    reproduce(tmp_path, seeds=(1,), planners=pf, figures=False)
+    t1 = pd.read_csv(tmp_path / "table1.csv").set_index("planner")
+    md = (tmp_path / "table1.md").read_text(encoding="utf-8").split("# Table I")[1]
+    listed = [ln for ln in md.splitlines() if ln.startswith("- ")]
+    cols = {"ML": "merge_length_m", "MT": "merge_time_s", "AMS": "avg_merge_speed_mps"}
+    for planner in pf:
+        paper = dict(zip(("ML", "MT", "AMS"), PAPER_TABLE1[planner][:3], strict=True))
+        for label, col in cols.items():
+            off = abs(t1.loc[planner, col] - paper[label]) > 0.2 * paper[label]
+            line = [ln for ln in listed if ln.startswith(f"- {planner} {label} ")]
+            assert bool(line) == bool(off), (planner, label, line)
+            if line:
+                reason = line[0].split("): ", 1)[1]
+                assert len(reason) > 40, line[0]
+    kappa = float(t1.loc["eramp-c", "sigmoid_kappa_1pm"])
+    assert math.isfinite(kappa) and f"kappa = {kappa:.4f}" in md
+    # the merge interval of that sigmoid is the ML measured, within a step of travel
+    ml = float(t1.loc["eramp-c", "merge_length_m"])
+    assert abs(_INTERVAL_LOGIT / kappa - ml) < 0.1 * ml
+    if str(t1.loc["eramp-nc", "decision_branch"]).startswith("behind"):
+        assert "ineq_1 needs v_e* >=" in md

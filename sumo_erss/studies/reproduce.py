@@ -11,9 +11,10 @@ Every run is written to ``DIR/runs/<study>/<planner>/seed<N>/``; the tables
 from __future__ import annotations
 
 import itertools
+import math
 import shutil
 import tempfile
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -50,6 +51,11 @@ TABLE1_COLUMNS: tuple[str, ...] = (
     "min_rss_margin_m",
     "max_abs_steer_deg",
     "max_abs_sideslip_rad",
+    "lateral_overshoot_m",
+    "steer_sign_changes",
+    "ego_min_speed_mps",
+    "decision_branch",
+    "sigmoid_kappa_1pm",
 )
 EMERGENCY_COLUMNS: tuple[str, ...] = (
     "planner",
@@ -82,8 +88,26 @@ def _run_all(
             folder = out / "runs" / study / planner / f"seed{seed}"
             r.write(folder)
             rel = folder.relative_to(out).as_posix()  # relative: the folder moves into place
-            rows.append(pd.read_csv(folder / "kpis.csv").assign(run_dir=rel))
+            facts = _decision_facts(r.events)
+            rows.append(pd.read_csv(folder / "kpis.csv").assign(run_dir=rel, **facts))
     return pd.concat(rows, ignore_index=True)
+
+
+def _decision_facts(events: Sequence[Mapping[str, Any]]) -> dict[str, Any]:
+    """What the last lane-change decision chose: its branch and the committed sigmoid's
+    slope (the one started on acceptance when eRAMP-C re-planned it); empty for the
+    potential-field planners' kappa."""
+    dec = [e for e in events if e["kind"] == "lane_change_decision"]
+    last = dec[-1] if dec else {}
+    kappa = last.get("kappa_1pm")
+    for e in events:
+        started = e["kind"] == "sigmoid_start" and e.get("kappa_1pm") is not None
+        if started and dec and float(e["t"]) >= float(last["t"]):
+            kappa = e["kappa_1pm"]
+    return {
+        "decision_branch": str(last.get("branch", "")),
+        "sigmoid_kappa_1pm": float(kappa) if kappa is not None else float("nan"),
+    }
 
 
 def _summarise(kpis: pd.DataFrame, columns: Sequence[str]) -> pd.DataFrame:
@@ -97,7 +121,10 @@ def _summarise(kpis: pd.DataFrame, columns: Sequence[str]) -> pd.DataFrame:
         for col in columns:
             if col in row:
                 continue
-            if col == "path_oscillation":
+            if col in ("decision_branch",):
+                vals = g[col].dropna().astype(str) if col in g else pd.Series(dtype=str)
+                row[col] = vals.mode().iloc[0] if len(vals) else ""
+            elif col == "path_oscillation":
                 po = g[col].dropna()
                 row[col] = bool(po.astype(bool).any()) if len(po) else None
             elif col.startswith("collisions"):
@@ -124,8 +151,54 @@ def _fmt(v: Any, digits: int = 2) -> str:
     return str(v)
 
 
-def _table1_differences(t: pd.DataFrame) -> list[str]:
-    """Where our Table I differs from the paper: PO, ML or MT off by > 25 %, collisions."""
+#: a KPI this much off the paper's (relative) is listed with its reason
+_DIFF_SHARE = 0.20
+#: the merge interval (docs/kpis.md) runs from 0.2 m of lateral motion to |d| < 0.2 m: on a
+#: sigmoid of width W = 3.5 m that is 2 ln((W - 0.2) / 0.2) / kappa of its length
+_INTERVAL_LOGIT = 2.0 * math.log((3.5 - 0.2) / 0.2)
+
+
+def _why(name: str, metric: str, r: pd.Series, facts: dict[str, float]) -> str:
+    """The reason, read off the run and the code, why ``metric`` of ``name`` differs."""
+    kappa = float(r.get("sigmoid_kappa_1pm", float("nan")))
+    branch = str(r.get("decision_branch", ""))
+    if name.startswith("eramp"):
+        why = []
+        if name == "eramp-nc" and branch.startswith("behind"):
+            why.append(
+                f"it merges behind the main-lane car (branch {branch}): at the start ineq_1 "
+                f"needs v_e* >= {facts['ahead_needs_mps']:.1f} m/s to merge ahead, above the "
+                f"{facts['cap_mps']:.0f} m/s cap, so it lets the car pass (the paper merges "
+                "ahead at 26.7 m/s)"
+            )
+        if metric in ("ML", "MT", "C") and kappa == kappa:
+            why.append(
+                f"its sigmoid's slope is kappa = {kappa:.4f} 1/m ((10a)-(10c), erratum 4: "
+                "D_long over the distance to the obstacle, clipped to [kappa_min, kappa_max]); "
+                f"the merge interval is {_INTERVAL_LOGIT:.2f}/kappa = "
+                f"{_INTERVAL_LOGIT / kappa:.1f} m of it, peak curvature W kappa^2 / (6 sqrt 3) "
+                f"= {3.5 * kappa**2 / (6.0 * math.sqrt(3.0)):.2e} 1/m; the paper's ML would "
+                f"need kappa = {_INTERVAL_LOGIT / PAPER_TABLE1[name][0]:.4f}"
+            )
+        return "; ".join(why) or "see docs/errata.md"
+    if metric == "AMS":
+        return (
+            f"{name} slows only for a field on its own path at the look-ahead point; the "
+            f"main-lane car stays behind or beside it (min speed {r['ego_min_speed_mps']:.1f} "
+            "m/s), while the paper's GMP drops below 10 m/s, which takes a field on its path"
+        )
+    return (
+        f"its path settles in the target lane without oscillating (lateral overshoot "
+        f"{r['lateral_overshoot_m']:.2f} m, {r['steer_sign_changes']:.0f} steering sign "
+        "changes): the paper's baselines oscillate because its main-lane car reacts to the "
+        "ego's field ('the path of the obstacle vehicle still oscillates'), ours keeps its "
+        "lane (docs/baselines.md)"
+    )
+
+
+def _table1_differences(t: pd.DataFrame, facts: dict[str, float]) -> list[str]:
+    """Where our Table I differs from the paper: PO, or ML, MT, AMS or C more than 20 %
+    off, each with its reason; collisions."""
     diffs = []
     for _, r in t.iterrows():
         paper = PAPER_TABLE1.get(str(r["planner"]))
@@ -136,20 +209,33 @@ def _table1_differences(t: pd.DataFrame) -> list[str]:
         if po is not None and po == po and bool(po) != paper[4]:
             diffs.append(
                 f"{name} {'shows' if bool(po) else 'shows no'} path oscillation "
-                f"(the paper: {'yes' if paper[4] else 'no'})"
+                f"(the paper: {'yes' if paper[4] else 'no'}): {_why(name, 'PO', r, facts)}"
             )
         for label, ours, theirs in (
             ("ML", r["merge_length_m"], paper[0]),
             ("MT", r["merge_time_s"], paper[1]),
+            ("AMS", r["avg_merge_speed_mps"], paper[2]),
+            ("C", r["max_curvature_1pm"], paper[3]),
         ):
-            if ours == ours and abs(ours - theirs) > 0.25 * theirs:
-                diffs.append(f"{name} {label} {ours:.2f} vs {theirs:.2f} ({_pct(ours, theirs)})")
+            if ours == ours and abs(ours - theirs) > _DIFF_SHARE * theirs:
+                diffs.append(
+                    f"{name} {label} {_fmt(float(ours))} vs {_fmt(theirs)} "
+                    f"({_pct(ours, theirs)}): {_why(name, label, r, facts)}"
+                )
         if int(r["collisions_geom"]) + int(r["collisions_sumo"]) > 0:
             diffs.append(f"{name} collided")
     return diffs
 
 
 def _table1_md(t: pd.DataFrame, scenario: str = "merge") -> str:
+    from sumo_erss.runs import load
+
+    cfg = load(scenario)
+    v0 = cfg.ego.speed_mps
+    facts = {
+        "ahead_needs_mps": _ahead_speed_needed(cfg, cfg.rss.preset or "erss-ramp-paper", v0),
+        "cap_mps": _speed_cap_mps(),
+    }
     lines = [
         f"# Table I - lane merge (`{scenario}`), ours next to the paper",
         "",
@@ -179,7 +265,7 @@ def _table1_md(t: pd.DataFrame, scenario: str = "merge") -> str:
             f"eRAMP-C vs GMP: {dl:.1f} % shorter merge length and {dt:.1f} % less merge time "
             "(the paper: 53.0 % and 73.5 %)."
         )
-    diffs = _table1_differences(t)
+    diffs = _table1_differences(t, facts)
     pf = [p for p in ("cmp", "gmp", "eramp-nc", "eramp-c") if p in ml_of]
     if pf:
         best_ml = min(pf, key=lambda p: ml_of[p] if ml_of[p] == ml_of[p] else float("inf"))
@@ -190,7 +276,11 @@ def _table1_md(t: pd.DataFrame, scenario: str = "merge") -> str:
             f"{best_mt} - this {verdict} (the paper: eRAMP-C for both)."
         )
     if diffs:
-        lines += ["", "## Differs from the paper", *[f"- {d}" for d in diffs]]
+        lines += [
+            "",
+            f"## Differs from the paper (by more than {100 * _DIFF_SHARE:.0f} %), and why",
+            *[f"- {d}" for d in diffs],
+        ]
     return "\n".join(lines) + "\n"
 
 
