@@ -190,17 +190,23 @@ def _boundary_scalar(
 ) -> tuple[FloatArray, BoolArray]:
     """:func:`boundary` for one speed range: the same bisection in Python floats (the same
     IEEE arithmetic, so the same result), without numpy's per-call cost on 0-d arrays."""
+    speed, feasible = boundary_float(
+        lambda v: float(g(cast(FloatArray, np.float64(v)))), lo, hi, increasing=increasing
+    )
+    return np.asarray(speed, dtype=np.float64), np.asarray(feasible, dtype=np.bool_)
 
-    def ok(v: float) -> bool:
-        return bool(g(cast(FloatArray, np.float64(v))) >= 0.0)
 
+def boundary_float(
+    g: Callable[[float], float], lo: float, hi: float, *, increasing: bool
+) -> tuple[float, bool]:
+    """:func:`boundary` for a g of one Python float: (speed, feasible)."""
     inner, outer = (hi, lo) if increasing else (lo, hi)
-    feasible = ok(inner)
-    already = ok(outer)
+    feasible = g(inner) >= 0.0
+    already = g(outer) >= 0.0
     a, b = lo, hi
     for _ in range(_BISECT_ITERATIONS):
         mid = 0.5 * (a + b)
-        if ok(mid):
+        if g(mid) >= 0.0:
             if increasing:
                 b = mid
             else:
@@ -211,7 +217,36 @@ def _boundary_scalar(
             b = mid
     edge = b if increasing else a
     speed = outer if already else (edge if feasible else inner)
-    return np.asarray(speed, dtype=np.float64), np.asarray(feasible, dtype=np.bool_)
+    return speed, feasible
+
+
+def d_long_float(
+    v_rear: float, v_front: float, rear: RssParams, front: RssParams, half_m: float
+) -> float:
+    """:func:`d_long` of one pair in Python floats, bit for bit what the numpy path gives
+    the rules' scalar callers: there the rear's speed after rho is a numpy scalar, squared
+    by ``pow`` (as Python's ``**``), and the front's a 0-d array, squared as ``x * x``."""
+    rho = rear.total_delay_s
+    a = rear.accel_max_mps2
+    v_after = v_rear + a * rho
+    kin = (
+        v_rear * rho
+        + 0.5 * a * rho**2
+        + v_after**2 / (2.0 * rear.brake_min_mps2)
+        - v_front * v_front / (2.0 * front.brake_max_mps2)
+    )
+    return half_m + max(kin, 0.0)
+
+
+def is_scalar_pair(*states: LongState) -> bool:
+    """Every state is one vehicle with its own RssParams (the planner's usual case)."""
+    return all(
+        np.ndim(st.x_m) == 0
+        and np.ndim(st.v_mps) == 0
+        and (st.length_m is None or np.ndim(st.length_m) == 0)
+        and isinstance(st.params, RssParams)
+        for st in states
+    )
 
 
 # --------------------------------------------------------------------------
@@ -235,6 +270,10 @@ def _min_front_speed(
     the condition is a quadratic in v, above it linear. Returns
     ``(speed, feasible, g(v_ego))``.
     """
+    if is_scalar_pair(ego, rear) and np.ndim(x_rear_m) == 0 and np.ndim(v_rear_mps) == 0:
+        return _min_front_speed_float(
+            ego, float(x_rear_m), float(v_rear_mps), rear, horizon_s, v_max_mps
+        )
     rp, ep = rear.params, ego.params
     rho, a, b, big_b = rp.total_delay_s, rp.accel_max_mps2, rp.brake_min_mps2, ep.brake_max_mps2
     h = horizon_s
@@ -258,6 +297,41 @@ def _min_front_speed(
     return speed, feasible, now
 
 
+def _min_front_speed_float(
+    ego: LongState,
+    x_rear_m: float,
+    v_rear_mps: float,
+    rear: LongState,
+    horizon_s: float,
+    v_max_mps: float,
+) -> tuple[FloatArray, BoolArray, FloatArray]:
+    """:func:`_min_front_speed` for one ego and one rear vehicle in Python floats, bit for
+    bit the numpy path (tests/test_erss_fast_paths.py)."""
+    rp, ep = rear.params, ego.params
+    rho, a, b, big_b = rp.total_delay_s, rp.accel_max_mps2, rp.brake_min_mps2, ep.brake_max_mps2
+    h = horizon_s
+    half = 0.5 * (float(rear.length) + float(ego.length))
+    k0 = v_rear_mps * rho + 0.5 * a * rho**2 + (v_rear_mps + a * rho) ** 2 / (2.0 * b)
+    c = float(ego.x_m) - x_rear_m - half  # type: ignore[arg-type]
+    v_k = _sqrt(2.0 * big_b * max(k0, 0.0))
+
+    def g(v: float) -> float:
+        return c + v * h - max(k0 - v * v / (2.0 * big_b), 0.0)
+
+    quad = big_b * (-h + _sqrt(h * h - 2.0 * (c - k0) / big_b))
+    lin = -c / h if h > 0.0 else math.inf
+    root = 0.0 if g(0.0) >= 0.0 else (quad if c + v_k * h >= 0.0 else lin)
+    root = max(root, 0.0)
+    feasible = root <= v_max_mps
+    speed = root if feasible else v_max_mps
+    now = g(float(ego.v_mps))  # type: ignore[arg-type]
+    return (
+        np.asarray(speed, dtype=np.float64),
+        np.asarray(feasible),
+        np.asarray(now, dtype=np.float64),
+    )
+
+
 def _max_rear_speed(
     ego: LongState, front: LongState, horizon_s: float, v_max_mps: float
 ) -> tuple[FloatArray, BoolArray, FloatArray]:
@@ -268,6 +342,8 @@ def _max_rear_speed(
     ``u_k``; above ``v_k = u_k - a rho`` the condition is a quadratic in u, below
     it linear. Returns ``(speed, feasible, g(v_ego))`` (closed form).
     """
+    if is_scalar_pair(ego, front):
+        return _max_rear_speed_float(ego, front, horizon_s, v_max_mps)
     ep, fp = ego.params, front.params
     rho, a, b, big_b = ep.total_delay_s, ep.accel_max_mps2, ep.brake_min_mps2, fp.brake_max_mps2
     h = horizon_s
@@ -294,6 +370,43 @@ def _max_rear_speed(
     speed = np.where(feasible, np.clip(root, 0.0, v_max_mps), 0.0).astype(np.float64)
     now = g(np.broadcast_to(ego.v, speed.shape).astype(np.float64))
     return speed, feasible, now
+
+
+def _sqrt(x: float) -> float:
+    return math.sqrt(x) if x >= 0.0 else math.nan
+
+
+def _max_rear_speed_float(
+    ego: LongState, front: LongState, horizon_s: float, v_max_mps: float
+) -> tuple[FloatArray, BoolArray, FloatArray]:
+    """:func:`_max_rear_speed` for one ego and one front vehicle in Python floats, bit for
+    bit the numpy path (tests/test_erss_fast_paths.py)."""
+    ep, fp = ego.params, front.params
+    rho, a, b, big_b = ep.total_delay_s, ep.accel_max_mps2, ep.brake_min_mps2, fp.brake_max_mps2
+    h = horizon_s
+    half = 0.5 * (float(ego.length) + float(front.length))
+    x_e, x_f, v_f = float(ego.x_m), float(front.x_m), float(front.v_mps)  # type: ignore[arg-type]
+    q = v_f * v_f / (2.0 * big_b)
+    c = x_f + v_f * h - x_e - half
+
+    def g(v: float) -> float:
+        kin = v * rho + 0.5 * a * rho**2 + (v + a * rho) ** 2 / (2.0 * b) - q
+        return c - v * h - max(kin, 0.0)
+
+    u_k = b * (-rho + _sqrt(rho**2 + 2.0 * (0.5 * a * rho**2 + q) / b))
+    v_b = max(u_k - a * rho, 0.0)
+    r = c + a * rho * h + 0.5 * a * rho**2 + q
+    quad = b * (-(rho + h) + _sqrt((rho + h) ** 2 + 2.0 * r / b)) - a * rho
+    lin = c / h if h > 0.0 else (v_b if c >= 0.0 else -math.inf)
+    root = quad if g(v_b) >= 0.0 else lin
+    feasible = g(0.0) >= 0.0
+    speed = min(max(root, 0.0), v_max_mps) if feasible else 0.0
+    now = g(float(ego.v_mps))  # type: ignore[arg-type]
+    return (
+        np.asarray(speed, dtype=np.float64),
+        np.asarray(feasible),
+        np.asarray(now, dtype=np.float64),
+    )
 
 
 def merge_ahead_noncoop(

@@ -19,8 +19,11 @@ from sumo_erss.safety.erss import (
     LongState,
     RuleResult,
     boundary,
+    boundary_float,
     check_time,
     d_long,
+    d_long_float,
+    is_scalar_pair,
     max_speed_behind,
 )
 from sumo_erss.safety.rss import FloatArray
@@ -76,6 +79,56 @@ def _coop_accel_target(
     return RuleResult(holds=holds, speed_mps=speed, feasible=feasible)
 
 
+def _coop_accel_target_float(
+    ego: LongState,
+    coop: LongState,
+    ego_pos_m: float,
+    v_ego_at_cp: float,
+    rho_ct_s: float,
+    extra_m: float,
+    v_limit_mps: float,
+) -> RuleResult:
+    """:func:`_coop_accel_target` for one ego and one partner in Python floats (the same
+    result bit for bit, tests/test_erss_fast_paths.py)."""
+    ep, cp = ego.params, coop.params
+    half = 0.5 * (float(ego.length) + float(coop.length))
+    x_c, v_c = float(coop.x_m), float(coop.v_mps)  # type: ignore[arg-type]
+
+    def g(v: float) -> float:
+        d = d_long_float(v_ego_at_cp, v, ep, cp, half)
+        return x_c + 0.5 * (v_c + v) * rho_ct_s - d - extra_m - ego_pos_m
+
+    hi = max(v_c, v_limit_mps)
+    speed, _ = boundary_float(g, v_c, hi, increasing=True)
+    highest = min(v_c + cp.accel_max_mps2 * rho_ct_s, v_limit_mps)
+    feasible = (g(speed) >= -1e-9) and (speed <= highest + 1e-12)
+    return RuleResult(
+        holds=np.asarray(g(v_c) >= 0.0),
+        speed_mps=np.asarray(speed, dtype=np.float64),
+        feasible=np.asarray(feasible),
+    )
+
+
+def _merge_behind_coop_float(
+    ego: LongState,
+    front: LongState,
+    rho_ct_s: float,
+    v_limit_mps: float,
+    ego_brakes: bool,
+    extra_m: float,
+) -> RuleResult:
+    """:func:`merge_behind_coop` for one ego and one partner in Python floats."""
+    x, v = float(ego.x_m), float(ego.v_mps)  # type: ignore[arg-type]
+    if not ego_brakes:
+        return _coop_accel_target_float(ego, front, x + v * rho_ct_s, v, rho_ct_s, extra_m,
+                                        v_limit_mps)  # fmt: skip
+    b = ego.params.brake_min_mps2
+    t_stop = v / b
+    travel = v * rho_ct_s - 0.5 * b * rho_ct_s**2 if t_stop >= rho_ct_s else v * v / (2.0 * b)
+    v_after = max(v - b * rho_ct_s, 0.0)
+    return _coop_accel_target_float(ego, front, x + travel, v_after, rho_ct_s, extra_m, v_limit_mps)
+
+
 def merge_behind_coop(
     ego: LongState,
     front: LongState,
@@ -98,6 +151,10 @@ def merge_behind_coop(
     """
     check_time("rho_ct_s", rho_ct_s)
     extra_arr = np.asarray(extra_m, dtype=np.float64)
+    if is_scalar_pair(ego, front) and extra_arr.ndim == 0:
+        return _merge_behind_coop_float(
+            ego, front, rho_ct_s, v_limit_mps, ego_brakes, float(extra_arr)
+        )
 
     def extra(v: FloatArray) -> FloatArray:
         return np.broadcast_to(extra_arr, np.shape(v)).astype(np.float64)
@@ -174,6 +231,9 @@ def coop_brake_target_at_cp(
     """
     check_time("t_cp_s", t_cp_s)
     check_time("delay_s", delay_s)
+    if is_scalar_pair(ego, coop) and np.ndim(p_c_m) == 0 and np.ndim(extra_m) == 0:
+        pc_f, extra_f = float(np.asarray(p_c_m)), float(np.asarray(extra_m))
+        return _coop_brake_target_float(ego, coop, pc_f, t_cp_s, extra_f, delay_s)
     b = coop.params.brake_min_mps2
     p_c = np.asarray(p_c_m, dtype=np.float64)
     extra = np.asarray(extra_m, dtype=np.float64)
@@ -197,3 +257,30 @@ def coop_brake_target_at_cp(
     speed, feasible = boundary(g, 0.0, v_c, increasing=False)
     holds = np.asarray(g(np.broadcast_to(v_c, speed.shape).astype(np.float64)) >= 0.0)
     return RuleResult(holds=holds, speed_mps=speed, feasible=feasible)
+
+
+def _coop_brake_target_float(
+    ego: LongState, coop: LongState, p_c_m: float, t_cp_s: float, extra_m: float, delay_s: float
+) -> RuleResult:
+    """:func:`coop_brake_target_at_cp` for one ego and one partner in Python floats (the
+    same result bit for bit, tests/test_erss_fast_paths.py)."""
+    ep, cp = ego.params, coop.params
+    b = cp.brake_min_mps2
+    half = 0.5 * (float(coop.length) + float(ego.length))
+    x_c, v_c, v_e = float(coop.x_m), float(coop.v_mps), float(ego.v_mps)  # type: ignore[arg-type]
+    hold = min(delay_s, t_cp_s)
+    t_brake = t_cp_s - hold
+
+    def g(v: float) -> float:
+        t_b = max(v_c - v, 0.0) / b
+        during = min(t_brake, t_b)
+        x = x_c + v_c * (hold + during) - 0.5 * b * during**2 + v * max(t_brake - t_b, 0.0)
+        v_at_cp = max(v, v_c - b * t_brake)
+        return p_c_m - x - d_long_float(v_at_cp, v_e, cp, ep, half) - extra_m
+
+    speed, feasible = boundary_float(g, 0.0, v_c, increasing=False)
+    return RuleResult(
+        holds=np.asarray(g(v_c) >= 0.0),
+        speed_mps=np.asarray(speed, dtype=np.float64),
+        feasible=np.asarray(feasible),
+    )
