@@ -76,8 +76,9 @@ class Perception(StepListener):
             return ()
         s, d = self._frenet(others)
         g = self.geometry
+        headings = g.reference.heading_at(s)  # one interpolation for all (the same values)
         out = []
-        for v, si, di in zip(others, s, d, strict=True):
+        for v, si, di, hi in zip(others, s, d, headings, strict=True):
             lane = g.lane_index(float(di))
             if lane < MERGE_LANE or lane > self.left_lanes:
                 continue  # on the ramp upstream or elsewhere: not on the merge road
@@ -94,7 +95,7 @@ class Perception(StepListener):
                     v.width_m,
                     lane,
                     v.id in self.connected,
-                    wrap_angle(v.heading_rad - float(g.reference.heading_at(float(si)))),
+                    wrap_angle(v.heading_rad - float(hi)),
                     v.id in self.platoon,
                 )
             )
