@@ -42,6 +42,8 @@ def test_baseline_takes_the_free_lane_when_its_own_is_blocked(scenario: str, pla
     speed of about 0.25 m/s.)"""
     r = sumo_erss.run(scenario, planner=planner)
     assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+    if planner == "cmp":  # (GMP times out in emergency-brake at its 2 m/s floor)
+        assert r.status == "completed", r.reason
     h = r.history
     ego = h[h["role"] == "ego"].set_index("t")
     others = h[(h["role"] != "ego") & (h["lane"] == ego["lane"].iloc[0])]

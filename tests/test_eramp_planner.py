@@ -226,12 +226,15 @@ def test_cooperative_planner_asks_the_member_behind_to_brake(ctx: PlannerContext
     assert isinstance(req, CooperationRequest)
     assert req.receiver == "m" and req.response == "brake"
     assert req.target_speed_mps < 16.0
-    # the partner can shed no more speed at a_brake^min than before the ego's CP
-    # (docs/errata.md, 10), and the ask covers a change started at once: the earlier CP
-    # needs a lower speed than rho_ct's fixed wait would (measured 11.6 m/s, not 12.8)
-    t_cp_s = (req.p_c_m - 760.0) / 20.0
-    assert 16.0 - req.target_speed_mps <= ctx.rss.brake_min_mps2 * t_cp_s
+    # the ask covers a change started at once: the earlier CP needs a lower speed than
+    # rho_ct's fixed wait would (measured 11.6 m/s, not 12.8), more than a_brake^min
+    # sheds in rho_ct (docs/errata.md, 10: the partner brakes until the CP), and the
+    # request names that earlier CP
     assert 16.0 - req.target_speed_mps > ctx.rss.brake_min_mps2 * ctx.config.rho_ct_s
+    m = member("m", 757.0, 16.0)
+    options = _options(_c(ctx), ego(760.0, 20.0), (m,), [m])
+    (option,) = [o for o in options if o.branch == "ahead_coop"]
+    assert req.p_c_m < option.sigmoid.center_m
     assert p.phase == "changing"
 
 
@@ -513,3 +516,23 @@ def test_a_revoked_change_rolls_back_only_while_the_body_reaches_the_target_lane
     # measured on the wheel's 110 m ramp: creeping on here ate the room of every later
     # re-merge (light traffic, seeds 1-10: 7 completed with a 0.3 m margin, 8 without)
     assert return_speed(p.frame, just_clear) == 0.0
+
+
+def test_only_braking_partners_let_the_change_start_on_acceptance(ctx: PlannerContext) -> None:
+    """An accelerating partner's ineq_4 holds rho_ct after T_LC^dec, so a change that needs
+    one keeps the start after rho_ct: covering leaves its asks as they are and restart
+    declines; a merge ahead of a braking partner may start on acceptance."""
+    pair = (member("p2", 759.0, 25.0), member("p1", 830.0, 25.0))
+    q = _c(coop_ctx(ctx, 3.0))
+    assert q.coop is not None
+    (inside,) = [
+        o for o in _options(q, ego(760.0, 25.0), pair, list(pair)) if o.branch == "inside_coop"
+    ]
+    assert not inside.restartable
+    e = ego(760.0, 25.0)
+    assert q.coop.options.covering(e, pair, list(pair), inside) is inside
+    assert q.coop.options.restart(e, pair, list(pair), inside) is None
+    m = member("m", 757.0, 16.0)
+    p = _c(ctx)
+    (ahead,) = [o for o in _options(p, ego(760.0, 20.0), (m,), [m]) if o.branch == "ahead_coop"]
+    assert ahead.restartable

@@ -18,6 +18,8 @@ length = st.floats(3.0, 12.0)
 
 
 def _state(x: float, v: float, preset: str, length_m: float) -> LongState:
+    """One vehicle; each test draws the two vehicles' presets apart, so a swap of the
+    rear's and the front's parameters shows."""
     return LongState(x, v, rss_preset(preset), VehicleSize(length_m, 1.8))
 
 
@@ -29,14 +31,14 @@ def _same(a: erss_coop.RuleResult, b: erss_coop.RuleResult) -> None:
 
 @settings(max_examples=300, deadline=None)
 @given(
-    presets, pos, speed, length, pos, speed, length,
+    presets, pos, speed, length, presets, pos, speed, length,
     st.floats(0.0, 1000.0), st.floats(0.0, 8.0), st.floats(0.0, 30.0), st.floats(0.0, 0.5),
 )  # fmt: skip
 def test_brake_target_float_path_is_the_numpy_path(
-    preset: str, xe: float, ve: float, le: float, xc: float, vc: float, lc: float,
-    p_c: float, t_cp: float, extra: float, delay: float,
+    preset: str, xe: float, ve: float, le: float, preset2: str, xc: float, vc: float,
+    lc: float, p_c: float, t_cp: float, extra: float, delay: float,
 ) -> None:  # fmt: skip
-    ego, coop = _state(xe, ve, preset, le), _state(xc, vc, preset, lc)
+    ego, coop = _state(xe, ve, preset, le), _state(xc, vc, preset2, lc)
     fast = erss_coop.coop_brake_target_at_cp(ego, coop, p_c, t_cp, extra, delay)
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(erss_coop, "is_scalar_pair", lambda *s: False)
@@ -46,14 +48,14 @@ def test_brake_target_float_path_is_the_numpy_path(
 
 @settings(max_examples=300, deadline=None)
 @given(
-    presets, pos, speed, length, pos, speed, length,
+    presets, pos, speed, length, presets, pos, speed, length,
     st.floats(0.1, 5.0), st.floats(10.0, 45.0), st.booleans(), st.floats(0.0, 30.0),
 )  # fmt: skip
 def test_accelerate_target_float_path_is_the_numpy_path(
-    preset: str, xe: float, ve: float, le: float, xc: float, vc: float, lc: float,
-    rho_ct: float, v_limit: float, brakes: bool, extra: float,
+    preset: str, xe: float, ve: float, le: float, preset2: str, xc: float, vc: float,
+    lc: float, rho_ct: float, v_limit: float, brakes: bool, extra: float,
 ) -> None:  # fmt: skip
-    ego, front = _state(xe, ve, preset, le), _state(xc, vc, preset, lc)
+    ego, front = _state(xe, ve, preset, le), _state(xc, vc, preset2, lc)
     fast = erss_coop.merge_behind_coop(ego, front, rho_ct, v_limit, brakes, extra)
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(erss_coop, "is_scalar_pair", lambda *s: False)
@@ -71,17 +73,17 @@ def _same_tuple(a: tuple[object, ...], b: tuple[object, ...]) -> None:
 
 @settings(max_examples=300, deadline=None)
 @given(
-    presets, pos, speed, length, pos, speed, length,
+    presets, pos, speed, length, presets, pos, speed, length,
     st.one_of(st.just(0.0), st.floats(0.0, 8.0)), st.floats(10.0, 100.0),
 )  # fmt: skip
 def test_rule_speed_float_paths_are_the_numpy_paths(
-    preset: str, xe: float, ve: float, le: float, xo: float, vo: float, lo: float,
-    h: float, v_max: float,
+    preset: str, xe: float, ve: float, le: float, preset2: str, xo: float, vo: float,
+    lo: float, h: float, v_max: float,
 ) -> None:  # fmt: skip
     """ineq_2's maximum speed behind one vehicle and ineq_1's minimum speed ahead of one."""
     from sumo_erss.safety import erss
 
-    ego, other = _state(xe, ve, preset, le), _state(xo, vo, preset, lo)
+    ego, other = _state(xe, ve, preset, le), _state(xo, vo, preset2, lo)
     fast = (
         erss._max_rear_speed(ego, other, h, v_max),
         erss.merge_ahead_noncoop(ego, other, h, v_max),

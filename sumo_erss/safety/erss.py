@@ -238,13 +238,22 @@ def d_long_float(
     return half_m + max(kin, 0.0)
 
 
+#: the float paths square with Python's ``**``, which raises where numpy overflows to
+#: inf: beyond these (no road vehicle) the numpy paths run
+_FLOAT_PATH_MAX_SPEED_MPS = 1e6
+_FLOAT_PATH_MAX_POS_M = 1e12
+
+
 def is_scalar_pair(*states: LongState) -> bool:
-    """Every state is one vehicle with its own RssParams (the planner's usual case)."""
+    """Every state is one vehicle with its own RssParams (the planner's usual case), at
+    speeds and positions the float paths take."""
     return all(
         np.ndim(st.x_m) == 0
         and np.ndim(st.v_mps) == 0
         and (st.length_m is None or np.ndim(st.length_m) == 0)
         and isinstance(st.params, RssParams)
+        and abs(float(st.v_mps)) <= _FLOAT_PATH_MAX_SPEED_MPS  # type: ignore[arg-type]
+        and abs(float(st.x_m)) <= _FLOAT_PATH_MAX_POS_M  # type: ignore[arg-type]
         for st in states
     )
 
@@ -306,7 +315,9 @@ def _min_front_speed_float(
     v_max_mps: float,
 ) -> tuple[FloatArray, BoolArray, FloatArray]:
     """:func:`_min_front_speed` for one ego and one rear vehicle in Python floats, bit for
-    bit the numpy path (tests/test_erss_fast_paths.py)."""
+    bit the numpy path (tests/test_erss_fast_paths.py). ``v_rear_mps`` is squared with
+    ``**`` (``pow``), as the numpy path squares the numpy scalar its callers pass; a caller
+    passing a 0-d array there would have numpy square it as ``x * x``."""
     rp, ep = rear.params, ego.params
     rho, a, b, big_b = rp.total_delay_s, rp.accel_max_mps2, rp.brake_min_mps2, ep.brake_max_mps2
     h = horizon_s

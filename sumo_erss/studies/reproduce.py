@@ -165,11 +165,19 @@ def _why(name: str, metric: str, r: pd.Series, facts: dict[str, float]) -> str:
     if name.startswith("eramp"):
         why = []
         if name == "eramp-nc" and branch.startswith("behind"):
+            needs, cap = facts["ahead_needs_mps"], facts["cap_mps"]
+            if needs == math.inf:
+                ahead = "no speed up to 100 m/s lets it merge ahead"
+            elif needs > cap:
+                ahead = f"needs v_e* >= {needs:.1f} m/s to merge ahead, above the {cap:.0f} m/s cap"
+            else:
+                ahead = (
+                    f"would let it merge ahead from {needs:.1f} m/s (the cap is {cap:.0f}), but "
+                    "the gap search preferred the gap behind"
+                )
             why.append(
                 f"it merges behind the main-lane car (branch {branch}): at the start ineq_1 "
-                f"needs v_e* >= {facts['ahead_needs_mps']:.1f} m/s to merge ahead, above the "
-                f"{facts['cap_mps']:.0f} m/s cap, so it lets the car pass (the paper merges "
-                "ahead at 26.7 m/s)"
+                f"{ahead}, so it lets the car pass (the paper merges ahead at 26.7 m/s)"
             )
         if metric in ("ML", "MT", "C") and kappa == kappa:
             why.append(
@@ -181,6 +189,8 @@ def _why(name: str, metric: str, r: pd.Series, facts: dict[str, float]) -> str:
                 f"need kappa = {_INTERVAL_LOGIT / PAPER_TABLE1[name][0]:.4f}"
             )
         return "; ".join(why) or "see docs/errata.md"
+    if metric == "AMS" and name == "cmp":
+        return f"CMP holds its initial speed ({r['ego_min_speed_mps']:.1f} m/s at the least)"
     if metric == "AMS":
         return (
             f"{name} slows only for a field on its own path at the look-ahead point; the "
@@ -234,7 +244,7 @@ def _table1_md(t: pd.DataFrame, scenario: str = "merge") -> str:
     v0 = cfg.ego.speed_mps
     facts = {
         "ahead_needs_mps": _ahead_speed_needed(cfg, cfg.rss.preset or "erss-ramp-paper", v0),
-        "cap_mps": _speed_cap_mps(),
+        "cap_mps": _speed_cap_mps(scenario),
     }
     lines = [
         f"# Table I - lane merge (`{scenario}`), ours next to the paper",
@@ -292,9 +302,9 @@ _PAPER_ORDER = ("eramp-c", "eramp-nc", "gmp", "cmp")
 
 
 def _ahead_speed_needed(cfg: ScenarioConfig, preset: str, ego_speed_mps: float) -> float:
-    """ineq_1 at the start of ``cfg`` (merge-paper): the least v_e* that lets the ego merge
-    ahead of the main-lane car (``safety.erss.merge_ahead_noncoop``, rho_lc and positions
-    from the scenario), m/s; inf if no speed up to 100 m/s does."""
+    """ineq_1 at the start of ``cfg`` (``merge`` / ``merge-paper``): the least v_e* that
+    lets the ego merge ahead of the main-lane car (``safety.erss.merge_ahead_noncoop``;
+    rho_lc and positions from the scenario), m/s; inf if no speed up to 100 m/s does."""
     from sumo_erss.safety import erss
     from sumo_erss.safety.params import rss_preset
 
@@ -307,12 +317,12 @@ def _ahead_speed_needed(cfg: ScenarioConfig, preset: str, ego_speed_mps: float) 
     return float(r.speed_mps) if bool(r.feasible) else float("inf")
 
 
-def _speed_cap_mps() -> float:
-    """merge-paper's speed cap: the desired speed, at most the target lane's limit."""
+def _speed_cap_mps(scenario: str = "merge-paper") -> float:
+    """``scenario``'s speed cap: the desired speed, at most the target lane's limit."""
     from sumo_erss.road.merge import merge_geometry
     from sumo_erss.runs import load
 
-    cfg = load("merge-paper")
+    cfg = load(scenario)
     g = merge_geometry(
         cfg.network, cfg.road.target_lanes, cfg.road.merge_lanes, cfg.road.left_lanes
     )

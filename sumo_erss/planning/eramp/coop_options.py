@@ -53,6 +53,22 @@ class CoopOption:
     front: str | None
     splits_platoon: bool  # connected vehicles on both sides of the gap
     standstill: bool = False  # the ego starts from (near) standstill and accelerates
+    # the centre point the asks are solved for when they cover a change started at once
+    # (:meth:`CoopOptions.covering`): earlier than ``sigmoid``'s
+    asked_p_c_m: float | None = None
+
+    @property
+    def p_c_m(self) -> float:
+        """The centre point the partners are told (the one their targets are for), m."""
+        return self.sigmoid.center_m if self.asked_p_c_m is None else self.asked_p_c_m
+
+    @property
+    def restartable(self) -> bool:
+        """A change that may start once the partners accept: only braking partners, whose
+        target is solved at the centre point (an accelerating partner's ineq_4 holds
+        rho_ct after T_LC^dec, which an earlier start would not wait for), and not a
+        re-merge from standstill (planned from the ego's position already)."""
+        return not self.standstill and all(a.response == "brake" for a in self.asks)
 
 
 def _harder(a: PartnerAsk, b: PartnerAsk) -> PartnerAsk:
@@ -121,9 +137,9 @@ class CoopOptions:
     ) -> CoopOption | None:
         """``option``'s gap and partners planned from the ego's position now (the sigmoid
         chosen afresh under (10a)-(10c), the unshielded vehicles and the risk field
-        re-checked); None if that fails, a partner has gone, or it is a re-merge from
-        standstill (always planned from the ego's position)."""
-        if option.standstill:
+        re-checked); None if that fails, a partner has gone, or the option is not
+        :attr:`CoopOption.restartable`."""
+        if not option.restartable:
             return None
         ids = [o.id for o in target]
         brake = next((a.vehicle for a in option.asks if a.response == "brake"), None)
@@ -160,7 +176,13 @@ class CoopOptions:
         asks = tuple(
             _harder(a, harder[a.vehicle]) if a.vehicle in harder else a for a in option.asks
         )
-        return dataclasses.replace(option, asks=asks)
+        if asks == option.asks:
+            return option
+        speed = {o.id: o.speed_mps for o in target}
+        change = sum(abs(a.target_speed_mps - speed[a.vehicle]) for a in asks)
+        return dataclasses.replace(
+            option, asks=asks, change_mps=change, asked_p_c_m=now.sigmoid.center_m
+        )
 
     def restart(
         self,

@@ -89,7 +89,7 @@ class Cooperation:
                     receiver=ask.vehicle,
                     t_sent_s=t,
                     request_id=self._next_id,
-                    p_c_m=best.sigmoid.center_m,
+                    p_c_m=best.p_c_m,
                     d_rss_star_m=ask.d_rss_star_m,
                     response="brake" if ask.response == "brake" else "accelerate",
                     target_speed_mps=ask.target_speed_mps,

@@ -82,6 +82,9 @@ class LaneChange:
         if new is None or new.sigmoid.center_m >= sig.center_m:
             return (PlanEvent(t, "sigmoid_start", (("on", "after_rho_ct"),)),)
         self.state.sigmoid = new.sigmoid
+        gap = self.state.gap
+        if gap is not None:  # the same gap; its neighbours as seen now
+            self.state.gap = dataclasses.replace(gap, rear=new.rear, front=new.front)
         details = (
             ("on", "acceptance"),
             ("p_c_m", round(new.sigmoid.center_m, 3)),
