@@ -7,8 +7,9 @@ Lanes are :class:`~sumo_erss.road.merge.MergeGeometry` lane indices (``MERGE_LAN
 
 from __future__ import annotations
 
-from collections.abc import Iterable
-from typing import Protocol, TypeVar
+from bisect import bisect_left, bisect_right
+from collections.abc import Callable, Iterable
+from typing import Generic, Protocol, TypeVar
 
 
 class _OnLane(Protocol):
@@ -20,6 +21,14 @@ class _OnLane(Protocol):
 
 
 V = TypeVar("V", bound=_OnLane)
+
+
+class _Identified(_OnLane, Protocol):
+    @property
+    def id(self) -> str: ...
+
+
+W = TypeVar("W", bound=_Identified)
 
 
 def front_in_lane(vehicles: Iterable[V], lane: int, s_m: float) -> V | None:
@@ -43,3 +52,41 @@ def neighbour_vehicles(vehicles: Iterable[V], lane: int, s_m: float) -> tuple[V 
 def lane_vehicles(vehicles: Iterable[V], lane: int) -> list[V]:
     """The vehicles in ``lane``, rear to front."""
     return sorted((o for o in vehicles if o.lane == lane), key=lambda o: o.s_m)
+
+
+class SceneIndex(Generic[W]):
+    """One step's vehicles sorted by s once, per lane and over all lanes, for the queries
+    the loop's parts ask many times a step. Each answer is exactly the linear scan's:
+    the sorts are stable, so among vehicles level in s the one given first wins, as
+    ``min`` / ``max`` over the given order would have it (tests/test_scene_index.py)."""
+
+    def __init__(self, vehicles: Iterable[W]) -> None:
+        self._all = sorted(vehicles, key=lambda o: o.s_m)
+        self._all_s = [o.s_m for o in self._all]
+        self._lane: dict[int, list[W]] = {}
+        for o in self._all:
+            self._lane.setdefault(o.lane, []).append(o)
+        self._lane_s = {k: [o.s_m for o in v] for k, v in self._lane.items()}
+
+    def neighbours(self, lane: int, s_m: float, exclude: str = "") -> tuple[W | None, W | None]:
+        """(front, rear) in ``lane`` of a position, leaving out the vehicle ``exclude``:
+        :func:`neighbour_vehicles` over the others."""
+        row, ss = self._lane.get(lane), self._lane_s.get(lane)
+        if row is None or ss is None:
+            return None, None
+        i = bisect_right(ss, s_m)
+        front = next((o for o in row[i:] if o.id != exclude), None)
+        k = i - 1
+        while k >= 0 and row[k].id == exclude:
+            k -= 1
+        rear = None
+        if k >= 0:  # the first given of the nearest level ones
+            j = bisect_left(ss, ss[k])
+            rear = next(o for o in row[j : k + 1] if o.id != exclude)
+        return front, rear
+
+    def first_ahead(self, s_m: float, accept: Callable[[W], bool]) -> W | None:
+        """The nearest vehicle strictly ahead of ``s_m`` that ``accept`` takes: ``min``
+        by s over those, the first given on a tie."""
+        i = bisect_right(self._all_s, s_m)
+        return next((o for o in self._all[i:] if accept(o)), None)

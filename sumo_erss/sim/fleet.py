@@ -29,6 +29,7 @@ import numpy as np
 
 from sumo_erss.comm.v2v import Delivered, Message, StateBeacon, V2VBus
 from sumo_erss.planning.base import ObjectObs
+from sumo_erss.planning.scene import SceneIndex
 from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.sim.backend import LaneChangeMode, SpeedMode, SumoBackend
 from sumo_erss.sim.takeover import Takeovers
@@ -171,14 +172,16 @@ class ConnectedFleet:
         tracks: dict[str, ObjectObs],
         dt_s: float,
         takeovers: Takeovers | None = None,
+        scene: SceneIndex[ObjectObs] | None = None,
     ) -> dict[str, Command]:
         """One speed command per adopted vehicle (CACC/ACC plus any cooperation), and per
         connected background vehicle while it cooperates."""
         out: dict[str, Command] = {}
+        scene = scene if scene is not None else SceneIndex(tracks.values())
         for vid in sorted(self.adopted):
             me = tracks.get(vid)
             if me is not None:
-                out[vid] = self._command(sumo, now_s, tracks, dt_s, me, self.agents[vid])
+                out[vid] = self._command(sumo, now_s, scene, dt_s, me, self.agents[vid])
         for vid, agent in sorted(self.background.items()):
             me = tracks.get(vid)
             agent.expire(now_s)  # a timed-out partner goes back to SUMO, not to CACC
@@ -187,7 +190,7 @@ class ConnectedFleet:
                     takeovers.take(sumo, vid, BACKGROUND_ROLE, SpeedMode.controlled(),
                                    LaneChangeMode.none())  # fmt: skip
                     self._commanded.add(vid)
-                out[vid] = self._command(sumo, now_s, tracks, dt_s, me, agent)
+                out[vid] = self._command(sumo, now_s, scene, dt_s, me, agent)
             elif vid in self._commanded:  # the cooperation ended: back to SUMO
                 self._commanded.discard(vid)
                 if takeovers is not None and vid in sumo.present():
@@ -198,18 +201,15 @@ class ConnectedFleet:
         self,
         sumo: SumoBackend,
         now_s: float,
-        tracks: dict[str, ObjectObs],
+        scene: SceneIndex[ObjectObs],
         dt_s: float,
         me: ObjectObs,
         agent: ConnectedAgent,
     ) -> Command:
         vid = me.id
-        ahead = [
-            o
-            for o in tracks.values()
-            if o.id != vid and o.s_m > me.s_m and (o.lane == me.lane or in_path(o, me))
-        ]
-        pred = min(ahead, key=lambda o: o.s_m) if ahead else None
+        pred = scene.first_ahead(
+            me.s_m, lambda o: o.id != vid and (o.lane == me.lane or in_path(o, me))
+        )
         beacon = self.beacons.get(pred.id) if pred is not None else None
         a = agent.accel(
             now_s,

@@ -13,6 +13,7 @@ from collections.abc import Container
 import numpy as np
 
 from sumo_erss.planning.base import EgoObs, ObjectObs
+from sumo_erss.planning.scene import SceneIndex
 from sumo_erss.road.merge import MERGE_LANE, MergeGeometry
 from sumo_erss.sim.backend import Snapshot, SumoBackend, VehicleSnapshot
 from sumo_erss.sim.step import RunState, StepListener, StepState
@@ -46,6 +47,7 @@ class Perception(StepListener):
         step.tracks = {o.id: o for o in step.objects}
         state = self.run.ego_state
         if state is None:
+            step.scene = SceneIndex(step.tracks.values())
             return
         ego = self.ego_obs(state)
         step.ego = ego
@@ -61,6 +63,7 @@ class Perception(StepListener):
             True,
             ego.heading_error_rad,
         )
+        step.scene = SceneIndex(step.tracks.values())
 
     def _frenet(self, vehicles: list[VehicleSnapshot]) -> tuple[np.ndarray, np.ndarray]:
         cx = np.array([v.centre[0] for v in vehicles])

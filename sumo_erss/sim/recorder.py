@@ -12,7 +12,7 @@ import math
 from typing import TYPE_CHECKING, Any
 
 from sumo_erss.planning.base import EgoObs, ObjectObs, Phase, Plan
-from sumo_erss.planning.scene import neighbour_vehicles
+from sumo_erss.planning.scene import SceneIndex
 from sumo_erss.road.merge import TARGET_LANE, MergeGeometry
 from sumo_erss.safety.params import RssParams
 from sumo_erss.sim.monitor import PairMeasure, measure
@@ -153,11 +153,10 @@ class HistoryRecorder(StepListener):
             self._record_ego(step, st, step.ego, plan)
 
     def pairs(
-        self, me: ObjectObs | EgoObs, my_id: str, tracks: dict[str, ObjectObs]
+        self, me: ObjectObs | EgoObs, my_id: str, scene: SceneIndex[ObjectObs]
     ) -> tuple[PairMeasure | None, PairMeasure | None]:
         """Leader and follower of ``me`` in its lane: gap, TTC, RSS margin."""
-        others = [o for o in tracks.values() if o.id != my_id]
-        f, r = neighbour_vehicles(others, me.lane, me.s_m)
+        f, r = scene.neighbours(me.lane, me.s_m, exclude=my_id)
         rss = self.rss
         lead = follow = None
         if f is not None:
@@ -175,7 +174,7 @@ class HistoryRecorder(StepListener):
     ) -> None:
         """A history row for a vehicle we command but do not steer (connected, obstacle)."""
         v = step.snap.vehicles[me.id]
-        lead, follow = self.pairs(me, me.id, step.tracks)
+        lead, follow = self.pairs(me, me.id, step.scene)
         cx, cy = v.centre
         heading_err = wrap_angle(v.heading_rad - float(self.geometry.reference.heading_at(me.s_m)))
         self.recorder.add(
@@ -200,9 +199,9 @@ class HistoryRecorder(StepListener):
         )
 
     def _record_ego(self, step: StepState, st: BicycleState, ego: EgoObs, plan: Plan) -> None:
-        lead, follow = self.pairs(ego, self.ego_id, step.tracks)
+        lead, follow = self.pairs(ego, self.ego_id, step.scene)
         in_target = dataclasses.replace(ego, lane=TARGET_LANE)
-        target = self.pairs(in_target, self.ego_id, step.tracks)
+        target = self.pairs(in_target, self.ego_id, step.scene)
         cx, cy = st.centre(self.vehicle)
         floor = plan.speed.brake_floor_mps2
         self.recorder.add(

@@ -16,6 +16,7 @@ from enum import StrEnum
 from typing import TYPE_CHECKING, Any
 
 from sumo_erss.planning.base import EgoObs, ObjectObs, Plan
+from sumo_erss.planning.scene import SceneIndex
 from sumo_erss.safety.responsibility import Danger
 from sumo_erss.sim.backend import Snapshot
 from sumo_erss.vehicle.actuator import LongMode
@@ -62,6 +63,8 @@ class StepState:
     objects: tuple[ObjectObs, ...] = ()
     #: the same by id, the ego included once it is on the road (perception)
     tracks: dict[str, ObjectObs] = field(default_factory=dict)
+    #: the tracks sorted by s, per lane and overall, for neighbour queries (perception)
+    scene: SceneIndex[ObjectObs] = field(default_factory=lambda: SceneIndex(()))
     #: the ego in lane coordinates; None before the takeover (perception)
     ego: EgoObs | None = None
     #: the speeds given to the scripted obstacles this step, by id (adoption)

@@ -54,6 +54,8 @@ class V2VRound(StepListener):
                     run.merged_at_s = ev.time_s
         t0 = time.perf_counter()
         self.fleet.send_beacons(step.index, t, step.tracks)
-        step.commands = self.fleet.command(sumo, t, step.tracks, self.step_length_s, self.takeovers)
+        step.commands = self.fleet.command(
+            sumo, t, step.tracks, self.step_length_s, self.takeovers, step.scene
+        )
         run.fleet_time_s += fleet_s + time.perf_counter() - t0  # (sumo-erss bench)
         run.connected_steps += len(step.commands)
