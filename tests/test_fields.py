@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sumo_erss.planning.fields import (
@@ -108,3 +108,35 @@ def test_obstacles_validation() -> None:
         Obstacles([0.0], [0.0], [0.0], [1.0], [1.0], [0.0])
     with pytest.raises(ValueError, match="Obstacles.y_m"):
         Obstacles([0.0, 1.0], [0.0], [0.0, 0.0], [1.0, 1.0], [1.0, 1.0], [1.0, 1.0])
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.integers(1, 6),
+    st.integers(1, 5),
+    st.floats(-80.0, 80.0),
+    st.floats(-6.0, 6.0),
+    st.floats(0.5, 60.0),
+    st.floats(0.5, 8.0),
+    st.data(),
+)
+def test_unrotated_potential_is_obstacle_field_at_yaw_zero(
+    m: int, k: int, x0: float, y0: float, d_long: float, d_lat: float, data: st.DataObject
+) -> None:
+    """The risk check's potential without rotation and gradient is, bit for bit, the
+    summed potential obstacle_field gives for lane-aligned obstacles."""
+    from sumo_erss.planning.fields import obstacle_potential_unrotated
+
+    floats = st.floats(-50.0, 50.0)
+    ox = np.array(data.draw(st.lists(floats, min_size=m, max_size=m)))
+    oy = np.array(data.draw(st.lists(st.floats(-5.0, 5.0), min_size=m, max_size=m)))
+    behind = np.full(m, d_long)
+    ahead = np.array(data.draw(st.lists(st.floats(0.5, 60.0), min_size=m, max_size=m)))
+    x = x0 + np.array(data.draw(st.lists(floats, min_size=k * m, max_size=k * m))).reshape(k, m)
+    y = np.full((k, m), y0)
+    dl = d_lat * (1.0 + np.arange(k * m).reshape(k, m) / (k * m))
+    params = FieldParams()
+    obs = Obstacles(ox, oy, np.zeros(m), behind, ahead, np.full(m, d_lat))
+    full, _, _ = obstacle_field(x, y, obs, params, per_obstacle=True, d_lat_m=dl)
+    fast = obstacle_potential_unrotated(x, y, (ox, oy), (behind, ahead), dl, params)
+    assert np.array_equal(full, fast)

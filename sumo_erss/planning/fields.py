@@ -138,6 +138,29 @@ def obstacle_field(
     return p.sum(axis=-1), dp_dx.sum(axis=-1), dp_dy.sum(axis=-1)
 
 
+def obstacle_potential_unrotated(
+    x: FloatArray,
+    y: FloatArray,
+    centre: tuple[FloatArray, FloatArray],
+    d_long_m: tuple[FloatArray, FloatArray],
+    d_lat_m: FloatArray,
+    params: FieldParams,
+) -> FloatArray:
+    """:func:`obstacle_field`'s summed potential alone (``per_obstacle``, ``d_lat_m`` per
+    point) for m obstacles that all have yaw 0, the risk check's lane-aligned vehicles:
+    ``centre`` = (x, y) and ``d_long_m`` = (behind, ahead) as in :class:`Obstacles`. With
+    cos 0 = 1 and sin 0 = 0 the rotation leaves (dx, dy) as they are, so this is the same
+    number without the rotation and the gradient (tests/test_fields.py)."""
+    (ox, oy), (d_behind, d_ahead) = centre, d_long_m
+    dx, dy = x - ox, y - oy
+    k = np.sqrt(2.0 * params.log_ratio)
+    sx = np.where(dx >= 0.0, d_ahead, d_behind) / k
+    sy = d_lat_m / k
+    p: FloatArray = params.amplitude * np.exp(-(dx**2 / (2.0 * sx**2) + dy**2 / (2.0 * sy**2)))
+    out: FloatArray = p.sum(axis=-1)
+    return out
+
+
 @dataclass(frozen=True)
 class RoadProfile:
     """Lateral road geometry in the planning frame, m.

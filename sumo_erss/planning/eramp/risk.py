@@ -12,7 +12,7 @@ import numpy as np
 
 from sumo_erss.planning.base import EgoObs, ObjectObs
 from sumo_erss.planning.eramp.frame import MergeFrame
-from sumo_erss.planning.fields import FieldParams, FloatArray, Obstacles, obstacle_field
+from sumo_erss.planning.fields import FieldParams, FloatArray, obstacle_potential_unrotated
 from sumo_erss.planning.paths import LaneKeepPath, LateralPath, SigmoidPath
 from sumo_erss.planning.sigmoid import Sigmoid
 from sumo_erss.road.merge import MERGE_LANE
@@ -113,19 +113,16 @@ class RiskCheck:
         d_lat = safe_lateral_distance(toward, 0.0, rss_p, rss_p, ego_w, widths)
         d_behind = safe_longitudinal_distance(speed, v_o, rss_p, rss_p, ego_len, lengths)
         d_ahead = safe_longitudinal_distance(v_o, speed, rss_p, rss_p, lengths, ego_len)
-        field = Obstacles(
-            x_m=np.array([o.s_m for o in obs]),
-            y_m=d_o,
-            yaw_rad=np.zeros(len(obs)),
-            d_long_behind_m=d_behind,
-            d_long_ahead_m=d_ahead,
-            d_lat_m=d_lat.max(axis=0),
-        )
+        s_o = np.array([o.s_m for o in obs])
         # the ego at time tau seen against each obstacle predicted to tau (shift by -v_o tau)
         x_rel = s_e - v_o[None, :] * tau
         y_rel = np.broadcast_to(d_e_rel, x_rel.shape)
-        p, _, _ = obstacle_field(x_rel, y_rel, field, self.fields, per_obstacle=True, d_lat_m=d_lat)
-        gap = np.array([o.s_m for o in obs])[None, :] - x_rel  # obstacle centre - ego's, m
+        p = obstacle_potential_unrotated(
+            x_rel, y_rel, (s_o, d_o), (d_behind, d_ahead), d_lat, self.fields
+        )
+        if not np.all(np.isfinite(p)):  # (a NaN would read as no risk)
+            raise ValueError("RiskCheck: the field along the path is not finite")
+        gap = s_o[None, :] - x_rel  # obstacle centre - ego's, m
         lon_unsafe = np.where(gap >= 0.0, gap < d_behind[None, :], -gap < d_ahead[None, :])
         lat_unsafe = np.abs(y_rel - d_o[None, :]) < d_lat
         return float(np.max(p)), bool(np.any(lon_unsafe & lat_unsafe))
