@@ -97,3 +97,41 @@ def test_rule_speed_float_paths_are_the_numpy_paths(
     _same_tuple(fast[0], slow[0])
     r_f, r_s = fast[1], slow[1]
     _same_tuple((r_f.speed_mps, r_f.feasible, r_f.holds), (r_s.speed_mps, r_s.feasible, r_s.holds))
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    presets, pos, speed, length, presets,
+    st.lists(st.tuples(pos, speed, length), min_size=1, max_size=8),
+    st.one_of(st.just(0.0), st.floats(0.0, 8.0)), st.floats(10.0, 100.0), st.booleans(),
+)  # fmt: skip
+def test_rule_speeds_per_vehicle_are_the_numpy_paths(
+    preset: str, xe: float, ve: float, le: float, preset2: str,
+    rows: list[tuple[float, float, float]], h: float, v_max: float, one_size: bool,
+) -> None:  # fmt: skip
+    """ineq_1 / ineq_2 against a column of a few vehicles, element by element in floats."""
+    import numpy as np
+
+    from sumo_erss.safety import erss
+
+    ego = _state(xe, ve, preset, le)
+    xs, vs, ls = (np.array(c) for c in zip(*rows, strict=True))
+    column = LongState(
+        xs, vs, rss_preset(preset2), VehicleSize(4.8, 1.8), length_m=None if one_size else ls
+    )
+    fast = (
+        erss._max_rear_speed(ego, column, h, v_max),
+        erss.merge_ahead_noncoop(ego, column, h, v_max),
+    )
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(erss, "_few_rows", lambda *s: False)
+        slow = (
+            erss._max_rear_speed(ego, column, h, v_max),
+            erss.merge_ahead_noncoop(ego, column, h, v_max),
+        )
+    for f, s in zip(fast[0], slow[0], strict=True):
+        assert f.dtype == s.dtype and f.shape == s.shape
+        assert np.array_equal(f, s, equal_nan=f.dtype.kind == "f")
+    for attr in ("speed_mps", "feasible", "holds"):
+        f, s = np.asarray(getattr(fast[1], attr)), np.asarray(getattr(slow[1], attr))
+        assert f.shape == s.shape and np.array_equal(f, s, equal_nan=f.dtype.kind == "f")

@@ -283,6 +283,8 @@ def _min_front_speed(
         return _min_front_speed_float(
             ego, float(x_rear_m), float(v_rear_mps), rear, horizon_s, v_max_mps
         )
+    if _few_rows(ego, rear, x_rear_m, v_rear_mps):
+        return _min_front_speed_rows(ego, x_rear_m, v_rear_mps, rear, horizon_s, v_max_mps)
     rp, ep = rear.params, ego.params
     rho, a, b, big_b = rp.total_delay_s, rp.accel_max_mps2, rp.brake_min_mps2, ep.brake_max_mps2
     h = horizon_s
@@ -304,6 +306,107 @@ def _min_front_speed(
     speed = np.where(feasible, root, v_max_mps).astype(np.float64)
     now = g(np.broadcast_to(ego.v, speed.shape).astype(np.float64))
     return speed, feasible, now
+
+
+#: up to this many other vehicles a rule runs per vehicle in Python floats (numpy's cost
+#: per call exceeds the arithmetic on a few elements); more go through numpy
+_ROWS_MAX = 16
+
+
+def _few_rows(ego: LongState, other: LongState, x_m: ArrayLike, v_mps: ArrayLike) -> bool:
+    """One ego against a column of a few vehicles (1-D positions and speeds, the lengths
+    per vehicle or one size), all with RssParams, at speeds the float paths take."""
+    xs, vs = np.asarray(x_m), np.asarray(v_mps)
+    if not (xs.ndim == 1 and xs.shape == vs.shape and 0 < xs.size <= _ROWS_MAX):
+        return False
+    if other.length_m is not None and np.shape(other.length_m) not in ((), xs.shape):
+        return False
+    return (
+        is_scalar_pair(ego)
+        and isinstance(other.params, RssParams)
+        and bool(np.all(np.abs(vs) <= _FLOAT_PATH_MAX_SPEED_MPS))
+        and bool(np.all(np.abs(xs) <= _FLOAT_PATH_MAX_POS_M))
+    )
+
+
+def _rows(values: ArrayLike, n: int) -> list[float]:
+    return np.broadcast_to(np.asarray(values, dtype=np.float64), (n,)).tolist()  # type: ignore[no-any-return]
+
+
+def _min_front_speed_rows(
+    ego: LongState,
+    x_rear_m: ArrayLike,
+    v_rear_mps: ArrayLike,
+    rear: LongState,
+    horizon_s: float,
+    v_max_mps: float,
+) -> tuple[FloatArray, BoolArray, FloatArray]:
+    """:func:`_min_front_speed` against a column of rear vehicles, element by element in
+    Python floats, bit for bit the numpy path: there every speed is an array element, so
+    it squares as ``x * x`` (tests/test_erss_fast_paths.py)."""
+    rp, ep = rear.params, ego.params
+    rho, a, b, big_b = rp.total_delay_s, rp.accel_max_mps2, rp.brake_min_mps2, ep.brake_max_mps2
+    h = horizon_s
+    xr, vr = _rows(x_rear_m, np.size(x_rear_m)), _rows(v_rear_mps, np.size(x_rear_m))
+    n = len(xr)
+    lr, le = _rows(rear.length, n), float(ego.length)
+    x_e, v_e = float(ego.x_m), float(ego.v_mps)  # type: ignore[arg-type]
+    speed, feasible, now = [], [], []
+    for x_r, v_r, l_r in zip(xr, vr, lr, strict=True):
+        half = 0.5 * (l_r + le)
+        u = v_r + a * rho
+        k0 = v_r * rho + 0.5 * a * rho**2 + u * u / (2.0 * b)
+        c = x_e - x_r - half
+        v_k = _sqrt(2.0 * big_b * max(k0, 0.0))
+
+        def g(v: float, c: float = c, k0: float = k0) -> float:
+            return c + v * h - max(k0 - v * v / (2.0 * big_b), 0.0)
+
+        quad = big_b * (-h + _sqrt(h * h - 2.0 * (c - k0) / big_b))
+        lin = -c / h if h > 0.0 else math.inf
+        root = 0.0 if g(0.0) >= 0.0 else (quad if c + v_k * h >= 0.0 else lin)
+        root = max(root, 0.0)
+        ok = root <= v_max_mps
+        speed.append(root if ok else v_max_mps)
+        feasible.append(ok)
+        now.append(g(v_e))
+    return np.array(speed), np.array(feasible), np.array(now)
+
+
+def _max_rear_speed_rows(
+    ego: LongState, front: LongState, horizon_s: float, v_max_mps: float
+) -> tuple[FloatArray, BoolArray, FloatArray]:
+    """:func:`_max_rear_speed` against a column of front vehicles, element by element in
+    Python floats, bit for bit the numpy path (array elements square as ``x * x``)."""
+    ep, fp = ego.params, front.params
+    rho, a, b, big_b = ep.total_delay_s, ep.accel_max_mps2, ep.brake_min_mps2, fp.brake_max_mps2
+    h = horizon_s
+    xf = _rows(front.x_m, np.size(front.x_m))
+    n = len(xf)
+    vf, lf = _rows(front.v_mps, n), _rows(front.length, n)
+    x_e, v_e, le = float(ego.x_m), float(ego.v_mps), float(ego.length)  # type: ignore[arg-type]
+    speed, feasible, now = [], [], []
+    for x_f, v_f, l_f in zip(xf, vf, lf, strict=True):
+        half = 0.5 * (le + l_f)
+        q = v_f * v_f / (2.0 * big_b)
+        c = x_f + v_f * h - x_e - half
+
+        def g(v: float, c: float = c, q: float = q) -> float:
+            u = v + a * rho
+            kin = v * rho + 0.5 * a * rho**2 + u * u / (2.0 * b) - q
+            return c - v * h - max(kin, 0.0)
+
+        u_k = b * (-rho + _sqrt(rho**2 + 2.0 * (0.5 * a * rho**2 + q) / b))
+        v_b = max(u_k - a * rho, 0.0)
+        r = c + a * rho * h + 0.5 * a * rho**2 + q
+        quad = b * (-(rho + h) + _sqrt((rho + h) ** 2 + 2.0 * r / b)) - a * rho
+        lin = c / h if h > 0.0 else (v_b if c >= 0.0 else -math.inf)
+        root = quad if g(v_b) >= 0.0 else lin
+        ok = g(0.0) >= 0.0
+        speed.append(min(max(root, 0.0), v_max_mps) if ok else 0.0)
+        feasible.append(ok)
+        now.append(g(v_e))
+    return np.array(speed), np.array(feasible), np.array(now)
 
 
 def _min_front_speed_float(
@@ -355,6 +458,8 @@ def _max_rear_speed(
     """
     if is_scalar_pair(ego, front):
         return _max_rear_speed_float(ego, front, horizon_s, v_max_mps)
+    if _few_rows(ego, front, front.x_m, front.v_mps):
+        return _max_rear_speed_rows(ego, front, horizon_s, v_max_mps)
     ep, fp = ego.params, front.params
     rho, a, b, big_b = ep.total_delay_s, ep.accel_max_mps2, ep.brake_min_mps2, fp.brake_max_mps2
     h = horizon_s
