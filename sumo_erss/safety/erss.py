@@ -347,6 +347,7 @@ def _min_front_speed_rows(
     rp, ep = rear.params, ego.params
     rho, a, b, big_b = rp.total_delay_s, rp.accel_max_mps2, rp.brake_min_mps2, ep.brake_max_mps2
     h = horizon_s
+    v_max_mps = float(v_max_mps)
     xr, vr = _rows(x_rear_m, np.size(x_rear_m)), _rows(v_rear_mps, np.size(x_rear_m))
     n = len(xr)
     lr, le = _rows(rear.length, n), float(ego.length)
@@ -370,7 +371,11 @@ def _min_front_speed_rows(
         speed.append(root if ok else v_max_mps)
         feasible.append(ok)
         now.append(g(v_e))
-    return np.array(speed), np.array(feasible), np.array(now)
+    return (
+        np.array(speed, dtype=np.float64),
+        np.array(feasible, dtype=np.bool_),
+        np.array(now, dtype=np.float64),
+    )
 
 
 def _max_rear_speed_rows(
@@ -381,6 +386,7 @@ def _max_rear_speed_rows(
     ep, fp = ego.params, front.params
     rho, a, b, big_b = ep.total_delay_s, ep.accel_max_mps2, ep.brake_min_mps2, fp.brake_max_mps2
     h = horizon_s
+    v_max_mps = float(v_max_mps)
     xf = _rows(front.x_m, np.size(front.x_m))
     n = len(xf)
     vf, lf = _rows(front.v_mps, n), _rows(front.length, n)
@@ -406,7 +412,11 @@ def _max_rear_speed_rows(
         speed.append(min(max(root, 0.0), v_max_mps) if ok else 0.0)
         feasible.append(ok)
         now.append(g(v_e))
-    return np.array(speed), np.array(feasible), np.array(now)
+    return (
+        np.array(speed, dtype=np.float64),
+        np.array(feasible, dtype=np.bool_),
+        np.array(now, dtype=np.float64),
+    )
 
 
 def _min_front_speed_float(

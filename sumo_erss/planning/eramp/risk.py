@@ -120,8 +120,9 @@ class RiskCheck:
         p = obstacle_potential_unrotated(
             x_rel, y_rel, (s_o, d_o), (d_behind, d_ahead), d_lat, self.fields
         )
-        if not np.all(np.isfinite(p)):  # (a NaN would read as no risk)
-            raise ValueError("RiskCheck: the field along the path is not finite")
+        positive = (d_behind > 0.0).all() and (d_ahead > 0.0).all() and (d_lat > 0.0).all()
+        if not (positive and np.isfinite(p).all()):  # (a NaN would read as no risk)
+            raise ValueError("RiskCheck: the RSS distances or the field are not finite and > 0")
         gap = s_o[None, :] - x_rel  # obstacle centre - ego's, m
         lon_unsafe = np.where(gap >= 0.0, gap < d_behind[None, :], -gap < d_ahead[None, :])
         lat_unsafe = np.abs(y_rel - d_o[None, :]) < d_lat
