@@ -333,6 +333,87 @@ def _rows(values: ArrayLike, n: int) -> list[float]:
     return np.broadcast_to(np.asarray(values, dtype=np.float64), (n,)).tolist()  # type: ignore[no-any-return]
 
 
+def _results(
+    speed: object, feasible: object, now: object
+) -> tuple[FloatArray, BoolArray, FloatArray]:
+    """The float paths' answers (one value each, or a list per vehicle) as the numpy
+    paths' arrays."""
+    return (
+        np.array(speed, dtype=np.float64),
+        np.array(feasible, dtype=np.bool_),
+        np.array(now, dtype=np.float64),
+    )
+
+
+def _min_front_one(
+    ego: tuple[float, float, float],
+    rear: tuple[float, float, float],
+    rp: RssParams,
+    ep: RssParams,
+    h: float,
+    v_max_mps: float,
+    pow_square: bool,
+) -> tuple[float, bool, float]:
+    """:func:`_min_front_speed` for one rear vehicle in Python floats: ``ego`` and
+    ``rear`` are (x, v, length). The rear's speed after rho squares by ``pow`` where the
+    numpy path held it as a numpy scalar (``pow_square``), as ``x * x`` where it was an
+    array element; the results are then the numpy path's bit for bit."""
+    (x_e, v_e, l_e), (x_r, v_r, l_r) = ego, rear
+    rho, a, b, big_b = rp.total_delay_s, rp.accel_max_mps2, rp.brake_min_mps2, ep.brake_max_mps2
+    half = 0.5 * (l_r + l_e)
+    u = v_r + a * rho
+    k0 = v_r * rho + 0.5 * a * rho**2 + (u**2 if pow_square else u * u) / (2.0 * b)
+    c = x_e - x_r - half
+    v_k = _sqrt(2.0 * big_b * max(k0, 0.0))
+
+    def g(v: float) -> float:
+        return c + v * h - max(k0 - v * v / (2.0 * big_b), 0.0)
+
+    quad = big_b * (-h + _sqrt(h * h - 2.0 * (c - k0) / big_b))
+    lin = -c / h if h > 0.0 else math.inf
+    root = 0.0 if g(0.0) >= 0.0 else (quad if c + v_k * h >= 0.0 else lin)
+    root = max(root, 0.0)
+    ok = root <= v_max_mps
+    return (root if ok else v_max_mps), ok, g(v_e)
+
+
+def _max_rear_one(
+    ego: tuple[float, float, float],
+    front: tuple[float, float, float],
+    ep: RssParams,
+    fp: RssParams,
+    h: float,
+    v_max_mps: float,
+    pow_square: bool,
+) -> tuple[float, bool, float]:
+    """:func:`_max_rear_speed` for one front vehicle in Python floats: ``ego`` and
+    ``front`` are (x, v, length); ``pow_square`` as in :func:`_min_front_one`, for the
+    ego's speed after rho."""
+    (x_e, v_e, l_e), (x_f, v_f, l_f) = ego, front
+    rho, a, b, big_b = ep.total_delay_s, ep.accel_max_mps2, ep.brake_min_mps2, fp.brake_max_mps2
+    half = 0.5 * (l_e + l_f)
+    q = v_f * v_f / (2.0 * big_b)
+    c = x_f + v_f * h - x_e - half
+
+    def g(v: float) -> float:
+        u = v + a * rho
+        kin = v * rho + 0.5 * a * rho**2 + (u**2 if pow_square else u * u) / (2.0 * b) - q
+        return c - v * h - max(kin, 0.0)
+
+    u_k = b * (-rho + _sqrt(rho**2 + 2.0 * (0.5 * a * rho**2 + q) / b))
+    v_b = max(u_k - a * rho, 0.0)
+    r = c + a * rho * h + 0.5 * a * rho**2 + q
+    quad = b * (-(rho + h) + _sqrt((rho + h) ** 2 + 2.0 * r / b)) - a * rho
+    lin = c / h if h > 0.0 else (v_b if c >= 0.0 else -math.inf)
+    root = quad if g(v_b) >= 0.0 else lin
+    ok = g(0.0) >= 0.0
+    return (min(max(root, 0.0), v_max_mps) if ok else 0.0), ok, g(v_e)
+
+
+def _ego_row(ego: LongState) -> tuple[float, float, float]:
+    return float(ego.x_m), float(ego.v_mps), float(ego.length)  # type: ignore[arg-type]
+
+
 def _min_front_speed_rows(
     ego: LongState,
     x_rear_m: ArrayLike,
@@ -344,38 +425,12 @@ def _min_front_speed_rows(
     """:func:`_min_front_speed` against a column of rear vehicles, element by element in
     Python floats, bit for bit the numpy path: there every speed is an array element, so
     it squares as ``x * x`` (tests/test_erss_fast_paths.py)."""
-    rp, ep = rear.params, ego.params
-    rho, a, b, big_b = rp.total_delay_s, rp.accel_max_mps2, rp.brake_min_mps2, ep.brake_max_mps2
-    h = horizon_s
-    v_max_mps = float(v_max_mps)
-    xr, vr = _rows(x_rear_m, np.size(x_rear_m)), _rows(v_rear_mps, np.size(x_rear_m))
-    n = len(xr)
-    lr, le = _rows(rear.length, n), float(ego.length)
-    x_e, v_e = float(ego.x_m), float(ego.v_mps)  # type: ignore[arg-type]
-    speed, feasible, now = [], [], []
-    for x_r, v_r, l_r in zip(xr, vr, lr, strict=True):
-        half = 0.5 * (l_r + le)
-        u = v_r + a * rho
-        k0 = v_r * rho + 0.5 * a * rho**2 + u * u / (2.0 * b)
-        c = x_e - x_r - half
-        v_k = _sqrt(2.0 * big_b * max(k0, 0.0))
-
-        def g(v: float, c: float = c, k0: float = k0) -> float:
-            return c + v * h - max(k0 - v * v / (2.0 * big_b), 0.0)
-
-        quad = big_b * (-h + _sqrt(h * h - 2.0 * (c - k0) / big_b))
-        lin = -c / h if h > 0.0 else math.inf
-        root = 0.0 if g(0.0) >= 0.0 else (quad if c + v_k * h >= 0.0 else lin)
-        root = max(root, 0.0)
-        ok = root <= v_max_mps
-        speed.append(root if ok else v_max_mps)
-        feasible.append(ok)
-        now.append(g(v_e))
-    return (
-        np.array(speed, dtype=np.float64),
-        np.array(feasible, dtype=np.bool_),
-        np.array(now, dtype=np.float64),
-    )
+    n = int(np.size(x_rear_m))
+    rows = zip(_rows(x_rear_m, n), _rows(v_rear_mps, n), _rows(rear.length, n), strict=True)
+    e = _ego_row(ego)
+    v_max = float(v_max_mps)
+    out = [_min_front_one(e, r, rear.params, ego.params, horizon_s, v_max, False) for r in rows]
+    return _results(*zip(*out, strict=True))
 
 
 def _max_rear_speed_rows(
@@ -383,40 +438,12 @@ def _max_rear_speed_rows(
 ) -> tuple[FloatArray, BoolArray, FloatArray]:
     """:func:`_max_rear_speed` against a column of front vehicles, element by element in
     Python floats, bit for bit the numpy path (array elements square as ``x * x``)."""
-    ep, fp = ego.params, front.params
-    rho, a, b, big_b = ep.total_delay_s, ep.accel_max_mps2, ep.brake_min_mps2, fp.brake_max_mps2
-    h = horizon_s
-    v_max_mps = float(v_max_mps)
-    xf = _rows(front.x_m, np.size(front.x_m))
-    n = len(xf)
-    vf, lf = _rows(front.v_mps, n), _rows(front.length, n)
-    x_e, v_e, le = float(ego.x_m), float(ego.v_mps), float(ego.length)  # type: ignore[arg-type]
-    speed, feasible, now = [], [], []
-    for x_f, v_f, l_f in zip(xf, vf, lf, strict=True):
-        half = 0.5 * (le + l_f)
-        q = v_f * v_f / (2.0 * big_b)
-        c = x_f + v_f * h - x_e - half
-
-        def g(v: float, c: float = c, q: float = q) -> float:
-            u = v + a * rho
-            kin = v * rho + 0.5 * a * rho**2 + u * u / (2.0 * b) - q
-            return c - v * h - max(kin, 0.0)
-
-        u_k = b * (-rho + _sqrt(rho**2 + 2.0 * (0.5 * a * rho**2 + q) / b))
-        v_b = max(u_k - a * rho, 0.0)
-        r = c + a * rho * h + 0.5 * a * rho**2 + q
-        quad = b * (-(rho + h) + _sqrt((rho + h) ** 2 + 2.0 * r / b)) - a * rho
-        lin = c / h if h > 0.0 else (v_b if c >= 0.0 else -math.inf)
-        root = quad if g(v_b) >= 0.0 else lin
-        ok = g(0.0) >= 0.0
-        speed.append(min(max(root, 0.0), v_max_mps) if ok else 0.0)
-        feasible.append(ok)
-        now.append(g(v_e))
-    return (
-        np.array(speed, dtype=np.float64),
-        np.array(feasible, dtype=np.bool_),
-        np.array(now, dtype=np.float64),
-    )
+    n = int(np.size(front.x_m))
+    rows = zip(_rows(front.x_m, n), _rows(front.v_mps, n), _rows(front.length, n), strict=True)
+    e = _ego_row(ego)
+    v_max = float(v_max_mps)
+    out = [_max_rear_one(e, f, ego.params, front.params, horizon_s, v_max, False) for f in rows]
+    return _results(*zip(*out, strict=True))
 
 
 def _min_front_speed_float(
@@ -431,29 +458,9 @@ def _min_front_speed_float(
     bit the numpy path (tests/test_erss_fast_paths.py). ``v_rear_mps`` is squared with
     ``**`` (``pow``), as the numpy path squares the numpy scalar its callers pass; a caller
     passing a 0-d array there would have numpy square it as ``x * x``."""
-    rp, ep = rear.params, ego.params
-    rho, a, b, big_b = rp.total_delay_s, rp.accel_max_mps2, rp.brake_min_mps2, ep.brake_max_mps2
-    h = horizon_s
-    half = 0.5 * (float(rear.length) + float(ego.length))
-    k0 = v_rear_mps * rho + 0.5 * a * rho**2 + (v_rear_mps + a * rho) ** 2 / (2.0 * b)
-    c = float(ego.x_m) - x_rear_m - half  # type: ignore[arg-type]
-    v_k = _sqrt(2.0 * big_b * max(k0, 0.0))
-
-    def g(v: float) -> float:
-        return c + v * h - max(k0 - v * v / (2.0 * big_b), 0.0)
-
-    quad = big_b * (-h + _sqrt(h * h - 2.0 * (c - k0) / big_b))
-    lin = -c / h if h > 0.0 else math.inf
-    root = 0.0 if g(0.0) >= 0.0 else (quad if c + v_k * h >= 0.0 else lin)
-    root = max(root, 0.0)
-    feasible = root <= v_max_mps
-    speed = root if feasible else v_max_mps
-    now = g(float(ego.v_mps))  # type: ignore[arg-type]
-    return (
-        np.asarray(speed, dtype=np.float64),
-        np.asarray(feasible),
-        np.asarray(now, dtype=np.float64),
-    )
+    r = (x_rear_m, v_rear_mps, float(rear.length))
+    one = _min_front_one(_ego_row(ego), r, rear.params, ego.params, horizon_s, v_max_mps, True)
+    return _results(*one)
 
 
 def _max_rear_speed(
@@ -507,32 +514,10 @@ def _max_rear_speed_float(
 ) -> tuple[FloatArray, BoolArray, FloatArray]:
     """:func:`_max_rear_speed` for one ego and one front vehicle in Python floats, bit for
     bit the numpy path (tests/test_erss_fast_paths.py)."""
-    ep, fp = ego.params, front.params
-    rho, a, b, big_b = ep.total_delay_s, ep.accel_max_mps2, ep.brake_min_mps2, fp.brake_max_mps2
-    h = horizon_s
-    half = 0.5 * (float(ego.length) + float(front.length))
-    x_e, x_f, v_f = float(ego.x_m), float(front.x_m), float(front.v_mps)  # type: ignore[arg-type]
-    q = v_f * v_f / (2.0 * big_b)
-    c = x_f + v_f * h - x_e - half
-
-    def g(v: float) -> float:
-        kin = v * rho + 0.5 * a * rho**2 + (v + a * rho) ** 2 / (2.0 * b) - q
-        return c - v * h - max(kin, 0.0)
-
-    u_k = b * (-rho + _sqrt(rho**2 + 2.0 * (0.5 * a * rho**2 + q) / b))
-    v_b = max(u_k - a * rho, 0.0)
-    r = c + a * rho * h + 0.5 * a * rho**2 + q
-    quad = b * (-(rho + h) + _sqrt((rho + h) ** 2 + 2.0 * r / b)) - a * rho
-    lin = c / h if h > 0.0 else (v_b if c >= 0.0 else -math.inf)
-    root = quad if g(v_b) >= 0.0 else lin
-    feasible = g(0.0) >= 0.0
-    speed = min(max(root, 0.0), v_max_mps) if feasible else 0.0
-    now = g(float(ego.v_mps))  # type: ignore[arg-type]
-    return (
-        np.asarray(speed, dtype=np.float64),
-        np.asarray(feasible),
-        np.asarray(now, dtype=np.float64),
+    one = _max_rear_one(
+        _ego_row(ego), _ego_row(front), ego.params, front.params, horizon_s, v_max_mps, True
     )
+    return _results(*one)
 
 
 def merge_ahead_noncoop(
