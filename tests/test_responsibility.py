@@ -10,6 +10,8 @@ import math
 import numpy as np
 import pytest
 from adrss_situation import Car, adrss_verdict, car
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from sumo_erss.safety.params import RssParams
 from sumo_erss.safety.responsibility import (
@@ -17,9 +19,11 @@ from sumo_erss.safety.responsibility import (
     DangerMode,
     ResponsibilityMonitor,
     Traffic,
+    pair_distances,
     pair_safety,
     pattern_travel_m,
 )
+from sumo_erss.safety.rss import safe_lateral_distance, safe_longitudinal_distance
 
 DT = 0.1
 LANE_W = 3.2
@@ -349,3 +353,68 @@ def test_recorded_situations_of_a_real_run_match_ad_rss() -> None:
             assert bool(ps.lat_safe[k]) == ref.lateral_safe, (tr.ids[i], tr.ids[j])
             assert bool(ps.dangerous[k]) == ref.dangerous
     assert checked >= 100 and dangerous >= 10, (checked, dangerous)
+
+
+_speed = st.floats(0.0, 45.0, allow_nan=False)
+_lat_speed = st.floats(-3.0, 3.0, allow_nan=False)
+_preset = st.sampled_from(
+    [
+        RssParams(),
+        RssParams(response_time_s=0.3, accel_max_mps2=2.0, brake_min_mps2=3.0),
+        RssParams(brake_max_mps2=9.0, lat_accel_max_mps2=0.5, lateral_margin_m=0.3),
+    ]
+)
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    st.lists(
+        st.tuples(
+            st.floats(-50.0, 400.0), st.floats(-2.0, 9.0), _speed, _lat_speed,
+            st.floats(3.0, 18.0), st.floats(1.5, 2.6), _preset,
+        ),
+        min_size=0, max_size=24,
+    ),
+    st.floats(10.0, 300.0),
+)  # fmt: skip
+def test_pair_distances_are_bit_for_bit_the_lemmas_per_pair(
+    cars: list[tuple[float, float, float, float, float, float, RssParams]], range_m: float
+) -> None:
+    """pair_distances combines per-vehicle terms; each pair's distances must be exactly
+    what Lemma 1 and 2 (safety/rss.py) give for that pair's own parameters, and
+    pair_safety's verdicts follow from them."""
+    rows = [(f"v{k}", "t", s, d, ln, w, v, vl) for k, (s, d, v, vl, ln, w, _) in enumerate(cars)]
+    tr = Traffic.build(rows, [c[6] for c in cars])
+    i, j = (x.astype(np.int64) for x in np.triu_indices(len(cars), k=1))
+    got = pair_distances(tr, i, j)
+    ps = pair_safety(tr, range_m)
+    near = np.abs(tr.s_m[j] - tr.s_m[i]) <= range_m
+    assert ps.i.tolist() == i[near].tolist() and ps.j.tolist() == j[near].tolist()
+    pairs = zip(ps.i.tolist(), ps.j.tolist(), strict=True)
+    verdicts = dict(zip(pairs, zip(ps.lon_safe, ps.lat_safe, strict=True), strict=True))
+    for k, (a, b) in enumerate(zip(i.tolist(), j.tolist(), strict=True)):
+        rear, front = (a, b) if tr.s_m[a] <= tr.s_m[b] else (b, a)
+        left, right = (a, b) if tr.d_m[a] >= tr.d_m[b] else (b, a)
+        d_long = float(
+            safe_longitudinal_distance(
+                tr.v_lon_mps[rear],
+                tr.v_lon_mps[front],
+                cars[rear][6],
+                cars[front][6],
+                tr.length_m[rear],
+                tr.length_m[front],
+            )
+        )
+        d_lat = float(
+            safe_lateral_distance(
+                -tr.v_lat_mps[left], -tr.v_lat_mps[right], cars[left][6], cars[right][6],
+                tr.width_m[left], tr.width_m[right],
+            )
+        )  # fmt: skip
+        assert (int(got.rear[k]), int(got.front[k])) == (rear, front)
+        assert (int(got.left[k]), int(got.right[k])) == (left, right)
+        assert float(got.d_long_m[k]) == d_long and float(got.d_lat_m[k]) == d_lat
+        if (a, b) in verdicts:
+            lon, lat = verdicts[(a, b)]
+            assert bool(lon) == (tr.s_m[front] - tr.s_m[rear] > d_long)
+            assert bool(lat) == (tr.d_m[left] - tr.d_m[right] > d_lat)

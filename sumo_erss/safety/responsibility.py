@@ -43,6 +43,7 @@ vehicle was responsible).
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -53,7 +54,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from sumo_erss.safety.params import RssParams
-from sumo_erss.safety.rss import FloatArray, safe_lateral_distance, safe_longitudinal_distance
+from sumo_erss.safety.rss import FloatArray, lateral_travel
 
 IntArray = NDArray[np.int64]
 BoolArray = NDArray[np.bool_]
@@ -194,34 +195,66 @@ class PairSafety:
 
 def pair_safety(tr: Traffic, range_m: float) -> PairSafety:
     """Lemma 1 and 2 for every pair closer than ``range_m`` along the road."""
-    n = len(tr.ids)
-    i, j = np.triu_indices(n, k=1)
+    i, j = _upper_pairs(len(tr.ids))
     near = np.abs(tr.s_m[j] - tr.s_m[i]) <= range_m
-    i, j = i[near].astype(np.int64), j[near].astype(np.int64)
+    i, j = i[near], j[near]
+    d = pair_distances(tr, i, j)
+    lon_safe = tr.s_m[d.front] - tr.s_m[d.rear] > d.d_long_m
+    lat_safe = tr.d_m[d.left] - tr.d_m[d.right] > d.d_lat_m
+    return PairSafety(i, j, d.rear, d.left, lon_safe, lat_safe)
+
+
+@dataclass(frozen=True, slots=True)
+class PairDistances:
+    """Lemma 1's and 2's safe distances of pairs ``(i[k], j[k])``, and who is where."""
+
+    rear: IntArray
+    front: IntArray
+    d_long_m: FloatArray
+    left: IntArray
+    right: IntArray
+    d_lat_m: FloatArray
+
+
+def pair_distances(tr: Traffic, i: IntArray, j: IntArray) -> PairDistances:
+    """Each pair's safe distances with each vehicle's own parameters.
+
+    The terms that depend on one vehicle alone are computed once per vehicle and then
+    combined per pair, in the same order of operations as
+    :func:`~sumo_erss.safety.rss.safe_longitudinal_distance` and
+    :func:`~sumo_erss.safety.rss.safe_lateral_distance`: the same floats, bit for bit
+    (``tests/test_responsibility.py``), without building each pair's parameters."""
     i_behind = tr.s_m[i] <= tr.s_m[j]
     rear, front = np.where(i_behind, i, j), np.where(i_behind, j, i)
-    d_long = safe_longitudinal_distance(
-        tr.v_lon_mps[rear],
-        tr.v_lon_mps[front],
-        tr.rss.take(rear),
-        tr.rss.take(front),
-        tr.length_m[rear],
-        tr.length_m[front],
-    )
-    lon_safe = tr.s_m[front] - tr.s_m[rear] > d_long
+    p = tr.rss
+    # Lemma 1: [K]_+ with K = (rear's own terms) - v_f^2 / (2 a_brake_max,front)
+    rho, a = p.total_delay_s, p.accel_max_mps2
+    v = tr.v_lon_mps
+    v_after = v + a * rho
+    rear_terms = v * rho + 0.5 * a * rho**2 + v_after**2 / (2.0 * p.brake_min_mps2)
+    front_terms = v**2 / (2.0 * p.brake_max_mps2)
+    half_long = 0.5 * (tr.length_m[rear] + tr.length_m[front])
+    d_long = half_long + np.maximum(rear_terms[rear] - front_terms[front], 0.0)
     i_left = tr.d_m[i] >= tr.d_m[j]
     left, right = np.where(i_left, i, j), np.where(i_left, j, i)
     # Lemma 2's frame points from the left vehicle toward the right one (d points left)
-    d_lat = safe_lateral_distance(
-        -tr.v_lat_mps[left],
-        -tr.v_lat_mps[right],
-        tr.rss.take(left),
-        tr.rss.take(right),
-        tr.width_m[left],
-        tr.width_m[right],
-    )
-    lat_safe = tr.d_m[left] - tr.d_m[right] > d_lat
-    return PairSafety(i, j, rear, left, lon_safe, lat_safe)
+    toward_right = -tr.v_lat_mps
+    as_left = lateral_travel(toward_right, 1.0, p)
+    as_right = lateral_travel(toward_right, -1.0, p)
+    half_lat = 0.5 * (tr.width_m[left] + tr.width_m[right])
+    mu = np.maximum(p.lateral_margin_m[left], p.lateral_margin_m[right])
+    d_lat = half_lat + mu + np.maximum(as_left[left] + as_right[right], 0.0)
+    return PairDistances(rear, front, d_long, left, right, d_lat)
+
+
+@functools.lru_cache(maxsize=256)
+def _upper_pairs(n: int) -> tuple[IntArray, IntArray]:
+    """Every index pair ``i < j`` of ``n`` vehicles (row-major, as ``np.triu_indices``);
+    read-only, since the same arrays are handed out for every period with ``n``."""
+    i, j = (x.astype(np.int64) for x in np.triu_indices(n, k=1))
+    i.flags.writeable = False
+    j.flags.writeable = False
+    return i, j
 
 
 class DangerMode(StrEnum):
@@ -304,6 +337,31 @@ def _isin(values: IntArray, sorted_set: IntArray) -> BoolArray:
     return out
 
 
+@dataclass(frozen=True, slots=True)
+class _Columns:
+    """One period's :class:`Traffic` as Python lists, for the per-pair bookkeeping: the
+    episodes read a few scalars each, which numpy would box one by one."""
+
+    s_m: list[float]
+    d_m: list[float]
+    v_lon_mps: list[float]
+    v_lat_mps: list[float]
+    rss: list[list[float]]  # a row per vehicle, a column per ``_RSS_FIELDS`` entry
+
+    @classmethod
+    def of(cls, tr: Traffic) -> _Columns:
+        return cls(
+            tr.s_m.tolist(),
+            tr.d_m.tolist(),
+            tr.v_lon_mps.tolist(),
+            tr.v_lat_mps.tolist(),
+            tr.rss.table.tolist(),
+        )
+
+
+_DELAY, _ACCEL, _BRAKE_MIN, _BRAKE_MAX, _LAT_ACCEL, _LAT_BRAKE_MIN = range(6)
+
+
 class ResponsibilityMonitor:
     """Dangerous situations and responsibility over every pair, one period at a time."""
 
@@ -336,13 +394,15 @@ class ResponsibilityMonitor:
         found: list[Danger] = []
         now_open: dict[int, _Episode] = {}
         self._index = {vid: i for i, vid in enumerate(tr.ids)}
-        for k in np.flatnonzero(danger).tolist():
-            key = int(keys[k])
+        cols = _Columns.of(tr)
+        where = np.flatnonzero(danger)
+        for k, key in zip(where.tolist(), keys[where].tolist(), strict=True):
             ep = self._open.get(key)
             if ep is None:
-                ep = self._start(t_s, tr, ps, k, key, agreed)
+                ep = self._start(t_s, tr, cols, ps, k, key, agreed)
             now_open[key] = ep
-            found.append(self._judge(t_s, tr, ep, frozenset((ep.a, ep.b)) in agreed))
+            held = bool(agreed) and frozenset((ep.a, ep.b)) in agreed
+            found.append(self._judge(t_s, cols, ep, held))
         for key, ep in self._open.items():
             if key not in now_open:
                 self._close(ep)
@@ -353,11 +413,7 @@ class ResponsibilityMonitor:
             _sorted_keys(keys, ~ps.lon_safe),
             _sorted_keys(keys, ~ps.lat_safe),
             dict(
-                zip(
-                    tr.ids,
-                    zip(tr.d_m.tolist(), tr.v_lon_mps.tolist(), tr.v_lat_mps.tolist(), strict=True),
-                    strict=True,
-                )
+                zip(tr.ids, zip(cols.d_m, cols.v_lon_mps, cols.v_lat_mps, strict=True), strict=True)
             ),
         )
         return tuple(found)
@@ -391,6 +447,7 @@ class ResponsibilityMonitor:
         self,
         t_s: float,
         tr: Traffic,
+        cols: _Columns,
         ps: PairSafety,
         k: int,
         key: int,
@@ -403,8 +460,7 @@ class ResponsibilityMonitor:
         mode = self._mode(key, self._codes[a], self._codes[b])
         if frozenset((a, b)) in agreed and mode is not DangerMode.APPEARED:
             mode = DangerMode.COOPERATIVE
-        now = {tr.ids[x]: (float(tr.d_m[x]), float(tr.v_lon_mps[x]), float(tr.v_lat_mps[x]))
-               for x in (i, j)}  # fmt: skip
+        now = {tr.ids[x]: (cols.d_m[x], cols.v_lon_mps[x], cols.v_lat_mps[x]) for x in (i, j)}
         seen = self._seen
         if mode is DangerMode.APPEARED or seen is None:
             before, safe_s = now, t_s
@@ -439,45 +495,42 @@ class ResponsibilityMonitor:
             safe_s,
         )
 
-    def _judge(self, t_s: float, tr: Traffic, ep: _Episode, agreed: bool) -> Danger:
-        index = {ep.a: self._index[ep.a], ep.b: self._index[ep.b]}
+    def _judge(self, t_s: float, cols: _Columns, ep: _Episode, agreed: bool) -> Danger:
+        index = self._index
         blamed: set[str] = set()
-        rss = tr.rss
         r, f = index[ep.rear], index[ep.front]
-        if tr.s_m[r] > tr.s_m[f]:
+        if cols.s_m[r] > cols.s_m[f]:
             # they swapped (one overtook the other): the one now behind owes the rear's
             # response, judged from here with the speeds they have now
             ep.rear, ep.front = ep.front, ep.rear
             r, f = f, r
             ep.lon_s = t_s
-            ep.v0_rear_mps, ep.v0_front_mps = float(tr.v_lon_mps[r]), float(tr.v_lon_mps[f])
+            ep.v0_rear_mps, ep.v0_front_mps = cols.v_lon_mps[r], cols.v_lon_mps[f]
         tau = t_s - ep.lon_s
         if ep.mode is not DangerMode.LATERAL:
-            rho = float(rss.total_delay_s[r])
+            p_rear = cols.rss[r]
+            rho = p_rear[_DELAY]
             v_rear_max = max(
                 ep.v0_rear_mps
-                + float(rss.accel_max_mps2[r]) * min(tau, rho)
-                - float(rss.brake_min_mps2[r]) * max(tau - rho, 0.0),
+                + p_rear[_ACCEL] * min(tau, rho)
+                - p_rear[_BRAKE_MIN] * max(tau - rho, 0.0),
                 0.0,
             )
-            if float(tr.v_lon_mps[r]) > v_rear_max + LONG_SPEED_TOL_MPS:
+            if cols.v_lon_mps[r] > v_rear_max + LONG_SPEED_TOL_MPS:
                 blamed.add(ep.rear)
-            v_front_min = max(ep.v0_front_mps - float(rss.brake_max_mps2[f]) * tau, 0.0)
-            if float(tr.v_lon_mps[f]) < v_front_min - LONG_SPEED_TOL_MPS:
+            v_front_min = max(ep.v0_front_mps - cols.rss[f][_BRAKE_MAX] * tau, 0.0)
+            if cols.v_lon_mps[f] < v_front_min - LONG_SPEED_TOL_MPS:
                 blamed.add(ep.front)
         if ep.mode in (DangerMode.LATERAL, DangerMode.SIMULTANEOUS) and not agreed:
             for vid, toward in ep.toward.items():
                 x = index[vid]
-                b_lat = float(rss.lat_brake_min_mps2[x])
+                p = cols.rss[x]
+                b_lat = p[_LAT_BRAKE_MIN]
                 reach = pattern_travel_m(
-                    ep.lat0_mps[vid],
-                    math.inf,
-                    float(rss.total_delay_s[x]),
-                    float(rss.lat_accel_max_mps2[x]),
-                    b_lat,
+                    ep.lat0_mps[vid], math.inf, p[_DELAY], p[_LAT_ACCEL], b_lat
                 )
-                v_toward = max(toward * float(tr.v_lat_mps[x]), 0.0)
-                moved = toward * (float(tr.d_m[x]) - ep.d0_m[vid])
+                v_toward = max(toward * cols.v_lat_mps[x], 0.0)
+                moved = toward * (cols.d_m[x] - ep.d0_m[vid])
                 if moved + v_toward**2 / (2.0 * b_lat) > reach + LAT_TRAVEL_TOL_M:
                     blamed.add(vid)
         for vid in blamed:

@@ -92,7 +92,7 @@ def safe_longitudinal_distance(
     return result
 
 
-def _lateral_travel(v: FloatArray, toward_sign: float, params: RssTerms) -> FloatArray:
+def lateral_travel(v: FloatArray, toward_sign: float, params: RssTerms) -> FloatArray:
     """Lateral displacement toward the other vehicle (sign ``toward_sign``), m.
 
     The vehicle accelerates toward the other at ``lat_accel_max`` during
@@ -136,7 +136,7 @@ def safe_lateral_distance(
         np.asarray(width_left_m, dtype=np.float64) + np.asarray(width_right_m, dtype=np.float64)
     )
     mu = np.maximum(left.lateral_margin_m, right.lateral_margin_m)
-    kin = _lateral_travel(vl, 1.0, left) + _lateral_travel(vr, -1.0, right)
+    kin = lateral_travel(vl, 1.0, left) + lateral_travel(vr, -1.0, right)
     result: FloatArray = half + mu + np.maximum(kin, 0.0)
     return result
 
