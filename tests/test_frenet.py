@@ -2,10 +2,10 @@
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from sumo_erss.road.frenet import ReferenceLine
+from sumo_erss.road.frenet import ReferenceLine, interp_one
 
 
 def test_straight_line_round_trip() -> None:
@@ -59,3 +59,61 @@ def test_bad_points() -> None:
         ReferenceLine.from_points([[0.0, 0.0]])
     with pytest.raises(ValueError, match="coincide"):
         ReferenceLine.from_points([[1.0, 1.0], [1.0, 1.0]])
+
+
+def _road(kind: int, length_m: float, radius_m: float) -> np.ndarray:
+    """A straight line, an arc, or an S-curve (the shapes of merge roads), ~length_m."""
+    if kind == 0:
+        return np.array([[0.0, 0.0], [length_m, 0.0]])
+    if kind == 1:
+        return arc(radius_m, length_m / radius_m, 120)
+    half = arc(radius_m, 0.5 * length_m / radius_m, 60)
+    # the second half turns the other way: the first half mirrored through its end
+    end = half[-1]
+    return np.vstack([half, (2.0 * end - half[::-1])[1:]])
+
+
+_roads = st.builds(
+    lambda kind, length, radius, spacing: ReferenceLine.from_points(
+        _road(kind, length, radius), spacing_m=spacing
+    ),
+    st.integers(0, 2),
+    st.floats(60.0, 900.0),
+    st.floats(150.0, 2000.0),
+    st.sampled_from([0.5, 1.0, 2.0]),
+)
+
+
+@settings(max_examples=400, deadline=None)
+@given(_roads, st.floats(-0.2, 1.2), st.floats(-12.0, 12.0), st.integers(-40, 40))
+def test_project_one_is_to_frenet_bit_for_bit(
+    ref: ReferenceLine, frac: float, d0: float, off: int
+) -> None:
+    """A point near the road (and past its ends), the walk starting up to 40 segments
+    away from where it projects: the same s, d and segment as to_frenet."""
+    x, y = ref.to_xy(frac * ref.length_m, d0)
+    x, y = float(x), float(y)
+    s_ref, d_ref = ref.to_frenet(x, y)
+    s_full, d_full, k = ref.project_one(x, y)
+    assert (s_full, d_full) == (float(s_ref), float(d_ref))
+    s, d, k2 = ref.project_one(x, y, hint=k + off)
+    assert (s, d) == (float(s_ref), float(d_ref))
+    assert k2 == k
+
+
+@settings(max_examples=300, deadline=None)
+@given(_roads, st.floats(-50.0, 1000.0) | st.just(0.0) | st.just(float("nan")))
+def test_heading_and_curvature_one_are_numpys_interp(ref: ReferenceLine, s: float) -> None:
+    s_at = ref.s[min(int(abs(s)), ref.s.size - 1)] if s == s else s  # exact knots too
+    for x in (s, float(s_at), ref.length_m, ref.length_m + 1.0):
+        h, k = ref.heading_one(x), ref.curvature_one(x)
+        h_np, k_np = float(ref.heading_at(x)), float(ref.curvature_at(x))
+        assert (h == h_np or (h != h and h_np != h_np)) and (k == k_np or (k != k and k_np != k_np))
+
+
+def test_interp_one_takes_numpys_nan_fallbacks() -> None:
+    xp = [0.0, 1.0, 2.0]
+    for fp in ([0.0, float("inf"), 1.0], [float("inf"), float("inf"), 1.0], [1.0, 2.0, 3.0]):
+        for x in (0.5, 1.0, 1.5, -1.0, 3.0, 2.0):
+            got, want = interp_one(x, xp, fp), float(np.interp(x, xp, fp))
+            assert got == want or (got != got and want != want), (fp, x)

@@ -9,6 +9,8 @@ SUMO lane shapes give smooth values.
 
 from __future__ import annotations
 
+import bisect
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -18,6 +20,44 @@ FloatArray = NDArray[np.float64]
 
 #: Stride (in resampled vertices) of the coarse nearest-vertex search.
 _COARSE = 16
+
+
+@dataclass(frozen=True, slots=True)
+class _Lists:
+    """The line's arrays as Python lists, for the one-point paths (numpy boxes every
+    scalar it hands out)."""
+
+    x: list[float]
+    y: list[float]
+    s: list[float]
+    heading: list[float]
+    curvature: list[float]
+    ux: list[float]
+    uy: list[float]
+    seg_len: list[float]
+
+
+def interp_one(x: float, xp: list[float], fp: list[float]) -> float:
+    """``np.interp(x, xp, fp)`` for one float, the same float: numpy's search (the last
+    ``j`` with ``xp[j] <= x``), its end values and its slope form ``slope * (x - xp[j]) +
+    fp[j]``, its NaN fallbacks (``tests/test_frenet.py`` compares them bit for bit)."""
+    if x != x:
+        return x
+    n = len(xp)
+    if x > xp[n - 1]:
+        return fp[n - 1]
+    if x < xp[0]:
+        return fp[0]
+    j = bisect.bisect_right(xp, x) - 1
+    if j == n - 1 or xp[j] == x:
+        return fp[j]
+    slope = (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j])
+    r = slope * (x - xp[j]) + fp[j]
+    if r != r:
+        r = slope * (x - xp[j + 1]) + fp[j + 1]
+        if r != r and fp[j] == fp[j + 1]:
+            r = fp[j]
+    return r
 
 
 @dataclass(frozen=True, eq=False)
@@ -68,6 +108,79 @@ class ReferenceLine:
     def length_m(self) -> float:
         return float(self.s[-1])
 
+    @functools.cached_property
+    def _lists(self) -> _Lists:
+        return _Lists(
+            self.xy[:, 0].tolist(),
+            self.xy[:, 1].tolist(),
+            self.s.tolist(),
+            self.heading.tolist(),
+            self.curvature.tolist(),
+            self._seg_dir[:, 0].tolist(),
+            self._seg_dir[:, 1].tolist(),
+            self._seg_len.tolist(),
+        )
+
+    def project_one(self, x: float, y: float, hint: int | None = None) -> tuple[float, float, int]:
+        """One point's ``(s, d)`` in plain floats, and the segment it projects onto.
+
+        ``hint`` is the segment of an earlier projection nearby (the same vehicle's last
+        step): the nearest segment is then found by walking from it to the nearest
+        local minimum of the distance, which on a road (curvature radius above the
+        coarse stride) is the segment :meth:`to_frenet` finds. The result is then the
+        same floats as :meth:`to_frenet`'s: the same operations in the same order.
+        Without a hint, or after a walk of more than two coarse strides, it is
+        :meth:`to_frenet` itself.
+        """
+        if hint is None:
+            return self._project_full(x, y)
+        ls = self._lists
+        last = len(ls.seg_len) - 1
+
+        def dist2(k: int) -> float:
+            rx, ry = x - ls.x[k], y - ls.y[k]
+            ux, uy = ls.ux[k], ls.uy[k]
+            tc = min(max(rx * ux + ry * uy, 0.0), ls.seg_len[k])
+            ex, ey = rx - tc * ux, ry - tc * uy
+            return ex * ex + ey * ey
+
+        k = min(max(hint, 0), last)
+        dk = dist2(k)
+        for _ in range(2 * _COARSE):
+            if k > 0:
+                dl = dist2(k - 1)
+                if dl <= dk:  # the first of equals, as argmin
+                    k, dk = k - 1, dl
+                    continue
+            if k < last:
+                dr = dist2(k + 1)
+                if dr < dk:
+                    k, dk = k + 1, dr
+                    continue
+            break
+        else:
+            return self._project_full(x, y)
+        rx, ry = x - ls.x[k], y - ls.y[k]
+        ux, uy = ls.ux[k], ls.uy[k]
+        t = rx * ux + ry * uy
+        if not ((k == 0 and t < 0.0) or (k == last and t > ls.seg_len[last])):
+            t = min(max(t, 0.0), ls.seg_len[k])
+        return ls.s[k] + t, rx * -uy + ry * ux, k
+
+    def _project_full(self, x: float, y: float) -> tuple[float, float, int]:
+        k, s, d = self._locate(np.array([x], dtype=np.float64), np.array([y], dtype=np.float64))
+        return float(s[0]), float(d[0]), int(k[0])
+
+    def heading_one(self, s: float) -> float:
+        """:meth:`heading_at` for one float (the same float)."""
+        ls = self._lists
+        return interp_one(s, ls.s, ls.heading)
+
+    def curvature_one(self, s: float) -> float:
+        """:meth:`curvature_at` for one float (the same float)."""
+        ls = self._lists
+        return interp_one(s, ls.s, ls.curvature)
+
     def to_frenet(self, x: ArrayLike, y: ArrayLike) -> tuple[FloatArray, FloatArray]:
         """Project points onto the line: ``(s, d)`` in m (vectorised).
 
@@ -81,6 +194,13 @@ class ReferenceLine:
         py = np.asarray(y, dtype=np.float64)
         shape = np.broadcast(px, py).shape
         px, py = np.broadcast_to(px, shape).ravel(), np.broadcast_to(py, shape).ravel()
+        _, s, d = self._locate(px, py)
+        return s.reshape(shape), d.reshape(shape)
+
+    def _locate(
+        self, px: FloatArray, py: FloatArray
+    ) -> tuple[NDArray[np.intp], FloatArray, FloatArray]:
+        """:meth:`to_frenet` of flat arrays: each point's segment, s and d."""
         n_seg = self._seg_len.size
         coarse = self.xy[::_COARSE]
         near = np.argmin(
@@ -111,7 +231,7 @@ class ReferenceLine:
         )
         s = self.s[k] + tk
         d = rel_x[rows, j] * -self._seg_dir[k, 1] + rel_y[rows, j] * self._seg_dir[k, 0]
-        return s.reshape(shape), d.reshape(shape)
+        return k, s, d
 
     def heading_at(self, s: ArrayLike) -> FloatArray:
         """Heading of the line at arc length s, rad."""

@@ -41,6 +41,7 @@ class Perception(StepListener):
         self.connected = connected  # V2V-equipped: the scenario's and background ones
         self.platoon = platoon  # the scenario's own connected vehicles
         self.run = run
+        self._ego_segment: int | None = None  # where the ego projected last step
 
     def after_step(self, sumo: SumoBackend, step: StepState) -> None:
         step.objects = self.objects(step.snap)
@@ -107,9 +108,9 @@ class Perception(StepListener):
     def ego_obs(self, st: BicycleState) -> EgoObs:
         """The ego from its model state: centre in lane coordinates, speed along the road."""
         cx, cy = st.centre(self.vehicle)
-        s_arr, d_arr = self.geometry.reference.to_frenet(cx, cy)
-        s, d = float(s_arr), float(d_arr)
-        heading_err = wrap_angle(st.yaw_rad - float(self.geometry.reference.heading_at(s)))
+        ref = self.geometry.reference
+        s, d, self._ego_segment = ref.project_one(cx, cy, self._ego_segment)
+        heading_err = wrap_angle(st.yaw_rad - ref.heading_one(s))
         return EgoObs(
             s,
             d,

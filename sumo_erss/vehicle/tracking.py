@@ -67,6 +67,7 @@ class PathTracker:
         self.ref = ref
         self.vehicle = vehicle
         self.params = params
+        self._segment: int | None = None  # where the front axle projected last step
         p = vehicle
         self.understeer = (
             p.mass_kg
@@ -79,11 +80,10 @@ class PathTracker:
         p = self.vehicle
         fx = state.x_m + p.lf_m * math.cos(state.yaw_rad)
         fy = state.y_m + p.lf_m * math.sin(state.yaw_rad)
-        s_arr, d_arr = self.ref.to_frenet(fx, fy)
-        s, d = float(s_arr), float(d_arr)
+        s, d, self._segment = self.ref.project_one(fx, fy, self._segment)
         slope = path.dd_ds(s)
-        theta_ref = float(self.ref.heading_at(s))
-        k_ref = float(self.ref.curvature_at(s))
+        theta_ref = self.ref.heading_one(s)
+        k_ref = self.ref.curvature_one(s)
         path_heading = theta_ref + math.atan(slope)
         k_path = k_ref + path.d2d_ds2(s) / (1.0 + slope * slope) ** 1.5
         e = d - path.d(s)
