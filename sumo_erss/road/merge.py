@@ -83,6 +83,21 @@ class MergeGeometry:
         return int(np.floor(d_m / self.lane_width_m + 0.5))
 
 
+class CorridorLanes:
+    """:meth:`MergeGeometry.on_corridor` by lane id, remembered: a run meets a few dozen
+    lane ids, and every part of each step asks about every vehicle's."""
+
+    def __init__(self, geometry: MergeGeometry) -> None:
+        self._of = geometry.on_corridor
+        self._known: dict[str, bool] = {}
+
+    def __call__(self, lane_id: str) -> bool:
+        known = self._known.get(lane_id)
+        if known is None:
+            known = self._known[lane_id] = self._of(lane_id)
+        return known
+
+
 def edge_of(lane_id: str) -> str:
     """The edge id of a (non-internal) lane id."""
     return lane_id.rsplit("_", 1)[0]

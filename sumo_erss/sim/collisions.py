@@ -26,7 +26,7 @@ def overlapping(
     for vid, v in snap.vehicles.items():
         if vid == my_id or not on_road(v.lane_id):
             continue
-        ox, oy = v.centre
+        ox, oy = v.cx_m, v.cy_m
         reach = mine_reach + 0.5 * (v.length_m + v.width_m)
         if abs(ox - mine.x_m) > reach or abs(oy - mine.y_m) > reach:
             continue

@@ -213,7 +213,7 @@ class CoSimulation:
             self.geometry, vehicle, cfg.road.left_lanes, ego_id, self.fleet, run, self.fleet.ids
         )
         self.ego = self._ego_control(cfg, vehicle, perception, native)
-        self.collisions = CollisionCheck(ego_id, vehicle, run, self.geometry.on_corridor)
+        self.collisions = CollisionCheck(ego_id, vehicle, run, perception.on_corridor)
         self.rss_monitor = RssMonitor(cfg, context.rss, ego_id)
         self.history = HistoryRecorder(
             self.geometry, vehicle, cfg.rss, ego_id, self.fleet.roles, native, run

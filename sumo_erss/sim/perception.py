@@ -14,7 +14,7 @@ import numpy as np
 
 from sumo_erss.planning.base import EgoObs, ObjectObs
 from sumo_erss.planning.scene import SceneIndex
-from sumo_erss.road.merge import MERGE_LANE, MergeGeometry
+from sumo_erss.road.merge import MERGE_LANE, CorridorLanes, MergeGeometry
 from sumo_erss.sim.backend import Snapshot, SumoBackend, VehicleSnapshot
 from sumo_erss.sim.step import RunState, StepListener, StepState
 from sumo_erss.vehicle.bicycle import BicycleParams, BicycleState
@@ -35,6 +35,7 @@ class Perception(StepListener):
         platoon: Container[str] = frozenset(),
     ) -> None:
         self.geometry = geometry
+        self.on_corridor = CorridorLanes(geometry)
         self.vehicle = vehicle
         self.left_lanes = left_lanes
         self.ego_id = ego_id
@@ -67,14 +68,14 @@ class Perception(StepListener):
         step.scene = SceneIndex(step.tracks.values())
 
     def _frenet(self, vehicles: list[VehicleSnapshot]) -> tuple[np.ndarray, np.ndarray]:
-        cx = np.array([v.centre[0] for v in vehicles])
-        cy = np.array([v.centre[1] for v in vehicles])
+        cx = np.array([v.cx_m for v in vehicles])
+        cy = np.array([v.cy_m for v in vehicles])
         s, d = self.geometry.reference.to_frenet(cx, cy)
         return np.atleast_1d(s), np.atleast_1d(d)
 
     def objects(self, snap: Snapshot) -> tuple[ObjectObs, ...]:
         """Every vehicle but the ego that is on the merge road's lanes."""
-        on = self.geometry.on_corridor
+        on = self.on_corridor
         others = [v for vid, v in snap.vehicles.items() if vid != self.ego_id and on(v.lane_id)]
         if not others:
             return ()

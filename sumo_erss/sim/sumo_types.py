@@ -81,11 +81,18 @@ class VehicleSnapshot:
     length_m: float
     width_m: float
     type_id: str
+    #: the footprint's centre, m (computed once: every part of the loop reads it)
+    cx_m: float = field(init=False)
+    cy_m: float = field(init=False)
+
+    def __post_init__(self) -> None:
+        h = 0.5 * self.length_m
+        object.__setattr__(self, "cx_m", self.x_m - h * math.cos(self.heading_rad))
+        object.__setattr__(self, "cy_m", self.y_m - h * math.sin(self.heading_rad))
 
     @property
     def centre(self) -> tuple[float, float]:
-        h = 0.5 * self.length_m
-        return self.x_m - h * math.cos(self.heading_rad), self.y_m - h * math.sin(self.heading_rad)
+        return self.cx_m, self.cy_m
 
 
 @dataclass(frozen=True, slots=True)
