@@ -80,7 +80,7 @@ class MergeGeometry:
 
     def lane_index(self, d_m: float) -> int:
         """Lane index relative to the target lane (0), merge lane = -1, next left = +1."""
-        return int(np.floor(d_m / self.lane_width_m + 0.5))
+        return math.floor(d_m / self.lane_width_m + 0.5)
 
 
 class CorridorLanes:

@@ -43,6 +43,7 @@ class Perception(StepListener):
         self.platoon = platoon  # the scenario's own connected vehicles
         self.run = run
         self._ego_segment: int | None = None  # where the ego projected last step
+        self._segments: dict[str, int] = {}  # ... and every other vehicle
 
     def after_step(self, sumo: SumoBackend, step: StepState) -> None:
         step.objects = self.objects(step.snap)
@@ -67,11 +68,18 @@ class Perception(StepListener):
         )
         step.scene = SceneIndex(step.tracks.values())
 
-    def _frenet(self, vehicles: list[VehicleSnapshot]) -> tuple[np.ndarray, np.ndarray]:
-        cx = np.array([v.cx_m for v in vehicles])
-        cy = np.array([v.cy_m for v in vehicles])
-        s, d = self.geometry.reference.to_frenet(cx, cy)
-        return np.atleast_1d(s), np.atleast_1d(d)
+    def _frenet(self, vehicles: list[VehicleSnapshot]) -> tuple[list[float], list[float]]:
+        """Each vehicle's centre in lane coordinates, each projection warm-started from
+        where the same vehicle projected last step (``ReferenceLine.project_one``)."""
+        project = self.geometry.reference.project_one
+        last, now = self._segments, {}
+        s_out, d_out = [], []
+        for v in vehicles:
+            s, d, now[v.id] = project(v.cx_m, v.cy_m, last.get(v.id))
+            s_out.append(s)
+            d_out.append(d)
+        self._segments = now
+        return s_out, d_out
 
     def objects(self, snap: Snapshot) -> tuple[ObjectObs, ...]:
         """Every vehicle but the ego that is on the merge road's lanes."""
@@ -81,26 +89,27 @@ class Perception(StepListener):
             return ()
         s, d = self._frenet(others)
         g = self.geometry
-        headings = g.reference.heading_at(s)  # one interpolation for all (the same values)
+        # one interpolation for all (the same values as one by one)
+        headings = g.reference.heading_at(np.array(s)).tolist()
         out = []
         for v, si, di, hi in zip(others, s, d, headings, strict=True):
-            lane = g.lane_index(float(di))
+            lane = g.lane_index(di)
             if lane < MERGE_LANE or lane > self.left_lanes:
                 continue  # on the ramp upstream or elsewhere: not on the merge road
-            if abs(float(di) - lane * g.lane_width_m) > g.lane_width_m:
+            if abs(di - lane * g.lane_width_m) > g.lane_width_m:
                 continue
             out.append(
                 ObjectObs(
                     v.id,
-                    float(si),
-                    float(di),
+                    si,
+                    di,
                     v.speed_mps,
                     v.accel_mps2,
                     v.length_m,
                     v.width_m,
                     lane,
                     v.id in self.connected,
-                    wrap_angle(v.heading_rad - float(hi)),
+                    wrap_angle(v.heading_rad - hi),
                     v.id in self.platoon,
                 )
             )
