@@ -1,11 +1,19 @@
 """The SUMO backend in real SUMO: subscriptions, IntFlag modes, takeover/release, errors."""
 
+import dataclasses
 import math
 from pathlib import Path
 
 import pytest
 
-from sumo_erss.sim.backend import LaneChangeMode, SpeedMode, SumoBackend, SumoError, SumoOptions
+from sumo_erss.sim.backend import (
+    ContextMode,
+    LaneChangeMode,
+    SpeedMode,
+    SumoBackend,
+    SumoError,
+    SumoOptions,
+)
 from sumo_erss.sim.takeover import Takeovers
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -73,3 +81,56 @@ def test_missing_network_is_a_sumo_error_and_sumo_restarts(tmp_path: Path) -> No
 def test_gui_needs_traci() -> None:
     with pytest.raises(ValueError, match="sumo-gui needs backend 'traci'"):
         options(gui=True)
+
+
+def _observed_run(contexts: ContextMode, monkeypatch: pytest.MonkeyPatch) -> tuple[list, int]:
+    """Heavy traffic on the on-ramp; three observers with different radii enter one
+    after the other, the first leaves the network first. Every step's vehicles, in
+    order, with their values; and how often the one-context hub was (re)subscribed."""
+    subscribed = [0]
+    hub = SumoBackend._subscribe_hub
+
+    def count(self: SumoBackend, centres: object) -> None:
+        subscribed[0] += 1
+        hub(self, centres)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(SumoBackend, "_subscribe_hub", count)
+    radii = {"obs_a": 60.0, "obs_b": 250.0, "obs_c": 25.0}
+    enter = {"obs_a": 5, "obs_b": 120, "obs_c": 200}
+    steps: list = []
+    off_road = 0
+    opts = options(route_files=(ROOT / "routes" / "onramp_heavy.rou.xml",), contexts=contexts)
+    with SumoBackend(opts) as sumo:
+        for k in range(1, 900):
+            for vid, at in enter.items():
+                if k == at:
+                    sumo.add_vehicle(vid, ["main_in", "merge", "taper", "main_out"], "bg_car",
+                                     1, 5.0, 25.0)  # fmt: skip
+                if k == at + 1:
+                    sumo.observe(vid, radii[vid])
+            if 300 <= k < 330:  # driven off the road: in no context, yet observing
+                sumo.move_to_xy("obs_b", 700.0 + k, -60.0, 0.0)
+            snap = sumo.step()
+            steps.append([tuple(dataclasses.astuple(v)) for v in snap.vehicles.values()])
+            off_road += int(k > 300 and sumo.lane_id("obs_b") == "")
+            if "obs_b" in snap.arrived:
+                break
+    assert off_road > 0  # (the case is exercised)
+    return steps, subscribed[0]
+
+
+def test_one_context_gives_each_observers_context_in_the_same_order(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """ContextMode.ONE cuts every observer's context out of one subscription: the same
+    vehicles, in the same order, with the same values, as one subscription each - while
+    observers enter, drift apart (the hub's radius is renewed) and the hub leaves."""
+    each, _ = _observed_run(ContextMode.EACH, monkeypatch)
+    one, subscriptions = _observed_run(ContextMode.ONE, monkeypatch)
+    assert len(each) == len(one) > 300
+    assert max(len(s) for s in each) > 10  # heavy traffic around the observers
+    for k, (a, b) in enumerate(zip(each, one, strict=True)):
+        assert a == b, f"step {k + 1}"
+    # a hub per observer that joined (3), the renewals as they drift apart, a new hub
+    # after the first one left
+    assert subscriptions > 4

@@ -16,8 +16,10 @@ from collections.abc import Mapping, Sequence
 from types import ModuleType
 from typing import Any
 
+from sumo_erss.sim.context_union import Position3, needed_radius_m, union_of_contexts
 from sumo_erss.sim.sumo_types import (
     CollisionRecord,
+    ContextMode,
     LaneChangeMode,
     Snapshot,
     SpeedMode,
@@ -28,6 +30,7 @@ from sumo_erss.sim.sumo_types import (
 
 __all__ = [
     "CollisionRecord",
+    "ContextMode",
     "LaneChangeMode",
     "Snapshot",
     "SpeedMode",
@@ -65,6 +68,13 @@ class SumoBackend:
         self._moved = False
         self._vars: list[int] = []
         self._said = ""
+        # ContextMode.ONE: the observer whose context subscription covers every
+        # observer's circle, and that subscription's radius (m)
+        self._hub: str | None = None
+        self._hub_radius_m = 0.0
+        # what does not change during a vehicle's trip: length (m), width (m), vType
+        self._static: dict[str, tuple[float, float, str]] = {}
+        self._last_centre: dict[str, Position3] = {}
 
     # ------------------------------------------------------------------ lifecycle
     def __enter__(self) -> SumoBackend:
@@ -81,15 +91,12 @@ class SumoBackend:
 
             self._tc = tc
             self._vars = [
-                tc.VAR_POSITION,
+                tc.VAR_POSITION3D,  # (the z as SUMO's context search measures distance)
                 tc.VAR_ANGLE,
                 tc.VAR_SPEED,
                 tc.VAR_ACCELERATION,
                 tc.VAR_LANE_ID,
-                tc.VAR_LENGTH,
-                tc.VAR_WIDTH,
-                tc.VAR_TYPE,
-            ]
+            ]  # (the length, width and type are read once per vehicle: _static)
             if self.options.backend == "libsumo":
                 self._start_capturing_errors(api)
             else:
@@ -153,9 +160,16 @@ class SumoBackend:
             for vid in arrived:
                 self._observers.pop(vid, None)
                 self._watched.pop(vid, None)
+                self._static.pop(vid, None)
+                self._last_centre.pop(vid, None)
+                if vid == self._hub:
+                    self._hub = None  # (SUMO ended its subscriptions)
             raw: dict[str, dict[int, Any]] = {}
-            for vid in self._observers:
-                raw.update(api.vehicle.getContextSubscriptionResults(vid))
+            if self.options.contexts is ContextMode.ONE:
+                raw = self._one_context() if self._observers else {}
+            else:
+                for vid in self._observers:
+                    raw.update(api.vehicle.getContextSubscriptionResults(vid))
             for vid in self._watched:
                 if vid not in raw:
                     res = api.vehicle.getSubscriptionResults(vid)
@@ -168,14 +182,104 @@ class SumoBackend:
                     CollisionRecord(c.collider, c.victim, c.type, c.lane, t)
                     for c in api.simulation.getCollisions()
                 )
+            vehicles = {vid: self._convert(vid, r) for vid, r in raw.items()}
         except Exception as exc:
             raise SumoError(f"SUMO step {self._step} failed: {exc}") from exc
-        vehicles = {vid: self._convert(vid, r) for vid, r in raw.items()}
         return Snapshot(self._step, t, vehicles, collisions, arrived)
+
+    # ------------------------------------------------------------------ one context
+    #: the hub's radius beyond what covers every observer now, m: observers drift apart
+    #: by a few m per step, so the subscription is renewed every few dozen steps at most
+    HUB_MARGIN_M = 50.0
+    #: the covered radius stays this far inside the hub's (SUMO searches lanes in a box
+    #: of floats rounded to single precision), m
+    HUB_SLACK_M = 1.0
+
+    def _one_context(self) -> dict[str, dict[int, Any]]:
+        """Every observer's context, from the hub's context subscription alone
+        (sim/context_union.py), renewed at once when its radius no longer covers them."""
+        api, pos = self.api, self._tc.VAR_POSITION3D
+        observers = self._observers
+        for _ in range(2):
+            if self._hub is None:
+                self._subscribe_hub(self._centres({}))
+            hub = self._hub
+            if hub is None:
+                return {}
+            found = api.vehicle.getContextSubscriptionResults(hub)
+            positions: dict[str, Position3] = {vid: r[pos] for vid, r in found.items()}
+            centres = self._centres(positions)
+            if hub not in centres:
+                self._drop_hub()  # off the network: another observer is the hub
+                continue
+            need = needed_radius_m(centres[hub], observers, centres)
+            radius = self._hub_radius_m
+            if need <= radius - self.HUB_SLACK_M and need + 2.0 * self.HUB_MARGIN_M >= radius:
+                return union_of_contexts(found, positions, observers, centres)
+            self._drop_hub()
+            self._subscribe_hub(centres)
+        raise SumoError("the observers' context subscription could not cover them")
+
+    def _centres(self, positions: Mapping[str, Position3]) -> dict[str, Position3]:
+        """Every observer's position, m: from the hub's context, else asked of SUMO (an
+        observer driven off the lanes is in no context, its own included, yet SUMO
+        searches around where it is). When SUMO reports no position (a vehicle held off
+        the network after moveToXY), its search still centres on the last position it
+        had, as here; one never inserted yet has none, and no context."""
+        api, out = self.api, {}
+        invalid = self._tc.INVALID_DOUBLE_VALUE
+        for vid in self._observers:
+            at = positions.get(vid)
+            if at is None:
+                p = tuple(api.vehicle.getPosition3D(vid))  # (x, y) only when invalid
+                if len(p) == 3 and invalid not in p[:2]:
+                    at = (float(p[0]), float(p[1]), float(p[2]))
+                else:
+                    at = self._last_centre.get(vid)
+            if at is not None:
+                out[vid] = self._last_centre[vid] = at
+        return out
+
+    def _subscribe_hub(self, centres: Mapping[str, Position3]) -> None:
+        """The first observer on the network becomes the hub, with a radius that covers
+        every observer's circle (SUMO evaluates a new subscription at once)."""
+        hub = next((vid for vid in self._observers if vid in centres), None)
+        if hub is None:
+            return
+        radius = needed_radius_m(centres[hub], self._observers, centres) + self.HUB_MARGIN_M
+        self._call(
+            f"subscribeContext {hub}",
+            self.api.vehicle.subscribeContext,
+            hub,
+            self._tc.CMD_GET_VEHICLE_VARIABLE,
+            radius,
+            self._vars,
+        )
+        self._hub, self._hub_radius_m = hub, radius
+
+    def _drop_hub(self) -> None:
+        if self._hub is not None:
+            self._call(
+                f"unsubscribeContext {self._hub}",
+                self.api.vehicle.unsubscribeContext,
+                self._hub,
+                self._tc.CMD_GET_VEHICLE_VARIABLE,
+                self._hub_radius_m,
+            )
+        self._hub = None
 
     def _convert(self, vid: str, r: Mapping[int, Any]) -> VehicleSnapshot:
         tc = self._tc
-        x, y = r[tc.VAR_POSITION]
+        x, y, _ = r[tc.VAR_POSITION3D]
+        static = self._static.get(vid)
+        if static is None:
+            v = self.api.vehicle
+            static = self._static[vid] = (
+                float(v.getLength(vid)),
+                float(v.getWidth(vid)),
+                str(v.getTypeID(vid)),
+            )
+        length_m, width_m, type_id = static
         return VehicleSnapshot(
             id=vid,
             x_m=float(x),
@@ -184,9 +288,9 @@ class SumoBackend:
             speed_mps=float(r[tc.VAR_SPEED]),
             accel_mps2=float(r[tc.VAR_ACCELERATION]),
             lane_id=str(r[tc.VAR_LANE_ID]),
-            length_m=float(r[tc.VAR_LENGTH]),
-            width_m=float(r[tc.VAR_WIDTH]),
-            type_id=str(r[tc.VAR_TYPE]),
+            length_m=length_m,
+            width_m=width_m,
+            type_id=type_id,
         )
 
     @property
@@ -229,17 +333,21 @@ class SumoBackend:
         return frozenset(self._call("vehicle.getIDList", self.api.vehicle.getIDList))
 
     def observe(self, vid: str, radius_m: float) -> None:
-        """Context-subscribe around ``vid``: every vehicle within ``radius_m`` each step."""
-        api = self.api
-        self._call(
-            f"subscribeContext {vid}",
-            api.vehicle.subscribeContext,
-            vid,
-            self._tc.CMD_GET_VEHICLE_VARIABLE,
-            float(radius_m),
-            self._vars,
-        )
-        self._observers[vid] = radius_m
+        """Read every vehicle within ``radius_m`` of ``vid`` each step (its context: with
+        ContextMode.ONE cut out of one subscription for all observers)."""
+        if self.options.contexts is ContextMode.EACH:
+            self._call(
+                f"subscribeContext {vid}",
+                self.api.vehicle.subscribeContext,
+                vid,
+                self._tc.CMD_GET_VEHICLE_VARIABLE,
+                float(radius_m),
+                self._vars,
+            )
+        else:  # (as subscribeContext would, SUMO refuses a vehicle it does not know)
+            self._call(f"subscribeContext {vid}", self.api.vehicle.getLaneID, vid)
+        self._observers[vid] = float(radius_m)
+        self._drop_hub()  # the next step's hub covers this observer too
 
     def watch(self, vid: str) -> None:
         """Subscribe to one vehicle (read every step even outside all contexts)."""

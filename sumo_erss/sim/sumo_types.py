@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from enum import IntFlag
+from enum import IntFlag, StrEnum
 from pathlib import Path
 
 from sumo_erss.scenario.sumo_options import sumo_binary
@@ -117,6 +117,17 @@ class Snapshot:
     arrived: tuple[str, ...] = ()
 
 
+class ContextMode(StrEnum):
+    """How the backend reads the vehicles around the observers (docs/performance.md)."""
+
+    #: one context subscription, on one observer, whose radius covers every observer's;
+    #: each observer's context is cut out of it (sim/context_union.py)
+    ONE = "one"
+    #: a context subscription per observer (what the first releases did; kept to check
+    #: that ONE gives the same vehicles in the same order, and for ``sumo-erss bench``)
+    EACH = "each"
+
+
 @dataclass(frozen=True)
 class SumoOptions:
     """How to start SUMO. Paths are absolute or relative to the working directory."""
@@ -139,6 +150,7 @@ class SumoOptions:
     gui_delay_ms: float = 0.0
     gui_stay: bool = False
     gui_settings: Path | None = None
+    contexts: ContextMode = ContextMode.ONE
 
     def __post_init__(self) -> None:
         if self.backend not in ("libsumo", "traci"):
