@@ -257,7 +257,7 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     for r in rows:
         print(
             f"{r.name:<26} {r.value:>8.2f}{r.unit:<2} {r.target:<8} "
-            f"{'yes' if r.met else 'no':<4} {r.detail}"
+            f"{'-' if r.met is None else 'yes' if r.met else 'no':<4} {r.detail}"
         )
     out = Path(args.json)
     out.write_text(json.dumps(bench_json(rows), indent=2) + "\n", encoding="utf-8")

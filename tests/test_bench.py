@@ -22,6 +22,7 @@ def test_bench_quick_reports_all_ratios() -> None:
     assert [r.name for r in rows] == [
         "closed loop / bare SUMO",
         "co-sim cost per step",
+        "SUMO outputs / bare SUMO",
         "RSS monitor / closed loop",
         "traci / libsumo",
         "plan() in the lane change, median",

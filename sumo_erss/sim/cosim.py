@@ -140,6 +140,25 @@ def sumo_options(
     )
 
 
+def with_traffic_outputs(
+    options: SumoOptions, cfg: ScenarioConfig, geometry: MergeGeometry, output_dir: Path | None
+) -> tuple[SumoOptions, TrafficOutputs]:
+    """``options`` with the SUMO outputs the traffic KPIs are read from added (in a
+    temporary folder of their own; those the scenario writes into ``output_dir`` already
+    are read from there): what :meth:`CoSimulation.run` starts SUMO with."""
+    user = dict(sumo_output_files(cfg, output_dir)) if output_dir is not None else {}
+    files = traffic_outputs(cfg, geometry, user)
+    extra = (files.additional,) if files.additional else ()
+    return (
+        dataclasses.replace(
+            options,
+            outputs=(*options.outputs, *files.outputs),
+            additional_files=(*options.additional_files, *extra),
+        ),
+        files,
+    )
+
+
 def planner_context(
     cfg: ScenarioConfig, geometry: MergeGeometry, vehicle: BicycleParams
 ) -> PlannerContext:
@@ -260,20 +279,8 @@ class CoSimulation:
         started = time.perf_counter()
         try:
             if self.cfg.sim.traffic_kpis:
-                out = self._output_dir
-                user = dict(sumo_output_files(self.cfg, out)) if out is not None else {}
-                self.traffic_files = traffic_outputs(self.cfg, self.geometry, user)
-                self.options = dataclasses.replace(
-                    self.options,
-                    outputs=(*self.options.outputs, *self.traffic_files.outputs),
-                    additional_files=(
-                        *self.options.additional_files,
-                        *(
-                            (self.traffic_files.additional,)
-                            if self.traffic_files.additional
-                            else ()
-                        ),
-                    ),
+                self.options, self.traffic_files = with_traffic_outputs(
+                    self.options, self.cfg, self.geometry, self._output_dir
                 )
             return self._run(started)
         finally:

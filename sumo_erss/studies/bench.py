@@ -30,13 +30,14 @@ from typing import Any
 
 @dataclass(frozen=True)
 class BenchRow:
-    """One measured ratio: what, the value, its unit, the target and whether it is met."""
+    """One measured ratio: what, the value, its unit, the target and whether it is met
+    (None: a row reported without a target)."""
 
     name: str
     value: float
     unit: str
     target: str
-    met: bool
+    met: bool | None
     detail: str
 
 
@@ -56,20 +57,39 @@ def _closed_loop(args: tuple[str, str, str, int]) -> tuple[float, float, float, 
     return loop, startup, float(r.timing["sim_s"]), float(r.timing["monitor_s"])
 
 
-def _bare(args: tuple[str, int, float]) -> tuple[float, float, float]:
+def _bare(args: tuple[str, int, float, bool]) -> tuple[float, float, float]:
     """The same scenario with SUMO driving every vehicle for the same number of steps the
-    closed loop ran: insert, step, nothing else; timed as :func:`_closed_loop`."""
-    scenario, seed, sim_s = args
+    closed loop ran: insert, step, nothing else; timed as :func:`_closed_loop`. With
+    ``outputs``, SUMO writes what the closed loop has it write for the traffic KPIs (the
+    SSM device in every vehicle, tripinfo, the induction loops)."""
+    scenario, seed, sim_s, outputs = args
     t0 = time.perf_counter()
+    from sumo_erss.road.merge import merge_geometry
     from sumo_erss.runs import load
-    from sumo_erss.sim.backend import SumoBackend
-    from sumo_erss.sim.cosim import sumo_options
+    from sumo_erss.sim.cosim import sumo_options, with_traffic_outputs
 
     cfg = load(scenario, seed=seed)
     steps = max(round(sim_s / cfg.sim.step_length_s), 1)
     pending = sorted(cfg.vehicles, key=lambda v: v.depart_s)
     warm_k = round(cfg.sim.warmup_s / cfg.sim.step_length_s)
-    with SumoBackend(sumo_options(cfg)) as sumo:
+    options, files = sumo_options(cfg), None
+    if outputs and cfg.sim.traffic_kpis:
+        road = cfg.road
+        geometry = merge_geometry(cfg.network, road.target_lanes, road.merge_lanes, road.left_lanes)
+        options, files = with_traffic_outputs(options, cfg, geometry, None)
+    try:
+        return _bare_loop(options, cfg, steps, warm_k, pending, t0)
+    finally:
+        if files is not None:
+            files.discard()
+
+
+def _bare_loop(
+    options: Any, cfg: Any, steps: int, warm_k: int, pending: list[Any], t0: float
+) -> tuple[float, float, float]:
+    from sumo_erss.sim.backend import SumoBackend
+
+    with SumoBackend(options) as sumo:
         t_loop = t_warm = time.perf_counter()
         for k in range(steps):
             if k == warm_k:
@@ -102,6 +122,8 @@ class LoopRepeat:
     sim_s: float
     steps: int
     monitor_s: float = 0.0  # the RSS monitor's share of the libsumo closed loop, s
+    #: bare SUMO writing the closed loop's traffic-KPI outputs (SSM, tripinfo, loops), s
+    bare_outputs_loop_s: float = 0.0
 
 
 def loop_repeats(repeats: int, scenario: str = "merge-dense", seed: int = 1) -> list[LoopRepeat]:
@@ -112,10 +134,14 @@ def loop_repeats(repeats: int, scenario: str = "merge-dense", seed: int = 1) -> 
         c_loop, c_start, sim_s, mon = _in_process(
             _closed_loop, (scenario, "eramp-c", "libsumo", seed)
         )
-        b_loop, b_start, n = _in_process(_bare, (scenario, seed, sim_s))
+        b_loop, b_start, n = _in_process(_bare, (scenario, seed, sim_s, False))
+        o_loop, _, _ = _in_process(_bare, (scenario, seed, sim_s, True))
         steps = int(n)
         t_loop, t_start, _, _ = _in_process(_closed_loop, (scenario, "eramp-c", "traci", seed))
-        out.append(LoopRepeat(c_loop, c_start, b_loop, b_start, t_loop, t_start, sim_s, steps, mon))
+        out.append(
+            LoopRepeat(c_loop, c_start, b_loop, b_start, t_loop, t_start, sim_s, steps, mon,
+                       o_loop)
+        )  # fmt: skip
     return out
 
 
@@ -160,15 +186,22 @@ def _connected_row(repeats: int) -> BenchRow:
     ratios, details = [], ""
     for _ in range(repeats):
         c = _in_process(connected_cost, ("merge-dense", 1))
-        bare = _in_process(bare_with_subscriptions, ("merge-dense", 1, c["sim_s"], False))
-        subs = _in_process(bare_with_subscriptions, ("merge-dense", 1, c["sim_s"], True))
+        sim_s = c["sim_s"]
+        bare = _in_process(bare_with_subscriptions, ("merge-dense", 1, sim_s, False, "one"))
+        subs = _in_process(bare_with_subscriptions, ("merge-dense", 1, sim_s, True, "one"))
+        each = _in_process(bare_with_subscriptions, ("merge-dense", 1, sim_s, True, "each"))
         fleet_us = 1e6 * c["fleet_s"] / max(c["connected_steps"], 1.0)
-        sub_us = 1e6 * (subs["loop_s"] - bare["loop_s"]) / max(subs["connected_steps"], 1.0)
+
+        sub_us, each_us = (
+            1e6 * (m["loop_s"] - bare["loop_s"]) / max(m["connected_steps"], 1.0)
+            for m in (subs, each)
+        )
         bg_us = 1e6 * bare["loop_s"] / max(bare["vehicle_steps"], 1.0)
         ratios.append((fleet_us + sub_us) / bg_us)
         details = (
-            f"per vehicle-step: V2V + command {fleet_us:.1f} us, its context subscription "
-            f"{sub_us:.1f} us, a background vehicle in bare SUMO {bg_us:.1f} us"
+            f"per vehicle-step: V2V + command {fleet_us:.1f} us, its share of the one "
+            f"context subscription {sub_us:.1f} us (with a subscription each "
+            f"{each_us:.1f} us), a background vehicle in bare SUMO {bg_us:.1f} us"
         )
     ratio, ratio_min = _med_min(ratios)
     return BenchRow("connected / background vehicle", ratio, "x", "<= 5", ratio <= 5.0,
@@ -202,6 +235,11 @@ def _loop_rows(loops: list[LoopRepeat]) -> list[BenchRow]:
     ratio, ratio_min = _med_min([r.closed_loop_s / r.bare_loop_s for r in loops])
     per_step = [1e3 * (r.closed_loop_s - r.bare_loop_s) / r.steps for r in loops]
     step_ms, step_min = _med_min(per_step)
+    # SUMO's own share: the same outputs written by bare SUMO
+    outputs, outputs_min = _med_min([r.bare_outputs_loop_s / r.bare_loop_s for r in loops])
+    ours_ms, _ = _med_min([1e3 * (r.closed_loop_s - r.bare_outputs_loop_s) / r.steps
+                           for r in loops])  # fmt: skip
+    vs_outputs, _ = _med_min([r.closed_loop_s / r.bare_outputs_loop_s for r in loops])
     traci, traci_min = _med_min([r.traci_loop_s / r.closed_loop_s for r in loops])
     mon, mon_min = _med_min([r.monitor_s / r.closed_loop_s for r in loops])
     r0 = loops[len(loops) // 2]
@@ -214,11 +252,19 @@ def _loop_rows(loops: list[LoopRepeat]) -> list[BenchRow]:
             "closed loop / bare SUMO", ratio, "x", "<= 4", ratio <= 4.0,
             f"loops only over {interval}: {r0.closed_loop_s:.2f} s vs {r0.bare_loop_s:.2f} s; "
             f"min {ratio_min:.2f}; start-up {r0.closed_startup_s:.2f} s vs "
-            f"{r0.bare_startup_s:.2f} s (imports, SUMO load, close)",
+            f"{r0.bare_startup_s:.2f} s (imports, SUMO load, close); against bare SUMO "
+            f"writing the same traffic-KPI outputs {vs_outputs:.1f}x",
         ),
         BenchRow(
             "co-sim cost per step", step_ms, "ms", "<= 0.45", step_ms <= 0.45,
-            f"(closed loop - bare) / steps; min {step_min:.2f} ms",
+            f"(closed loop - bare) / steps; min {step_min:.2f} ms; of it SUMO's own "
+            f"traffic-KPI outputs {step_ms - ours_ms:.2f} ms, the rest {ours_ms:.2f} ms",
+        ),
+        BenchRow(
+            "SUMO outputs / bare SUMO", outputs, "x", "-", None,
+            f"bare SUMO writing the SSM device of every vehicle, tripinfo and the "
+            f"induction loops, as the closed loop has it, against none; min "
+            f"{outputs_min:.2f}; sim.traffic_kpis = false leaves them out",
         ),
         BenchRow(
             "RSS monitor / closed loop", mon, "x", "<= 0.2", mon <= 0.2,

@@ -91,13 +91,17 @@ def connected_cost(args: tuple[str, int]) -> dict[str, float]:
     return {"fleet_s": fleet_s, "connected_steps": steps, "sim_s": float(r.timing["sim_s"])}
 
 
-def bare_with_subscriptions(args: tuple[str, int, float, bool]) -> dict[str, float]:
+def bare_with_subscriptions(args: tuple[str, int, float, bool, str]) -> dict[str, float]:
     """Bare SUMO stepping of the scenario to ``sim_s`` (SUMO drives everything); with
-    ``observe``, each connected vehicle carries the 150 m context subscription the fleet
-    gives it. Returns the loop's wall time, the vehicle-steps and the connected steps."""
-    scenario, seed, sim_s, observe = args
+    ``observe``, each connected vehicle observes its 150 m, as the fleet has it, through
+    the backend's context subscriptions (``contexts``: one for all, or one each); the
+    read is timed with the step. Returns the loop's wall time, the vehicle-steps and
+    the connected steps."""
+    scenario, seed, sim_s, observe, contexts = args
+    import dataclasses
+
     from sumo_erss.runs import load
-    from sumo_erss.sim.backend import SumoBackend
+    from sumo_erss.sim.backend import ContextMode, SumoBackend
     from sumo_erss.sim.cosim import sumo_options
 
     cfg = load(scenario, seed=seed)
@@ -107,7 +111,8 @@ def bare_with_subscriptions(args: tuple[str, int, float, bool]) -> dict[str, flo
     observed: set[str] = set()
     vehicle_steps = connected_steps = 0
     loop_s = 0.0
-    with SumoBackend(sumo_options(cfg)) as sumo:
+    options = dataclasses.replace(sumo_options(cfg), contexts=ContextMode(contexts))
+    with SumoBackend(options) as sumo:
         count = sumo.api.vehicle.getIDCount
         for k in range(steps):
             t = k * cfg.sim.step_length_s
