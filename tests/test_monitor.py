@@ -3,7 +3,7 @@
 import math
 
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from sumo_erss.safety.params import RssParams
@@ -53,3 +53,20 @@ def test_collision_log_counts_contacts_not_steps() -> None:
     log.update(1.4, {("a", "ego"), ("b", "ego")}, "geom")
     assert log.count == 3
     assert [e["t"] for e in log.events] == [1.0, 1.4, 1.4]
+
+
+@settings(max_examples=500, deadline=None)
+@given(
+    st.floats(0.0, 2000.0), st.floats(0.0, 60.0), st.floats(2.0, 20.0),
+    st.floats(-50.0, 300.0), st.floats(0.0, 60.0), st.floats(2.0, 20.0),
+    st.sampled_from([RssParams(), RssParams(response_time_s=0.3, brake_min_mps2=3.0)]),
+)  # fmt: skip
+def test_measure_margin_is_lemma_1_bit_for_bit(
+    rear_s: float, rear_v: float, rear_len: float, ahead: float, front_v: float,
+    front_len: float, rss: RssParams,
+) -> None:  # fmt: skip
+    """The history's RSS margin (computed in floats) is the centre gap minus Lemma 1's
+    distance from safety/rss.py, exactly."""
+    m = measure(rear_s, rear_v, rear_len, rear_s + ahead, front_v, front_len, rss, "f")
+    d = float(safe_longitudinal_distance(rear_v, front_v, rss, rss, rear_len, front_len))
+    assert m.rss_margin_m == (rear_s + ahead) - rear_s - d

@@ -78,9 +78,17 @@ class Recorder:
 
     def __init__(self) -> None:
         self._rows: list[tuple[Any, ...]] = []
+        self._at = {c: i for i, c in enumerate(TRAJECTORY_COLUMNS)}
+        self._empty = (math.nan,) * len(TRAJECTORY_COLUMNS)
 
     def add(self, **row: Any) -> None:
-        self._rows.append(tuple(row.get(c, float("nan")) for c in TRAJECTORY_COLUMNS))
+        """One row; the columns not given are NaN (a column not in TRAJECTORY_COLUMNS is
+        an error)."""
+        out = list(self._empty)
+        at = self._at
+        for name, value in row.items():
+            out[at[name]] = value
+        self._rows.append(tuple(out))
 
     def __len__(self) -> int:
         return len(self._rows)
