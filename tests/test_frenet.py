@@ -117,3 +117,14 @@ def test_interp_one_takes_numpys_nan_fallbacks() -> None:
         for x in (0.5, 1.0, 1.5, -1.0, 3.0, 2.0):
             got, want = interp_one(x, xp, fp), float(np.interp(x, xp, fp))
             assert got == want or (got != got and want != want), (fp, x)
+
+
+def test_project_one_of_a_point_that_is_not_finite_is_to_frenets() -> None:
+    ref = ReferenceLine.from_points(arc(300.0, 1.0, 80), spacing_m=1.0)
+    for x, y in ((float("nan"), 5.0), (10.0, float("inf"))):
+        s_ref, d_ref = (float(v) for v in ref.to_frenet(x, y))
+        for hint in (None, 40):
+            s, d, _ = ref.project_one(x, y, hint)
+            assert (s == s_ref or (s != s and s_ref != s_ref)) and (
+                d == d_ref or (d != d and d_ref != d_ref)
+            )

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import bisect
 import functools
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -145,6 +146,11 @@ class ReferenceLine:
             return ex * ex + ey * ey
 
         k = min(max(hint, 0), last)
+        # start where the point projects along the hinted segment (a vehicle moves a few
+        # segments a step), then walk to the nearest
+        ahead = ((x - ls.x[k]) * ls.ux[k] + (y - ls.y[k]) * ls.uy[k]) / ls.seg_len[k]
+        if abs(ahead) < 2 * _COARSE:  # (False for NaN: the walk then decides)
+            k = min(max(k + math.floor(ahead), 0), last)
         dk = dist2(k)
         for _ in range(2 * _COARSE):
             if k > 0:
