@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 from adrss_situation import Car, adrss_verdict, car
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from sumo_erss.safety.params import RssParams
@@ -18,6 +18,7 @@ from sumo_erss.safety.responsibility import (
     Danger,
     DangerMode,
     ResponsibilityMonitor,
+    RssArrays,
     Traffic,
     pair_distances,
     pair_safety,
@@ -377,44 +378,52 @@ _preset = st.sampled_from(
     ),
     st.floats(10.0, 300.0),
 )  # fmt: skip
+@example(  # a pair where numpy's pow and x * x differ in the last bit of Lemma 2
+    [
+        (0.0, 0.0, 0.0, 0.0, 3.0, 2.0,
+         RssParams(lat_accel_max_mps2=0.2, brake_max_mps2=8.0, lateral_margin_m=0.1)),
+        (0.0, 0.0, 0.0, 0.41762516444683584, 3.0, 2.0,
+         RssParams(brake_max_mps2=9.0, lat_accel_max_mps2=0.5, lateral_margin_m=0.3)),
+    ],
+    10.0,
+)  # fmt: skip
 def test_pair_distances_are_bit_for_bit_the_lemmas_per_pair(
     cars: list[tuple[float, float, float, float, float, float, RssParams]], range_m: float
 ) -> None:
     """pair_distances combines per-vehicle terms; each pair's distances must be exactly
-    what Lemma 1 and 2 (safety/rss.py) give for that pair's own parameters, and
-    pair_safety's verdicts follow from them."""
+    what Lemma 1 and 2 (safety/rss.py) give over the arrays of pairs with each pair's own
+    parameters (the monitor's computation before), and pair_safety's verdicts follow
+    from them. (Over arrays: numpy squares an array as x * x but a lone scalar with pow,
+    which can differ in the last bit.)"""
     rows = [(f"v{k}", "t", s, d, ln, w, v, vl) for k, (s, d, v, vl, ln, w, _) in enumerate(cars)]
     tr = Traffic.build(rows, [c[6] for c in cars])
     i, j = (x.astype(np.int64) for x in np.triu_indices(len(cars), k=1))
     got = pair_distances(tr, i, j)
+    behind = tr.s_m[i] <= tr.s_m[j]
+    rear, front = np.where(behind, i, j), np.where(behind, j, i)
+    on_left = tr.d_m[i] >= tr.d_m[j]
+    left, right = np.where(on_left, i, j), np.where(on_left, j, i)
+    d_long = safe_longitudinal_distance(
+        tr.v_lon_mps[rear],
+        tr.v_lon_mps[front],
+        tr.rss.take(rear),
+        tr.rss.take(front),
+        tr.length_m[rear],
+        tr.length_m[front],
+    )
+    d_lat = safe_lateral_distance(
+        -tr.v_lat_mps[left], -tr.v_lat_mps[right], tr.rss.take(left), tr.rss.take(right),
+        tr.width_m[left], tr.width_m[right],
+    )  # fmt: skip
+    assert got.rear.tolist() == rear.tolist() and got.front.tolist() == front.tolist()
+    assert got.left.tolist() == left.tolist() and got.right.tolist() == right.tolist()
+    assert got.d_long_m.tolist() == d_long.tolist() and got.d_lat_m.tolist() == d_lat.tolist()
+    for k in range(len(i)):  # each pair's own parameters are the rows taken above
+        assert tr.rss.take(rear).table[k].tolist() == list(RssArrays.row(cars[rear[k]][6]))
     ps = pair_safety(tr, range_m)
     near = np.abs(tr.s_m[j] - tr.s_m[i]) <= range_m
     assert ps.i.tolist() == i[near].tolist() and ps.j.tolist() == j[near].tolist()
-    pairs = zip(ps.i.tolist(), ps.j.tolist(), strict=True)
-    verdicts = dict(zip(pairs, zip(ps.lon_safe, ps.lat_safe, strict=True), strict=True))
-    for k, (a, b) in enumerate(zip(i.tolist(), j.tolist(), strict=True)):
-        rear, front = (a, b) if tr.s_m[a] <= tr.s_m[b] else (b, a)
-        left, right = (a, b) if tr.d_m[a] >= tr.d_m[b] else (b, a)
-        d_long = float(
-            safe_longitudinal_distance(
-                tr.v_lon_mps[rear],
-                tr.v_lon_mps[front],
-                cars[rear][6],
-                cars[front][6],
-                tr.length_m[rear],
-                tr.length_m[front],
-            )
-        )
-        d_lat = float(
-            safe_lateral_distance(
-                -tr.v_lat_mps[left], -tr.v_lat_mps[right], cars[left][6], cars[right][6],
-                tr.width_m[left], tr.width_m[right],
-            )
-        )  # fmt: skip
-        assert (int(got.rear[k]), int(got.front[k])) == (rear, front)
-        assert (int(got.left[k]), int(got.right[k])) == (left, right)
-        assert float(got.d_long_m[k]) == d_long and float(got.d_lat_m[k]) == d_lat
-        if (a, b) in verdicts:
-            lon, lat = verdicts[(a, b)]
-            assert bool(lon) == (tr.s_m[front] - tr.s_m[rear] > d_long)
-            assert bool(lat) == (tr.d_m[left] - tr.d_m[right] > d_lat)
+    lon = tr.s_m[front] - tr.s_m[rear] > d_long
+    lat = tr.d_m[left] - tr.d_m[right] > d_lat
+    assert ps.lon_safe.tolist() == lon[near].tolist()
+    assert ps.lat_safe.tolist() == lat[near].tolist()
