@@ -83,7 +83,9 @@ def test_gui_needs_traci() -> None:
         options(gui=True)
 
 
-def _observed_run(contexts: ContextMode, monkeypatch: pytest.MonkeyPatch) -> tuple[list, int]:
+def _observed_run(
+    contexts: ContextMode, monkeypatch: pytest.MonkeyPatch, backend: str = "libsumo"
+) -> tuple[list, int]:
     """Heavy traffic on the on-ramp; three observers with different radii enter one
     after the other, the first leaves the network first. Every step's vehicles, in
     order, with their values; and how often the one-context hub was (re)subscribed."""
@@ -99,7 +101,10 @@ def _observed_run(contexts: ContextMode, monkeypatch: pytest.MonkeyPatch) -> tup
     enter = {"obs_a": 5, "obs_b": 120, "obs_c": 200}
     steps: list = []
     off_road = 0
-    opts = options(route_files=(ROOT / "routes" / "onramp_heavy.rou.xml",), contexts=contexts)
+    opts = options(
+        route_files=(ROOT / "routes" / "onramp_heavy.rou.xml",), contexts=contexts,
+        backend=backend,
+    )  # fmt: skip
     with SumoBackend(opts) as sumo:
         for k in range(1, 900):
             for vid, at in enter.items():
@@ -119,14 +124,16 @@ def _observed_run(contexts: ContextMode, monkeypatch: pytest.MonkeyPatch) -> tup
     return steps, subscribed[0]
 
 
+@pytest.mark.parametrize("backend", ["libsumo", "traci"])
 def test_one_context_gives_each_observers_context_in_the_same_order(
-    monkeypatch: pytest.MonkeyPatch,
+    monkeypatch: pytest.MonkeyPatch, backend: str
 ) -> None:
     """ContextMode.ONE cuts every observer's context out of one subscription: the same
     vehicles, in the same order, with the same values, as one subscription each - while
-    observers enter, drift apart (the hub's radius is renewed) and the hub leaves."""
-    each, _ = _observed_run(ContextMode.EACH, monkeypatch)
-    one, subscriptions = _observed_run(ContextMode.ONE, monkeypatch)
+    observers enter, drift apart (the hub's radius is renewed) and the hub leaves. Over
+    TraCI too, whose client merges a renewed subscription's answer into the old one."""
+    each, _ = _observed_run(ContextMode.EACH, monkeypatch, backend)
+    one, subscriptions = _observed_run(ContextMode.ONE, monkeypatch, backend)
     assert len(each) == len(one) > 300
     assert max(len(s) for s in each) > 10  # heavy traffic around the observers
     for k, (a, b) in enumerate(zip(each, one, strict=True)):

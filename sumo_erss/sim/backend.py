@@ -73,6 +73,7 @@ class SumoBackend:
         self._hub: str | None = None
         self._hub_radius_m = 0.0
         # what does not change during a vehicle's trip: length (m), width (m), vType
+        # (nothing here changes them; a command that did would have to drop the entry)
         self._static: dict[str, tuple[float, float, str]] = {}
         self._last_centre: dict[str, Position3] = {}
 
@@ -191,8 +192,9 @@ class SumoBackend:
     #: the hub's radius beyond what covers every observer now, m: observers drift apart
     #: by a few m per step, so the subscription is renewed every few dozen steps at most
     HUB_MARGIN_M = 50.0
-    #: the covered radius stays this far inside the hub's (SUMO searches lanes in a box
-    #: of floats rounded to single precision), m
+    #: the covered radius stays this far inside the hub's: the triangle inequality that
+    #: puts each observer's circle inside the hub's holds for the exact distances, not
+    #: necessarily for their rounded doubles, m
     HUB_SLACK_M = 1.0
 
     def _one_context(self) -> dict[str, dict[int, Any]]:
@@ -206,7 +208,9 @@ class SumoBackend:
             hub = self._hub
             if hub is None:
                 return {}
-            found = api.vehicle.getContextSubscriptionResults(hub)
+            # by id, as SUMO orders a context (TraCI's client merges a renewed
+            # subscription's answer into the dict it holds, new vehicles last)
+            found = dict(sorted(api.vehicle.getContextSubscriptionResults(hub).items()))
             positions: dict[str, Position3] = {vid: r[pos] for vid, r in found.items()}
             centres = self._centres(positions)
             if hub not in centres:

@@ -8,13 +8,16 @@ observer's circle, and cuts each observer's context out of it here.
 
 The result is what the observers' own subscriptions would have given, in the same
 order. SUMO puts a vehicle in a vehicle's context when it is on a lane whose bounding
-box meets the circle's, and ``distanceTo(centre, position) <= radius``: the 3-D
-distance between the two front-bumper positions (``PositionVector::distance2D`` of a
-one-point shape). The same operations in the same order are done here on the same
-doubles. A vehicle within an observer's radius is within the hub's, as long as
-:func:`needed_radius_m` is covered, and it is then in the hub's result. Each context
-is ordered by id, as SUMO's are. The union takes the observers in the order they were
-observed, and each vehicle where it first appears.
+box (the lane shape's, grown by 3 m) meets the circle's, and ``distanceTo(centre,
+position) <= radius``: the 3-D distance between the two front-bumper positions
+(``PositionVector::distance2D`` of a one-point shape). The same operations in the same
+order are done here on the same doubles. A vehicle within an observer's radius is
+within the hub's, as long as :func:`needed_radius_m` is covered, and it is then in the
+hub's result, provided its position lies within those 3 m of its lane's shape (every
+vehicle SUMO drives does; the ego, moved by moveToXY, stays within half a lane and a
+car's width of the lane it is put on). Each context is ordered by id, as SUMO's are.
+The union takes the observers in the order they were observed, and each vehicle where
+it first appears.
 """
 
 from __future__ import annotations
