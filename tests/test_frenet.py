@@ -1,5 +1,7 @@
 """Frenet reference line on straight and curved polylines."""
 
+import math
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -62,11 +64,20 @@ def test_bad_points() -> None:
 
 
 def _road(kind: int, length_m: float, radius_m: float) -> np.ndarray:
-    """A straight line, an arc, or an S-curve (the shapes of merge roads), ~length_m."""
+    """A straight line, an arc, an S-curve (the shapes of merge roads), or a polyline
+    with two kinks (SUMO shapes joined at an angle), ~length_m."""
     if kind == 0:
         return np.array([[0.0, 0.0], [length_m, 0.0]])
     if kind == 1:
         return arc(radius_m, length_m / radius_m, 120)
+    if kind == 3:
+        turn = radius_m / 2000.0 * 0.35  # 0.03 .. 0.35 rad
+        third = length_m / 3.0
+        c, s = np.cos(turn), np.sin(turn)
+        return np.array(
+            [[0.0, 0.0], [third, 0.0], [third * (1 + c), third * s],
+             [third * (1 + 2 * c), third * (2 * s - 0.1)]]
+        )  # fmt: skip
     half = arc(radius_m, 0.5 * length_m / radius_m, 60)
     # the second half turns the other way: the first half mirrored through its end
     end = half[-1]
@@ -77,20 +88,22 @@ _roads = st.builds(
     lambda kind, length, radius, spacing: ReferenceLine.from_points(
         _road(kind, length, radius), spacing_m=spacing
     ),
-    st.integers(0, 2),
+    st.integers(0, 3),
     st.floats(60.0, 900.0),
     st.floats(150.0, 2000.0),
     st.sampled_from([0.5, 1.0, 2.0]),
 )
 
 
-@settings(max_examples=400, deadline=None)
-@given(_roads, st.floats(-0.2, 1.2), st.floats(-12.0, 12.0), st.integers(-40, 40))
+@settings(max_examples=600, deadline=None)
+@given(_roads, st.floats(-0.2, 1.2), st.floats(-40.0, 40.0), st.integers(-40, 40))
 def test_project_one_is_to_frenet_bit_for_bit(
     ref: ReferenceLine, frac: float, d0: float, off: int
 ) -> None:
-    """A point near the road (and past its ends), the walk starting up to 40 segments
-    away from where it projects: the same s, d and segment as to_frenet."""
+    """A point near the road or far from it (and past its ends), hinted up to 40
+    segments away from where it projects: the same s, d and segment as to_frenet. On
+    the inner side of a kink, far out, the distance has two minima: there the walk's
+    bound hands over to to_frenet."""
     x, y = ref.to_xy(frac * ref.length_m, d0)
     x, y = float(x), float(y)
     s_ref, d_ref = ref.to_frenet(x, y)
@@ -128,3 +141,26 @@ def test_project_one_of_a_point_that_is_not_finite_is_to_frenets() -> None:
             assert (s == s_ref or (s != s and s_ref != s_ref)) and (
                 d == d_ref or (d != d and d_ref != d_ref)
             )
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    st.floats(0.05, 0.35), st.floats(-15.0, 15.0), st.floats(5.0, 45.0),
+    st.integers(-30, 30), st.sampled_from([0.5, 1.0]),
+)  # fmt: skip
+def test_project_one_on_the_inner_side_of_a_kink(
+    turn: float, along: float, inward: float, off: int, spacing: float
+) -> None:
+    """Inside a kink, far enough out, the distance to the segments before the vertex
+    and to those after it has two minima; a walk from the wrong side would stop at the
+    farther one. project_one must still give to_frenet's answer."""
+    c, s = math.cos(turn), math.sin(turn)
+    ref = ReferenceLine.from_points([[0.0, 0.0], [300.0, 0.0], [300 + 300 * c, 300 * s]], spacing)
+    # around the vertex (300, 0), toward the inside (left of both segments)
+    bisector = (-math.sin(0.5 * turn), math.cos(0.5 * turn))
+    x = 300.0 + along * math.cos(0.5 * turn) + inward * bisector[0]
+    y = along * math.sin(0.5 * turn) + inward * bisector[1]
+    s_ref, d_ref = (float(v) for v in ref.to_frenet(x, y))
+    vertex_k = round(300.0 / float(ref._seg_len[0]))
+    s_got, d_got, _ = ref.project_one(x, y, hint=vertex_k + off)
+    assert (s_got, d_got) == (s_ref, d_ref)

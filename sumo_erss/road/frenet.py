@@ -36,6 +36,37 @@ class _Lists:
     ux: list[float]
     uy: list[float]
     seg_len: list[float]
+    #: per segment, the |d| below which the walk finds :meth:`ReferenceLine.to_frenet`'s
+    #: segment (:func:`_walk_bounds`), m
+    walk_d_max: list[float]
+
+
+def _walk_bounds(seg_dir: FloatArray, seg_len: FloatArray) -> FloatArray:
+    """Per segment, how far from the line the distance to the segments around it keeps
+    one minimum, m. At a vertex that turns by theta, a point on the inner side farther
+    than ``h / tan(theta / 2)`` (h the segment length) is as near to the segments before
+    the vertex as to those after it, with a ridge between: two minima, and a walk could
+    stop at the wrong one. Half the smallest such distance over the vertices within
+    three coarse strides (the walk's reach and to_frenet's window) is kept; a straight
+    line has no bound. An arc of radius R gives about R."""
+    n_seg = seg_len.size
+    if n_seg < 2:
+        return np.full(n_seg, np.inf)
+    cross = seg_dir[:-1, 0] * seg_dir[1:, 1] - seg_dir[:-1, 1] * seg_dir[1:, 0]
+    dot = seg_dir[:-1, 0] * seg_dir[1:, 0] + seg_dir[:-1, 1] * seg_dir[1:, 1]
+    half_turn = 0.5 * np.abs(np.arctan2(cross, dot))  # at vertices 1 .. n_seg - 1
+    h = np.minimum(seg_len[:-1], seg_len[1:])
+    with np.errstate(divide="ignore"):
+        at_vertex = np.where(half_turn > 0.0, h / np.tan(half_turn), np.inf)
+    reach = 3 * _COARSE
+    # vertex v (1 .. n_seg - 1) sits at reach + v; segment k's window holds the vertices
+    # k - reach .. k + 1 + reach (its own two ends in the middle)
+    pad = np.full(reach + 1, np.inf)
+    windows = np.lib.stride_tricks.sliding_window_view(
+        np.concatenate([pad, at_vertex, pad]), 2 * reach + 2
+    )
+    out: FloatArray = 0.5 * windows.min(axis=1)
+    return out
 
 
 def interp_one(x: float, xp: list[float], fp: list[float]) -> float:
@@ -120,6 +151,7 @@ class ReferenceLine:
             self._seg_dir[:, 0].tolist(),
             self._seg_dir[:, 1].tolist(),
             self._seg_len.tolist(),
+            _walk_bounds(self._seg_dir, self._seg_len).tolist(),
         )
 
     def project_one(self, x: float, y: float, hint: int | None = None) -> tuple[float, float, int]:
@@ -127,11 +159,11 @@ class ReferenceLine:
 
         ``hint`` is the segment of an earlier projection nearby (the same vehicle's last
         step): the nearest segment is then found by walking from it to the nearest
-        local minimum of the distance, which on a road (curvature radius above the
-        coarse stride) is the segment :meth:`to_frenet` finds. The result is then the
-        same floats as :meth:`to_frenet`'s: the same operations in the same order.
-        Without a hint, or after a walk of more than two coarse strides, it is
-        :meth:`to_frenet` itself.
+        local minimum of the distance. Closer to the line than :func:`_walk_bounds`
+        allows there, that minimum is the only one, the segment :meth:`to_frenet` finds,
+        and the result is the same floats as :meth:`to_frenet`'s: the same operations in
+        the same order. Without a hint, after a walk of more than two coarse strides, or
+        farther from the line than that bound, it is :meth:`to_frenet` itself.
         """
         if hint is None:
             return self._project_full(x, y)
@@ -171,7 +203,10 @@ class ReferenceLine:
         t = rx * ux + ry * uy
         if not ((k == 0 and t < 0.0) or (k == last and t > ls.seg_len[last])):
             t = min(max(t, 0.0), ls.seg_len[k])
-        return ls.s[k] + t, rx * -uy + ry * ux, k
+        d = rx * -uy + ry * ux
+        if not abs(d) < ls.walk_d_max[k]:  # (NaN too)
+            return self._project_full(x, y)
+        return ls.s[k] + t, d, k
 
     def _project_full(self, x: float, y: float) -> tuple[float, float, int]:
         k, s, d = self._locate(np.array([x], dtype=np.float64), np.array([y], dtype=np.float64))
