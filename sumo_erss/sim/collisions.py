@@ -24,11 +24,11 @@ def overlapping(
     mine_reach = 0.5 * (mine.length_m + mine.width_m)
     hits = set()
     for vid, v in snap.vehicles.items():
-        if vid == my_id or not on_road(v.lane_id):
-            continue
         ox, oy = v.cx_m, v.cy_m
         reach = mine_reach + 0.5 * (v.length_m + v.width_m)
         if abs(ox - mine.x_m) > reach or abs(oy - mine.y_m) > reach:
+            continue  # (most are far: the cheap test first)
+        if vid == my_id or not on_road(v.lane_id):
             continue
         if boxes_overlap(mine, Box(ox, oy, v.heading_rad, v.length_m, v.width_m)):
             hits.add(vid)
