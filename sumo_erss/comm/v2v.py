@@ -124,13 +124,6 @@ class V2VConfig:
             check_range("v2v", name, getattr(self, name), 0.0, 1.0)
 
 
-@dataclass(frozen=True, order=True)
-class _Queued:
-    deliver_at_s: float
-    seq: int
-    message: Message = field(compare=False)
-
-
 @dataclass(frozen=True, slots=True)
 class Delivered:
     """A message as received: what was sent and when it arrived (s)."""
@@ -145,7 +138,9 @@ class V2VBus:
     def __init__(self, config: V2VConfig, seed: int) -> None:
         self.config = config
         self._rng = np.random.default_rng(seed)
-        self._queue: list[_Queued] = []
+        # (delivery time s, sequence number, message): heap order is delivery time, then
+        # the order of sending (the sequence numbers are unique: messages never compare)
+        self._queue: list[tuple[float, int, Message]] = []
         self._seq = 0
         self.sent = 0
         self.lost = 0
@@ -158,14 +153,14 @@ class V2VBus:
             return
         self._seq += 1
         deliver = message.t_sent_s + self.config.delay_s
-        heapq.heappush(self._queue, _Queued(deliver, self._seq, message))
+        heapq.heappush(self._queue, (deliver, self._seq, message))
 
     def deliver(self, now_s: float) -> dict[str, list[Delivered]]:
         """All messages due by ``now_s``, by receiver ("*" = broadcast), in delivery order."""
         out: dict[str, list[Delivered]] = {}
-        while self._queue and self._queue[0].deliver_at_s <= now_s + 1e-9:
-            q = heapq.heappop(self._queue)
-            out.setdefault(q.message.receiver, []).append(Delivered(q.message, q.deliver_at_s))
+        while self._queue and self._queue[0][0] <= now_s + 1e-9:
+            deliver_at_s, _, message = heapq.heappop(self._queue)
+            out.setdefault(message.receiver, []).append(Delivered(message, deliver_at_s))
         return out
 
     def responds(self, vehicle_id: str) -> bool:

@@ -145,7 +145,10 @@ class ConnectedFleet:
                 if isinstance(item.message, StateBeacon):
                     self.beacons[item.message.sender] = item.message
             for vid, agent in self._all_agents().items():
-                agent.receive(now_s, delivered.get(vid, []), self.bus.decide)
+                inbox = delivered.get(vid)
+                if inbox is None and not agent.has_pending:
+                    continue  # nothing to receive, nothing to answer
+                agent.receive(now_s, inbox or [], self.bus.decide)
                 for msg in agent.outbox(now_s):
                     self.bus.send(msg)
             for_ego.extend(delivered.get(self.ego_id, []))

@@ -107,6 +107,11 @@ class ConnectedAgent:
                 )
                 self.cooperation = None
 
+    @property
+    def has_pending(self) -> bool:
+        """Replies are waiting for their response delay."""
+        return bool(self._pending)
+
     def outbox(self, now_s: float) -> list[Message]:
         """Replies that are due by ``now_s``; an accepted request starts the cooperation."""
         due = [p for p in self._pending if p[0] <= now_s + 1e-9]
