@@ -25,7 +25,11 @@ from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from multiprocessing import get_context
-from typing import Any
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:  # (imported inside the functions: `sumo-erss bench` starts fast)
+    from sumo_erss.scenario.config import ScenarioConfig, VehicleConfig
+    from sumo_erss.sim.sumo_types import SumoOptions
 
 
 @dataclass(frozen=True)
@@ -85,8 +89,14 @@ def _bare(args: tuple[str, int, float, bool]) -> tuple[float, float, float]:
 
 
 def _bare_loop(
-    options: Any, cfg: Any, steps: int, warm_k: int, pending: list[Any], t0: float
+    options: SumoOptions,
+    cfg: ScenarioConfig,
+    steps: int,
+    warm_k: int,
+    pending: list[VehicleConfig],
+    t0: float,
 ) -> tuple[float, float, float]:
+    """:func:`_bare`'s stepping: (loop s after the warm-up, start-up s, steps timed)."""
     from sumo_erss.sim.backend import SumoBackend
 
     with SumoBackend(options) as sumo:
