@@ -22,7 +22,6 @@ from sumo_erss.safety.erss import (
     boundary_float,
     check_time,
     d_long,
-    d_long_float,
     is_scalar_pair,
     max_speed_behind,
 )
@@ -94,8 +93,15 @@ def _coop_accel_target_float(
     half = 0.5 * (float(ego.length) + float(coop.length))
     x_c, v_c = float(coop.x_m), float(coop.v_mps)  # type: ignore[arg-type]
 
+    # d_long_float(v_ego_at_cp, v, ep, cp, half) with the terms that do not depend on v
+    # computed once: the same operations in the same order, so the same floats
+    rho, a = ep.total_delay_s, ep.accel_max_mps2
+    v_after = v_ego_at_cp + a * rho
+    rear_terms = v_ego_at_cp * rho + 0.5 * a * rho**2 + v_after**2 / (2.0 * ep.brake_min_mps2)
+    two_b_front = 2.0 * cp.brake_max_mps2
+
     def g(v: float) -> float:
-        d = d_long_float(v_ego_at_cp, v, ep, cp, half)
+        d = half + max(rear_terms - v * v / two_b_front, 0.0)
         return x_c + 0.5 * (v_c + v) * rho_ct_s - d - extra_m - ego_pos_m
 
     hi = max(v_c, v_limit_mps)
@@ -271,12 +277,23 @@ def _coop_brake_target_float(
     hold = min(delay_s, t_cp_s)
     t_brake = t_cp_s - hold
 
+    # d_long_float(v_at_cp, v_e, cp, ep, half) with the terms that do not depend on v
+    # computed once: the same operations in the same order, so the same floats
+    rho, a = cp.total_delay_s, cp.accel_max_mps2
+    accel_term = 0.5 * a * rho**2
+    two_b_rear = 2.0 * cp.brake_min_mps2
+    front_term = v_e * v_e / (2.0 * ep.brake_max_mps2)
+    half_b = 0.5 * b
+    v_floor = v_c - b * t_brake
+
     def g(v: float) -> float:
         t_b = max(v_c - v, 0.0) / b
         during = min(t_brake, t_b)
-        x = x_c + v_c * (hold + during) - 0.5 * b * during**2 + v * max(t_brake - t_b, 0.0)
-        v_at_cp = max(v, v_c - b * t_brake)
-        return p_c_m - x - d_long_float(v_at_cp, v_e, cp, ep, half) - extra_m
+        x = x_c + v_c * (hold + during) - half_b * during**2 + v * max(t_brake - t_b, 0.0)
+        v_at_cp = max(v, v_floor)
+        v_after = v_at_cp + a * rho
+        kin = v_at_cp * rho + accel_term + v_after**2 / two_b_rear - front_term
+        return p_c_m - x - (half + max(kin, 0.0)) - extra_m
 
     speed, feasible = boundary_float(g, 0.0, v_c, increasing=False)
     return RuleResult(
