@@ -47,3 +47,22 @@ def test_bench_json_holds_the_rows_the_machine_and_the_versions() -> None:
     doc = json.loads(json.dumps(bench_json(rows)))
     assert doc["rows"][0]["name"] == "closed loop / bare SUMO" and doc["rows"][0]["met"] is False
     assert doc["machine"]["cpus"] >= 1 and "sumo_erss_version" in doc["versions"]
+
+
+def test_the_memory_floor_is_bare_sumo_without_pandas() -> None:
+    """The peak RSS row's floor: bare SUMO with the run's outputs in a fresh process that
+    never imports pandas (so the floor is not inflated by it)."""
+    import subprocess
+    import sys
+
+    code = (
+        "import sys\n"
+        "from sumo_erss.studies.bench import _bare_peak_mib\n"
+        "peak = _bare_peak_mib(('merge-dense', 1, 65.0))\n"
+        "print('pandas' in sys.modules, peak)\n"
+    )
+    out = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, check=True
+    ).stdout.split()
+    assert out[0] == "False"
+    assert float(out[1]) > 60.0  # libsumo with a loaded network, not an empty process

@@ -69,10 +69,13 @@ def _bare(args: tuple[str, int, float, bool]) -> tuple[float, float, float]:
     scenario, seed, sim_s, outputs = args
     t0 = time.perf_counter()
     from sumo_erss.road.merge import merge_geometry
-    from sumo_erss.runs import load
+    from sumo_erss.scenario.catalogue import resolve
+    from sumo_erss.scenario.load import load_scenario
     from sumo_erss.sim.cosim import sumo_options, with_traffic_outputs
 
-    cfg = load(scenario, seed=seed)
+    # sumo_erss.load's way for a name and a seed, without importing pandas (which
+    # sumo_erss.runs does): _bare_peak_mib reads this process's peak memory
+    cfg = load_scenario(resolve(scenario), {"seed": str(seed)})
     steps = max(round(sim_s / cfg.sim.step_length_s), 1)
     pending = sorted(cfg.vehicles, key=lambda v: v.depart_s)
     warm_k = round(cfg.sim.warmup_s / cfg.sim.step_length_s)
@@ -86,6 +89,17 @@ def _bare(args: tuple[str, int, float, bool]) -> tuple[float, float, float]:
     finally:
         if files is not None:
             files.discard()
+
+
+def _bare_peak_mib(args: tuple[str, int, float]) -> float:
+    """The peak resident memory of a fresh process in which bare SUMO runs the scenario to
+    ``sim_s`` writing the closed loop's traffic-KPI outputs (pandas never imported), MiB:
+    the floor under one run's peak."""
+    import resource
+
+    scenario, seed, sim_s = args
+    _bare((scenario, seed, sim_s, True))
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
 def _bare_loop(
@@ -222,11 +236,14 @@ def _memory_and_import_rows(repeats: int) -> list[BenchRow]:
     from sumo_erss.studies.bench_parts import import_times_s, peak_memory_mib
 
     mem = _in_process(peak_memory_mib, ("merge-dense", "eramp-c", 1))
+    bare = _in_process(_bare_peak_mib, ("merge-dense", 1, mem["sim_s"]))
     imp = import_times_s(repeats)
     return [
         BenchRow("peak RSS of one run", mem["peak_mib"], "MiB", "<= 110", mem["peak_mib"] <= 110,
                  f"merge-dense eramp-c seed 1 in a fresh process; import pandas alone "
-                 f"{mem['pandas_mib']:.0f} MiB"),
+                 f"{mem['pandas_mib']:.0f} MiB; bare SUMO over the same "
+                 f"{mem['sim_s']:.1f} simulated s with the same outputs, without pandas, "
+                 f"{bare:.0f} MiB"),
         BenchRow("import sumo_erss", imp["import_s"], "s", "<= 0.1", imp["import_s"] <= 0.1,
                  f"fresh interpreter, above `python -c pass` ({imp['python_s']:.3f} s), "
                  f"min of {repeats}"),

@@ -135,7 +135,8 @@ def bare_with_subscriptions(args: tuple[str, int, float, bool, str]) -> dict[str
 
 
 def peak_memory_mib(args: tuple[str, str, int]) -> dict[str, float]:
-    """One run's peak resident memory, and how much ``import pandas`` alone adds, MiB."""
+    """One run's peak resident memory and how much ``import pandas`` alone adds, MiB, and
+    the simulated seconds the run covered (``sim_s``)."""
     import resource
 
     scenario, planner, seed = args
@@ -149,8 +150,9 @@ def peak_memory_mib(args: tuple[str, str, int]) -> dict[str, float]:
     with_pandas = rss_mib()
     from sumo_erss.runs import run
 
-    run(scenario, planner=planner, seed=seed)
-    return {"peak_mib": rss_mib(), "pandas_mib": with_pandas - base}
+    r = run(scenario, planner=planner, seed=seed)
+    return {"peak_mib": rss_mib(), "pandas_mib": with_pandas - base,
+            "sim_s": float(r.timing["sim_s"])}  # fmt: skip
 
 
 def import_times_s(repeats: int = 5) -> dict[str, float]:
