@@ -204,32 +204,61 @@ def _planner_rows(seeds: tuple[int, ...], repeats: int) -> list[BenchRow]:
 
 def _connected_row(repeats: int) -> BenchRow:
     """Each connected vehicle's cost per step (its V2V and command in the loop, plus its
-    context subscription in SUMO) against a background vehicle's (bare SUMO per vehicle)."""
-    from sumo_erss.studies.bench_parts import bare_with_subscriptions, connected_cost
+    context subscription in SUMO) against a background vehicle's (bare SUMO per vehicle).
 
-    ratios, details = [], ""
+    The row divides differences of loops of about 0.1 s, which this machine's drift moves
+    by as much: each configuration runs once per repeat, interleaved, and the row is the
+    median of the per-repeat ratios (each part in the detail the median of its per-repeat
+    values). Taking each configuration's fastest repeat instead made the subscription's
+    share negative: the fastest runs of two configurations are not side by side."""
+    from sumo_erss.studies.bench_parts import Observers, bare_with_subscriptions, connected_cost
+
+    configs = {
+        "none": (Observers.NONE, "one"),
+        "fleet": (Observers.FLEET, "one"),
+        "each": (Observers.FLEET, "each"),
+        "ego": (Observers.EGO, "one"),
+        "all": (Observers.ALL, "one"),
+    }
+    runs: dict[str, list[dict[str, float]]] = {k: [] for k in ("v2v", *configs)}
     for _ in range(repeats):
         c = _in_process(connected_cost, ("merge-dense", 1))
-        sim_s = c["sim_s"]
-        bare = _in_process(bare_with_subscriptions, ("merge-dense", 1, sim_s, False, "one"))
-        subs = _in_process(bare_with_subscriptions, ("merge-dense", 1, sim_s, True, "one"))
-        each = _in_process(bare_with_subscriptions, ("merge-dense", 1, sim_s, True, "each"))
-        fleet_us = 1e6 * c["fleet_s"] / max(c["connected_steps"], 1.0)
+        runs["v2v"].append(c)
+        for name, (observers, contexts) in configs.items():
+            args = ("merge-dense", 1, c["sim_s"], observers, contexts)
+            runs[name].append(_in_process(bare_with_subscriptions, args))
 
-        sub_us, each_us = (
-            1e6 * (m["loop_s"] - bare["loop_s"]) / max(m["connected_steps"], 1.0)
-            for m in (subs, each)
-        )
-        bg_us = 1e6 * bare["loop_s"] / max(bare["vehicle_steps"], 1.0)
-        ratios.append((fleet_us + sub_us) / bg_us)
-        details = (
-            f"per vehicle-step: V2V + command {fleet_us:.1f} us, its share of the one "
-            f"context subscription {sub_us:.1f} us (with a subscription each "
-            f"{each_us:.1f} us), a background vehicle in bare SUMO {bg_us:.1f} us"
-        )
-    ratio, ratio_min = _med_min(ratios)
-    return BenchRow("connected / background vehicle", ratio, "x", "<= 5", ratio <= 5.0,
-                    f"{details}; min {ratio_min:.1f}x; merge-dense eramp-c seed 1")  # fmt: skip
+    def cost_us(k: int) -> dict[str, float]:
+        """Per vehicle-step costs in repeat ``k``, us."""
+
+        def share(with_: str, without: str) -> float:
+            a, b = runs[with_][k], runs[without][k]
+            return 1e6 * (a["loop_s"] - b["loop_s"]) / max(a["connected_steps"], 1.0)
+
+        v2v, none = runs["v2v"][k], runs["none"][k]
+        return {
+            "v2v": 1e6 * v2v["fleet_s"] / max(v2v["connected_steps"], 1.0),
+            "fleet": share("fleet", "none"),
+            "each": share("each", "none"),
+            "marginal": share("all", "ego"),
+            "background": 1e6 * none["loop_s"] / max(none["vehicle_steps"], 1.0),
+        }
+
+    def ratio(u: dict[str, float]) -> float:
+        return (u["v2v"] + u["fleet"]) / u["background"]
+
+    costs = [cost_us(k) for k in range(repeats)]
+    value, value_min = _med_min([ratio(u) for u in costs])
+    med = {key: statistics.median(u[key] for u in costs) for key in costs[0]}
+    return BenchRow(
+        "connected / background vehicle", value, "x", "<= 5", value <= 5.0,
+        f"per vehicle-step, medians of {repeats} interleaved repeats: V2V + command "
+        f"{med['v2v']:.1f} us, its share of the one context subscription "
+        f"{med['fleet']:.1f} us (with a subscription each {med['each']:.1f} us; added to "
+        f"the ego's own context, as in the closed loop, {med['marginal']:.1f} us), a "
+        f"background vehicle in bare SUMO {med['background']:.1f} us; min {value_min:.1f}x; "
+        f"merge-dense eramp-c seed 1",
+    )  # fmt: skip
 
 
 def _memory_and_import_rows(repeats: int) -> list[BenchRow]:

@@ -10,6 +10,7 @@ import subprocess
 import sys
 import time
 from dataclasses import dataclass
+from enum import Enum
 from typing import Any
 
 import numpy as np
@@ -91,13 +92,22 @@ def connected_cost(args: tuple[str, int]) -> dict[str, float]:
     return {"fleet_s": fleet_s, "connected_steps": steps, "sim_s": float(r.timing["sim_s"])}
 
 
-def bare_with_subscriptions(args: tuple[str, int, float, bool, str]) -> dict[str, float]:
-    """Bare SUMO stepping of the scenario to ``sim_s`` (SUMO drives everything); with
-    ``observe``, each connected vehicle observes its 150 m, as the fleet has it, through
-    the backend's context subscriptions (``contexts``: one for all, or one each); the
-    read is timed with the step. Returns the loop's wall time, the vehicle-steps and
-    the connected steps."""
-    scenario, seed, sim_s, observe, contexts = args
+class Observers(Enum):
+    """Who observes its surroundings in :func:`bare_with_subscriptions`."""
+
+    NONE = "none"
+    FLEET = "fleet"  # each connected vehicle, its 150 m, as the fleet has it
+    EGO = "ego"  # the ego alone, its sim.observe_radius_m, as the closed loop has it
+    ALL = "all"  # the ego and each connected vehicle
+
+
+def bare_with_subscriptions(args: tuple[str, int, float, Observers, str]) -> dict[str, float]:
+    """Bare SUMO stepping of the scenario to ``sim_s`` (SUMO drives everything, the ego
+    and the platoon too); the ``observers`` observe through the backend's context
+    subscriptions (``contexts``: one for all, or one each); the read is timed with the
+    step. Returns the loop's wall time, the vehicle-steps and the connected vehicles'
+    observing steps."""
+    scenario, seed, sim_s, observers, contexts = args
     import dataclasses
 
     from sumo_erss.runs import load
@@ -108,6 +118,10 @@ def bare_with_subscriptions(args: tuple[str, int, float, bool, str]) -> dict[str
     steps = max(round(sim_s / cfg.sim.step_length_s), 1)
     pending = sorted(cfg.vehicles, key=lambda v: v.depart_s)
     connected = {v.id for v in cfg.connected}
+    radius = {vid: 150.0 for vid in connected if observers in (Observers.FLEET, Observers.ALL)}
+    ego = next((v.id for v in cfg.vehicles if v.id not in connected), None)
+    if ego is not None and observers in (Observers.EGO, Observers.ALL):
+        radius[ego] = cfg.sim.observe_radius_m
     observed: set[str] = set()
     vehicle_steps = connected_steps = 0
     loop_s = 0.0
@@ -122,14 +136,13 @@ def bare_with_subscriptions(args: tuple[str, int, float, bool, str]) -> dict[str
             t0 = time.perf_counter()
             sumo.step()
             loop_s += time.perf_counter() - t0
-            if observe:
-                for vid in connected - observed:
-                    if vid in sumo.present():
-                        sumo.observe(vid, 150.0)
-                        observed.add(vid)
+            for vid in sorted(radius.keys() - observed):
+                if vid in sumo.present():
+                    sumo.observe(vid, radius[vid])
+                    observed.add(vid)
             n = int(count())  # counted outside the timed step
             vehicle_steps += n
-            connected_steps += len(observed) if observe else 0
+            connected_steps += len(observed & connected)
     return {"loop_s": loop_s, "vehicle_steps": float(vehicle_steps),
             "connected_steps": float(connected_steps)}  # fmt: skip
 
