@@ -11,12 +11,12 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-import pandas as pd
-
 from sumo_erss.errors import InputError
 from sumo_erss.runs import RunResult, load, run
 
-if TYPE_CHECKING:
+if TYPE_CHECKING:  # pandas is imported where a DataFrame is made: a run alone needs none
+    import pandas as pd
+
     from sumo_erss.studies.grid import StudySpec
 
 __all__ = ["RunResult", "load", "run", "study"]

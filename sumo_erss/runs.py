@@ -14,14 +14,13 @@ import sys
 import tempfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+from functools import cached_property
 from importlib import metadata
 from pathlib import Path
-from typing import Any
-
-import pandas as pd
+from typing import TYPE_CHECKING, Any
 
 from sumo_erss.errors import InputError
-from sumo_erss.metrics.export import kpi_frame, write_run
+from sumo_erss.metrics.history_table import HistoryTable
 from sumo_erss.metrics.kpis import compute_kpis
 from sumo_erss.planning.registry import planner_entry
 from sumo_erss.scenario.catalogue import resolve
@@ -31,6 +30,9 @@ from sumo_erss.scenario.preflight import preflight
 from sumo_erss.sim.cosim import CoSimulation, GuiOptions, sumo_output_files
 from sumo_erss.sim.step import StepListener
 from sumo_erss.version import __version__
+
+if TYPE_CHECKING:  # pandas only where a DataFrame is handed out: a run does not import it
+    import pandas as pd
 
 
 def _versions() -> dict[str, str]:
@@ -49,7 +51,8 @@ SUMO_TMP_PREFIX = "sumo-erss-sumo-"
 
 @dataclass(frozen=True)
 class RunResult:
-    """One finished run: status, KPIs, history (DataFrame) and events."""
+    """One finished run: status, KPIs, history (a DataFrame, built on first access from
+    :attr:`table`) and events."""
 
     scenario: str
     planner: str
@@ -57,7 +60,8 @@ class RunResult:
     status: str  # a sumo_erss.sim.step.Status value
     reason: str
     kpis: Mapping[str, Any]
-    history: pd.DataFrame = field(repr=False)
+    #: the history's rows read by column (what the KPIs are computed from; no pandas)
+    table: HistoryTable = field(repr=False)
     events: tuple[Mapping[str, Any], ...] = field(repr=False, default=())
     config: ScenarioConfig | None = field(repr=False, default=None)
     timing: Mapping[str, float] = field(default_factory=dict)
@@ -72,6 +76,12 @@ class RunResult:
     def ok(self) -> bool:
         return self.status == "completed"
 
+    @cached_property
+    def history(self) -> pd.DataFrame:
+        """One row per step per controlled vehicle (``trajectory.csv``); pandas is imported
+        here, on first access."""
+        return self.table.frame()
+
     def kpi_row(self) -> pd.DataFrame:
         """The KPIs as a one-row DataFrame (id columns first)."""
         row = {
@@ -81,6 +91,8 @@ class RunResult:
             "status": self.status,
             **self.kpis,
         }
+        from sumo_erss.metrics.export import kpi_frame
+
         return kpi_frame([row])
 
     def meta(self) -> dict[str, Any]:
@@ -106,6 +118,8 @@ class RunResult:
 
     def write(self, out_dir: Path | str) -> Path:
         """Write kpis.csv, trajectory.csv and run.json into ``out_dir``."""
+        from sumo_erss.metrics.export import write_run
+
         out = Path(out_dir)
         write_run(out, self.kpi_row(), self.history, self.meta(), self.sumo_files)
         return out
@@ -225,7 +239,7 @@ def run(
         status=str(outcome.status),
         reason=outcome.reason,
         kpis=kpis,
-        history=outcome.history,
+        table=outcome.history,
         events=tuple(outcome.events),
         config=cfg,
         timing={

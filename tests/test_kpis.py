@@ -5,6 +5,8 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from sumo_erss.metrics.kpis import KPI_COLUMNS, compute_kpis, merge_interval
 from sumo_erss.sim.recorder import TRAJECTORY_COLUMNS, Recorder
@@ -235,3 +237,69 @@ def test_jerk_kpis_by_hand() -> None:
     assert k2["max_comfort_jerk_mps3"] == pytest.approx(40.0)
     native = compute_kpis(history(d, ["approach"] * n, accel=accel, long_mode=""), DT)
     assert math.isnan(native["max_comfort_jerk_mps3"])
+
+
+# --- the KPIs without pandas (metrics/history_table.py) ---------------------------------
+
+_float_or_nan = st.one_of(
+    st.just(math.nan), st.just(0.0), st.just(-0.0), st.floats(-50.0, 50.0, allow_nan=False)
+)
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.lists(_float_or_nan, min_size=1, max_size=12))
+def test_nan_skipping_max_and_min_are_pandas_bit_for_bit(values: list[float]) -> None:
+    """The history's metrics took pandas' Series.max / Series.min: NaN skipped, NaN when
+    all are; and which of 0.0 / -0.0 wins is pandas' too (checked through copysign)."""
+    from sumo_erss.metrics.kpis import _nanmax, _nanmin
+
+    a = np.array(values, dtype=np.float64)
+    for ours, theirs in ((_nanmax(a), pd.Series(a).max()), (_nanmin(a), pd.Series(a).min())):
+        if math.isnan(theirs):
+            assert math.isnan(ours)
+        else:
+            assert ours == theirs and math.copysign(1.0, ours) == math.copysign(1.0, theirs)
+
+
+@settings(max_examples=100, deadline=None)
+@given(
+    st.lists(
+        st.tuples(st.sampled_from(["p1", "p2", "p10"]), st.floats(0.0, 40.0)),
+        min_size=1,
+        max_size=15,
+    )
+)
+def test_platoon_speed_drop_is_the_groupby_it_replaced(rows: list[tuple[str, float]]) -> None:
+    from sumo_erss.metrics.history_table import HistoryTable
+    from sumo_erss.metrics.kpis import _speed_drop
+
+    frame = pd.DataFrame(rows, columns=["id", "speed"])
+    old = float(frame.groupby("id")["speed"].agg(lambda v: float(v.iloc[0] - v.min())).max())
+    assert _speed_drop(HistoryTable(["id", "speed"], rows)) == old
+
+
+def test_a_run_computes_its_kpis_without_pandas_and_hands_out_the_same_history() -> None:
+    """In a fresh process a run never imports pandas; ``result.history`` does, and the
+    KPIs computed from it as a DataFrame are the run's own, value for value."""
+    import subprocess
+    import sys
+
+    code = (
+        "import math, sys\n"
+        "import sumo_erss\n"
+        "from sumo_erss.metrics.kpis import METRICS, compute_kpis\n"
+        "r = sumo_erss.run('merge-dense', planner='eramp-c', seed=2)\n"
+        "assert 'pandas' not in sys.modules, 'the run imported pandas'\n"
+        "h = r.history\n"
+        "assert 'pandas' in sys.modules and len(h) == len(r.table) > 100\n"
+        "again = compute_kpis(h, 0.1)\n"
+        "for k in [m.name for m in METRICS]:\n"  # the traffic KPIs are SUMO's outputs'
+        "    v, w = r.kpis[k], again[k]\n"
+        "    same = (isinstance(v, float) and isinstance(w, float) and math.isnan(v)\n"
+        "            and math.isnan(w)) or v == w\n"
+        "    assert same, (k, v, w)\n"
+        "print('ok', r.status)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert out.stdout.startswith("ok ")

@@ -536,16 +536,30 @@ def test_a_broken_install_is_the_reason_in_every_row(
     assert runs["reason"].str.contains("simulated broken install").all()
 
 
+def _broken(tmp_path: Path, package: str) -> Path:
+    """A folder whose ``package`` raises ImportError when imported."""
+    fake = tmp_path / "fake" / package
+    fake.mkdir(parents=True)
+    (fake / "__init__.py").write_text(f'raise ImportError("simulated broken {package}")\n')
+    return fake.parent
+
+
 def test_a_worker_that_dies_on_import_says_why(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    """pandas itself broken: the worker cannot even build an error row; the parent's row
+    """numpy itself broken: the worker cannot even build an error row; the parent's row
     names the worker's last log line."""
-    fake = tmp_path / "fake" / "pandas"
-    fake.mkdir(parents=True)
-    (fake / "__init__.py").write_text('raise ImportError("simulated broken pandas")\n')
-    monkeypatch.setenv("PYTHONPATH", str(fake.parent))
+    monkeypatch.setenv("PYTHONPATH", str(_broken(tmp_path, "numpy")))
     run_study(StudySpec(("merge",), ("eramp-nc",), (1,)), tmp_path / "s", workers=1, quiet=True)
     row = pd.read_csv(tmp_path / "s" / "runs.csv").iloc[0]
     assert row["status"] == "error" and "worker process died" in row["reason"]
-    assert "simulated broken pandas" in row["reason"]
+    assert "simulated broken numpy" in row["reason"]
+
+
+def test_the_workers_never_import_pandas(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """A run computes its KPIs without pandas: with pandas broken in the workers (the
+    parent, which writes runs.csv, has it), the run completes."""
+    monkeypatch.setenv("PYTHONPATH", str(_broken(tmp_path, "pandas")))
+    run_study(StudySpec(("merge",), ("eramp-nc",), (1,)), tmp_path / "s", workers=1, quiet=True)
+    row = pd.read_csv(tmp_path / "s" / "runs.csv").iloc[0]
+    assert row["status"] == "completed", row["reason"]

@@ -20,11 +20,11 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
-import pandas as pd
 
+from sumo_erss.metrics.history_table import HistoryTable
 from sumo_erss.metrics.registry import Metric, MetricGroup, RunHistory, Value, compute_all
 from sumo_erss.metrics.traffic import TRAFFIC_METRICS, traffic_metric_rows
 from sumo_erss.road.merge import merge_done
@@ -48,17 +48,37 @@ PLATOON_BRAKE_MPS2 = -0.5
 
 NAN = float("nan")
 
+if TYPE_CHECKING:
+    import pandas as pd
+    from numpy.typing import ArrayLike
 
-def contact_events(history: pd.DataFrame, column: str, step_length_s: float) -> int:
+
+class Columns(Protocol):
+    """Rows read by column name: a :class:`HistoryTable` or a pandas DataFrame."""
+
+    def __getitem__(self, name: str) -> Any: ...
+
+    def __len__(self) -> int: ...
+
+
+def _text(value: object) -> str:
+    """A text cell as pandas' ``fillna("").astype(str)`` has it: "" for a missing value."""
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return ""
+    return str(value)
+
+
+def contact_events(history: Columns, column: str, step_length_s: float) -> int:
     """Number of contacts in ``column`` (``collision_geom`` / ``collision_sumo``): each
     pair of vehicles counts once per episode, however many of their rows list it (both
     vehicles' rows do when both are recorded), and again only after a step without it."""
-    cells = history[column].fillna("").astype(str)
-    hit = history.loc[cells != "", ["t", "id"]].assign(partners=cells[cells != ""])
-    if hit.empty:
+    cells = [_text(x) for x in np.asarray(history[column], dtype=object)]
+    ts, ids = np.asarray(history["t"], dtype=object), np.asarray(history["id"], dtype=object)
+    hit = [(t, vid, c) for t, vid, c in zip(ts, ids, cells, strict=True) if c != ""]
+    if not hit:
         return 0
     steps: dict[int, set[tuple[str, str]]] = {}
-    for t, vid, partners in hit.itertuples(index=False):
+    for t, vid, partners in hit:
         pairs = steps.setdefault(round(float(t) / step_length_s), set())
         for other in str(partners).split(";"):
             if other:
@@ -84,12 +104,12 @@ def steer_sign_changes(steer_rad: np.ndarray, deadband_rad: float = STEER_DEADBA
     return int(np.count_nonzero(np.diff(signs)))
 
 
-def _decision_and_end(ego: pd.DataFrame, d_target_m: float) -> tuple[int, int] | None:
+def _decision_and_end(ego: Columns, d_target_m: float) -> tuple[int, int] | None:
     """Row positions of T_LC^dec (the first step of the last ``changing`` run before the
     merge ends) and of the merge's end (the first later step that is merge-done)."""
-    phase = ego["phase"].to_numpy()
-    d = ego["d"].to_numpy(dtype=float)
-    herr = ego["heading_error"].to_numpy(dtype=float)
+    phase = np.asarray(ego["phase"], dtype=object)
+    d = np.asarray(ego["d"], dtype=float)
+    herr = np.asarray(ego["heading_error"], dtype=float)
     changing = phase == "changing"
     if not changing.any():
         return None
@@ -128,18 +148,18 @@ def lateral_start(d: np.ndarray, speed: np.ndarray, end: int, d_target_m: float)
     return far + int(moved[0]) if moved.size else end
 
 
-def merge_window(ego: pd.DataFrame, d_target_m: float = 0.0) -> tuple[int, int, int] | None:
+def merge_window(ego: Columns, d_target_m: float = 0.0) -> tuple[int, int, int] | None:
     """Row positions (T_LC^dec, geometric start, end) of the merge, or None."""
     found = _decision_and_end(ego, d_target_m)
     if found is None:
         return None
     dec, end = found
-    d, speed = ego["d"].to_numpy(dtype=float), ego["speed"].to_numpy(dtype=float)
+    d, speed = np.asarray(ego["d"], dtype=float), np.asarray(ego["speed"], dtype=float)
     start = lateral_start(d, speed, end, d_target_m)
     return dec, min(start, end), end
 
 
-def merge_interval(ego: pd.DataFrame, d_target_m: float = 0.0) -> tuple[int, int] | None:
+def merge_interval(ego: Columns, d_target_m: float = 0.0) -> tuple[int, int] | None:
     """Row positions (start, end) of the merge interval in ``ego``, or None."""
     w = merge_window(ego, d_target_m)
     return None if w is None else (w[1], w[2])
@@ -156,10 +176,22 @@ def _path_curvature(x: np.ndarray, y: np.ndarray, t: np.ndarray) -> np.ndarray:
     return np.where(speed2 > 0.25, k, 0.0)
 
 
-def _finite_min(*series: pd.Series) -> float:
-    vals = np.concatenate([s.to_numpy(dtype=float) for s in series])
+def _finite_min(*series: ArrayLike) -> float:
+    vals = np.concatenate([np.asarray(s, dtype=float) for s in series])
     vals = vals[~np.isnan(vals)]
     return float(vals.min()) if vals.size else NAN
+
+
+def _nanmax(values: np.ndarray) -> float:
+    """pandas' ``Series.max()``: NaN skipped (filled with -inf), NaN when all are."""
+    missing = np.isnan(values)
+    return NAN if missing.all() else float(np.max(np.where(missing, -np.inf, values)))
+
+
+def _nanmin(values: np.ndarray) -> float:
+    """pandas' ``Series.min()``: NaN skipped (filled with +inf), NaN when all are."""
+    missing = np.isnan(values)
+    return NAN if missing.all() else float(np.min(np.where(missing, np.inf, values)))
 
 
 @dataclass(frozen=True, slots=True)
@@ -186,7 +218,8 @@ def _merge_stats(h: RunHistory) -> _MergeStats | None:
     v_lat = np.gradient(d, t)[window] if d.size > 2 else np.zeros(0)
     signs = np.sign(v_lat[np.abs(v_lat) >= PO_VLAT_DEADBAND_MPS])
     sign_changes = int(np.count_nonzero(np.diff(signs))) if signs.size > 1 else 0
-    ml = float(ego["s"].iloc[i1] - ego["s"].iloc[i0])
+    s = ego.floats("s")
+    ml = float(s[i1] - s[i0])
     return _MergeStats(i0, i1, ml, float(t[i1] - t[i0]), overshoot, sign_changes)
 
 
@@ -234,7 +267,7 @@ def _rss_margins(h: RunHistory) -> tuple[np.ndarray, np.ndarray]:
 
 def _min_rss_margin(h: RunHistory) -> float:
     lead_m, follow_m = _rss_margins(h)
-    return _finite_min(pd.Series(lead_m), pd.Series(follow_m))
+    return _finite_min(lead_m, follow_m)
 
 
 def _rss_violation(h: RunHistory) -> float:
@@ -244,7 +277,7 @@ def _rss_violation(h: RunHistory) -> float:
     return float(np.count_nonzero(margins < 0.0) * h.step_length_s)
 
 
-def _id_lists(frame: pd.DataFrame, column: str) -> list[list[str]]:
+def _id_lists(frame: HistoryTable, column: str) -> list[list[str]]:
     """A ';'-joined id column as lists (an absent column or an empty cell: none)."""
     if column not in frame:
         return [[] for _ in range(len(frame))]
@@ -256,7 +289,7 @@ def _ego_danger_rows(h: RunHistory) -> tuple[np.ndarray, np.ndarray, np.ndarray]
     responsible (the RSS monitor's columns, docs/responsibility.md)."""
     with_ = _id_lists(h.ego, "rss_danger_with")
     resp = _id_lists(h.ego, "rss_responsible")
-    ids = h.ego["id"].astype(str).tolist()
+    ids = [str(x) for x in h.ego["id"]]
     return (
         np.array([bool(w) for w in with_], dtype=bool),
         np.array([vid in r for vid, r in zip(ids, resp, strict=True)], dtype=bool),
@@ -293,8 +326,7 @@ def _max_comfort_jerk(h: RunHistory) -> float:
     ``COMFORT_SETTLE_S`` after the last urgent one: the car's response to a released
     emergency brake settles within that time (3 lag constants of 0.33 s). NaN when SUMO
     drives the ego (it has no such mode) or no step qualifies."""
-    col = h.ego["long_mode"]
-    mode = np.where(col.isna(), "", col.astype(str)).astype(str)
+    mode = np.array([_text(x) for x in h.ego["long_mode"]], dtype=str)
     accel = h.ego_column("accel")
     if accel.size < 2 or not np.any(mode == "comfort"):
         return NAN
@@ -312,32 +344,39 @@ def _max_comfort_jerk(h: RunHistory) -> float:
 def _sideslip(h: RunHistory) -> float:
     # sideslip = atan2(vy, vx) is meaningless near standstill: only at >= 1 m/s
     ego = h.ego
-    return float(np.max(np.abs(ego["sideslip"].where(ego["speed"] >= 1.0, 0.0))))
+    moving = ego.floats("speed") >= 1.0
+    return _nanmax(np.abs(np.where(moving, ego.floats("sideslip"), 0.0)))
 
 
-def _platoon_metric(value: Callable[[pd.DataFrame], Value]) -> Callable[[RunHistory], Value]:
+def _platoon_metric(value: Callable[[HistoryTable], Value]) -> Callable[[RunHistory], Value]:
     """A platoon metric: NaN without connected platoon vehicles."""
 
     def compute(h: RunHistory) -> Value:
-        return NAN if h.platoon.empty else value(h.platoon)
+        return NAN if len(h.platoon) == 0 else value(h.platoon)
 
     return compute
 
 
-def _speed_drop(platoon: pd.DataFrame) -> float:
-    drops = platoon.groupby("id")["speed"].agg(lambda v: float(v.iloc[0] - v.min()))
-    return float(drops.max())
+def _speed_drop(platoon: HistoryTable) -> float:
+    """The largest drop of a member's speed below its first row's (pandas' groupby by id,
+    in sorted id order, then the max)."""
+    ids, speed = platoon["id"], platoon.floats("speed")
+    drops = []
+    for vid in sorted(set(ids)):
+        v = speed[ids == vid]
+        drops.append(float(v[0] - _nanmin(v)))
+    return _nanmax(np.array(drops, dtype=np.float64))
 
 
 def _first_brake(h: RunHistory) -> float:
     """When a platoon member first brakes harder than 0.5 m/s^2, s after the takeover."""
     platoon = h.platoon
-    if platoon.empty:
+    if len(platoon) == 0:
         return NAN
-    braking = platoon["accel"].to_numpy(dtype=float) < PLATOON_BRAKE_MPS2
+    braking = platoon.floats("accel") < PLATOON_BRAKE_MPS2
     if not braking.any():
         return NAN
-    return float(platoon["t"].to_numpy(dtype=float)[braking].min() - h.t[0])
+    return float(platoon.floats("t")[braking].min() - h.t[0])
 
 
 def _max_decel(accel: np.ndarray) -> float:
@@ -390,15 +429,15 @@ METRICS: tuple[Metric, ...] = (
     Metric("collisions_geom", "count", _S, "footprint-overlap episodes (once per pair)",
            lambda h: contact_events(h.frame, "collision_geom", h.step_length_s)),
     Metric("max_abs_steer_deg", "deg", _C, "peak steering angle",
-           lambda h: float(np.degrees(np.max(np.abs(h.ego["steer"]))))),
+           lambda h: float(np.degrees(_nanmax(np.abs(h.ego_column("steer")))))),
     Metric("steer_sign_changes", "count", _C,
            "steering sign changes beyond 0.1 deg (1 for a clean lane change)",
            lambda h: steer_sign_changes(h.ego_column("steer"))),
     Metric("max_abs_sideslip_rad", "rad", _C, "peak sideslip at >= 1 m/s", _sideslip),
     Metric("max_abs_yaw_rate_radps", "rad/s", _C, "peak yaw rate",
-           lambda h: float(np.max(np.abs(h.ego["yaw_rate"])))),
+           lambda h: _nanmax(np.abs(h.ego_column("yaw_rate")))),
     Metric("max_abs_heading_rad", "rad", _C, "peak heading relative to the lane",
-           lambda h: float(np.max(np.abs(h.ego["heading_error"])))),
+           lambda h: _nanmax(np.abs(h.ego_column("heading_error")))),
     Metric("max_decel_mps2", "m/s^2", _C, "peak deceleration of the ego",
            lambda h: _max_decel(h.ego_column("accel"))),
     Metric("max_jerk_mps3", "m/s^3", _C,
@@ -417,9 +456,9 @@ METRICS: tuple[Metric, ...] = (
            "first time a member brakes harder than 0.5 m/s^2, after the takeover (empty if none)",
            _first_brake),
     Metric("platoon_max_decel_mps2", "m/s^2", _P, "peak deceleration of a platoon member",
-           _platoon_metric(lambda p: _max_decel(p["accel"].to_numpy(dtype=float)))),
+           _platoon_metric(lambda p: _max_decel(p.floats("accel")))),
     Metric("ego_min_speed_mps", "m/s", _C, "lowest ego speed",
-           lambda h: float(h.ego["speed"].min())),
+           lambda h: _nanmin(h.ego_column("speed"))),
 )  # fmt: skip
 
 #: The KPI columns, in order (kpis.csv adds scenario, planner, seed, status first).
@@ -429,9 +468,10 @@ KPI_COLUMNS: tuple[str, ...] = tuple(m.name for m in ALL_METRICS)
 
 
 def compute_kpis(
-    history: pd.DataFrame, step_length_s: float, d_target_m: float = 0.0
+    history: HistoryTable | pd.DataFrame, step_length_s: float, d_target_m: float = 0.0
 ) -> dict[str, Any]:
-    """All KPIs of one run from its history (one row per step per controlled vehicle)."""
+    """All KPIs of one run from its history (one row per step per controlled vehicle): the
+    loop's :class:`HistoryTable`, or a DataFrame of the same columns."""
     kpis = compute_all(METRICS, RunHistory(history, step_length_s, d_target_m, merge_interval))
     # the traffic KPIs come from SUMO's outputs (metrics/traffic.py), not the history
     return {**kpis, **{name: NAN for name, _, _ in TRAFFIC_METRICS}}

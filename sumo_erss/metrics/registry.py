@@ -16,6 +16,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from sumo_erss.metrics.history_table import HistoryTable
+
 if TYPE_CHECKING:
     import pandas as pd
 
@@ -46,31 +48,32 @@ class Metric:
 
 
 class RunHistory:
-    """A run's history (``trajectory.csv`` rows) with the views the metrics share."""
+    """A run's history (``trajectory.csv`` rows, read by column: no pandas) with the views
+    the metrics share."""
 
     def __init__(
         self,
-        frame: pd.DataFrame,
+        frame: HistoryTable | pd.DataFrame,
         step_length_s: float,
         d_target_m: float,
-        interval: Callable[[pd.DataFrame, float], tuple[int, int] | None],
+        interval: Callable[[HistoryTable, float], tuple[int, int] | None],
     ) -> None:
-        self.frame = frame
+        self.frame = frame if isinstance(frame, HistoryTable) else HistoryTable.from_frame(frame)
         self.step_length_s = step_length_s
         self.d_target_m = d_target_m
         self._interval = interval
         self._memo: dict[str, object] = {}
 
     @cached_property
-    def ego(self) -> pd.DataFrame:
-        return self.frame[self.frame["role"] == "ego"].reset_index(drop=True)
+    def ego(self) -> HistoryTable:
+        return self.frame.take(self.frame["role"] == "ego")
 
     @cached_property
-    def platoon(self) -> pd.DataFrame:
-        return self.frame[self.frame["role"] == "platoon"]
+    def platoon(self) -> HistoryTable:
+        return self.frame.take(self.frame["role"] == "platoon")
 
     def ego_column(self, name: str) -> np.ndarray:
-        return self.ego[name].to_numpy(dtype=float)
+        return self.ego.floats(name)
 
     @cached_property
     def t(self) -> np.ndarray:
@@ -90,7 +93,7 @@ class RunHistory:
 
 def compute_all(metrics: tuple[Metric, ...], history: RunHistory) -> dict[str, Value]:
     """Every metric by name; all NaN when the ego never appears in the history."""
-    if history.ego.empty:
+    if len(history.ego) == 0:
         return dict.fromkeys((m.name for m in metrics), float("nan"))
     return {m.name: m.compute(history) for m in metrics}
 

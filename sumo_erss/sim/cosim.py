@@ -27,9 +27,10 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from sumo_erss.comm.v2v import V2VBus
+from sumo_erss.metrics.history_table import HistoryTable
 from sumo_erss.metrics.traffic import dangerous_by_type, traffic_kpis
 from sumo_erss.planning.base import PlannerContext, SteeringLimits
 from sumo_erss.planning.registry import make_planner, planner_entry
@@ -55,9 +56,6 @@ from sumo_erss.sim.v2v_round import V2VRound
 from sumo_erss.vehicle.bicycle import BicycleParams
 from sumo_erss.vehicle.tracking import PathTracker, SpeedTracker, TrackingParams
 
-if TYPE_CHECKING:
-    import pandas as pd
-
 
 @dataclass
 class RunOutcome:
@@ -65,7 +63,7 @@ class RunOutcome:
 
     status: Status
     reason: str
-    history: pd.DataFrame
+    history: HistoryTable  # read by column; ``.frame()`` is the DataFrame
     events: list[dict[str, Any]] = field(default_factory=list)
     wall_time_s: float = 0.0
     sim_time_s: float = 0.0
@@ -341,7 +339,7 @@ class CoSimulation:
             + self.rss_monitor.events(),
             key=lambda e: float(e["t"]),
         )
-        history = self.history.recorder.frame()
+        history = self.history.recorder.table()
         return RunOutcome(
             status=end.status,
             reason=end.reason,
@@ -359,14 +357,14 @@ class CoSimulation:
             traffic=self._traffic(events, history),
         )
 
-    def _traffic(self, events: list[dict[str, Any]], history: pd.DataFrame) -> dict[str, Any]:
+    def _traffic(self, events: list[dict[str, Any]], history: HistoryTable) -> dict[str, Any]:
         """The traffic KPIs (metrics/traffic.py) and the RSS monitor's totals; SUMO has
         closed, so its outputs are complete. Our temporary outputs are deleted."""
         totals: dict[str, Any] = dict(self.rss_monitor.summary())
         cfg = self.cfg
         ours = frozenset({cfg.ego.id, *(v.id for v in cfg.vehicles)})
         ego_rows = history["t"][history["id"] == cfg.ego.id]
-        t_from = float(ego_rows.iloc[0]) if len(ego_rows) else cfg.sim.warmup_s
+        t_from = float(ego_rows[0]) if len(ego_rows) else cfg.sim.warmup_s
         km = float(totals["background_vehicle_km"])
         files = self.traffic_files.files if self.traffic_files is not None else {}
         totals["kpis"] = traffic_kpis(

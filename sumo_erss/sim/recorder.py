@@ -11,6 +11,7 @@ import dataclasses
 import math
 from typing import TYPE_CHECKING, Any
 
+from sumo_erss.metrics.history_table import HistoryTable
 from sumo_erss.planning.base import EgoObs, ObjectObs, Phase, Plan
 from sumo_erss.planning.scene import SceneIndex
 from sumo_erss.road.merge import TARGET_LANE, MergeGeometry
@@ -74,7 +75,8 @@ TRAJECTORY_COLUMNS: tuple[str, ...] = (
 
 
 class Recorder:
-    """Collects rows during a run and turns them into a DataFrame at the end."""
+    """Collects rows during a run: read by column at the end (:meth:`table`), or as a
+    DataFrame (:meth:`frame`)."""
 
     def __init__(self) -> None:
         self._rows: list[tuple[Any, ...]] = []
@@ -93,10 +95,12 @@ class Recorder:
     def __len__(self) -> int:
         return len(self._rows)
 
-    def frame(self) -> pd.DataFrame:
-        import pandas as pd
+    def table(self) -> HistoryTable:
+        """The rows read by column (no pandas: the KPIs are computed from this)."""
+        return HistoryTable(TRAJECTORY_COLUMNS, self._rows)
 
-        return pd.DataFrame(self._rows, columns=list(TRAJECTORY_COLUMNS))
+    def frame(self) -> pd.DataFrame:
+        return self.table().frame()
 
 
 def _pair_columns(
