@@ -262,17 +262,18 @@ def _connected_row(repeats: int) -> BenchRow:
 
 
 def _memory_and_import_rows(repeats: int) -> list[BenchRow]:
-    from sumo_erss.studies.bench_parts import import_times_s, peak_memory_mib
+    from sumo_erss.studies.bench_parts import import_times_s, pandas_import_mib, peak_memory_mib
 
     mem = _in_process(peak_memory_mib, ("merge-dense", "eramp-c", 1))
     bare = _in_process(_bare_peak_mib, ("merge-dense", 1, mem["sim_s"]))
+    pandas_mib = _in_process(pandas_import_mib, None)
     imp = import_times_s(repeats)
     return [
         BenchRow("peak RSS of one run", mem["peak_mib"], "MiB", "<= 110", mem["peak_mib"] <= 110,
-                 f"merge-dense eramp-c seed 1 in a fresh process; import pandas alone "
-                 f"{mem['pandas_mib']:.0f} MiB; bare SUMO over the same "
-                 f"{mem['sim_s']:.1f} simulated s with the same outputs, without pandas, "
-                 f"{bare:.0f} MiB"),
+                 f"merge-dense eramp-c seed 1 in a fresh process, which "
+                 f"{'imported' if mem['pandas_imported'] else 'did not import'} pandas "
+                 f"(import pandas alone adds {pandas_mib:.0f} MiB); bare SUMO over the same "
+                 f"{mem['sim_s']:.1f} simulated s with the same outputs {bare:.0f} MiB"),
         BenchRow("import sumo_erss", imp["import_s"], "s", "<= 0.1", imp["import_s"] <= 0.1,
                  f"fresh interpreter, above `python -c pass` ({imp['python_s']:.3f} s), "
                  f"min of {repeats}"),

@@ -148,24 +148,31 @@ def bare_with_subscriptions(args: tuple[str, int, float, Observers, str]) -> dic
 
 
 def peak_memory_mib(args: tuple[str, str, int]) -> dict[str, float]:
-    """One run's peak resident memory and how much ``import pandas`` alone adds, MiB, and
-    the simulated seconds the run covered (``sim_s``)."""
+    """One run's peak resident memory in this (fresh) process, MiB; whether the run
+    imported pandas (1.0) or not (0.0); and the simulated seconds it covered."""
     import resource
 
     scenario, planner, seed = args
+    from sumo_erss.runs import run
+
+    r = run(scenario, planner=planner, seed=seed)
+    return {"peak_mib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
+            "pandas_imported": float("pandas" in sys.modules),
+            "sim_s": float(r.timing["sim_s"])}  # fmt: skip
+
+
+def pandas_import_mib(_: object) -> float:
+    """What ``import pandas`` alone adds to a fresh process's peak memory, MiB (what a run
+    would carry if it imported pandas; ``result.history`` and the output files do)."""
+    import resource
 
     def rss_mib() -> float:
         return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
     base = rss_mib()
-    import pandas  # noqa: F401  (its share of the peak)
+    import pandas  # noqa: F401
 
-    with_pandas = rss_mib()
-    from sumo_erss.runs import run
-
-    r = run(scenario, planner=planner, seed=seed)
-    return {"peak_mib": rss_mib(), "pandas_mib": with_pandas - base,
-            "sim_s": float(r.timing["sim_s"])}  # fmt: skip
+    return rss_mib() - base
 
 
 def import_times_s(repeats: int = 5) -> dict[str, float]:
