@@ -135,3 +135,38 @@ def test_rule_speeds_per_vehicle_are_the_numpy_paths(
     for attr in ("speed_mps", "feasible", "holds"):
         f, s = np.asarray(getattr(fast[1], attr)), np.asarray(getattr(slow[1], attr))
         assert f.shape == s.shape and np.array_equal(f, s, equal_nan=f.dtype.kind == "f")
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    presets, pos, speed, length, presets,
+    st.lists(st.tuples(pos, st.floats(0.0, 40.0), length, st.booleans()), min_size=1,
+             max_size=24),
+    st.floats(0.0, 8.0),
+)  # fmt: skip
+def test_a_vehicles_rule_speed_does_not_depend_on_the_others(
+    preset: str, xe: float, ve: float, le: float, preset2: str,
+    rows: list[tuple[float, float, float, bool]], h: float,
+) -> None:  # fmt: skip
+    """ineq_1 / ineq_2 of each vehicle of a column are the same numbers when only some of
+    the vehicles are asked, on either side of the float paths' size limit (the gap
+    re-check asks each side's rule for that side's vehicles only)."""
+    import numpy as np
+
+    from sumo_erss.safety import erss
+
+    ego = _state(xe, ve, preset, le)
+    params = rss_preset(preset2)
+
+    def column(sel: list[tuple[float, float, float, bool]]) -> LongState:
+        xs, vs, ls = (np.array(c) for c in list(zip(*sel, strict=True))[:3])
+        return LongState(xs, vs, params, VehicleSize(4.8, 1.8), length_m=ls)
+
+    keep = [i for i, r in enumerate(rows) if r[3]] or [0]
+    part = [rows[i] for i in keep]
+    for rule in (erss.merge_ahead_noncoop, erss.merge_behind_noncoop):
+        whole, some = rule(ego, column(rows), h, 30.0), rule(ego, column(part), h, 30.0)
+        for attr in ("speed_mps", "feasible"):
+            w = np.atleast_1d(getattr(whole, attr))[keep]
+            s = np.atleast_1d(getattr(some, attr))
+            assert np.array_equal(w, s, equal_nan=w.dtype.kind == "f"), (rule.__name__, attr)

@@ -312,9 +312,7 @@ class CoopOptions:
         rest = tuple(x for x in objects if x.id not in shield)
         v_go = f.standstill_speed(ego.s_m)
         if ahead:
-            _, _, hi_i, hi_ok = self.gaps.thresholds(
-                f.ego_state(ego, v_go), ahead, c.rho_lc_s, c.rho_lc_s
-            )
+            hi_i, hi_ok = self.gaps.behind(f.ego_state(ego, v_go), ahead, c.rho_lc_s)
             if not bool(np.all(hi_ok)):
                 return None
             v_go = min(v_go, float(np.min(hi_i)))

@@ -65,13 +65,23 @@ class GapSearch:
     ) -> Thresholds:
         """Per target-lane vehicle: v_min if the ego merges ahead of it (ineq_1) with its
         feasibility, and v_max if the ego merges behind it (ineq_2) with its feasibility."""
+        return (
+            *self.ahead(ego_st, target, rho_ahead_s),
+            *self.behind(ego_st, target, rho_behind_s),
+        )
+
+    def ahead(
+        self, ego_st: LongState, vehicles: list[ObjectObs], rho_s: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """ineq_1 per vehicle: the ego's v_min to merge ahead of it, and its feasibility.
+        Each vehicle's answer depends on that vehicle alone, so a subset of the target lane
+        gets the same numbers as the whole lane (tests/test_erss_fast_paths.py)."""
         f = self.frame
-        col = f.column(target)
+        col = f.column(vehicles)
         v_lim = f.v_limit()
-        ahead = erss.merge_ahead_noncoop(ego_st, col, rho_ahead_s, v_lim)
-        behind = erss.merge_behind_noncoop(ego_st, col, rho_behind_s, v_lim)
+        ahead = erss.merge_ahead_noncoop(ego_st, col, rho_s, v_lim)
         lo, lo_ok = np.atleast_1d(ahead.speed_mps).copy(), np.atleast_1d(ahead.feasible).copy()
-        static = np.array([o.speed_mps < STATIC_SPEED_MPS for o in target])
+        static = np.array([o.speed_mps < STATIC_SPEED_MPS for o in vehicles])
         if static.any():
             # Definition 3's static objects do not accelerate behind the ego: ineq_1 without
             # the rear's worst-case acceleration (a parked car cannot close a gap)
@@ -82,15 +92,19 @@ class GapSearch:
                 f.ego_size,
                 length_m=col.length[static],
             )
-            still = erss.merge_ahead_noncoop(ego_st, parked, rho_ahead_s, v_lim)
+            still = erss.merge_ahead_noncoop(ego_st, parked, rho_s, v_lim)
             lo[static] = np.atleast_1d(still.speed_mps)
             lo_ok[static] = np.atleast_1d(still.feasible)
-        return (
-            lo,
-            lo_ok,
-            np.atleast_1d(behind.speed_mps),
-            np.atleast_1d(behind.feasible),
-        )
+        return lo, lo_ok
+
+    def behind(
+        self, ego_st: LongState, vehicles: list[ObjectObs], rho_s: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """ineq_2 per vehicle: the ego's v_max to merge behind it, and its feasibility (per
+        vehicle, as :meth:`ahead`)."""
+        f = self.frame
+        behind = erss.merge_behind_noncoop(ego_st, f.column(vehicles), rho_s, f.v_limit())
+        return np.atleast_1d(behind.speed_mps), np.atleast_1d(behind.feasible)
 
     def gaps(self, ego: EgoObs, target: list[ObjectObs]) -> list[GapChoice]:
         """Every gap i (between target[i-1] and target[i]): the ego must be ahead of all
@@ -178,18 +192,21 @@ class GapSearch:
             split = ids.index(gap.rear) + 1
         else:
             split = sum(1 for o in target if o.s_m <= ego.s_m)
-        lo_i, lo_ok, hi_i, hi_ok = self.thresholds(
-            self.frame.ego_state(ego), target, 2.0 * t_cp_s, t_end_s
-        )
-        v = ego.speed_mps
-        for k in range(split):
-            if self.frame.to_pass(target[k], ego):
-                continue  # still to be passed: the sigmoid's CP lies D_long beyond it
-            if not (lo_ok[k] and v >= lo_i[k] - 1e-6):
-                return f"rule ineq_1 fails against {target[k].id}"
-        for k in range(split, len(target)):
-            if not (hi_ok[k] and v <= hi_i[k] + 1e-6):
-                return f"rule ineq_2 fails against {target[k].id}"
+        ego_st, v = self.frame.ego_state(ego), ego.speed_mps
+        # each side's rule only for that side's vehicles, and ineq_2 only once ineq_1 holds:
+        # the same first failure as both rules over the whole lane
+        rear = [o for o in target[:split] if not self.frame.to_pass(o, ego)]
+        if rear:  # (a vehicle still to be passed is skipped: the CP lies D_long beyond it)
+            lo_i, lo_ok = self.ahead(ego_st, rear, 2.0 * t_cp_s)
+            for k, o in enumerate(rear):
+                if not (lo_ok[k] and v >= lo_i[k] - 1e-6):
+                    return f"rule ineq_1 fails against {o.id}"
+        front = target[split:]
+        if front:
+            hi_i, hi_ok = self.behind(ego_st, front, t_end_s)
+            for k, o in enumerate(front):
+                if not (hi_ok[k] and v <= hi_i[k] + 1e-6):
+                    return f"rule ineq_2 fails against {o.id}"
         return ""
 
     def recheck_split(

@@ -243,7 +243,7 @@ class LaneChange:
         v_hold = self.state.v_star_mps
         if self.state.from_standstill and checked:
             # (a cooperating partner and the vehicles it shields are exempt)
-            _, _, hi_i, _ = self.gaps.thresholds(f.ego_state(ego), checked, 0.0, 0.0)
+            hi_i, _ = self.gaps.behind(f.ego_state(ego), checked, 0.0)
             v_hold = max(v_hold, min(f.standstill_speed(), float(np.min(hi_i))))
         elif self.state.from_standstill:
             v_hold = max(v_hold, f.standstill_speed())
