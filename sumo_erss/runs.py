@@ -72,6 +72,10 @@ class RunResult:
     #: vehicle-km by the responsible vehicle's vType (``run.json``'s ``traffic``)
     traffic: Mapping[str, Any] = field(default_factory=dict)
 
+    def __post_init__(self) -> None:
+        if not isinstance(self.table, HistoryTable):  # a DataFrame given as the history
+            object.__setattr__(self, "table", HistoryTable.from_frame(self.table))
+
     @property
     def ok(self) -> bool:
         return self.status == "completed"

@@ -51,7 +51,9 @@ def test_bench_json_holds_the_rows_the_machine_and_the_versions() -> None:
 
 def test_the_memory_floor_is_bare_sumo_without_pandas() -> None:
     """The peak RSS row's floor: bare SUMO with the run's outputs in a fresh process that
-    never imports pandas (so the floor is not inflated by it)."""
+    never imports pandas (so the floor is not inflated by it). Run from pytest, whose
+    process is larger than either child: getrusage's peak would report pytest's size
+    for both, the program's own peak (VmHWM) does not."""
     import subprocess
     import sys
 
@@ -65,4 +67,11 @@ def test_the_memory_floor_is_bare_sumo_without_pandas() -> None:
         [sys.executable, "-c", code], capture_output=True, text=True, check=True
     ).stdout.split()
     assert out[0] == "False"
-    assert float(out[1]) > 60.0  # libsumo with a loaded network, not an empty process
+    only_import = subprocess.run(
+        [sys.executable, "-c", "import libsumo\n"
+         "from sumo_erss.studies.bench_parts import peak_rss_mib\n"
+         "print(peak_rss_mib())"],
+        capture_output=True, text=True, check=True,
+    ).stdout  # fmt: skip
+    # SUMO really ran (a network, vehicles, the outputs): more than libsumo imported
+    assert float(out[1]) > float(only_import) + 5.0

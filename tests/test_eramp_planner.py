@@ -1,5 +1,6 @@
 """eRAMP-NC on hand-made observations (no SUMO): the decision, the branch, the stop."""
 
+import itertools
 import math
 from pathlib import Path
 
@@ -536,3 +537,86 @@ def test_only_braking_partners_let_the_change_start_on_acceptance(ctx: PlannerCo
     p = _c(ctx)
     (ahead,) = [o for o in _options(p, ego(760.0, 20.0), (m,), [m]) if o.branch == "ahead_coop"]
     assert ahead.restartable
+
+
+def _old_recheck(gaps: object, gap: object, ego: object, target: list, t_cp: float,
+                 t_end: float) -> str:  # fmt: skip
+    """GapSearch.recheck as it was: both rules over the whole target lane (reference)."""
+    if not target:
+        return ""
+    ids = [o.id for o in target]
+    if gap is not None and gap.front in ids:  # type: ignore[attr-defined]
+        split = ids.index(gap.front)  # type: ignore[attr-defined]
+    elif gap is not None and gap.rear in ids:  # type: ignore[attr-defined]
+        split = ids.index(gap.rear) + 1  # type: ignore[attr-defined]
+    else:
+        split = sum(1 for o in target if o.s_m <= ego.s_m)  # type: ignore[attr-defined]
+    frame = gaps.frame  # type: ignore[attr-defined]
+    lo_i, lo_ok, hi_i, hi_ok = gaps.thresholds(  # type: ignore[attr-defined]
+        frame.ego_state(ego), target, 2.0 * t_cp, t_end
+    )
+    v = ego.speed_mps  # type: ignore[attr-defined]
+    for k in range(split):
+        if frame.to_pass(target[k], ego):
+            continue
+        if not (lo_ok[k] and v >= lo_i[k] - 1e-6):
+            return f"rule ineq_1 fails against {target[k].id}"
+    for k in range(split, len(target)):
+        if not (hi_ok[k] and v <= hi_i[k] + 1e-6):
+            return f"rule ineq_2 fails against {target[k].id}"
+    return ""
+
+
+@pytest.mark.parametrize(
+    ("scenario", "planner", "seed"),
+    [("merge-dense", "eramp-c", 2), ("merge-dense", "eramp-nc", 5),
+     ("static-obstacles", "eramp-c", 1)],
+)  # fmt: skip
+def test_the_gap_recheck_per_side_is_the_whole_lane_check(
+    scenario: str, planner: str, seed: int, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Every re-check of real runs (dense on-ramp traffic; parked cars to pass) returns
+    what both rules over the whole target lane returned, reason for reason, also at
+    other horizons and ego speeds (so that each rule fails on some) and with a car
+    standing ahead on the rear side (one to pass with the danger trigger)."""
+    from sumo_erss.planning.eramp.gaps import GapSearch
+
+    new = GapSearch.recheck
+    seen = {"calls": 0, "failures": 0}
+
+    def both(self: GapSearch, gap: object, ego: object, target: list, t_cp: float,
+             t_end: float) -> str:  # fmt: skip
+        import dataclasses
+
+        lanes = [target]
+        if target:  # and a car standing 15 m ahead on the rear side: one to pass (danger)
+            parked = dataclasses.replace(
+                target[0],
+                id="parked",
+                s_m=ego.s_m + 15.0,
+                speed_mps=0.0,  # type: ignore[attr-defined]
+            )
+            lanes.append([parked, *target])
+        for lane, scale, v in itertools.product(lanes, (1.0, 0.0, 3.0), (None, 0.0, 10.0, 40.0)):
+            e = ego if v is None else dataclasses.replace(ego, speed_mps=v)  # type: ignore[type-var]
+            got = new(self, gap, e, lane, t_cp * scale, t_end * scale)  # type: ignore[arg-type]
+            want = _old_recheck(self, gap, e, lane, t_cp * scale, t_end * scale)
+            assert got == want, (scale, v, got, want)
+            seen["calls"] += 1
+            seen["failures"] += bool(want)
+        return new(self, gap, ego, target, t_cp, t_end)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(GapSearch, "recheck", both)
+    if scenario.startswith("merge"):  # the on-ramp never passes a car: do, as with danger
+        from sumo_erss.planning.eramp.frame import STATIC_SPEED_MPS, MergeFrame
+
+        def to_pass(self: MergeFrame, o: ObjectObs, ego: EgoObs) -> bool:
+            return o.speed_mps < STATIC_SPEED_MPS and o.s_m > ego.s_m
+
+        monkeypatch.setattr(MergeFrame, "to_pass", to_pass)
+    from sumo_erss.runs import run
+
+    run(scenario, planner=planner, seed=seed)
+    assert seen["calls"] > 30, seen
+    if scenario.startswith("merge"):  # (past parked cars nothing fails here)
+        assert 0 < seen["failures"] < seen["calls"], seen

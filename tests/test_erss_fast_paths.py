@@ -140,8 +140,12 @@ def test_rule_speeds_per_vehicle_are_the_numpy_paths(
 @settings(max_examples=200, deadline=None)
 @given(
     presets, pos, speed, length, presets,
-    st.lists(st.tuples(pos, st.floats(0.0, 40.0), length, st.booleans()), min_size=1,
-             max_size=24),
+    st.one_of(  # half of the columns beyond the float paths' 16 vehicles
+        st.lists(st.tuples(pos, st.floats(0.0, 40.0), length, st.booleans()), min_size=1,
+                 max_size=16),
+        st.lists(st.tuples(pos, st.floats(0.0, 40.0), length, st.booleans()), min_size=17,
+                 max_size=24),
+    ),
     st.floats(0.0, 8.0),
 )  # fmt: skip
 def test_a_vehicles_rule_speed_does_not_depend_on_the_others(

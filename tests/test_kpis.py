@@ -261,21 +261,26 @@ def test_nan_skipping_max_and_min_are_pandas_bit_for_bit(values: list[float]) ->
             assert ours == theirs and math.copysign(1.0, ours) == math.copysign(1.0, theirs)
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=200, deadline=None)
 @given(
     st.lists(
-        st.tuples(st.sampled_from(["p1", "p2", "p10"]), st.floats(0.0, 40.0)),
+        st.tuples(st.sampled_from(["p1", "p2", "p10", math.nan, None]), _float_or_nan),
         min_size=1,
         max_size=15,
     )
 )
-def test_platoon_speed_drop_is_the_groupby_it_replaced(rows: list[tuple[str, float]]) -> None:
+def test_platoon_speed_drop_is_the_groupby_it_replaced(rows: list[tuple[object, float]]) -> None:
+    """Missing ids are dropped as groupby drops them; NaN speeds and signed zeros too."""
     from sumo_erss.metrics.history_table import HistoryTable
     from sumo_erss.metrics.kpis import _speed_drop
 
     frame = pd.DataFrame(rows, columns=["id", "speed"])
     old = float(frame.groupby("id")["speed"].agg(lambda v: float(v.iloc[0] - v.min())).max())
-    assert _speed_drop(HistoryTable(["id", "speed"], rows)) == old
+    new = _speed_drop(HistoryTable(["id", "speed"], rows))
+    if math.isnan(old):
+        assert math.isnan(new)
+    else:
+        assert new == old and math.copysign(1.0, new) == math.copysign(1.0, old)
 
 
 def test_a_run_computes_its_kpis_without_pandas_and_hands_out_the_same_history() -> None:
@@ -303,3 +308,86 @@ def test_a_run_computes_its_kpis_without_pandas_and_hands_out_the_same_history()
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr[-2000:]
     assert out.stdout.startswith("ok ")
+
+
+def _old_contact_events(history: pd.DataFrame, column: str, step_length_s: float) -> int:
+    """contact_events as it was written on pandas (the reference)."""
+    cells = history[column].fillna("").astype(str)
+    hit = history.loc[cells != "", ["t", "id"]].assign(partners=cells[cells != ""])
+    steps: dict[int, set[tuple[str, str]]] = {}
+    for t, vid, partners in hit.itertuples(index=False):
+        pairs = steps.setdefault(round(float(t) / step_length_s), set())
+        for other in str(partners).split(";"):
+            if other:
+                pairs.add(tuple(sorted((str(vid), other))))  # type: ignore[arg-type]
+    count, active, last = 0, set(), None
+    for k in sorted(steps):
+        if last is None or k != last + 1:
+            active = set()
+        count += len(steps[k] - active)
+        active, last = steps[k], k
+    return count
+
+
+def _old_pandas_kpis(frame: pd.DataFrame) -> dict[str, float]:
+    """The KPIs whose pandas expressions were replaced, computed the old way."""
+    ego = frame[frame["role"] == "ego"].reset_index(drop=True)
+    col = ego["long_mode"]
+    mode = np.where(col.isna(), "", col.astype(str)).astype(str)
+    return {
+        "max_abs_sideslip_rad": float(
+            np.max(np.abs(ego["sideslip"].where(ego["speed"] >= 1.0, 0.0)))
+        ),
+        "ego_min_speed_mps": float(ego["speed"].min()),
+        "max_abs_steer_deg": float(np.degrees(np.max(np.abs(ego["steer"])))),
+        "max_abs_yaw_rate_radps": float(np.max(np.abs(ego["yaw_rate"]))),
+        "collisions_geom": float(_old_contact_events(frame, "collision_geom", DT)),
+        "comfort_steps": float(np.count_nonzero(mode == "comfort")),
+    }
+
+
+_cell = _float_or_nan  # (the recorder fills a float column with NaN, never None)
+_text_cell = st.sampled_from(["", "p1", "p1;p2", "ego", math.nan, None])
+_mode_cell = st.sampled_from(["", "comfort", "urgent", math.nan, None])
+
+
+@pytest.mark.filterwarnings("ignore::FutureWarning")  # the reference's fillna("") on floats
+@settings(max_examples=150, deadline=None)
+@given(
+    st.lists(
+        st.tuples(_cell, _cell, _cell, _cell, _text_cell, _mode_cell, st.booleans()),
+        min_size=1,
+        max_size=25,
+    )
+)
+def test_the_kpis_without_pandas_are_the_pandas_expressions(
+    cells: list[tuple[object, ...]],
+) -> None:
+    """Histories with NaN, None, signed zeros and missing text: each replaced pandas
+    expression (NaN-skipping max/min, ``where``, ``fillna("").astype(str)``, ``isna``)
+    gives what it gave on pandas, from a DataFrame and from the loop's own table."""
+    from sumo_erss.metrics.history_table import HistoryTable
+
+    rec = Recorder()
+    for k, (speed, slip, steer, yaw, hit, mode, platoon) in enumerate(cells):
+        rec.add(
+            t=k * DT, id="p1" if platoon else "ego", role="platoon" if platoon else "ego",
+            speed=speed, sideslip=slip, steer=steer, yaw_rate=yaw, accel=0.0, d=0.0,
+            heading_error=0.0, phase="approach", collision_geom=hit, long_mode=mode,
+        )  # fmt: skip
+    frame = rec.frame()
+    if not (frame["role"] == "ego").any():
+        return
+    old = _old_pandas_kpis(frame)
+    ego_mode = [m for m, (*_, p) in zip([c[5] for c in cells], cells, strict=True) if not p]
+    assert old["comfort_steps"] == sum(1 for m in ego_mode if m == "comfort")
+    for new in (compute_kpis(frame, DT), compute_kpis(HistoryTable(rec.table().columns,
+                                                                   rec._rows), DT)):  # fmt: skip
+        for name, want in old.items():
+            if name == "comfort_steps":
+                continue
+            got = float(new[name])
+            if math.isnan(want):
+                assert math.isnan(got), name
+            else:
+                assert got == want and math.copysign(1, got) == math.copysign(1, want), name

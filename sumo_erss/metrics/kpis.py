@@ -61,11 +61,16 @@ class Columns(Protocol):
     def __len__(self) -> int: ...
 
 
+def _missing(value: object) -> bool:
+    """pandas' ``isna`` of one cell: None, NaN, and pandas' own NA / NaT."""
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return True
+    return type(value).__name__ in ("NAType", "NaTType")
+
+
 def _text(value: object) -> str:
     """A text cell as pandas' ``fillna("").astype(str)`` has it: "" for a missing value."""
-    if value is None or (isinstance(value, float) and math.isnan(value)):
-        return ""
-    return str(value)
+    return "" if _missing(value) else str(value)
 
 
 def contact_events(history: Columns, column: str, step_length_s: float) -> int:
@@ -362,7 +367,7 @@ def _speed_drop(platoon: HistoryTable) -> float:
     in sorted id order, then the max)."""
     ids, speed = platoon["id"], platoon.floats("speed")
     drops = []
-    for vid in sorted(set(ids)):
+    for vid in sorted({x for x in ids if not _missing(x)}):  # groupby drops missing keys
         v = speed[ids == vid]
         drops.append(float(v[0] - _nanmin(v)))
     return _nanmax(np.array(drops, dtype=np.float64))

@@ -73,8 +73,8 @@ def _bare(args: tuple[str, int, float, bool]) -> tuple[float, float, float]:
     from sumo_erss.scenario.load import load_scenario
     from sumo_erss.sim.cosim import sumo_options, with_traffic_outputs
 
-    # sumo_erss.load's way for a name and a seed, without importing pandas (which
-    # sumo_erss.runs does): _bare_peak_mib reads this process's peak memory
+    # sumo_erss.load's way for a name and a seed, with no more of sumo_erss than starting
+    # SUMO takes: _bare_peak_mib reads this process's peak memory
     cfg = load_scenario(resolve(scenario), {"seed": str(seed)})
     steps = max(round(sim_s / cfg.sim.step_length_s), 1)
     pending = sorted(cfg.vehicles, key=lambda v: v.depart_s)
@@ -95,11 +95,11 @@ def _bare_peak_mib(args: tuple[str, int, float]) -> float:
     """The peak resident memory of a fresh process in which bare SUMO runs the scenario to
     ``sim_s`` writing the closed loop's traffic-KPI outputs (pandas never imported), MiB:
     the floor under one run's peak."""
-    import resource
+    from sumo_erss.studies.bench_parts import peak_rss_mib
 
     scenario, seed, sim_s = args
     _bare((scenario, seed, sim_s, True))
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    return peak_rss_mib()
 
 
 def _bare_loop(
@@ -245,7 +245,9 @@ def _connected_row(repeats: int) -> BenchRow:
         }
 
     def ratio(u: dict[str, float]) -> float:
-        return (u["v2v"] + u["fleet"]) / u["background"]
+        # the subscription's share: the larger of the fleet's alone and the fleet's added
+        # to the ego's context (as in the closed loop), so that noise never flatters
+        return (u["v2v"] + max(u["fleet"], u["marginal"])) / u["background"]
 
     costs = [cost_us(k) for k in range(repeats)]
     value, value_min = _med_min([ratio(u) for u in costs])
@@ -256,8 +258,8 @@ def _connected_row(repeats: int) -> BenchRow:
         f"{med['v2v']:.1f} us, its share of the one context subscription "
         f"{med['fleet']:.1f} us (with a subscription each {med['each']:.1f} us; added to "
         f"the ego's own context, as in the closed loop, {med['marginal']:.1f} us), a "
-        f"background vehicle in bare SUMO {med['background']:.1f} us; min {value_min:.1f}x; "
-        f"merge-dense eramp-c seed 1",
+        f"background vehicle in bare SUMO {med['background']:.1f} us; the ratio takes the "
+        f"larger share; min {value_min:.1f}x; merge-dense eramp-c seed 1",
     )  # fmt: skip
 
 
@@ -273,7 +275,8 @@ def _memory_and_import_rows(repeats: int) -> list[BenchRow]:
                  f"merge-dense eramp-c seed 1 in a fresh process, which "
                  f"{'imported' if mem['pandas_imported'] else 'did not import'} pandas "
                  f"(import pandas alone adds {pandas_mib:.0f} MiB); bare SUMO over the same "
-                 f"{mem['sim_s']:.1f} simulated s with the same outputs {bare:.0f} MiB"),
+                 f"{mem['sim_s']:.1f} simulated s with the same outputs {bare:.0f} MiB "
+                 f"(with the sumo_erss modules that start it, about 4 MiB)"),
         BenchRow("import sumo_erss", imp["import_s"], "s", "<= 0.1", imp["import_s"] <= 0.1,
                  f"fresh interpreter, above `python -c pass` ({imp['python_s']:.3f} s), "
                  f"min of {repeats}"),

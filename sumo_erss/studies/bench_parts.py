@@ -119,9 +119,8 @@ def bare_with_subscriptions(args: tuple[str, int, float, Observers, str]) -> dic
     pending = sorted(cfg.vehicles, key=lambda v: v.depart_s)
     connected = {v.id for v in cfg.connected}
     radius = {vid: 150.0 for vid in connected if observers in (Observers.FLEET, Observers.ALL)}
-    ego = next((v.id for v in cfg.vehicles if v.id not in connected), None)
-    if ego is not None and observers in (Observers.EGO, Observers.ALL):
-        radius[ego] = cfg.sim.observe_radius_m
+    if observers in (Observers.EGO, Observers.ALL):
+        radius[cfg.ego.id] = cfg.sim.observe_radius_m
     observed: set[str] = set()
     vehicle_steps = connected_steps = 0
     loop_s = 0.0
@@ -147,32 +146,42 @@ def bare_with_subscriptions(args: tuple[str, int, float, Observers, str]) -> dic
             "connected_steps": float(connected_steps)}  # fmt: skip
 
 
+def peak_rss_mib() -> float:
+    """This program's peak resident memory, MiB: Linux's VmHWM, which starts afresh at
+    exec. ``getrusage``'s ru_maxrss does not: a child started by a large parent (pytest,
+    the bench itself) reports the parent's size until it outgrows it. Elsewhere
+    ru_maxrss (kB on Linux, bytes on macOS)."""
+    try:
+        with open("/proc/self/status", encoding="ascii") as status:
+            for line in status:
+                if line.startswith("VmHWM:"):
+                    return float(line.split()[1]) / 1024.0
+    except OSError:
+        pass
+    import resource
+
+    peak = float(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
+    return peak / 1024.0**2 if sys.platform == "darwin" else peak / 1024.0
+
+
 def peak_memory_mib(args: tuple[str, str, int]) -> dict[str, float]:
     """One run's peak resident memory in this (fresh) process, MiB; whether the run
     imported pandas (1.0) or not (0.0); and the simulated seconds it covered."""
-    import resource
-
     scenario, planner, seed = args
     from sumo_erss.runs import run
 
     r = run(scenario, planner=planner, seed=seed)
-    return {"peak_mib": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
-            "pandas_imported": float("pandas" in sys.modules),
+    return {"peak_mib": peak_rss_mib(), "pandas_imported": float("pandas" in sys.modules),
             "sim_s": float(r.timing["sim_s"])}  # fmt: skip
 
 
 def pandas_import_mib(_: object) -> float:
     """What ``import pandas`` alone adds to a fresh process's peak memory, MiB (what a run
     would carry if it imported pandas; ``result.history`` and the output files do)."""
-    import resource
-
-    def rss_mib() -> float:
-        return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
-
-    base = rss_mib()
+    base = peak_rss_mib()
     import pandas  # noqa: F401
 
-    return rss_mib() - base
+    return peak_rss_mib() - base
 
 
 def import_times_s(repeats: int = 5) -> dict[str, float]:

@@ -192,6 +192,9 @@ class GapSearch:
             split = ids.index(gap.rear) + 1
         else:
             split = sum(1 for o in target if o.s_m <= ego.s_m)
+        # both horizons are checked as both rules always checked them (ineq_1's first)
+        erss.check_time("rho_lc_s", 2.0 * t_cp_s)
+        erss.check_time("rho_lc_s", t_end_s)
         ego_st, v = self.frame.ego_state(ego), ego.speed_mps
         # each side's rule only for that side's vehicles, and ineq_2 only once ineq_1 holds:
         # the same first failure as both rules over the whole lane
