@@ -311,22 +311,13 @@ def test_a_run_computes_its_kpis_without_pandas_and_hands_out_the_same_history()
 
 
 def _old_contact_events(history: pd.DataFrame, column: str, step_length_s: float) -> int:
-    """contact_events as it was written on pandas (the reference)."""
+    """contact_events' row selection as it was written on pandas (the reference); the
+    episodes are counted by the same code."""
+    from sumo_erss.metrics.kpis import _episodes
+
     cells = history[column].fillna("").astype(str)
     hit = history.loc[cells != "", ["t", "id"]].assign(partners=cells[cells != ""])
-    steps: dict[int, set[tuple[str, str]]] = {}
-    for t, vid, partners in hit.itertuples(index=False):
-        pairs = steps.setdefault(round(float(t) / step_length_s), set())
-        for other in str(partners).split(";"):
-            if other:
-                pairs.add(tuple(sorted((str(vid), other))))  # type: ignore[arg-type]
-    count, active, last = 0, set(), None
-    for k in sorted(steps):
-        if last is None or k != last + 1:
-            active = set()
-        count += len(steps[k] - active)
-        active, last = steps[k], k
-    return count
+    return _episodes(list(hit.itertuples(index=False, name=None)), step_length_s)
 
 
 def _old_pandas_kpis(frame: pd.DataFrame) -> dict[str, float]:

@@ -80,8 +80,11 @@ def contact_events(history: Columns, column: str, step_length_s: float) -> int:
     cells = [_text(x) for x in np.asarray(history[column], dtype=object)]
     ts, ids = np.asarray(history["t"], dtype=object), np.asarray(history["id"], dtype=object)
     hit = [(t, vid, c) for t, vid, c in zip(ts, ids, cells, strict=True) if c != ""]
-    if not hit:
-        return 0
+    return _episodes(hit, step_length_s)
+
+
+def _episodes(hit: list[tuple[Any, Any, str]], step_length_s: float) -> int:
+    """The contact episodes in the rows ``hit`` (time, id, ';'-joined partners)."""
     steps: dict[int, set[tuple[str, str]]] = {}
     for t, vid, partners in hit:
         pairs = steps.setdefault(round(float(t) / step_length_s), set())
