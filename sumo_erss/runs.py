@@ -27,8 +27,9 @@ from sumo_erss.scenario.catalogue import resolve
 from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.scenario.load import load_scenario
 from sumo_erss.scenario.preflight import preflight
-from sumo_erss.sim.cosim import CoSimulation, GuiOptions, sumo_output_files
-from sumo_erss.sim.step import StepListener
+from sumo_erss.sim.cosim import CoSimulation, GuiOptions, RunOutcome, sumo_output_files
+from sumo_erss.sim.recorder import TRAJECTORY_COLUMNS
+from sumo_erss.sim.step import Ending, Status, StepListener
 from sumo_erss.version import __version__
 
 if TYPE_CHECKING:  # pandas only where a DataFrame is handed out: a run does not import it
@@ -71,6 +72,8 @@ class RunResult:
     #: the RSS monitor's totals (vehicle-km) and the background's dangerous episodes per
     #: vehicle-km by the responsible vehicle's vType (``run.json``'s ``traffic``)
     traffic: Mapping[str, Any] = field(default_factory=dict)
+    #: status error from an exception inside the run: its traceback (``run.json``)
+    traceback: str = field(repr=False, default="")
 
     def __post_init__(self) -> None:
         if not isinstance(self.table, HistoryTable):  # a DataFrame given as the history
@@ -106,6 +109,7 @@ class RunResult:
             "seed": self.seed,
             "status": self.status,
             "reason": self.reason,
+            "traceback": self.traceback or None,
             "timing": dict(self.timing),
             "versions": _versions(),
             "config": dataclasses.asdict(self.config) if self.config is not None else None,
@@ -216,24 +220,66 @@ def run(
     backend = _check_run_options(gui, backend, listeners)
     sumo_dir = Path(tempfile.mkdtemp(prefix=SUMO_TMP_PREFIX)) if cfg.sim.sumo_outputs else None
     try:
-        sim = CoSimulation(
-            cfg,
-            cfg.planner.name,
-            backend=backend,
-            gui=gui,
-            listeners=listeners,
-            output_dir=sumo_dir,
-        )
-        outcome = sim.run()
-    except BaseException:
+        outcome = _simulate(cfg, backend, gui, listeners, sumo_dir)
+        files = _sumo_files(cfg, sumo_dir)
+        kpis = _kpis(cfg, outcome)
+    except BaseException:  # (InputError, Ctrl-C): SUMO's folder goes with the run
         if sumo_dir is not None:
             shutil.rmtree(sumo_dir, ignore_errors=True)
         raise
-    files = {k: p for k, p in sumo_output_files(cfg, sumo_dir) if p.is_file()} if sumo_dir else {}
-    if sumo_dir is not None and not files:
+    return _result(cfg, outcome, kpis, files)
+
+
+def _simulate(
+    cfg: ScenarioConfig,
+    backend: str,
+    gui: bool | GuiOptions,
+    listeners: Sequence[StepListener],
+    sumo_dir: Path | None,
+) -> RunOutcome:
+    """The co-simulation's outcome; an exception inside it (a planner's, a listener's)
+    is a run with status error and its traceback, bad input (InputError) is raised."""
+    try:
+        sim = CoSimulation(
+            cfg, cfg.planner.name, backend, gui, listeners=listeners, output_dir=sumo_dir
+        )
+    except InputError:
+        raise
+    except Exception as exc:  # the planner's initialize(ctx) failed, say: SUMO never ran
+        end = Ending.failure(exc)
+        empty = HistoryTable(TRAJECTORY_COLUMNS, ())
+        return RunOutcome(end.status, end.reason, empty, traceback=end.traceback)
+    return sim.run()
+
+
+def _sumo_files(cfg: ScenarioConfig, sumo_dir: Path | None) -> dict[str, Path]:
+    """SUMO's own output files by kind; their folder is removed when SUMO wrote none."""
+    if sumo_dir is None:
+        return {}
+    files = {k: p for k, p in sumo_output_files(cfg, sumo_dir) if p.is_file()}
+    if not files:
         shutil.rmtree(sumo_dir, ignore_errors=True)  # SUMO did not start: nothing to keep
-    kpis = compute_kpis(outcome.history, cfg.sim.step_length_s)
+    return files
+
+
+def _kpis(cfg: ScenarioConfig, outcome: RunOutcome) -> dict[str, Any]:
+    """The run's KPIs; a KPI that fails makes the run's status error (``outcome`` is
+    changed), the KPIs then stay empty (NaN in kpis.csv)."""
+    try:
+        kpis = compute_kpis(outcome.history, cfg.sim.step_length_s)
+    except Exception as exc:  # a bug in a KPI: the run says so, with the traceback
+        if outcome.status is not Status.ERROR:
+            end = Ending.failure(exc)
+            outcome.status, outcome.reason = end.status, end.reason
+            outcome.traceback = end.traceback
+        return {}
     kpis.update(outcome.traffic.get("kpis", {}))
+    return kpis
+
+
+def _result(
+    cfg: ScenarioConfig, outcome: RunOutcome, kpis: dict[str, Any], files: dict[str, Path]
+) -> RunResult:
     traffic = {k: v for k, v in outcome.traffic.items() if k != "kpis"}
     wall = outcome.wall_time_s
     return RunResult(
@@ -259,6 +305,7 @@ def run(
         },
         sumo_files=files,
         traffic=traffic,
+        traceback=outcome.traceback,
     )
 
 

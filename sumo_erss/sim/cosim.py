@@ -39,7 +39,7 @@ from sumo_erss.safety.erss_coop import PlatoonSpacing
 from sumo_erss.safety.params import VehicleSize
 from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.sim.adoption import Adoption
-from sumo_erss.sim.backend import SumoBackend, SumoError, SumoOptions
+from sumo_erss.sim.backend import SumoBackend, SumoOptions
 from sumo_erss.sim.collisions import CollisionCheck
 from sumo_erss.sim.ego_control import BicycleEgo, EgoControl, SumoDrivenEgo
 from sumo_erss.sim.fleet import ConnectedFleet
@@ -76,6 +76,7 @@ class RunOutcome:
     connected_steps: int = 0  # connected vehicles commanded, summed over the steps
     #: the traffic KPIs (``kpis``), the RSS monitor's totals and the dangerous rate by type
     traffic: dict[str, Any] = field(default_factory=dict)
+    traceback: str = ""  # status error from an exception: where it was raised
 
 
 def sumo_output_files(cfg: ScenarioConfig, folder: Path) -> tuple[tuple[str, Path], ...]:
@@ -298,8 +299,8 @@ class CoSimulation:
                 for vid in self.takeovers.ids():
                     if vid in sumo.present():
                         self.takeovers.release(sumo, vid)
-        except SumoError as exc:
-            end = Ending(Status.ERROR, str(exc))
+        except Exception as exc:  # SUMO failed, or a bug inside the run: status error
+            end = Ending.failure(exc)  # (bad input was refused before SUMO started)
         return self._outcome(end, time.perf_counter() - started)
 
     def _loop(self, sumo: SumoBackend) -> Ending:
@@ -340,6 +341,11 @@ class CoSimulation:
             key=lambda e: float(e["t"]),
         )
         history = self.history.recorder.table()
+        try:
+            traffic = self._traffic(events, history)
+        except Exception as exc:  # a bug in the traffic KPIs: the run's status says so
+            traffic = {}
+            end = end if end.status is Status.ERROR else Ending.failure(exc)
         return RunOutcome(
             status=end.status,
             reason=end.reason,
@@ -354,7 +360,8 @@ class CoSimulation:
             monitor_s=self.rss_monitor.wall_s,
             fleet_s=run.fleet_time_s,
             connected_steps=run.connected_steps,
-            traffic=self._traffic(events, history),
+            traffic=traffic,
+            traceback=end.traceback,
         )
 
     def _traffic(self, events: list[dict[str, Any]], history: HistoryTable) -> dict[str, Any]:

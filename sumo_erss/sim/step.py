@@ -11,6 +11,7 @@ vehicles.
 
 from __future__ import annotations
 
+import traceback
 from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import TYPE_CHECKING, Any
@@ -18,7 +19,7 @@ from typing import TYPE_CHECKING, Any
 from sumo_erss.planning.base import EgoObs, ObjectObs, Plan
 from sumo_erss.planning.scene import SceneIndex
 from sumo_erss.safety.responsibility import Danger
-from sumo_erss.sim.backend import Snapshot
+from sumo_erss.sim.backend import Snapshot, SumoError
 from sumo_erss.vehicle.actuator import LongMode
 
 if TYPE_CHECKING:
@@ -39,10 +40,23 @@ class Status(StrEnum):
 
 @dataclass(frozen=True, slots=True)
 class Ending:
-    """A run's status and the reason for it."""
+    """A run's status and the reason for it (and the traceback of a failure)."""
 
     status: Status
     reason: str
+    traceback: str = ""  # status error from an exception: its traceback (run.json)
+
+    @classmethod
+    def failure(cls, exc: BaseException) -> Ending:
+        """Status error for an exception raised inside the run (SUMO failing, or a bug in
+        a planner, a listener or the KPIs): its one-line summary as the reason (SUMO's
+        own message for a :class:`SumoError`), its whole traceback kept."""
+        lines = str(exc).strip().splitlines()
+        if isinstance(exc, SumoError):
+            reason = str(exc)
+        else:
+            reason = type(exc).__name__ + (f": {lines[0]}" if lines else "")
+        return cls(Status.ERROR, reason, "".join(traceback.format_exception(exc)))
 
 
 Pair = tuple[str, str]
