@@ -207,18 +207,13 @@ class CoSimulation:
         context = planner_context(cfg, self.geometry, vehicle)
         self.planner = make_planner(planner_name, context)
         native = not planner_entry(planner_name).drives_ego  # SUMO drives the ego
-        settings = None
-        self._gui_dir: Path | None = None
-        if gui:
-            delay = gui.delay_ms if isinstance(gui, GuiOptions) else 0.0
-            self._gui_dir = folder = Path(tempfile.mkdtemp(prefix="sumo-erss-gui-"))
-            settings = folder / "view.xml"
-            settings.write_text(gui_settings_xml(self.geometry, delay), encoding="utf-8")
         self._output_dir = output_dir
-        # the traffic KPIs' SUMO outputs get their temporary folder when the run starts
-        # (run()), so a simulation built but never run leaves nothing behind
+        # the GUI's view settings and the traffic KPIs' SUMO outputs get their temporary
+        # folders when the run starts (run()), so a simulation built but never run leaves
+        # nothing behind
+        self._gui_dir: Path | None = None
         self.traffic_files: TrafficOutputs | None = None
-        self.options = sumo_options(cfg, backend, gui, output_dir, settings)
+        self.options = sumo_options(cfg, backend, gui, output_dir)
         self.run_state = run = RunState()
         self._loop_s = 0.0  # wall time of the stepping loop alone, s
         self._after_warmup_s = 0.0  # ... of its part after the warm-up, s
@@ -277,6 +272,8 @@ class CoSimulation:
     def run(self) -> RunOutcome:
         started = time.perf_counter()
         try:
+            if self.options.gui:
+                self._gui_settings()
             if self.cfg.sim.traffic_kpis:
                 self.options, self.traffic_files = with_traffic_outputs(
                     self.options, self.cfg, self.geometry, self._output_dir
@@ -287,6 +284,14 @@ class CoSimulation:
                 shutil.rmtree(self._gui_dir, ignore_errors=True)
             if self.traffic_files is not None:  # (after the KPIs were read from it)
                 self.traffic_files.discard()
+
+    def _gui_settings(self) -> None:
+        """sumo-gui's view settings, in a temporary folder removed when the run ends."""
+        self._gui_dir = folder = Path(tempfile.mkdtemp(prefix="sumo-erss-gui-"))
+        settings = folder / "view.xml"
+        xml = gui_settings_xml(self.geometry, self.options.gui_delay_ms)
+        settings.write_text(xml, encoding="utf-8")
+        self.options = dataclasses.replace(self.options, gui_settings=settings)
 
     def _run(self, started: float) -> RunOutcome:
         try:
