@@ -40,6 +40,7 @@ from sumo_erss.safety.params import VehicleSize
 from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.sim.adoption import Adoption
 from sumo_erss.sim.backend import SumoBackend, SumoOptions
+from sumo_erss.sim.clock import Clock, ClockConfig
 from sumo_erss.sim.collisions import CollisionCheck
 from sumo_erss.sim.ego_control import BicycleEgo, EgoControl, SumoDrivenEgo
 from sumo_erss.sim.fleet import ConnectedFleet
@@ -215,6 +216,9 @@ class CoSimulation:
         self.traffic_files: TrafficOutputs | None = None
         self.options = sumo_options(cfg, backend, gui, output_dir)
         self.run_state = run = RunState()
+        sim = cfg.sim
+        steps = ClockConfig(sim.step_length_s, sim.steps, round(sim.warmup_s / sim.step_length_s))
+        self.clock = Clock(steps)  # the loop's alone (_loop)
         self._loop_s = 0.0  # wall time of the stepping loop alone, s
         self._after_warmup_s = 0.0  # ... of its part after the warm-up, s
         self._warm_at = 0.0
@@ -298,6 +302,7 @@ class CoSimulation:
             with SumoBackend(self.options) as sumo:
                 t_loop = time.perf_counter()
                 end = self._loop(sumo)
+                self.clock.verify(float(sumo.api.simulation.getTime()))  # SUMO's own
                 done = time.perf_counter()
                 self._loop_s = done - t_loop
                 self._after_warmup_s = done - self._warm_at
@@ -309,17 +314,18 @@ class CoSimulation:
         return self._outcome(end, time.perf_counter() - started)
 
     def _loop(self, sumo: SumoBackend) -> Ending:
-        run, dt = self.run_state, self.cfg.sim.step_length_s
-        warm_k = round(self.cfg.sim.warmup_s / dt)
+        """The steps: the clock is advanced here alone (no part steps SUMO)."""
+        run, clock = self.run_state, self.clock
         self._warm_at = time.perf_counter()
-        for k in range(self.cfg.sim.steps):
-            if k == warm_k:
+        for k in clock.ticks():
+            if clock.at_warmup_end:
                 self._warm_at = time.perf_counter()  # the loop after the warm-up starts
             for part in self.before:
-                part.before_step(sumo, k, k * dt)
+                part.before_step(sumo, k, clock.time_s)
             t0 = time.perf_counter()
             snap = sumo.step()
             run.sumo_time_s += time.perf_counter() - t0
+            clock.advance(snap)
             run.last_time_s = snap.time_s
             end = self.termination.left_network(snap)
             if end is not None:

@@ -50,20 +50,27 @@ class EgoControl(StepListener):
         self._enter_lanes = (
             frozenset(road.merge_lanes) if cfg.ego.route[0] not in on_road else frozenset()
         )
+        self._subscribed = False  # the ego is taken over, its state starts next step
 
     def after_step(self, sumo: SumoBackend, step: StepState) -> None:
-        if self.run.ego_state is None:
-            taken = self._take_over(sumo)
-            if taken is not None:
-                self.run.ego_state, step.snap = taken
+        if self.run.ego_state is not None:
+            return
+        if not self._subscribed:
+            self._subscribed = self._take_over(sumo)
+        elif self.ego_id in step.snap.vehicles:  # the first step that read the ego
+            self.run.ego_state = self._first_state(step.snap)
 
     def act(self, step: StepState) -> None:
         """Drive the ego for the next step (nothing when SUMO drives it)."""
 
-    def _take_over(self, sumo: SumoBackend) -> tuple[BicycleState, Snapshot] | None:
+    def _take_over(self, sumo: SumoBackend) -> bool:
+        """Once SUMO has inserted the ego (and it entered the acceleration lane): take it
+        over and subscribe to it. SUMO drives it one more step (the loop's next), whose
+        snapshot reads it through the new subscription: its state starts from there
+        (:meth:`_first_state`; no step outside the loop)."""
         present = sumo.present()
         if self.ego_id not in present:
-            return None
+            return False
         if self._enter_lanes and sumo.lane_id(self.ego_id) not in self._enter_lanes:
             # SUMO drives it on the ramp, without its own lane changes, so that it enters
             # the acceleration lane and stays there until we take over
@@ -71,7 +78,7 @@ class EgoControl(StepListener):
                 self.takeovers.take(
                     sumo, self.ego_id, "ego", SpeedMode.sumo_default(), LaneChangeMode.none()
                 )
-            return None
+            return False
         for v in self.cfg.vehicles:
             if v.id != self.ego_id and v.id in present:
                 if v.max_speed_mps > 0.0:
@@ -84,7 +91,10 @@ class EgoControl(StepListener):
         sumo.observe(self.ego_id, self.cfg.sim.observe_radius_m)
         sumo.watch(self.ego_id)
         sumo.track(self.ego_id)
-        snap = sumo.step()  # read the ego once through its new subscription
+        return True
+
+    def _first_state(self, snap: Snapshot) -> BicycleState:
+        """The ego's model state from the first snapshot that read it."""
         me = snap.vehicles[self.ego_id]
         kind = "observed" if self.native else "takeover"
         self.run.events.append({"t": round(snap.time_s, 6), "kind": kind, "vehicle": self.ego_id})
@@ -96,7 +106,7 @@ class EgoControl(StepListener):
             vx_mps=me.speed_mps,
             steer_rad=math.nan if self.native else 0.0,
         )
-        return self._start_state(state, snap), snap
+        return self._start_state(state, snap)
 
     def _start_state(self, state: BicycleState, snap: Snapshot) -> BicycleState:
         return state
