@@ -211,8 +211,10 @@ def run(
     ``listeners`` are :class:`~sumo_erss.sim.step.StepListener` objects called around
     every SUMO step, after the loop's own parts (they read, they do not command).
 
-    Bad input raises :class:`InputError`; a failing simulation does not raise:
-    its status (collision, merge_failed, timeout, error) and reason say why.
+    Bad input raises :class:`InputError` (before SUMO starts); a failing simulation does
+    not raise: its status (collision, merge_failed, timeout, error) and reason say why.
+    An exception inside the run (the planner's, a listener's, a KPI's) is status error
+    with the exception's one line as the reason and :attr:`RunResult.traceback`.
     """
     cfg = load(scenario, planner=planner, seed=seed, overrides=overrides)
     planner_entry(cfg.planner.name)  # InputError on an unknown planner, before SUMO starts
