@@ -28,13 +28,21 @@ if TYPE_CHECKING:
 
 
 class Status(StrEnum):
-    """How a run ended (``kpis.csv``'s ``status``)."""
+    """How a run ended (``kpis.csv``'s ``status``): an outcome of the experiment
+    (completed, merge_failed, duration_reached, collision) or a failure of the tool
+    (error, time_limit); only the latter make ``study run`` exit 1."""
 
     COMPLETED = "completed"  # merged (and settled, or left at the end of the route)
     MERGE_FAILED = "merge_failed"  # the ego left or stopped without merging
-    TIMEOUT = "timeout"  # the duration ran out first
+    DURATION_REACHED = "duration_reached"  # the simulated duration ran out first
     COLLISION = "collision"  # a geometric or SUMO collision
-    ERROR = "error"  # SUMO failed, or the scenario could not run
+    ERROR = "error"  # SUMO failed, the scenario could not run, or a study worker died
+    TIME_LIMIT = "time_limit"  # a study's worker killed at the run's wall-clock limit
+
+    @property
+    def is_tool_failure(self) -> bool:
+        """The tool failed (error, time_limit), not the experiment's outcome."""
+        return self in (Status.ERROR, Status.TIME_LIMIT)
 
 
 @dataclass(frozen=True, slots=True)

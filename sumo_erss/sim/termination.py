@@ -130,4 +130,4 @@ class Termination:
         state = self.run.ego_state
         if state is not None and state.vx_mps < 0.5:
             return Ending(Status.MERGE_FAILED, "ego waited at the lane end without a gap")
-        return Ending(Status.TIMEOUT, "duration reached before the merge")
+        return Ending(Status.DURATION_REACHED, "duration reached before the merge")

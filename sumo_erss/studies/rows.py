@@ -1,7 +1,7 @@
 """One row of a study's ``runs.csv``: ids, swept parameters, status, KPIs, cost, versions.
 
 Built in the worker for a run that ended (whatever its status) and in the parent for a
-run that never reported (timeout, crashed worker), so both have the same columns.
+run that never reported (killed at its time limit, crashed worker), so both have the same columns.
 """
 
 from __future__ import annotations
@@ -24,10 +24,29 @@ COST_COLUMNS: tuple[str, ...] = (
     "python_version",
 )
 
-#: Statuses a study adds to a run's own (completed, collision, merge_failed, timeout,
-#: error): ``timeout`` is also a run past its wall-time limit, ``error`` a run that raised
-#: or whose worker died.
-FAILED_STATUSES: frozenset[str] = frozenset({"error", "timeout"})
+#: The status tables written before the split (0.x) gave both a run whose simulated
+#: duration ran out and a worker killed at its wall-clock limit; read by its reason.
+LEGACY_TIMEOUT = "timeout"
+
+
+def read_status(status: str, reason: str) -> str:
+    """A row's status as this version names it: an old table's ``timeout`` is
+    ``time_limit`` when its reason says the worker was killed at its time limit, and
+    ``duration_reached`` otherwise (docs/studies.md)."""
+    if status != LEGACY_TIMEOUT:
+        return status
+    return "time_limit" if "time limit" in reason else "duration_reached"
+
+
+def is_failure(status: str) -> bool:
+    """The tool failed this run (error, time_limit; an unknown status too): the study
+    exits 1. Outcomes of the experiment (a collision, a failed merge) are not failures."""
+    from sumo_erss.sim.step import Status
+
+    try:
+        return Status(status).is_tool_failure
+    except ValueError:
+        return True
 
 
 def columns(param_columns: Sequence[str]) -> tuple[str, ...]:

@@ -1,7 +1,7 @@
 """The parent's handle on one study worker process (:mod:`sumo_erss.studies.worker`).
 
 :meth:`RunnerProcess.run` sends one cell and waits for its row up to the cell's time
-limit. A run past the limit kills the worker (row status ``timeout``); a worker that dies
+limit. A run past the limit kills the worker (row status ``time_limit``); a worker that dies
 (a segfault in SUMO, an out-of-memory kill) gives a row with status ``error`` and the
 signal. Either way the next run gets a fresh worker, and the study goes on. A worker runs
 one SUMO at a time (a libsumo limit) and is reused for the next cell otherwise.
@@ -42,7 +42,7 @@ def _signal_name(returncode: int) -> str:
 
 
 class RunnerProcess:
-    """One worker process, started on first use and again after a crash or a timeout."""
+    """One worker process, started on first use and again after a crash or a time-limit kill."""
 
     def __init__(self, log_path: Path | None = None) -> None:
         self.log_path = log_path
@@ -114,7 +114,7 @@ class RunnerProcess:
         if timed_out:  # still running: past its time limit
             self.kill()
             reason = f"run exceeded its time limit of {timeout_s:.0f} s (worker killed)"
-            status = "timeout"
+            status = "time_limit"
         else:
             code = proc.wait()
             self._proc = None
