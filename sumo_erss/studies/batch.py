@@ -14,7 +14,8 @@ import signal
 import sys
 import threading
 import time
-from collections.abc import Callable, Iterator
+from collections import Counter
+from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,8 +23,8 @@ from typing import Any, TextIO
 
 from sumo_erss.studies.engines import DaskEngine, Engine, LocalEngine, default_workers
 from sumo_erss.studies.grid import ResolvedCell, StudySpec, resolve_cells
-from sumo_erss.studies.rows import FAILED_STATUSES, columns
-from sumo_erss.studies.table import RUNS_CSV, StudyFolder, read_runs
+from sumo_erss.studies.rows import columns, is_failure
+from sumo_erss.studies.table import REJECTED_CSV, RUNS_CSV, StudyFolder, check_out, read_runs
 from sumo_erss.version import __version__
 
 SUMMARY_CSV = "summary.csv"
@@ -44,20 +45,29 @@ class StudyOutcome:
     total: int
     skipped: int
     ran: int
-    failed: int  # runs of this grid whose row says error or timeout (also from earlier calls)
+    failed: int  # runs of this grid the tool failed: error, time_limit (earlier calls too)
     runs_csv: Path
     summary_csv: Path
     engine: str
     run_ids: tuple[str, ...] = ()  # this grid's runs, in grid order
+    rejected: int = 0  # unreadable rows moved to runs.rejected.csv when the folder opened
 
 
 class Progress:
-    """Runs done / total with completed and failed counts and an ETA: a tqdm bar on a
-    terminal, one plain line per run otherwise, nothing when quiet."""
+    """Runs done / total with the count of every status (resumed rows included), the
+    tool failures among them, and an ETA: a tqdm bar on a terminal, one plain line per
+    run otherwise, nothing when quiet."""
 
-    def __init__(self, total: int, done: int, quiet: bool, stream: TextIO | None = None) -> None:
+    def __init__(
+        self,
+        total: int,
+        done: int,
+        quiet: bool,
+        stream: TextIO | None = None,
+        counts: Mapping[str, int] | None = None,
+    ) -> None:
         self.total, self.done = total, done
-        self.completed = self.failed = 0
+        self.counts: Counter[str] = Counter(counts or {})
         self.stream = stream if stream is not None else sys.stderr
         self.quiet = quiet
         self._t0 = time.perf_counter()
@@ -71,6 +81,15 @@ class Progress:
             except ImportError:
                 self._bar = None
 
+    @property
+    def failed(self) -> int:
+        """Runs the tool failed (error, time_limit)."""
+        return sum(n for s, n in self.counts.items() if is_failure(s))
+
+    @property
+    def completed(self) -> int:
+        return self.counts["completed"]
+
     def _eta(self) -> str:
         ran = self.done - self._start_done
         if ran <= 0:
@@ -80,20 +99,18 @@ class Progress:
 
     def update(self, label: str, status: str, wall_s: float) -> None:
         self.done += 1
-        if status in FAILED_STATUSES:
-            self.failed += 1
-        elif status == "completed":
-            self.completed += 1
+        self.counts[status] += 1
         if self.quiet:
             return
         if self._bar is not None:
-            self._bar.set_postfix(completed=self.completed, failed=self.failed, refresh=False)
+            self._bar.set_postfix(**self.counts, failed=self.failed, refresh=False)
             self._bar.update(1)
             return
         width = len(str(self.total))
+        tally = " ".join(f"{s} {n}" for s, n in self.counts.items())
         print(
-            f"[{self.done:>{width}}/{self.total}] {status:<12} {label} ({wall_s:.1f} s) "
-            f"completed {self.completed} failed {self.failed} ETA {self._eta()}",
+            f"[{self.done:>{width}}/{self.total}] {status:<16} {label} ({wall_s:.1f} s) "
+            f"{tally}; failed {self.failed} ETA {self._eta()}",
             file=self.stream,
             flush=True,
         )
@@ -230,6 +247,7 @@ def run_study(
     """Run (or resume) ``spec`` into ``out``; raises InputError before any run on bad
     input and StudyInterrupted on SIGINT / SIGTERM."""
     out = Path(out)
+    check_out(out)
     keep = (out / "runs").resolve() if keep_runs else None
 
     def make() -> Engine:
@@ -242,15 +260,20 @@ def run_study(
         if warm is not None:
             warm.discard()
         raise
+    # a Dask engine is made (and refused: no extra, no scheduler) before the folder is
+    engine: Engine | None = warm.engine if warm is not None else None
+    engine = make() if dask is not None else engine
     cols = columns(spec.param_columns)
     meta = _study_meta(spec, len(cells))
     order = [c.run_id for c in cells]
-    engine: Engine | None = warm.engine if warm is not None else None
     try:
         with StudyFolder(out, cols, meta) as folder:
             todo = [c for c in cells if c.run_id not in folder.done]
             skipped = len(cells) - len(todo)
-            progress = Progress(len(cells), skipped, quiet, stream)
+            resumed = Counter(
+                folder.done[c.run_id]["status"] for c in cells if c.run_id in folder.done
+            )
+            progress = Progress(len(cells), skipped, quiet, stream, resumed)
             try:
                 engine = _run_cells(todo, folder, progress, out, engine, make)
             finally:
@@ -258,19 +281,15 @@ def run_study(
             description = engine.description if todo and engine else "nothing to run"
             mine = set(order)
             failed = sum(
-                folder.done[rid]["status"] in FAILED_STATUSES for rid in mine if rid in folder.done
+                is_failure(folder.done[rid]["status"]) for rid in mine if rid in folder.done
             )
             others = len(folder.done.keys() - mine)
+            rejected = folder.rejected
             summary = write_summary(out, spec, mine)  # under the lock: no other writer now
     finally:
         if engine is not None:
             engine.close()  # also a warmed engine that had nothing to run
-    if others and not quiet:
-        print(
-            f"note: {out / RUNS_CSV} also holds {others} run(s) of another grid (other "
-            "values, seeds or files); summary.csv covers this grid only",
-            file=stream if stream is not None else sys.stderr,
-        )
+    _notes(out, others, rejected, quiet, stream)
     return StudyOutcome(
         total=len(cells),
         skipped=skipped,
@@ -280,7 +299,28 @@ def run_study(
         summary_csv=summary,
         engine=description,
         run_ids=tuple(order),
+        rejected=rejected,
     )
+
+
+def _notes(out: Path, others: int, rejected: int, quiet: bool, stream: TextIO | None) -> None:
+    """One line each: rows of another grid kept in the table, rows moved aside."""
+    if quiet:
+        return
+    err = stream if stream is not None else sys.stderr
+    if others:
+        print(
+            f"note: {out / RUNS_CSV} also holds {others} run(s) of another grid (other "
+            "values, seeds or files); summary.csv covers this grid only",
+            file=err,
+        )
+    if rejected:
+        print(
+            f"note: {rejected} row(s) of {out / RUNS_CSV} could not be read back (wrong "
+            f"number of cells, or a run recorded twice); kept in {out / REJECTED_CSV}, "
+            "a run left without a row is run again",
+            file=err,
+        )
 
 
 def write_summary(out: Path, spec: StudySpec, run_ids: set[str] | None = None) -> Path:

@@ -4,8 +4,10 @@
 fsync'ed as soon as its run ends, so a kill at any moment (``kill -9`` included) loses at
 most the runs in flight. On the next start a torn last line is cut off, the run ids
 already in the table are skipped, and at the end the table is rewritten in grid order
-(beside it, then renamed into place). One study process writes a folder at a time (an
-exclusive lock on ``.lock``).
+(beside it, then renamed into place). A row that cannot be read back (a wrong number of
+cells, a second row of the same run) is moved to ``runs.rejected.csv``, never dropped. One
+study process writes a folder at a time (an exclusive lock on ``.lock``, never through a
+symbolic link).
 """
 
 from __future__ import annotations
@@ -21,10 +23,18 @@ from pathlib import Path
 from typing import IO, Any
 
 from sumo_erss.errors import InputError
+from sumo_erss.studies.rows import read_status
 
 RUNS_CSV = "runs.csv"
 EVENTS_LOG = "events.jsonl"
 STUDY_JSON = "study.json"
+REJECTED_CSV = "runs.rejected.csv"
+#: the files of a single run's folder (``sumo-erss run --out``)
+_RUN_FILES = ("run.json", "kpis.csv", "trajectory.csv")
+#: columns ``read_runs`` reads as text, whatever they hold (``123e4567``, ``NA``)
+_TEXT_COLUMNS = ("run_id", "config_hash", "scenario", "planner", "status", "reason", "host")
+#: the columns without which a table is not a study's
+_REQUIRED = ("run_id", "scenario", "planner", "seed", "status")
 
 
 def _cell_text(value: Any) -> str:
@@ -67,12 +77,14 @@ class StudyFolder:
         self._runs: IO[str] | None = None
         self._events: IO[str] | None = None
         self.done: dict[str, dict[str, str]] = {}
+        self.rejected = 0  # rows moved to runs.rejected.csv when the folder was opened
 
     # -- opening ---------------------------------------------------------------------------
     def __enter__(self) -> StudyFolder:
+        check_out(self.out)
         try:
             self.out.mkdir(parents=True, exist_ok=True)
-            self._lock = open(self.out / ".lock", "a")
+            self._lock = _open_lock(self.out / ".lock")
         except OSError as exc:
             raise InputError(
                 f"--out {self.out}: folder cannot be written ({exc.strerror})"
@@ -106,10 +118,8 @@ class StudyFolder:
                         f"{runs}: holds a study with other columns ({', '.join(header[:8])}, "
                         "...); resume it with its own grid or use another --out"
                     )
-                for values in reader:
-                    if len(values) == len(header):
-                        row = dict(zip(header, values, strict=True))
-                        self.done[row["run_id"]] = row
+                rejected = self._read_rows(reader)
+            self._set_aside(rejected)
             self._runs = open(runs, "a", newline="", encoding="utf-8")  # noqa: SIM115
         else:
             self._runs = open(runs, "w", newline="", encoding="utf-8")  # noqa: SIM115
@@ -119,6 +129,31 @@ class StudyFolder:
             json.dumps({**self.meta, "columns": list(self.columns)}, indent=2) + "\n",
             encoding="utf-8",
         )
+
+    def _read_rows(self, reader: Iterable[list[str]]) -> list[list[str]]:
+        """Fill ``done`` from the table's rows; the rows it cannot keep (a wrong number of
+        cells, an earlier row of a run recorded again)."""
+        rejected: list[list[str]] = []
+        for values in reader:
+            if len(values) != len(self.columns):
+                rejected.append(values)
+                continue
+            row = dict(zip(self.columns, values, strict=True))
+            row["status"] = read_status(row["status"], row["reason"])
+            earlier = self.done.get(row["run_id"])
+            if earlier is not None:
+                rejected.append([earlier[c] for c in self.columns])
+            self.done[row["run_id"]] = row
+        return rejected
+
+    def _set_aside(self, rejected: Sequence[Sequence[str]]) -> None:
+        """Append the rows runs.csv cannot keep to runs.rejected.csv (made durable before
+        finalize rewrites the table without them)."""
+        self.rejected = len(rejected)
+        if not rejected:
+            return
+        with open(self.out / REJECTED_CSV, "a", newline="", encoding="utf-8") as f:
+            _fsync_append(f, "".join(self._csv_line(v) for v in rejected))
 
     def _csv_line(self, values: Iterable[Any]) -> str:
         buf = io.StringIO()
@@ -166,14 +201,54 @@ class StudyFolder:
         self.close()
 
 
+def _open_lock(path: Path) -> IO[str]:
+    """``DIR/.lock``, created if need be, never through a symbolic link planted there."""
+    if path.is_symlink():
+        raise InputError(
+            f"--out {path.parent}: {path} is a symbolic link; a study locks a file of its "
+            "own there (remove the link)"
+        )
+    fd = os.open(path, os.O_CREAT | os.O_RDWR | os.O_NOFOLLOW, 0o600)
+    return os.fdopen(fd, "r+")
+
+
+def check_out(out: Path) -> None:
+    """Refuse an ``--out`` that holds one run's folder (``sumo-erss run --out``) rather
+    than a study's: the study would write its files among that run's."""
+    out = Path(out)
+    if (out / RUNS_CSV).exists() or (out / STUDY_JSON).exists():
+        return
+    found = [name for name in _RUN_FILES if (out / name).exists()]
+    if found:
+        raise InputError(
+            f"--out {out}: holds a single run's files ({', '.join(found)}), not a study; "
+            "use another --out"
+        )
+
+
 def read_runs(out: Path) -> Any:
-    """The study's table as a DataFrame (pandas is imported here, not in the run path)."""
+    """The study's table as a DataFrame (pandas is imported here, not in the run path).
+    Ids, names, statuses and reasons are text; only an empty cell is missing. An old
+    table's ``timeout`` is read as ``time_limit`` or ``duration_reached`` (its reason)."""
     import pandas as pd
 
     path = Path(out) / RUNS_CSV
     if not path.is_file():
         raise InputError(f"{path}: no runs.csv here; run 'sumo-erss study run ... --out {out}'")
     try:
-        return pd.read_csv(path, keep_default_na=True)
+        runs = pd.read_csv(
+            path,
+            dtype={c: str for c in _TEXT_COLUMNS},
+            keep_default_na=False,
+            na_values=[""],
+        )
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
         raise InputError(f"{path}: not a study table ({exc})") from None
+    missing = [c for c in _REQUIRED if c not in runs.columns]
+    if missing:
+        raise InputError(f"{path}: not a study table; missing columns: {', '.join(missing)}")
+    reasons = runs["reason"] if "reason" in runs else pd.Series("", index=runs.index)
+    runs["status"] = [
+        read_status(str(s), str(r)) for s, r in zip(runs["status"], reasons.fillna(""), strict=True)
+    ]
+    return runs
