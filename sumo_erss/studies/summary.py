@@ -1,9 +1,11 @@
 """``summary.csv``: one row per scenario x planner x swept-parameter cell of a study.
 
-For each cell: the number of runs and their shares by status, the collision counts (both
-kinds, summed over the runs, and the share of runs with any), the share of runs with RSS
-violation time, and mean, std, median and a 95 % confidence interval of the mean
-(Student's t) of the main KPIs. A KPI is summarised over the runs where it applies (it
+For each cell: the number of runs and their shares by status (with Wilson 95 % intervals
+of the completed and collision shares), the collision counts (both kinds, summed over the
+runs, and the share of runs with any), the share of runs with RSS violation time, and
+mean, std, median and a 95 % bootstrap percentile interval of the mean (``_boot95_lo`` /
+``_boot95_hi``; :mod:`sumo_erss.studies.intervals`: it stays in the KPI's domain) of the
+main KPIs. A KPI is summarised over the runs where it applies (it
 is empty otherwise, e.g. ML of a run that never merged); an infinite min TTC (nobody
 approaching) is left out of the TTC statistics and counted apart. docs/studies.md.
 """
@@ -16,6 +18,8 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
+
+from sumo_erss.studies.intervals import bootstrap_mean_ci, wilson_ci
 
 #: KPIs summarised with mean / std / median / CI.
 SUMMARY_KPIS: tuple[str, ...] = (
@@ -32,29 +36,6 @@ SUMMARY_KPIS: tuple[str, ...] = (
     "merge_throughput_vph",
 )
 
-# two-sided 95 % quantiles of Student's t for 1..30 degrees of freedom
-_T95 = (
-    12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-    2.201, 2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
-    2.080, 2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042,
-)  # fmt: skip
-
-
-def t95(dof: int) -> float:
-    """Two-sided 95 % Student's t quantile (tabulated to 30 dof, then 2.021 / 2.000 / 1.980
-    at 40 / 60 / 120 and 1.960 beyond: the CI is at most 0.5 % too narrow in between)."""
-    if dof < 1:
-        return math.nan
-    if dof <= 30:
-        return _T95[dof - 1]
-    if dof <= 40:
-        return 2.021
-    if dof <= 60:
-        return 2.000
-    if dof <= 120:
-        return 1.980
-    return 1.960
-
 
 def _stats(values: pd.Series, name: str) -> dict[str, Any]:
     x = pd.to_numeric(values, errors="coerce").to_numpy(dtype=float)
@@ -63,13 +44,33 @@ def _stats(values: pd.Series, name: str) -> dict[str, Any]:
     out: dict[str, Any] = {f"{name}_n": n}
     mean = float(np.mean(x)) if n else math.nan
     std = float(np.std(x, ddof=1)) if n > 1 else math.nan
-    half = t95(n - 1) * std / math.sqrt(n) if n > 1 else math.nan
+    lo, hi = bootstrap_mean_ci(x)
     out[f"{name}_mean"] = mean
     out[f"{name}_std"] = std
     out[f"{name}_median"] = float(np.median(x)) if n else math.nan
-    out[f"{name}_ci95_lo"] = mean - half
-    out[f"{name}_ci95_hi"] = mean + half
+    out[f"{name}_boot95_lo"] = lo
+    out[f"{name}_boot95_hi"] = hi
     return out
+
+
+def _shares(status: pd.Series) -> dict[str, float]:
+    """The share of runs in each status, and Wilson intervals of the completed and
+    collision shares."""
+    from sumo_erss.sim.step import Status
+
+    n = len(status)
+    out: dict[str, float] = {f"{s.value}_share": float((status == s.value).mean()) for s in Status}
+    for s in (Status.COMPLETED, Status.COLLISION):
+        lo, hi = wilson_ci(int((status == s.value).sum()), n)
+        out[f"{s.value}_share_wilson95_lo"], out[f"{s.value}_share_wilson95_hi"] = lo, hi
+    return out
+
+
+def _column(g: pd.DataFrame, name: str) -> pd.Series:
+    """A column as numbers (NaN where absent: a table written before it existed)."""
+    if name not in g:
+        return pd.Series(np.nan, index=g.index)
+    return pd.to_numeric(g[name], errors="coerce")
 
 
 def summarise(runs: pd.DataFrame, param_columns: Sequence[str]) -> pd.DataFrame:
@@ -80,25 +81,21 @@ def summarise(runs: pd.DataFrame, param_columns: Sequence[str]) -> pd.DataFrame:
         vals = values if isinstance(values, tuple) else (values,)
         status = g["status"].astype(str)
         n = len(g)
-        geom = pd.to_numeric(g["collisions_geom"], errors="coerce").fillna(0)
-        sumo = pd.to_numeric(g["collisions_sumo"], errors="coerce").fillna(0)
-        viol = pd.to_numeric(g["rss_violation_s"], errors="coerce").fillna(0)
+        geom = _column(g, "collisions_geom").fillna(0)
+        sumo = _column(g, "collisions_sumo").fillna(0)
+        viol = _column(g, "rss_violation_s").fillna(0)
         row: dict[str, Any] = dict(zip(keys, vals, strict=True))
+        row["n"] = n
+        row.update(_shares(status))
         row.update(
-            n=n,
-            completed_share=float((status == "completed").mean()),
-            collision_share=float((status == "collision").mean()),
-            merge_failed_share=float((status == "merge_failed").mean()),
-            timeout_share=float((status == "timeout").mean()),
-            error_share=float((status == "error").mean()),
             collisions_geom=int(geom.sum()),
             collisions_sumo=int(sumo.sum()),
             runs_with_collision=int(((geom > 0) | (sumo > 0)).sum()),
             rss_violation_share=float((viol > 0).mean()),
-            min_ttc_inf_runs=int(np.isinf(pd.to_numeric(g["min_ttc_s"], errors="coerce")).sum()),
+            min_ttc_inf_runs=int(np.isinf(_column(g, "min_ttc_s")).sum()),
         )
         for k in SUMMARY_KPIS:
             # (a table written before a KPI existed lacks its column: NaN statistics)
-            row.update(_stats(g[k] if k in g else pd.Series(np.nan, index=g.index), k))
+            row.update(_stats(_column(g, k), k))
         rows.append(row)
     return pd.DataFrame(rows)
