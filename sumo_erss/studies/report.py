@@ -1,12 +1,14 @@
-"""``sumo-erss study report DIR``: report.md and figures from a study folder alone."""
+"""``sumo-erss study report DIR``: report.md (always; plain text) and its figures (with the
+viz extra; without it a note says they were skipped) from a study folder alone."""
 
 from __future__ import annotations
 
 import json
 import math
+import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, TextIO
 
 import pandas as pd
 
@@ -35,10 +37,80 @@ def _study_meta(out: Path) -> dict[str, Any]:
     return meta
 
 
-def write_report(out: Path, formats: Sequence[str] = ("png",)) -> list[Path]:
-    """Write ``report.md`` and its figures into the study folder ``out``."""
+_NO_FIGURES = (
+    "figures skipped: matplotlib is missing; install the viz extra "
+    "(pip install 'sumo-erss[viz]') and run 'sumo-erss study report' again"
+)
+
+
+def _figures(
+    runs: pd.DataFrame, params: Sequence[str], out: Path, formats: Sequence[str]
+) -> tuple[list[Path], list[str]]:
+    """The figures and one caption line each (what it pools); none without matplotlib."""
+    from sumo_erss.viz.study_figures import (
+        box_plots,
+        completion_plot,
+        pooled_note,
+        require_pyplot,
+    )
+
+    require_pyplot()
+    figures: list[Path] = []
+    captions: list[str] = []
+    scenarios = [str(s) for s in pd.unique(runs["scenario"])]
+    # one set of figures per scenario when a study has several (their KPIs do not mix)
+    for scenario in scenarios:
+        sub = runs[runs["scenario"] == scenario] if len(scenarios) > 1 else runs
+        tag = scenario if len(scenarios) > 1 else ""
+        made: list[tuple[str | None, list[Path]]] = [
+            (None, box_plots(sub, None, out, formats, tag, params))
+        ]
+        for key in params:
+            made.append((key, box_plots(sub, key, out, formats, tag, params)))
+            made.append((key, completion_plot(sub, key, out, formats, tag, params)))
+        for axis, paths in made:
+            figures += paths
+            first = next(p for p in paths if p.suffix == f".{formats[0]}")
+            captions += [f"![{first.stem}]({first.name})", "", f"*{first.stem}: "
+                         f"{pooled_note(axis, params)}.*", ""]  # fmt: skip
+    return figures, captions
+
+
+_COLUMNS = (
+    "n",
+    "completed_share",
+    "completed_share_wilson95_lo",
+    "completed_share_wilson95_hi",
+    "runs_with_collision",
+    "rss_violation_share",
+    "merge_length_m_n",
+    "merge_length_m_mean",
+    "merge_length_m_boot95_lo",
+    "merge_length_m_boot95_hi",
+    "merge_time_s_mean",
+    "merge_time_s_boot95_lo",
+    "merge_time_s_boot95_hi",
+    "min_rss_margin_m_median",
+    "platoon_max_speed_drop_mps_mean",
+    "ego_responsible_s_mean",
+    "others_responsible_s_mean",
+)
+
+
+def _table(summary: pd.DataFrame, params: Sequence[str]) -> list[str]:
+    cols = ["scenario", "planner", *params, *_COLUMNS]
+    lines = ["| " + " | ".join(cols) + " |", "|" + "---|" * len(cols)]
+    for _, r in summary.iterrows():
+        lines.append("| " + " | ".join(_fmt(r[c]) for c in cols) + " |")
+    return lines
+
+
+def write_report(
+    out: Path, formats: Sequence[str] = ("png",), stream: TextIO | None = None
+) -> list[Path]:
+    """Write ``report.md`` into the study folder ``out``, and its figures when matplotlib
+    is there (a line on ``stream``, stderr by default, says when they were skipped)."""
     from sumo_erss.studies.summary import summarise
-    from sumo_erss.viz.study_figures import box_plots, completion_plot
 
     bad = [f for f in formats if f not in _FORMATS]
     if bad:
@@ -48,16 +120,11 @@ def write_report(out: Path, formats: Sequence[str] = ("png",)) -> list[Path]:
     runs = read_runs(out)
     params = [k for k in meta.get("grid", {}) if k in runs.columns]
     summary = summarise(runs, params)
-    figures: list[Path] = []
-    scenarios = [str(s) for s in pd.unique(runs["scenario"])]
-    # one set of figures per scenario when a study has several (their KPIs do not mix)
-    for scenario in scenarios:
-        sub = runs[runs["scenario"] == scenario] if len(scenarios) > 1 else runs
-        tag = scenario if len(scenarios) > 1 else ""
-        figures += box_plots(sub, None, out, formats, tag)
-        for key in params:
-            figures += box_plots(sub, key, out, formats, tag)
-            figures += completion_plot(sub, key, out, formats, tag)
+    try:
+        figures, captions = _figures(runs, params, out, formats)
+    except InputError:  # the viz extra is missing: the text report alone
+        figures, captions = [], [_NO_FIGURES + "."]
+        print(f"sumo-erss: {_NO_FIGURES}", file=stream if stream is not None else sys.stderr)
     lines = [
         f"# Study {meta.get('name', out.name)}",
         "",
@@ -69,34 +136,18 @@ def write_report(out: Path, formats: Sequence[str] = ("png",)) -> list[Path]:
         "",
         "Status counts: " + ", ".join(f"{k} {v}" for k, v in runs["status"].value_counts().items()),
         "",
-        "## Summary (means over the runs where a KPI applies; CI: 95 % of the mean)",
+        "## Summary",
         "",
+        "Means over the runs where a KPI applies (`_n` of them). `_boot95`: 95 % bootstrap "
+        "percentile interval of the mean (2000 resamples, seed 0; within the observed "
+        "values, too narrow at small n). `_wilson95`: Wilson 95 % interval of a share.",
+        "",
+        *_table(summary, params),
+        "",
+        "## Figures",
+        "",
+        *captions,
     ]
-    cols = [
-        "scenario",
-        "planner",
-        *params,
-        "n",
-        "completed_share",
-        "runs_with_collision",
-        "rss_violation_share",
-        "merge_length_m_mean",
-        "merge_length_m_ci95_lo",
-        "merge_length_m_ci95_hi",
-        "merge_time_s_mean",
-        "merge_time_s_ci95_lo",
-        "merge_time_s_ci95_hi",
-        "min_rss_margin_m_median",
-        "platoon_max_speed_drop_mps_mean",
-        "ego_responsible_s_mean",
-        "others_responsible_s_mean",
-    ]
-    lines.append("| " + " | ".join(cols) + " |")
-    lines.append("|" + "---|" * len(cols))
-    for _, r in summary.iterrows():
-        lines.append("| " + " | ".join(_fmt(r[c]) for c in cols) + " |")
-    lines += ["", "## Figures", ""]
-    lines += [f"![{p.stem}]({p.name})" for p in figures if p.suffix == f".{formats[0]}"]
     report = out / "report.md"
     report.write_text("\n".join(lines) + "\n", encoding="utf-8")
     return [report, *figures]
