@@ -73,12 +73,13 @@ class LocalEngine:
         self._idle: list[RunnerProcess] = []  # started by warm(), not yet bound to a thread
         self._lock = threading.Lock()
         self._pool: ThreadPoolExecutor | None = None
+        self._pending: list[Future[Answer | None]] = []
 
     def _new_runner(self) -> RunnerProcess:
         """A runner with its own log (under the lock)."""
         index = len(self._runners)
         log = None if self.log_dir is None else self.log_dir / f"worker-{index}.log"
-        runner = RunnerProcess(log)
+        runner = RunnerProcess(log, self._stopping)
         self._runners.append(runner)
         return runner
 
@@ -105,6 +106,9 @@ class LocalEngine:
         return runner
 
     def _run_one(self, cell: ResolvedCell) -> Answer | None:
+        """One cell's answer; None once the study stops. The runner shares the stop event:
+        a Ctrl-C that comes after this check still starts no worker, and a run in flight
+        notices it within 0.1 s (the worker is killed), so a stop never waits a run."""
         if self._stopping.is_set():
             return None
         answer = self._runner().run(cell.payload(), cell.run_timeout_s, self.keep_dir)
@@ -115,16 +119,21 @@ class LocalEngine:
         pending: dict[Future[Answer | None], ResolvedCell] = {
             self._pool.submit(self._run_one, c): c for c in cells
         }
+        self._pending = list(pending)
         while pending:
             done, _ = wait(pending, timeout=0.5, return_when=FIRST_COMPLETED)
             for fut in done:
                 cell = pending.pop(fut)
+                if fut.cancelled():  # the study stops
+                    continue
                 answer = fut.result()
                 if answer is not None:
                     yield cell, answer
 
     def stop(self) -> None:
         self._stopping.set()
+        for fut in self._pending:  # the cells not started yet are not started
+            fut.cancel()
         with self._lock:
             for r in self._runners:
                 r.interrupt()

@@ -16,6 +16,7 @@ import selectors
 import signal
 import subprocess
 import sys
+import threading
 import time
 from collections.abc import Mapping
 from pathlib import Path
@@ -32,6 +33,11 @@ _SINGLE_THREAD_ENV = {
 }
 
 
+#: how often a run in flight checks whether the study stops (s)
+_POLL_S = 0.1
+_STOPPED = "the study was interrupted before this run ended"
+
+
 def _signal_name(returncode: int) -> str:
     if returncode < 0:
         try:
@@ -44,8 +50,10 @@ def _signal_name(returncode: int) -> str:
 class RunnerProcess:
     """One worker process, started on first use and again after a crash or a time-limit kill."""
 
-    def __init__(self, log_path: Path | None = None) -> None:
+    def __init__(self, log_path: Path | None = None, stop: threading.Event | None = None) -> None:
         self.log_path = log_path
+        #: set when the study stops: no worker is started, a run in flight is killed
+        self.stop = stop if stop is not None else threading.Event()
         self._proc: subprocess.Popen[bytes] | None = None
         self._log: IO[bytes] | None = None
         self._buffer = b""
@@ -84,6 +92,8 @@ class RunnerProcess:
     ) -> dict[str, Any]:
         """Run one cell: ``{"row": ..., "events": [...]}``, whatever happens to the run."""
         t0 = time.perf_counter()
+        if self.stop.is_set():  # Ctrl-C came after the engine's own check: start nothing
+            return self._failed(payload, "error", _STOPPED, t0)
         try:
             proc = self._proc if self._proc is not None and self._proc.poll() is None else None
             proc = proc or self._start()
@@ -97,6 +107,9 @@ class RunnerProcess:
             line = self._read_line(proc, t0 + timeout_s)
         except (BrokenPipeError, OSError):
             line = None
+        if self.stop.is_set():  # the study stops: this run's answer is not wanted
+            self.kill()
+            return self._failed(payload, "error", _STOPPED, t0)
         if line is not None:
             try:
                 answer: dict[str, Any] = json.loads(line)
@@ -152,9 +165,9 @@ class RunnerProcess:
             sel.register(fd, selectors.EVENT_READ)
             while b"\n" not in self._buffer:
                 left = deadline - time.perf_counter()
-                if left <= 0:
+                if left <= 0 or self.stop.is_set():
                     return None
-                if not sel.select(timeout=min(left, 1.0)):
+                if not sel.select(timeout=min(left, _POLL_S)):
                     continue
                 chunk = os.read(fd, 1 << 16)
                 if not chunk:  # end of file: the worker died
