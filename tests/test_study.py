@@ -20,7 +20,7 @@ from sumo_erss.cli import main
 from sumo_erss.errors import InputError
 from sumo_erss.studies.batch import run_study
 from sumo_erss.studies.grid import Axis, StudySpec, load_study, parse_seeds, resolve_cells
-from sumo_erss.studies.summary import summarise, t95
+from sumo_erss.studies.summary import summarise
 from sumo_erss.studies.table import StudyFolder
 
 TESTS = Path(__file__).resolve().parent
@@ -193,11 +193,11 @@ def test_summary_statistics_by_hand() -> None:
     assert first["runs_with_collision"] == 1
     assert first["rss_violation_share"] == pytest.approx(2 / 3)
     assert first["merge_length_m_n"] == 2 and first["merge_length_m_mean"] == 15.0
-    half = 12.706 * (50.0**0.5) / 2**0.5  # t(1) * std / sqrt(n), std = sqrt(50)
-    assert first["merge_length_m_ci95_hi"] == pytest.approx(15.0 + half)
+    # the bootstrap means of two values lie in [10, 20] and reach both ends
+    assert (first["merge_length_m_boot95_lo"], first["merge_length_m_boot95_hi"]) == (10.0, 20.0)
+    assert first["completed_share_wilson95_lo"] == pytest.approx(0.2077, abs=1e-4)
     assert first["min_ttc_s_n"] == 2 and first["min_ttc_inf_runs"] == 1
     assert s.iloc[1]["error_share"] == 1.0
-    assert t95(2) == 4.303 and t95(1000) == 1.96
 
 
 # ------------------------------------------------------------------------ engines
@@ -326,14 +326,14 @@ def test_a_raising_a_hanging_and_a_crashing_run_are_rows_and_the_study_goes_on(
         raised = runs.loc[("study_planners:RaisingPlanner", seed)]
         assert raised["status"] == "error" and "planner bug on purpose" in raised["reason"]
         hung = runs.loc[("study_planners:HangingPlanner", seed)]
-        assert hung["status"] == "timeout" and "time limit of 4 s" in hung["reason"]
+        assert hung["status"] == "time_limit" and "time limit of 4 s" in hung["reason"]
         crashed = runs.loc[("study_planners:CrashingPlanner", seed)]
         assert crashed["status"] == "error" and "SIGSEGV" in crashed["reason"]
         assert runs.loc[("eramp-nc", seed)]["status"] == "completed"
     lines = stream.getvalue().splitlines()  # plain progress lines: stderr is not a TTY
     assert len(lines) == 8 and lines[-1].startswith("[8/8]") and "failed 6" in lines[-1]
     events = (out / "events.jsonl").read_text().splitlines()
-    assert len(events) == 8 and any("run_timeout" in e for e in events)
+    assert len(events) == 8 and any("run_time_limit" in e for e in events)
 
 
 def test_a_user_planner_runs_by_module_and_class(user_planners: None) -> None:
@@ -457,8 +457,8 @@ def test_progress_bar_on_a_terminal_plain_lines_otherwise_nothing_when_quiet() -
     assert "3/3" in text and "completed=1" in text and "failed=1" in text
     plain = io.StringIO()
     lines = Progress(total=2, done=0, quiet=False, stream=plain)
-    lines.update("a", "timeout", 1.0)
-    assert plain.getvalue().startswith("[1/2] timeout") and "failed 1" in plain.getvalue()
+    lines.update("a", "time_limit", 1.0)
+    assert plain.getvalue().startswith("[1/2] time_limit") and "failed 1" in plain.getvalue()
     quiet = io.StringIO()
     silent = Progress(total=2, done=0, quiet=True, stream=quiet)
     silent.update("a", "completed", 1.0)
