@@ -120,3 +120,11 @@ def test_every_difference_from_table_i_says_why(tmp_path: Path) -> None:
     assert abs(_INTERVAL_LOGIT / kappa - ml) < 0.1 * ml
     if str(t1.loc["eramp-nc", "decision_branch"]).startswith("behind"):
         assert "ineq_1 needs v_e* >=" in md
+
+
+def test_no_seeds_is_bad_input_before_any_run(tmp_path: Path) -> None:
+    from sumo_erss.errors import InputError
+
+    with pytest.raises(InputError, match="--seeds: reproduce needs at least one seed"):
+        reproduce(tmp_path / "r", seeds=[])
+    assert not (tmp_path / "r").exists()

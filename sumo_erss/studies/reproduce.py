@@ -442,6 +442,10 @@ def reproduce(
     Everything is written into a folder beside ``out`` that then takes its place, so a
     second call leaves nothing of the first (no stale ``runs/*/seed2``) and an interrupted
     one leaves the previous results whole. A folder holding other files is refused."""
+    if not seeds:
+        raise InputError("--seeds: reproduce needs at least one seed (--seeds N runs seeds 1-N)")
+    if not planners:
+        raise InputError("reproduce: needs at least one planner")
     ensure_writable(Path(out), run_folder=False)
     out = Path(out).resolve()
     if out.is_dir():
