@@ -83,7 +83,7 @@ def test_different_seed_changes_sumo_traffic() -> None:
 @pytest.mark.parametrize("demand", ["light", "medium", "heavy"])
 def test_background_demand_no_collision(demand: str) -> None:
     r = sumo_erss.run("merge", seed=3, overrides={"background.demand": demand, "sim.warmup_s": 60})
-    assert r.status in ("completed", "merge_failed", "timeout"), r.reason
+    assert r.status in ("completed", "merge_failed", "duration_reached"), r.reason
     assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
 
 

@@ -24,7 +24,7 @@ COST_COLUMNS: tuple[str, ...] = (
     "python_version",
 )
 
-#: The status tables written before the split (0.x) gave both a run whose simulated
+#: The status tables written before the split (0.1.0) gave both a run whose simulated
 #: duration ran out and a worker killed at its wall-clock limit; read by its reason.
 LEGACY_TIMEOUT = "timeout"
 
