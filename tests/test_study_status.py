@@ -36,8 +36,9 @@ def test_a_study_whose_runs_reach_their_duration_exits_0(
     tmp_path: Path, user_planners: None, capsys: pytest.CaptureFixture[str]
 ) -> None:
     out = tmp_path / "s"
-    argv = ["study", "run", "--scenario", "merge", "--planner", "study_planners:KeepLanePlanner",
-            "--seeds", "1-2", "--set", "sim.duration_s=5", "-j", "1", "--out", str(out)]  # fmt: skip
+    keep = "study_planners:KeepLanePlanner"
+    argv = ["study", "run", "--scenario", "merge", "--planner", keep, "--seeds", "1-2",
+            "--set", "sim.duration_s=5", "-j", "1", "--out", str(out)]  # fmt: skip
     assert main(argv) == 0
     runs = pd.read_csv(out / "runs.csv")
     assert list(runs["status"]) == ["duration_reached"] * 2

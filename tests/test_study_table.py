@@ -89,8 +89,9 @@ def test_the_lock_never_follows_a_planted_link(tmp_path: Path) -> None:
     victim = tmp_path / "victim"
     victim.write_text("precious\n")
     os.symlink(victim, out / ".lock")
-    with pytest.raises(InputError, match=r"\.lock is a symbolic link"), StudyFolder(
-        out, ("run_id",), {}
+    with (
+        pytest.raises(InputError, match=r"\.lock is a symbolic link"),
+        StudyFolder(out, ("run_id",), {}),
     ):
         pass
     os.unlink(out / ".lock")
@@ -101,7 +102,9 @@ def test_the_lock_never_follows_a_planted_link(tmp_path: Path) -> None:
     assert not (out / "runs.csv").exists()
 
 
-def test_a_single_runs_folder_is_refused(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+def test_a_single_runs_folder_is_refused(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
     out = tmp_path / "run"
     argv = ["run", "merge", "--planner", "eramp-nc", "--set", "sim.duration_s=5"]
     main([*argv, "--out", str(out)])
