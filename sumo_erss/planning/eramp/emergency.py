@@ -16,7 +16,7 @@ from sumo_erss.planning.eramp.frame import STATIC_SPEED_MPS, MergeFrame
 from sumo_erss.planning.eramp.speed import CREEP_MPS, TRACKING_LAG_S
 from sumo_erss.planning.scene import front_in_lane
 from sumo_erss.road.merge import MERGE_LANE, TARGET_LANE
-from sumo_erss.safety import erss, erss_coop
+from sumo_erss.safety import erss, erss_coop, rss
 from sumo_erss.safety.erss import LongState
 
 #: steady car-following within this much of D_rss^long is not yet a danger, m
@@ -59,6 +59,35 @@ class EmergencyRules:
         f = self.frame
         me = LongState(ego.s_m - tolerance_m, max(ego.speed_mps, 0.0), f.ctx.rss, f.ego_size)
         return not bool(erss.max_following_speed(me, f.state(front)).holds)
+
+    def dangerous_ahead(
+        self, ego: EgoObs, objects: tuple[ObjectObs, ...]
+    ) -> tuple[ObjectObs, ...]:
+        """The vehicles ahead of the ego with which it is in an RSS-dangerous situation
+        now, as the responsibility monitor judges a pair (docs/responsibility.md): both
+        closer than Lemma 1's distance (the ego as the rear vehicle) and closer than
+        Lemma 2's (each with its lateral speed toward the other), with the ego's RSS
+        parameters. While one exists the ego owes RSS's proper response, whatever its
+        phase: a lane change ends the danger only once the ego is laterally clear."""
+        p = self.frame.ctx.rss
+        v_e = max(ego.speed_mps, 0.0)
+        v_lat_e = ego.speed_mps * math.sin(ego.heading_error_rad)
+        out = []
+        for o in objects:
+            if o.s_m <= ego.s_m:
+                continue
+            v_o = max(o.speed_mps, 0.0)
+            d_long = rss.safe_longitudinal_distance(v_e, v_o, p, p, ego.length_m, o.length_m)
+            if o.s_m - ego.s_m > float(d_long):
+                continue
+            v_lat_o = o.speed_mps * math.sin(o.heading_error_rad)
+            left_is_ego = ego.d_m >= o.d_m
+            v_l, v_r = (v_lat_e, v_lat_o) if left_is_ego else (v_lat_o, v_lat_e)
+            # Lemma 2's frame points from the left vehicle toward the right one
+            d_lat = rss.safe_lateral_distance(-v_l, -v_r, p, p, ego.width_m, o.width_m)
+            if abs(ego.d_m - o.d_m) <= float(d_lat):
+                out.append(o)
+        return tuple(out)
 
     def in_danger(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> bool:
         """T_DT^long: RSS rule 1 to the vehicle ahead fails by more than the tracking

@@ -110,12 +110,33 @@ class ERampPlanner:
         if cap.mps < plan.speed.target_mps:
             speed = dataclasses.replace(plan.speed, target_mps=cap.mps, rule=cap.rule)
             plan = dataclasses.replace(plan, speed=speed)
-        if self.phase != Phase.CHANGING and em.rss_unsafe_ahead(ego, obs.objects):
-            # RSS rule 1 proper response: brake at least a_brake^min until safe again
-            floor = em.proper_response_mps2(ego, obs.objects, self._cooperating())
-            speed = dataclasses.replace(plan.speed, brake_limit_mps2=None, brake_floor_mps2=floor)
-            return dataclasses.replace(plan, speed=speed)
+        dangerous = em.dangerous_ahead(ego, obs.objects)
+        if dangerous or (self.phase != Phase.CHANGING and em.rss_unsafe_ahead(ego, obs.objects)):
+            return self._proper_response(plan, ego, obs.objects, dangerous)
         return plan
+
+    def _proper_response(
+        self,
+        plan: Plan,
+        ego: EgoObs,
+        objects: tuple[ObjectObs, ...],
+        dangerous: tuple[ObjectObs, ...],
+    ) -> Plan:
+        """RSS rule 1's proper response: brake at least a_brake^min (harder where
+        Definition 4 / 5 asks) until the situation is safe again - in every phase, also
+        while a cooperation request is pending and during a lane change, until the ego
+        is laterally clear of the vehicle ahead (docs/responsibility.md)."""
+        floor = self.emergency.proper_response_mps2(ego, objects, self._cooperating())
+        target = plan.speed.target_mps
+        rule = plan.speed.rule
+        for o in dangerous:
+            v = follow_speed(self.frame, ego, o.lane, (o,))
+            if v < target:
+                target, rule = v, SpeedRule.RSS_FOLLOW
+        speed = dataclasses.replace(
+            plan.speed, target_mps=target, rule=rule, brake_limit_mps2=None, brake_floor_mps2=floor
+        )
+        return dataclasses.replace(plan, speed=speed)
 
     def _cooperating(self) -> bool:
         """Definition 5 governs the emergency response (cooperative planner, no fallback)."""
