@@ -61,6 +61,8 @@ class Command:
     speed_mps: float
     predecessor: str
     cooperating: bool
+    #: the cooperation it has accepted is a braking one (it opens a gap ahead of itself)
+    braking: bool = False
 
 
 class ConnectedFleet:
@@ -225,7 +227,10 @@ class ConnectedFleet:
         )
         v_cmd = max(me.speed_mps + a * dt_s, 0.0)
         sumo.set_speed(vid, v_cmd)
-        return Command(a, v_cmd, pred.id if pred else "", agent.cooperation is not None)
+        coop = agent.cooperation
+        return Command(
+            a, v_cmd, pred.id if pred else "", coop is not None, coop is not None and coop.braking
+        )
 
     def events(self) -> list[dict[str, object]]:
         equipped = [

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
 from sumo_erss.safety.params import RssParams, rss_preset
@@ -22,6 +23,27 @@ from sumo_erss.sim.step import StepListener, StepState
 
 if TYPE_CHECKING:
     from sumo_erss.sim.backend import SumoBackend
+    from sumo_erss.sim.fleet import Command
+
+
+def covered_by_agreement(commands: Mapping[str, Command]) -> frozenset[str]:
+    """The vehicles a V2V cooperation agreement with the ego covers: every partner that
+    has accepted, and behind a braking partner its V2V chain - the connected vehicles
+    that follow it, each with CACC on the one ahead of it (docs/responsibility.md,
+    "Cooperation"). They brake with the partner it announces, so the gap the partner
+    opens ahead of itself is opened ahead of the chain."""
+    covered = {vid for vid, c in commands.items() if c.cooperating}
+    chain = {vid for vid in covered if commands[vid].braking}
+    grew = True
+    while grew:
+        new = {
+            vid
+            for vid, c in commands.items()
+            if vid not in chain and c.predecessor in chain and not c.cooperating
+        }
+        chain |= new
+        grew = bool(new)
+    return frozenset(covered | chain)
 
 
 class RssMonitor(StepListener):
@@ -66,7 +88,7 @@ class RssMonitor(StepListener):
             if o.id != self.ego_id and o.id not in self.controlled:
                 self.background_m += max(o.speed_mps, 0.0) * period
         agreed = frozenset(
-            frozenset((vid, self.ego_id)) for vid, c in step.commands.items() if c.cooperating
+            frozenset((vid, self.ego_id)) for vid in covered_by_agreement(step.commands)
         )
         self._last = self.monitor.update(step.time_s, self.traffic(step), agreed)
         step.dangers = self._last
