@@ -219,7 +219,7 @@ class CoopOptions:
         behind, ahead = target[:k_split], target[k_split:]
         shield = set()
         if rear is not None:
-            shield |= set(ids[:k_split])
+            shield |= {o.id for o in v2v_chain(behind)}
         if front is not None:
             shield |= set(ids[k_split:])
         rest = tuple(o for o in objects if o.id not in shield)
@@ -339,3 +339,16 @@ class CoopOptions:
             bool(ahead and ahead[0].connected),
             standstill=True,
         )
+
+
+def v2v_chain(behind: list[ObjectObs]) -> list[ObjectObs]:
+    """A braking partner (the last of ``behind``, ordered by s) and the connected vehicles
+    that follow it without a gap in the chain: the vehicles its agreement covers
+    (docs/responsibility.md, "Cooperation"). A vehicle that is not connected ends the
+    chain; it and those behind it are checked by the ego's own rules."""
+    chain: list[ObjectObs] = []
+    for o in reversed(behind):
+        if chain and not o.connected:
+            break
+        chain.append(o)
+    return chain

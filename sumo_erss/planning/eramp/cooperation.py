@@ -23,7 +23,7 @@ from sumo_erss.comm.v2v import (
     Message,
 )
 from sumo_erss.planning.base import EgoObs, ObjectObs, Plan, PlanEvent, PlannerContext
-from sumo_erss.planning.eramp.coop_options import CoopOption, CoopOptions
+from sumo_erss.planning.eramp.coop_options import CoopOption, CoopOptions, v2v_chain
 
 
 @dataclass(frozen=True, slots=True)
@@ -184,10 +184,10 @@ class Cooperation:
         return dataclasses.replace(plan, speed=speed)
 
     def exempt_ids(self, target: list[ObjectObs]) -> frozenset[str]:
-        """The partners and the vehicles they shield: every target-lane vehicle behind a
-        braking partner or ahead of an accelerating one *now* (also those that came
-        into sensor range after the decision: a car behind the braking partner cannot
-        reach the ego without passing it)."""
+        """The partners and the vehicles they shield: the V2V chain behind a braking
+        partner (:func:`~.coop_options.v2v_chain`) and every target-lane vehicle ahead of
+        an accelerating one *now* (also those that came into sensor range after the
+        decision)."""
         if not self._active:
             return frozenset()
         pos = {o.id: o.s_m for o in target}
@@ -197,7 +197,7 @@ class Cooperation:
             if s_p is None:
                 continue
             if r.response == "brake":
-                shielded |= {o.id for o in target if o.s_m <= s_p}
+                shielded |= {o.id for o in v2v_chain(sorted_behind(target, s_p))}
             else:
                 shielded |= {o.id for o in target if o.s_m >= s_p}
         return frozenset(shielded)
@@ -210,3 +210,8 @@ class Cooperation:
         self._shielded, self._option = frozenset(), None
         self.quiet_until_s = t + self.ctx.config.rho_ct_s
         return tuple(CooperationEnd(self.ctx.ego_id, r.receiver, t, r.request_id) for r in reqs)
+
+
+def sorted_behind(target: list[ObjectObs], s_m: float) -> list[ObjectObs]:
+    """The target-lane vehicles at or behind ``s_m``, ordered by s."""
+    return sorted((o for o in target if o.s_m <= s_m), key=lambda o: o.s_m)

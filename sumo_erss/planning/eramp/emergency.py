@@ -60,9 +60,7 @@ class EmergencyRules:
         me = LongState(ego.s_m - tolerance_m, max(ego.speed_mps, 0.0), f.ctx.rss, f.ego_size)
         return not bool(erss.max_following_speed(me, f.state(front)).holds)
 
-    def dangerous_ahead(
-        self, ego: EgoObs, objects: tuple[ObjectObs, ...]
-    ) -> tuple[ObjectObs, ...]:
+    def dangerous_ahead(self, ego: EgoObs, objects: tuple[ObjectObs, ...]) -> tuple[ObjectObs, ...]:
         """The vehicles ahead of the ego with which it is in an RSS-dangerous situation
         now, as the responsibility monitor judges a pair (docs/responsibility.md): both
         closer than Lemma 1's distance (the ego as the rear vehicle) and closer than
