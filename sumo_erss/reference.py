@@ -97,6 +97,8 @@ KEY_DOCS: dict[str, str] = {
     "planner.lane_end_margin_m": "the change must end this far before the lane end",
     "planner.risk_factor": "a committed change is revoked above risk_factor * eps",
     "planner.lane_change_trigger": "always: merge; danger: change lanes only once RSS rule 1 fails",
+    "planner.occlusion": "assume_vehicle: a vehicle may be just out of sight behind the ego "
+    "(docs/responsibility.md); perceived_only: only what it sees",
     "rss.response_time_s": "rho_rt, response time",
     "rss.comm_delay_s": "rho_cd, V2V delay added to the response time",
     "rss.accel_max_mps2": "a_accel^max, worst-case acceleration during the response time",
@@ -251,7 +253,7 @@ def _sections() -> list[tuple[str, type, dict[str, Any]]]:
 
 
 def _choices() -> dict[str, tuple[str, ...]]:
-    from sumo_erss.planning.config import LaneChangeTrigger
+    from sumo_erss.planning.config import LaneChangeTrigger, Occlusion
     from sumo_erss.safety.params import RSS_PRESETS
     from sumo_erss.scenario.config import (
         DEMAND_LEVELS,
@@ -268,6 +270,7 @@ def _choices() -> dict[str, tuple[str, ...]]:
         "sim.sumo_outputs": SUMO_OUTPUTS,
         "sim.sumo_output_format": SUMO_OUTPUT_FORMATS,
         "planner.lane_change_trigger": tuple(t.value for t in LaneChangeTrigger),
+        "planner.occlusion": tuple(o.value for o in Occlusion),
     }
 
 

@@ -16,6 +16,17 @@ class LaneChangeTrigger(StrEnum):
     DANGER = "danger"
 
 
+class Occlusion(StrEnum):
+    """What the planner assumes beyond its sensor range (docs/responsibility.md):
+    ``assume_vehicle`` - RSS's principle that an unseen vehicle may be just out of sight:
+    behind the ego in the target lane, at the sensor's edge, at the lane's speed limit (or
+    the fastest speed seen in that lane); ``perceived_only`` - only what it sees (gives up
+    the promise that the ego is never responsible)."""
+
+    ASSUME_VEHICLE = "assume_vehicle"
+    PERCEIVED_ONLY = "perceived_only"
+
+
 @dataclass(frozen=True)
 class PlannerConfig:
     """Planner settings shared by the planners (each uses what applies to it).
@@ -39,6 +50,7 @@ class PlannerConfig:
     lane_end_margin_m: float = 5.0
     risk_factor: float = 1.5
     lane_change_trigger: LaneChangeTrigger = LaneChangeTrigger.ALWAYS
+    occlusion: Occlusion = Occlusion.PERCEIVED_ONLY
 
     def __post_init__(self) -> None:
         limits = {
@@ -67,6 +79,12 @@ class PlannerConfig:
         # a TOML string becomes the enum
         trigger = LaneChangeTrigger(self.lane_change_trigger)
         object.__setattr__(self, "lane_change_trigger", trigger)
+        if self.occlusion not in tuple(Occlusion):
+            raise ValueError(
+                "planner.occlusion: must be 'assume_vehicle' (a vehicle may be just out of "
+                f"sight) or 'perceived_only' (gives up the promise), got {self.occlusion!r}"
+            )
+        object.__setattr__(self, "occlusion", Occlusion(self.occlusion))
         if self.kappa_standstill_max_1pm < self.kappa_max_1pm:
             raise ValueError(
                 "planner.kappa_standstill_max_1pm: must be >= kappa_max_1pm "

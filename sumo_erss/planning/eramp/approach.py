@@ -14,6 +14,7 @@ from sumo_erss.planning.base import EgoObs, ObjectObs, Phase, Plan, PlanEvent, S
 from sumo_erss.planning.eramp.cooperation import CoopDecision
 from sumo_erss.planning.eramp.frame import STATIC_SPEED_MPS
 from sumo_erss.planning.eramp.gaps import GapChoice
+from sumo_erss.planning.eramp.occlusion import OccludedRear
 from sumo_erss.planning.eramp.speed import (
     SpeedCap,
     SpeedRule,
@@ -33,6 +34,7 @@ class Approach:
 
     def __init__(self, parts: Parts, state: PlanState) -> None:
         self.ctx, self.fields, self.frame = parts.ctx, parts.fields, parts.frame
+        self.occluded = OccludedRear(parts.frame)
         self.risk, self.paths, self.gaps, self.coop = (
             parts.risk,
             parts.paths,
@@ -128,6 +130,8 @@ class Approach:
         risk, danger = self.risk.evaluate(path, ego, v_go, objects, horizon)
         t_cp = max((sig.center_m - ego.s_m) / v_go, 0.0)
         broken = self.gaps.recheck(self.state.gap, ego, target, t_cp, horizon)
+        if not broken and rear is None:
+            broken = self.occluded.check(ego, target, sig.center_m, v_go)
         if broken:
             return broken
         if risk > self.fields.eps:  # commit strictly outside every RSS ellipse

@@ -32,6 +32,7 @@ from sumo_erss.planning.base import EgoObs, ObjectObs, PlannerContext
 from sumo_erss.planning.eramp.coop_asks import PartnerAsk, PartnerAsks
 from sumo_erss.planning.eramp.frame import MergeFrame
 from sumo_erss.planning.eramp.gaps import Branch, GapSearch
+from sumo_erss.planning.eramp.occlusion import OccludedRear
 from sumo_erss.planning.eramp.path_choice import PathChoice
 from sumo_erss.planning.paths import SigmoidPath
 from sumo_erss.planning.sigmoid import Sigmoid
@@ -235,6 +236,8 @@ class CoopOptions:
         t_end = (sig.end_m - ego.s_m) / v_e
         unshielded = [o for o in target if o.id not in shield]
         if unshielded and self.gaps.recheck_split(ego, unshielded, behind, t_cp, t_end):
+            return None
+        if not behind and OccludedRear(self.frame).check(ego, target, sig.center_m, v_e):
             return None
         if self.paths.risk.too_risky(SigmoidPath(sig), ego, v_e, rest, t_end):
             return None

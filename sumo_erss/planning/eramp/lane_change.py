@@ -12,6 +12,7 @@ import numpy as np
 from sumo_erss.comm.v2v import Message
 from sumo_erss.planning.base import EgoObs, ObjectObs, Phase, Plan, PlanEvent, SpeedCommand
 from sumo_erss.planning.eramp.approach import Approach
+from sumo_erss.planning.eramp.occlusion import OccludedRear
 from sumo_erss.planning.eramp.speed import (
     SpeedCap,
     SpeedRule,
@@ -38,6 +39,7 @@ class LaneChange:
 
     def __init__(self, parts: Parts, state: PlanState, approach: Approach) -> None:
         self.ctx, self.fields, self.frame = parts.ctx, parts.fields, parts.frame
+        self.occluded = OccludedRear(parts.frame)
         self.risk, self.gaps, self.coop = parts.risk, parts.gaps, parts.coop
         self.state = state
         self.approach = approach
@@ -176,6 +178,8 @@ class LaneChange:
         t_cp = max((sig.center_m - ego.s_m) / v, 0.0)
         t_end = max((sig.end_m - ego.s_m) / v, 0.0)
         bad = self.gaps.recheck(self.state.gap, ego, checked, t_cp, t_end)
+        if not bad and not self._rear_seen(ego, checked):
+            bad = self.occluded.check(ego, checked, sig.center_m, v)
         if sig.end_m > self.frame.s_drop() + 1e-6:
             bad = "(10c) untenable: the change would end after the lane drop"
         if risk > c.risk_factor * self.fields.eps:
@@ -191,6 +195,16 @@ class LaneChange:
                 kept = (PlanEvent(t, "lane_change_kept", details),)
             bad = ""
         return bad, kept
+
+    def _rear_seen(self, ego: EgoObs, checked: list[ObjectObs]) -> bool:
+        """A perceived vehicle is behind the gap, or a cooperation partner covers that side
+        (a hidden vehicle cannot reach the ego without passing it)."""
+        gap = self.state.gap
+        if gap is not None and gap.rear is not None:
+            return True
+        return any(o.s_m <= ego.s_m for o in checked) or bool(
+            self.coop is not None and self.coop.exempt_ids(checked)
+        )
 
     def _revoke(
         self, t: float, ego: EgoObs, objects: tuple[ObjectObs, ...], risk: float, why: str

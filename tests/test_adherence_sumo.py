@@ -1,0 +1,78 @@
+"""The ego is never responsible (issue 28, docs/responsibility.md): real SUMO runs of the
+emergency scenarios, judged by the RSS monitor."""
+
+from __future__ import annotations
+
+import pytest
+
+import sumo_erss.api as api
+from sumo_erss.sim.fleet import Command
+from sumo_erss.sim.rss_monitor import covered_by_agreement
+
+
+def _blamed(r: api.RunResult) -> list[tuple[float, tuple[str, ...], str]]:
+    return [
+        (e["t"], tuple(e["vehicles"]), e["mode"])
+        for e in r.events
+        if e["kind"] == "rss_dangerous" and "ego" in e["responsible"]
+    ]
+
+
+@pytest.mark.parametrize("planner", ["eramp-c", "eramp-nc"])
+@pytest.mark.parametrize("decel", [6.0, 10.0])
+def test_the_ego_responds_properly_while_the_front_car_brakes(planner: str, decel: float) -> None:
+    """While the ego is RSS-dangerous with the braking car ahead it brakes (rule 1's proper
+    response) in every phase, also while its cooperation request is pending and during the
+    escape, until it is laterally clear: the monitor never blames it."""
+    r = api.run(
+        "emergency-brake", planner=planner, overrides={"vehicles.fv.brake_decel_mps2": decel}
+    )
+    assert r.status == "completed"
+    assert any(e["kind"] == "longitudinal_danger" for e in r.events)
+    assert _blamed(r) == []
+    assert r.kpis["ego_responsible_s"] == 0.0
+    assert r.kpis["collisions_geom"] == 0
+
+
+@pytest.mark.parametrize("planner", ["eramp-c", "eramp-nc"])
+def test_the_ego_is_not_responsible_when_the_front_car_swerves(planner: str) -> None:
+    r = api.run("emergency-swerve", planner=planner)
+    assert _blamed(r) == []
+    assert r.kpis["collisions_geom"] == 0
+
+
+def _cmd(pred: str, cooperating: bool = False, braking: bool = False) -> Command:
+    return Command(0.0, 20.0, pred, cooperating, braking)
+
+
+def test_a_braking_partner_covers_its_v2v_chain_and_nothing_else() -> None:
+    commands = {
+        "p1": _cmd("lead", cooperating=True, braking=True),
+        "p2": _cmd("p1"),
+        "p3": _cmd("p2"),
+        "x": _cmd("bg"),  # a connected car elsewhere
+    }
+    assert covered_by_agreement(commands) == {"p1", "p2", "p3"}
+    # an accelerating partner opens the gap behind itself: its followers are not covered
+    commands["p1"] = _cmd("lead", cooperating=True, braking=False)
+    assert covered_by_agreement(commands) == {"p1"}
+    # a car that is not connected (no command) breaks the chain
+    commands = {"p1": _cmd("", True, True), "p3": _cmd("human")}
+    assert covered_by_agreement(commands) == {"p1"}
+
+
+def test_assuming_a_vehicle_out_of_sight_keeps_the_ego_out_of_blame_at_the_lane_end() -> None:
+    """merge-dense seed 35: the ego re-merges from standstill at the lane end while a car
+    closes from beyond the 150 m sensor range; perceiving only what it sees, the ego is
+    blamed for the cut-in. Assuming a vehicle just out of sight, it waits instead."""
+    seen = api.run("merge-dense", planner="eramp-nc", seed=35)
+    assumed = api.run(
+        "merge-dense",
+        planner="eramp-nc",
+        seed=35,
+        overrides={"planner.occlusion": "assume_vehicle"},
+    )
+    assert seen.kpis["ego_responsible_s"] > 1.0
+    assert assumed.kpis["ego_responsible_s"] == 0.0
+    reasons = [e.get("reason", "") for e in assumed.events]
+    assert any("planner.occlusion" in r for r in reasons)
