@@ -32,6 +32,7 @@ from sumo_erss.planning.base import EgoObs, ObjectObs, PlannerContext
 from sumo_erss.planning.eramp.coop_asks import PartnerAsk, PartnerAsks
 from sumo_erss.planning.eramp.frame import MergeFrame
 from sumo_erss.planning.eramp.gaps import Branch, GapSearch
+from sumo_erss.planning.eramp.occlusion import OccludedRear
 from sumo_erss.planning.eramp.path_choice import PathChoice
 from sumo_erss.planning.paths import SigmoidPath
 from sumo_erss.planning.sigmoid import Sigmoid
@@ -219,7 +220,7 @@ class CoopOptions:
         behind, ahead = target[:k_split], target[k_split:]
         shield = set()
         if rear is not None:
-            shield |= set(ids[:k_split])
+            shield |= {o.id for o in v2v_chain(behind)}
         if front is not None:
             shield |= set(ids[k_split:])
         rest = tuple(o for o in objects if o.id not in shield)
@@ -235,6 +236,8 @@ class CoopOptions:
         t_end = (sig.end_m - ego.s_m) / v_e
         unshielded = [o for o in target if o.id not in shield]
         if unshielded and self.gaps.recheck_split(ego, unshielded, behind, t_cp, t_end):
+            return None
+        if not behind and OccludedRear(self.frame).check(ego, target, sig.center_m, v_e):
             return None
         if self.paths.risk.too_risky(SigmoidPath(sig), ego, v_e, rest, t_end):
             return None
@@ -339,3 +342,16 @@ class CoopOptions:
             bool(ahead and ahead[0].connected),
             standstill=True,
         )
+
+
+def v2v_chain(behind: list[ObjectObs]) -> list[ObjectObs]:
+    """A braking partner (the last of ``behind``, ordered by s) and the connected vehicles
+    that follow it without a gap in the chain: the vehicles its agreement covers
+    (docs/responsibility.md, "Cooperation"). A vehicle that is not connected ends the
+    chain; it and those behind it are checked by the ego's own rules."""
+    chain: list[ObjectObs] = []
+    for o in reversed(behind):
+        if chain and not o.connected:
+            break
+        chain.append(o)
+    return chain
