@@ -8,6 +8,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import shlex
 import signal
 import sys
@@ -30,11 +31,14 @@ def _cmd_rss(args: argparse.Namespace) -> int:
             raise InputError(f"rss {flag}: must be a speed in [0, 70] m/s, got {value}")
     if not math.isfinite(args.v_lat) or not 0.0 <= args.v_lat <= 10.0:
         raise InputError(f"rss --v-lat: must be a lateral speed in [0, 10] m/s, got {args.v_lat}")
-    p = rss_preset(args.preset)
-    if args.response_time is not None:
-        p = p.with_(response_time_s=args.response_time)
-    if args.delay is not None:
-        p = p.with_(comm_delay_s=args.delay)
+    try:
+        p = rss_preset(args.preset)
+        if args.response_time is not None:
+            p = p.with_(response_time_s=args.response_time)
+        if args.delay is not None:
+            p = p.with_(comm_delay_s=args.delay)
+    except ValueError as exc:  # the preset's name or a value out of its range
+        raise InputError(f"rss: {exc}") from None
     size = VehicleSize()
     d_long = float(
         safe_longitudinal_distance(args.v_rear, args.v_front, p, p, size.length_m, size.length_m)
@@ -241,6 +245,8 @@ def _cmd_plot(args: argparse.Namespace) -> int:
 def _cmd_reproduce(args: argparse.Namespace) -> int:
     from sumo_erss.studies.reproduce import reproduce
 
+    if args.seeds < 1:
+        raise InputError(f"reproduce --seeds: must be a number of seeds >= 1, got {args.seeds}")
     seeds = list(range(1, args.seeds + 1))
     files = reproduce(Path(args.out), seeds=seeds, figures=not args.no_figures)
     for path in files.values():
@@ -252,6 +258,10 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
 def _cmd_bench(args: argparse.Namespace) -> int:
     from sumo_erss.studies.bench import bench_json, run_bench
 
+    out = Path(args.json)
+    folder = out.parent
+    if out.is_dir() or not folder.is_dir() or not os.access(folder, os.W_OK):
+        raise InputError(f"bench --json {out}: cannot be written (give a file in a writable dir)")
     rows = run_bench(quick=args.quick)
     print(f"{'measure':<26} {'value':>9}  {'target':<8} {'met':<4} detail")
     for r in rows:
@@ -259,7 +269,6 @@ def _cmd_bench(args: argparse.Namespace) -> int:
             f"{r.name:<26} {r.value:>8.2f}{r.unit:<2} {r.target:<8} "
             f"{'-' if r.met is None else 'yes' if r.met else 'no':<4} {r.detail}"
         )
-    out = Path(args.json)
     out.write_text(json.dumps(bench_json(rows), indent=2) + "\n", encoding="utf-8")
     print(f"wrote {out}")
     return 0
@@ -512,7 +521,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     old = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
     try:
         code: int = args.func(args)
-    except (InputError, ValueError) as exc:
+    except InputError as exc:
         print(f"sumo-erss: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
@@ -520,6 +529,16 @@ def main(argv: Sequence[str] | None = None) -> int:
         where = f"; nothing was written to {out}" if out and args.command == "run" else ""
         print(f"sumo-erss: interrupted{where}", file=sys.stderr)
         return 130
+    except Exception:  # not the user's input: a bug, reported with its traceback
+        import traceback
+
+        traceback.print_exc()
+        print(
+            "sumo-erss: internal error (a bug, not your input): please report it with the "
+            "traceback above",
+            file=sys.stderr,
+        )
+        return 1
     finally:
         if old is not None:
             signal.signal(signal.SIGTERM, old)

@@ -53,6 +53,10 @@ def test_run_writes_three_files(tmp_path: Path) -> None:
         (("run", "merge", "--set", "seed=x"), "--set seed: 'x' is not a valid int"),
         (("run", "merge", "--set", "rss.brake_min_mps2=0"), "RssParams.brake_min_mps2"),
         (("run", "merge", "--set", "broken"), "expected key=value"),
+        (("reproduce", "--seeds", "0"), "reproduce --seeds: must be a number of seeds >= 1"),
+        (("reproduce", "--seeds", "-3"), "reproduce --seeds: must be a number of seeds >= 1"),
+        (("rss", "--preset", "nosuch"), "rss: rss.preset: unknown name 'nosuch'"),
+        (("rss", "--response-time", "-1"), "response_time_s"),
     ],
 )
 def test_bad_input_exit_2(args: tuple[str, ...], needle: str) -> None:
