@@ -51,7 +51,14 @@ def test_run_writes_three_files(tmp_path: Path) -> None:
         ),
         (("run", "merge", "--set", "rss.foo=1"), "--set rss.foo: unknown key"),
         (("run", "merge", "--set", "seed=x"), "--set seed: 'x' is not a valid int"),
-        (("run", "merge", "--set", "rss.brake_min_mps2=0"), "RssParams.brake_min_mps2"),
+        (
+            ("run", "merge", "--set", "rss.brake_min_mps2=0"),
+            ": rss.brake_min_mps2: must be in (0, 20]",
+        ),
+        (
+            ("run", "merge", "--set", "rss.brake_min_mps2=9"),
+            "rss.brake_min_mps2: must be <= rss.brake",
+        ),
         (("run", "merge", "--set", "broken"), "expected key=value"),
         (("reproduce", "--seeds", "0"), "reproduce --seeds: must be a number of seeds >= 1"),
         (("reproduce", "--seeds", "-3"), "reproduce --seeds: must be a number of seeds >= 1"),

@@ -52,15 +52,11 @@ class RssParams:
             raise ValueError(
                 f"rss.preset: unknown name {self.preset!r}; allowed: {', '.join(RSS_PRESETS)}"
             )
+        check_range("rss", "response_time_s", self.response_time_s, 0.0, 10.0, unit="s")
+        check_range("rss", "comm_delay_s", self.comm_delay_s, 0.0, 10.0, unit="s")
+        check_range("rss", "accel_max_mps2", self.accel_max_mps2, 0.0, 20.0, unit="m/s^2")
         check_range(
-            type(self).__name__, "response_time_s", self.response_time_s, 0.0, 10.0, unit="s"
-        )
-        check_range(type(self).__name__, "comm_delay_s", self.comm_delay_s, 0.0, 10.0, unit="s")
-        check_range(
-            type(self).__name__, "accel_max_mps2", self.accel_max_mps2, 0.0, 20.0, unit="m/s^2"
-        )
-        check_range(
-            type(self).__name__,
+            "rss",
             "brake_min_mps2",
             self.brake_min_mps2,
             0.0,
@@ -69,7 +65,7 @@ class RssParams:
             unit="m/s^2",
         )
         check_range(
-            type(self).__name__,
+            "rss",
             "brake_max_mps2",
             self.brake_max_mps2,
             0.0,
@@ -79,11 +75,11 @@ class RssParams:
         )
         if self.brake_min_mps2 > self.brake_max_mps2:
             raise ValueError(
-                f"RssParams.brake_min_mps2: must be <= brake_max_mps2 "
+                f"rss.brake_min_mps2: must be <= rss.brake_max_mps2 "
                 f"({self.brake_max_mps2}), got {self.brake_min_mps2}"
             )
         check_range(
-            type(self).__name__,
+            "rss",
             "lat_accel_max_mps2",
             self.lat_accel_max_mps2,
             0.0,
@@ -91,7 +87,7 @@ class RssParams:
             unit="m/s^2",
         )
         check_range(
-            type(self).__name__,
+            "rss",
             "lat_brake_min_mps2",
             self.lat_brake_min_mps2,
             0.0,
@@ -99,9 +95,7 @@ class RssParams:
             low_open=True,
             unit="m/s^2",
         )
-        check_range(
-            type(self).__name__, "lateral_margin_m", self.lateral_margin_m, 0.0, 10.0, unit="m"
-        )
+        check_range("rss", "lateral_margin_m", self.lateral_margin_m, 0.0, 10.0, unit="m")
 
     @property
     def total_delay_s(self) -> float:
@@ -190,9 +184,5 @@ class VehicleSize:
     width_m: float = 1.8
 
     def __post_init__(self) -> None:
-        check_range(
-            type(self).__name__, "length_m", self.length_m, 0.0, 50.0, low_open=True, unit="m"
-        )
-        check_range(
-            type(self).__name__, "width_m", self.width_m, 0.0, 10.0, low_open=True, unit="m"
-        )
+        check_range("rss", "length_m", self.length_m, 0.0, 50.0, low_open=True, unit="m")
+        check_range("rss", "width_m", self.width_m, 0.0, 10.0, low_open=True, unit="m")
