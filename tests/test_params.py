@@ -17,14 +17,14 @@ def test_defaults_match_paper_and_ad_rss() -> None:
 @pytest.mark.parametrize(
     ("field", "value", "message"),
     [
-        ("response_time_s", -0.1, r"RssParams\.response_time_s: must be in \[0, 10\] s"),
-        ("comm_delay_s", math.nan, r"RssParams\.comm_delay_s: must be a finite number"),
-        ("brake_min_mps2", 0.0, r"RssParams\.brake_min_mps2: must be in \(0, 20\] m/s\^2"),
-        ("brake_max_mps2", 0.0, r"RssParams\.brake_max_mps2: must be in \(0, 20\] m/s\^2"),
-        ("lat_brake_min_mps2", 0.0, r"RssParams\.lat_brake_min_mps2"),
-        ("accel_max_mps2", -1.0, r"RssParams\.accel_max_mps2"),
-        ("lateral_margin_m", math.inf, r"RssParams\.lateral_margin_m: must be a finite"),
-        ("response_time_s", "1", r"RssParams\.response_time_s: must be a finite number"),
+        ("response_time_s", -0.1, r"rss\.response_time_s: must be in \[0, 10\] s"),
+        ("comm_delay_s", math.nan, r"rss\.comm_delay_s: must be a finite number"),
+        ("brake_min_mps2", 0.0, r"rss\.brake_min_mps2: must be in \(0, 20\] m/s\^2"),
+        ("brake_max_mps2", 0.0, r"rss\.brake_max_mps2: must be in \(0, 20\] m/s\^2"),
+        ("lat_brake_min_mps2", 0.0, r"rss\.lat_brake_min_mps2"),
+        ("accel_max_mps2", -1.0, r"rss\.accel_max_mps2"),
+        ("lateral_margin_m", math.inf, r"rss\.lateral_margin_m: must be a finite"),
+        ("response_time_s", "1", r"rss\.response_time_s: must be a finite number"),
     ],
 )
 def test_bad_values_name_field_and_range(field: str, value: object, message: str) -> None:
@@ -33,7 +33,9 @@ def test_bad_values_name_field_and_range(field: str, value: object, message: str
 
 
 def test_brake_min_above_brake_max_is_rejected() -> None:
-    with pytest.raises(ValueError, match=r"brake_min_mps2: must be <= brake_max_mps2 \(5\.0\)"):
+    with pytest.raises(
+        ValueError, match=r"rss\.brake_min_mps2: must be <= rss\.brake_max_mps2 \(5\.0\)"
+    ):
         RssParams(brake_min_mps2=6.0, brake_max_mps2=5.0)
 
 

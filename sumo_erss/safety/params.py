@@ -184,5 +184,9 @@ class VehicleSize:
     width_m: float = 1.8
 
     def __post_init__(self) -> None:
-        check_range("rss", "length_m", self.length_m, 0.0, 50.0, low_open=True, unit="m")
-        check_range("rss", "width_m", self.width_m, 0.0, 10.0, low_open=True, unit="m")
+        check_range(
+            type(self).__name__, "length_m", self.length_m, 0.0, 50.0, low_open=True, unit="m"
+        )
+        check_range(
+            type(self).__name__, "width_m", self.width_m, 0.0, 10.0, low_open=True, unit="m"
+        )
