@@ -521,6 +521,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     old = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
     try:
         code: int = args.func(args)
+        sys.stdout.flush()  # here, so that a closed pipe is caught below
+    except BrokenPipeError:
+        return _stdout_closed()
     except InputError as exc:
         print(f"sumo-erss: error: {exc}", file=sys.stderr)
         return 2
@@ -543,6 +546,15 @@ def main(argv: Sequence[str] | None = None) -> int:
         if old is not None:
             signal.signal(signal.SIGTERM, old)
     return code
+
+
+def _stdout_closed() -> int:
+    """The reader of stdout went away (``sumo-erss kpis | head``): stop quietly, as Python's
+    docs advise (stdout onto devnull, so that the exit's flush does not fail again), with
+    the shell's code for a command a SIGPIPE ended."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
+    return 128 + signal.SIGPIPE
 
 
 def _main_thread() -> bool:

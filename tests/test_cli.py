@@ -129,3 +129,20 @@ def test_failed_run_exits_1(tmp_path: Path, nogap_toml: Path) -> None:
     out = cli("run", str(nogap_toml), "--set", "sim.duration_s=24")
     assert out.returncode == 1, out.stdout + out.stderr
     assert "merge_failed" in out.stdout
+
+
+@pytest.mark.parametrize("command", [("kpis",), ("planners",), ("scenarios",), ("rss",)])
+def test_closed_stdout_is_quiet(command: tuple[str, ...]) -> None:
+    """``sumo-erss kpis | head``: the reader closes the pipe before the output is written;
+    the command stops with 141 (SIGPIPE's shell code) and no BrokenPipeError traceback."""
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "sumo_erss", *command],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    assert proc.stdout is not None and proc.stderr is not None
+    proc.stdout.close()  # the reader is gone before the child has started writing
+    err = proc.stderr.read()
+    assert proc.wait(timeout=60) == 141, err
+    assert err == ""
