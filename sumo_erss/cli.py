@@ -274,11 +274,23 @@ def _cmd_bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def _seeds(text: str) -> tuple[int, ...]:
+    """``--seeds``: the study's seeds (InputError naming the forms it takes)."""
+    from sumo_erss.studies.grid import parse_seeds
+
+    if any(part.strip().startswith("-") for part in text.split(",")):
+        raise InputError(
+            f"--seeds: seeds are integers 0..2147483647 (SUMO's seed); give e.g. 1-20, 1,3,5 "
+            f"or 0-9,20, got {text!r}"
+        )
+    return parse_seeds(text)
+
+
 def _study_spec(args: argparse.Namespace) -> object:
     import dataclasses
 
     from sumo_erss.scenario.load import parse_overrides
-    from sumo_erss.studies.grid import StudySpec, load_study, parse_grid_args, parse_seeds
+    from sumo_erss.studies.grid import StudySpec, load_study, parse_grid_args
 
     def names(items: list[str] | None) -> tuple[str, ...]:
         return tuple(n.strip() for item in items or [] for n in item.split(",") if n.strip())
@@ -293,7 +305,7 @@ def _study_spec(args: argparse.Namespace) -> object:
         if args.planner:
             replace["planners"] = names(args.planner)
         if args.seeds is not None:
-            replace["seeds"] = parse_seeds(args.seeds)
+            replace["seeds"] = _seeds(args.seeds)
         if axes:
             replace["axes"] = (*spec.axes, *axes)
         if fixed:
@@ -308,7 +320,7 @@ def _study_spec(args: argparse.Namespace) -> object:
     return StudySpec(
         scenarios=names(args.scenario),
         planners=names(args.planner),
-        seeds=parse_seeds(args.seeds if args.seeds is not None else "1"),
+        seeds=_seeds(args.seeds if args.seeds is not None else "1"),
         axes=axes,
         fixed=fixed,
         run_timeout_s=args.run_timeout,
@@ -512,9 +524,45 @@ def _terminate(signum: int, frame: object) -> None:
     raise KeyboardInterrupt
 
 
+#: options whose value may begin with '-' (a SUMO option, a negative seed)
+_DASH_VALUES: tuple[str, ...] = ("--sumo-args", "--seeds")
+
+
+def _glue_dash_values(argv: Sequence[str], ours: set[str]) -> list[str]:
+    """``--sumo-args --emission-output=em.xml`` -> ``--sumo-args=--emission-output=em.xml``
+    (argparse would take the value for an option of its own and say 'expected one
+    argument'); a value that is one of our own options is left to argparse."""
+    out: list[str] = []
+    items = list(argv)
+    i = 0
+    while i < len(items):
+        token = items[i]
+        value = items[i + 1] if i + 1 < len(items) else None
+        dash = value is not None and value.startswith("-")
+        if token in _DASH_VALUES and dash and str(value).split("=", 1)[0] not in ours:
+            out.append(f"{token}={value}")
+            i += 2
+            continue
+        out.append(token)
+        i += 1
+    return out
+
+
+def _option_strings(parser: argparse.ArgumentParser) -> set[str]:
+    """Every option string of ``parser`` and of its subcommands."""
+    found: set[str] = set()
+    for action in parser._actions:
+        found.update(action.option_strings)
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                found |= _option_strings(sub)
+    return found
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    given = sys.argv[1:] if argv is None else argv
+    args = parser.parse_args(_glue_dash_values(given, _option_strings(parser)))
     if getattr(args, "gui", False):
         args.backend = "traci"
     # SIGTERM stops a command as Ctrl-C does: SUMO closed, nothing half-written

@@ -64,8 +64,14 @@ def test_run_writes_three_files(tmp_path: Path) -> None:
         (("reproduce", "--seeds", "-3"), "reproduce --seeds: must be a number of seeds >= 1"),
         (("rss", "--preset", "nosuch"), "rss: rss.preset: unknown name 'nosuch'"),
         (("rss", "--response-time", "-1"), "response_time_s"),
+        (("run", "merge", "--sumo-args", "-Z 1"), "sim.sumo_args: -Z is not an option of this"),
+        (("run", "merge", "--sumo-args", "-C x.xml"), "-C (--save-configuration) is set by"),
+        (("study", "run", "--scenario", "merge", "--planner", "sumo", "--seeds", "-1-2",
+          "--out", "never"), "--seeds: seeds are integers 0..2147483647"),
+        (("study", "run", "--scenario", "merge", "--planner", "sumo", "--seeds=-1",
+          "--out", "never"), "--seeds: seeds are integers 0..2147483647"),
     ],
-)
+)  # fmt: skip
 def test_bad_input_exit_2(args: tuple[str, ...], needle: str) -> None:
     out = cli(*args)
     assert out.returncode == 2, out.stdout + out.stderr
@@ -146,3 +152,18 @@ def test_closed_stdout_is_quiet(command: tuple[str, ...]) -> None:
     err = proc.stderr.read()
     assert proc.wait(timeout=60) == 141, err
     assert err == ""
+
+
+def test_sumo_args_value_starting_with_dash(tmp_path: Path) -> None:
+    """``--sumo-args "--emission-output=em.xml"`` (no space: argparse took it for an option
+    of its own) reaches SUMO, which writes the file."""
+    out = cli("run", "merge", "--set", "sim.duration_s=1", "--sumo-args",
+              "--emission-output=em.xml", cwd=tmp_path)  # fmt: skip
+    assert out.returncode in (0, 1), out.stderr
+    assert (tmp_path / "em.xml").is_file()
+
+
+def test_short_sumo_option_checked_before_the_folder(tmp_path: Path) -> None:
+    out = cli("run", "merge", "--sumo-args", "-Z 1", "--out", str(tmp_path / "run"))
+    assert out.returncode == 2 and "-Z is not an option" in out.stderr, out.stderr
+    assert not (tmp_path / "run").exists()

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import difflib
 import functools
+import re
 import shutil
 import subprocess
 import sys
@@ -39,18 +40,50 @@ def known_sumo_options() -> frozenset[str]:
     return frozenset(f"--{el.tag}" for section in root for el in section)
 
 
+@functools.cache
+def sumo_short_options() -> dict[str, str]:
+    """The short options (``-n``) of the installed SUMO and their long names, from its
+    ``--help`` (lines such as ``  -n, --net-file FILE``)."""
+    done = subprocess.run(
+        [sumo_binary("sumo"), "--help"], capture_output=True, text=True, check=False, timeout=60
+    )
+    found = re.findall(r"^\s+(-[A-Za-z]), (--[\w.-]+)", done.stdout, flags=re.MULTILINE)
+    return dict(found)
+
+
+def _is_option(token: str) -> bool:
+    """``--name``, ``--name=value`` or ``-n`` (not a negative number given as a value)."""
+    return token.startswith("--") or re.match(r"^-[A-Za-z]", token) is not None
+
+
 def check_sumo_args(args: tuple[str, ...], where: str = "sim.sumo_args") -> None:
-    """Every ``--name`` in ``args`` is an option of the installed SUMO (ValueError naming
-    the first one that is not, with the closest known names)."""
-    if not any(token.startswith("--") for token in args):
+    """Every option in ``args``, long (``--name``) or short (``-n``), is one of the
+    installed SUMO's, and a short one is not the short name of a reserved option
+    (ValueError naming the first that is not, with the closest known names)."""
+    from sumo_erss.scenario.config import SUMO_ARGS_RESERVED
+
+    if not any(_is_option(token) for token in args):
         return  # nothing to look up: SUMO's option list is not read
     known = known_sumo_options()
     if not known:
         return  # no template (an old SUMO): SUMO itself will refuse a wrong option
     for token in args:
-        if not token.startswith("--"):
+        if not _is_option(token):
             continue
         name = token.split("=", 1)[0]
+        if not name.startswith("--"):
+            short = sumo_short_options()
+            if name not in short:
+                raise ValueError(
+                    f"{where}: {name} is not an option of this SUMO; its short options: "
+                    f"{' '.join(sorted(short, key=str.lower))} (or give the long --name)"
+                )
+            if short[name] in SUMO_ARGS_RESERVED:
+                raise ValueError(
+                    f"{where}: {name} ({short[name]}) is set by the co-simulation or "
+                    "would break it (see sim.sumo_args in docs/scenario-reference.md)"
+                )
+            continue
         if name not in known:
             close = difflib.get_close_matches(name, sorted(known), n=3)
             hint = f"; did you mean {', '.join(close)}?" if close else ""
