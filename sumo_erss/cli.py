@@ -327,7 +327,34 @@ def _study_spec(args: argparse.Namespace) -> object:
     )
 
 
+def _check_study_keys(spec: Any, args: argparse.Namespace) -> None:
+    """The swept and fixed keys against each scenario, each error naming where the key
+    was given: ``--grid``, ``--set`` or the study file's ``[grid]`` / ``[set]`` (the
+    study's own check would say ``--set`` for all of them)."""
+    from sumo_erss.scenario.catalogue import resolve
+    from sumo_erss.scenario.load import apply_overrides, parse_overrides, read_toml
+    from sumo_erss.studies.grid import parse_grid_args
+
+    cli_axes = {a.key for a in parse_grid_args(args.grid or [])}
+    cli_fixed = set(parse_overrides(args.set or []))
+    checks = [
+        ("--grid" if a.key in cli_axes else f"{args.study}: [grid]", a.key, v)
+        for a in spec.axes
+        for v in a.values
+    ]
+    checks += [("--set" if k in cli_fixed else f"{args.study}: [set]", k, v) for k, v in spec.fixed]
+    for scenario in spec.scenarios:
+        try:
+            raw = read_toml(resolve(scenario))
+        except InputError:
+            continue  # the study names the unknown scenario itself
+        for flag, key, value in checks:
+            text = value if isinstance(value, list | tuple) else str(value)
+            apply_overrides(raw, {key: text}, flag=flag)
+
+
 def _cmd_study_run(args: argparse.Namespace) -> int:
+    from sumo_erss.metrics.export import ensure_writable
     from sumo_erss.studies.batch import StudyInterrupted, run_study
     from sumo_erss.studies.grid import StudySpec
 
@@ -336,6 +363,8 @@ def _cmd_study_run(args: argparse.Namespace) -> int:
     if args.jobs is not None and args.jobs < 1:
         raise InputError(f"-j: must be >= 1, got {args.jobs}")
     out = Path(args.out)
+    _check_study_keys(spec, args)
+    ensure_writable(out, run_folder=False)  # before the workers start
     try:
         res = run_study(
             spec,

@@ -167,3 +167,31 @@ def test_short_sumo_option_checked_before_the_folder(tmp_path: Path) -> None:
     out = cli("run", "merge", "--sumo-args", "-Z 1", "--out", str(tmp_path / "run"))
     assert out.returncode == 2 and "-Z is not an option" in out.stderr, out.stderr
     assert not (tmp_path / "run").exists()
+
+
+@pytest.mark.parametrize(
+    ("flag", "item", "needle"),
+    [
+        ("--grid", "rss.nosuch=1,2", "error: --grid rss.nosuch: unknown key; allowed under rss"),
+        ("--grid", "sim.duration_s=1,x", "error: --grid sim.duration_s: 'x' is not a valid float"),
+        ("--set", "sim.duration_s=x", "error: --set sim.duration_s: 'x' is not a valid float"),
+    ],
+)
+def test_study_key_errors_name_their_flag(flag: str, item: str, needle: str) -> None:
+    out = cli("study", "run", "--scenario", "merge", "--planner", "sumo", flag, item,
+              "--out", "never")  # fmt: skip
+    assert out.returncode == 2, out.stderr
+    assert needle in out.stderr and len(out.stderr.strip().splitlines()) == 1
+
+
+def test_study_unwritable_out_checked_first(tmp_path: Path) -> None:
+    """The --out check runs before the study starts its workers: its own message, not the
+    OSError the study folder's creation met."""
+    blocker = tmp_path / "file"
+    blocker.write_text("", encoding="utf-8")
+    for out_dir in (blocker, blocker / "sub"):
+        out = cli("study", "run", "--scenario", "merge", "--planner", "sumo", "--out",
+                  str(out_dir))  # fmt: skip
+        assert out.returncode == 2, out.stderr
+        assert f"--out {out_dir}: " in out.stderr and "Traceback" not in out.stderr
+        assert "is a file" in out.stderr or "no write access" in out.stderr, out.stderr

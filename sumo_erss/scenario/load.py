@@ -48,7 +48,7 @@ def _type_name(tp: Any) -> str:
     return getattr(tp, "__name__", str(tp))
 
 
-def _parse_scalar(text: str, tp: Any, where: str) -> Any:
+def _parse_scalar(text: str, tp: Any, where: str, flag: str = "--set") -> Any:
     """Parse an override string for a field of type ``tp``."""
     try:
         if tp is bool:
@@ -68,8 +68,8 @@ def _parse_scalar(text: str, tp: Any, where: str) -> Any:
         if origin is tuple:
             return [part.strip() for part in text.split(",") if part.strip()]
     except ValueError:
-        raise InputError(f"--set {where}: {text!r} is not a valid {_type_name(tp)}") from None
-    raise InputError(f"--set {where}: this field cannot be set from the command line")
+        raise InputError(f"{flag} {where}: {text!r} is not a valid {_type_name(tp)}") from None
+    raise InputError(f"{flag} {where}: this field cannot be set from the command line")
 
 
 def _is_enum(tp: Any) -> bool:
@@ -136,7 +136,7 @@ def _build(cls: type, data: Mapping[str, Any], where: str, file: Path) -> Any:
         raise InputError(f"{file}: {exc}") from None
 
 
-def _schema_type(path: Sequence[str], raw: Mapping[str, Any]) -> Any:
+def _schema_type(path: Sequence[str], raw: Mapping[str, Any], flag: str = "--set") -> Any:
     """The field type an override key points to (raises InputError if unknown)."""
     key = ".".join(path)
     head = path[0]
@@ -154,18 +154,18 @@ def _schema_type(path: Sequence[str], raw: Mapping[str, Any]) -> Any:
         if path[1] in hints:
             return hints[path[1]]
         allowed = ", ".join(f.name for f in dataclasses.fields(cls))
-        raise InputError(f"--set {key}: unknown key; allowed under {head}: {allowed}")
+        raise InputError(f"{flag} {key}: unknown key; allowed under {head}: {allowed}")
     if head == "background" and len(path) == 2 and path[1] in _BACKGROUND_SCALARS:
         return _BACKGROUND_SCALARS[path[1]]
     if head == "vehicles" and len(path) == 3:
         ids = [v.get("id") for v in raw.get("vehicles", [])]
         if path[1] not in ids:
-            raise InputError(f"--set {key}: no vehicle {path[1]!r}; vehicles: {', '.join(ids)}")
+            raise InputError(f"{flag} {key}: no vehicle {path[1]!r}; vehicles: {', '.join(ids)}")
         hints = typing.get_type_hints(VehicleConfig)
         if path[2] in hints and path[2] != "id":
             return hints[path[2]]
         allowed = ", ".join(f.name for f in dataclasses.fields(VehicleConfig) if f.name != "id")
-        raise InputError(f"--set {key}: unknown key; allowed under vehicles.<id>: {allowed}")
+        raise InputError(f"{flag} {key}: unknown key; allowed under vehicles.<id>: {allowed}")
     sections = ", ".join(
         [
             *top,
@@ -174,15 +174,16 @@ def _schema_type(path: Sequence[str], raw: Mapping[str, Any]) -> Any:
             "vehicles.<id>.<field>",
         ]
     )
-    raise InputError(f"--set {key}: unknown key; allowed: {sections}")
+    raise InputError(f"{flag} {key}: unknown key; allowed: {sections}")
 
 
 def apply_overrides(
-    raw: dict[str, Any], overrides: Mapping[str, str | Sequence[str]]
+    raw: dict[str, Any], overrides: Mapping[str, str | Sequence[str]], flag: str = "--set"
 ) -> dict[str, Any]:
     """Apply dotted ``key=value`` overrides to a raw TOML dict: values as strings (a list
     field splits at commas), or a list of strings for a list field (kept as it is, so an
-    item may hold a comma, e.g. a SUMO option's value)."""
+    item may hold a comma, e.g. a SUMO option's value). Errors name the keys as ``flag``
+    (``--set``, ``--grid``, a study file's ``[grid]``) gives them."""
     out = {k: (dict(v) if isinstance(v, dict) else v) for k, v in raw.items()}
     out["vehicles"] = [dict(v) for v in raw.get("vehicles", [])]
     # a preset given on the command line replaces the file's [rss] values (its own keys,
@@ -192,11 +193,11 @@ def apply_overrides(
         if key == "rss.preset":
             out["rss"] = {"preset": str(text)}
             continue
-        tp = _schema_type(path, out)
+        tp = _schema_type(path, out, flag)
         if isinstance(text, list | tuple) and typing.get_origin(tp) is tuple:
             value: Any = [str(t) for t in text]
         else:
-            value = _parse_scalar(str(text), tp, key)
+            value = _parse_scalar(str(text), tp, key, flag)
         if len(path) == 1:
             out[path[0]] = value
         elif path[0] == "vehicles":
@@ -206,7 +207,7 @@ def apply_overrides(
         else:
             section = out.setdefault(path[0], {})
             if not isinstance(section, dict):
-                raise InputError(f"--set {key}: [{path[0]}] is not a table in the scenario")
+                raise InputError(f"{flag} {key}: [{path[0]}] is not a table in the scenario")
             section[path[1]] = value
     return out
 
