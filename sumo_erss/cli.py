@@ -436,14 +436,28 @@ def _add_study_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) 
     rp.set_defaults(func=_cmd_study_report)
 
 
+class _VersionAction(argparse.Action):
+    """``--version``: sumo-erss's version and the SUMO release (asked only when given)."""
+
+    def __init__(self, option_strings: Sequence[str], dest: str, help: str | None = None):
+        super().__init__(option_strings, dest, nargs=0, default=argparse.SUPPRESS, help=help)
+
+    def __call__(self, parser: argparse.ArgumentParser, *args: object) -> None:
+        from sumo_erss.sim.versions import version_text
+        from sumo_erss.version import __version__
+
+        print(version_text(__version__))
+        parser.exit()
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="sumo-erss",
         description="eRSS-RAMP motion planning co-simulated with Eclipse SUMO",
     )
-    from sumo_erss.version import __version__
-
-    parser.add_argument("--version", action="version", version=f"sumo-erss {__version__}")
+    parser.add_argument(
+        "--version", action=_VersionAction, help="print sumo-erss's and SUMO's versions"
+    )
     sub = parser.add_subparsers(dest="command", required=True)
 
     rss = sub.add_parser("rss", help="RSS safe distances (Lemmas 1-2) for given speeds")
@@ -597,6 +611,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     # SIGTERM stops a command as Ctrl-C does: SUMO closed, nothing half-written
     old = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
     try:
+        if args.func in (_cmd_run, _cmd_study_run, _cmd_reproduce, _cmd_bench):
+            from sumo_erss.sim.versions import check_sumo_versions
+
+            check_sumo_versions()  # once, before anything starts SUMO
         code: int = args.func(args)
         sys.stdout.flush()  # here, so that a closed pipe is caught below
     except BrokenPipeError:

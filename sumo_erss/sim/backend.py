@@ -407,3 +407,11 @@ class SumoBackend:
     def lane_shape(self, lane_id: str) -> list[tuple[float, float]]:
         shape = self._call(f"lane.getShape {lane_id}", self.api.lane.getShape, lane_id)
         return [(float(x), float(y)) for x, y in shape]
+
+
+def libsumo_version() -> str:
+    """The version of the libsumo this process loads, e.g. ``1.28.0`` (sim/versions.py
+    checks it against the sumo binary's)."""
+    import libsumo
+
+    return str(libsumo.__version__)
