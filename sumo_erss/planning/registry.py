@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import importlib
+import os
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -98,13 +100,28 @@ def _external_entries() -> tuple[PlannerEntry, ...]:
     return tuple(out)
 
 
+def _import_from_cwd(module_name: str) -> Any:
+    """Import ``module_name`` as ``python -m`` would: the current folder first on the path
+    (the console script leaves it off), for this import only."""
+    cwd = os.getcwd()
+    added = cwd not in sys.path and "" not in sys.path
+    if added:
+        sys.path.insert(0, cwd)
+        importlib.invalidate_caches()
+    try:
+        return importlib.import_module(module_name)
+    finally:
+        if added and cwd in sys.path:
+            sys.path.remove(cwd)
+
+
 def _load_object(ref: str) -> Any:
     """``"package.module:Class"`` -> the object (InputError naming what is missing)."""
     module_name, _, attr = ref.partition(":")
     if not module_name or not attr:
         raise InputError(f"planner: {ref!r} is not package.module:Class")
     try:
-        module = importlib.import_module(module_name)
+        module = _import_from_cwd(module_name)
     except ImportError as exc:
         raise InputError(f"planner: cannot import {module_name!r} for {ref!r} ({exc})") from None
     obj: Any = module
