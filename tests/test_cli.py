@@ -195,3 +195,10 @@ def test_study_unwritable_out_checked_first(tmp_path: Path) -> None:
         assert out.returncode == 2, out.stderr
         assert f"--out {out_dir}: " in out.stderr and "Traceback" not in out.stderr
         assert "is a file" in out.stderr or "no write access" in out.stderr, out.stderr
+
+
+def test_missing_network_names_the_file_once() -> None:
+    out = cli("run", "merge", "--set", "network=/nonexist.net.xml")
+    assert out.returncode == 2, out.stderr
+    assert "network: file not found: /nonexist.net.xml" in out.stderr
+    assert out.stderr.count("merge.toml") == 1, out.stderr

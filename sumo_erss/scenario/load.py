@@ -305,6 +305,8 @@ def load_scenario(
             vehicles=vehicles,
             source=path.resolve(),
         )
+    except InputError:
+        raise  # it names the file already
     except ValueError as exc:
         raise InputError(f"{path}: {exc}") from None
 
