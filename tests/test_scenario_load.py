@@ -53,7 +53,7 @@ def test_overrides_apply_with_types(merge_toml: Path) -> None:
         ({"nope": "1"}, r"--set nope: unknown key; allowed: "),
         ({"rss.response_time_s": "fast"}, r"'fast' is not a valid float"),
         ({"seed": "1.5"}, r"'1\.5' is not a valid int"),
-        ({"rss.response_time_s": "-1"}, r"rss\.response_time_s\) *|RssParams\.response_time_s"),
+        ({"rss.response_time_s": "-1"}, r"merge\.toml: rss\.response_time_s: must be in \[0, 10\]"),
         ({"background.demand": "extreme"}, r"background\.demand: must be one of none, light"),
         ({"vehicles.bus.speed_mps": "3"}, r"no vehicle 'bus'; vehicles: ego, main"),
         ({"vehicles.ego.colour": "red"}, r"allowed under vehicles.<id>"),
