@@ -8,6 +8,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import shlex
 import signal
 import sys
@@ -30,11 +31,14 @@ def _cmd_rss(args: argparse.Namespace) -> int:
             raise InputError(f"rss {flag}: must be a speed in [0, 70] m/s, got {value}")
     if not math.isfinite(args.v_lat) or not 0.0 <= args.v_lat <= 10.0:
         raise InputError(f"rss --v-lat: must be a lateral speed in [0, 10] m/s, got {args.v_lat}")
-    p = rss_preset(args.preset)
-    if args.response_time is not None:
-        p = p.with_(response_time_s=args.response_time)
-    if args.delay is not None:
-        p = p.with_(comm_delay_s=args.delay)
+    try:
+        p = rss_preset(args.preset)
+        if args.response_time is not None:
+            p = p.with_(response_time_s=args.response_time)
+        if args.delay is not None:
+            p = p.with_(comm_delay_s=args.delay)
+    except ValueError as exc:  # the preset's name or a value out of its range
+        raise InputError(f"rss: {exc}") from None
     size = VehicleSize()
     d_long = float(
         safe_longitudinal_distance(args.v_rear, args.v_front, p, p, size.length_m, size.length_m)
@@ -241,6 +245,8 @@ def _cmd_plot(args: argparse.Namespace) -> int:
 def _cmd_reproduce(args: argparse.Namespace) -> int:
     from sumo_erss.studies.reproduce import reproduce
 
+    if args.seeds < 1:
+        raise InputError(f"reproduce --seeds: must be a number of seeds >= 1, got {args.seeds}")
     seeds = list(range(1, args.seeds + 1))
     files = reproduce(Path(args.out), seeds=seeds, figures=not args.no_figures)
     for path in files.values():
@@ -252,6 +258,10 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
 def _cmd_bench(args: argparse.Namespace) -> int:
     from sumo_erss.studies.bench import bench_json, run_bench
 
+    out = Path(args.json)
+    folder = out.parent
+    if out.is_dir() or not folder.is_dir() or not os.access(folder, os.W_OK):
+        raise InputError(f"bench --json {out}: cannot be written (give a file in a writable dir)")
     rows = run_bench(quick=args.quick)
     print(f"{'measure':<26} {'value':>9}  {'target':<8} {'met':<4} detail")
     for r in rows:
@@ -259,17 +269,28 @@ def _cmd_bench(args: argparse.Namespace) -> int:
             f"{r.name:<26} {r.value:>8.2f}{r.unit:<2} {r.target:<8} "
             f"{'-' if r.met is None else 'yes' if r.met else 'no':<4} {r.detail}"
         )
-    out = Path(args.json)
     out.write_text(json.dumps(bench_json(rows), indent=2) + "\n", encoding="utf-8")
     print(f"wrote {out}")
     return 0
+
+
+def _seeds(text: str) -> tuple[int, ...]:
+    """``--seeds``: the study's seeds (InputError naming the forms it takes)."""
+    from sumo_erss.studies.grid import parse_seeds
+
+    if any(part.strip().startswith("-") for part in text.split(",")):
+        raise InputError(
+            f"--seeds: seeds are integers 0..2147483647 (SUMO's seed); give e.g. 1-20, 1,3,5 "
+            f"or 0-9,20, got {text!r}"
+        )
+    return parse_seeds(text)
 
 
 def _study_spec(args: argparse.Namespace) -> object:
     import dataclasses
 
     from sumo_erss.scenario.load import parse_overrides
-    from sumo_erss.studies.grid import StudySpec, load_study, parse_grid_args, parse_seeds
+    from sumo_erss.studies.grid import StudySpec, load_study, parse_grid_args
 
     def names(items: list[str] | None) -> tuple[str, ...]:
         return tuple(n.strip() for item in items or [] for n in item.split(",") if n.strip())
@@ -284,7 +305,7 @@ def _study_spec(args: argparse.Namespace) -> object:
         if args.planner:
             replace["planners"] = names(args.planner)
         if args.seeds is not None:
-            replace["seeds"] = parse_seeds(args.seeds)
+            replace["seeds"] = _seeds(args.seeds)
         if axes:
             replace["axes"] = (*spec.axes, *axes)
         if fixed:
@@ -299,14 +320,41 @@ def _study_spec(args: argparse.Namespace) -> object:
     return StudySpec(
         scenarios=names(args.scenario),
         planners=names(args.planner),
-        seeds=parse_seeds(args.seeds if args.seeds is not None else "1"),
+        seeds=_seeds(args.seeds if args.seeds is not None else "1"),
         axes=axes,
         fixed=fixed,
         run_timeout_s=args.run_timeout,
     )
 
 
+def _check_study_keys(spec: Any, args: argparse.Namespace) -> None:
+    """The swept and fixed keys against each scenario, each error naming where the key
+    was given: ``--grid``, ``--set`` or the study file's ``[grid]`` / ``[set]`` (the
+    study's own check would say ``--set`` for all of them)."""
+    from sumo_erss.scenario.catalogue import resolve
+    from sumo_erss.scenario.load import apply_overrides, parse_overrides, read_toml
+    from sumo_erss.studies.grid import parse_grid_args
+
+    cli_axes = {a.key for a in parse_grid_args(args.grid or [])}
+    cli_fixed = set(parse_overrides(args.set or []))
+    checks = [
+        ("--grid" if a.key in cli_axes else f"{args.study}: [grid]", a.key, v)
+        for a in spec.axes
+        for v in a.values
+    ]
+    checks += [("--set" if k in cli_fixed else f"{args.study}: [set]", k, v) for k, v in spec.fixed]
+    for scenario in spec.scenarios:
+        try:
+            raw = read_toml(resolve(scenario))
+        except InputError:
+            continue  # the study names the unknown scenario itself
+        for flag, key, value in checks:
+            text = value if isinstance(value, list | tuple) else str(value)
+            apply_overrides(raw, {key: text}, flag=flag)
+
+
 def _cmd_study_run(args: argparse.Namespace) -> int:
+    from sumo_erss.metrics.export import ensure_writable
     from sumo_erss.studies.batch import StudyInterrupted, run_study
     from sumo_erss.studies.grid import StudySpec
 
@@ -315,6 +363,8 @@ def _cmd_study_run(args: argparse.Namespace) -> int:
     if args.jobs is not None and args.jobs < 1:
         raise InputError(f"-j: must be >= 1, got {args.jobs}")
     out = Path(args.out)
+    _check_study_keys(spec, args)
+    ensure_writable(out, run_folder=False)  # before the workers start
     try:
         res = run_study(
             spec,
@@ -386,14 +436,28 @@ def _add_study_parser(sub: argparse._SubParsersAction[argparse.ArgumentParser]) 
     rp.set_defaults(func=_cmd_study_report)
 
 
+class _VersionAction(argparse.Action):
+    """``--version``: sumo-erss's version and the SUMO release (asked only when given)."""
+
+    def __init__(self, option_strings: Sequence[str], dest: str, help: str | None = None):
+        super().__init__(option_strings, dest, nargs=0, default=argparse.SUPPRESS, help=help)
+
+    def __call__(self, parser: argparse.ArgumentParser, *args: object) -> None:
+        from sumo_erss.sim.versions import version_text
+        from sumo_erss.version import __version__
+
+        print(version_text(__version__))
+        parser.exit()
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="sumo-erss",
         description="eRSS-RAMP motion planning co-simulated with Eclipse SUMO",
     )
-    from sumo_erss.version import __version__
-
-    parser.add_argument("--version", action="version", version=f"sumo-erss {__version__}")
+    parser.add_argument(
+        "--version", action=_VersionAction, help="print sumo-erss's and SUMO's versions"
+    )
     sub = parser.add_subparsers(dest="command", required=True)
 
     rss = sub.add_parser("rss", help="RSS safe distances (Lemmas 1-2) for given speeds")
@@ -503,16 +567,59 @@ def _terminate(signum: int, frame: object) -> None:
     raise KeyboardInterrupt
 
 
+#: options whose value may begin with '-' (a SUMO option, a negative seed)
+_DASH_VALUES: tuple[str, ...] = ("--sumo-args", "--seeds")
+
+
+def _glue_dash_values(argv: Sequence[str], ours: set[str]) -> list[str]:
+    """``--sumo-args --emission-output=em.xml`` -> ``--sumo-args=--emission-output=em.xml``
+    (argparse would take the value for an option of its own and say 'expected one
+    argument'); a value that is one of our own options is left to argparse."""
+    out: list[str] = []
+    items = list(argv)
+    i = 0
+    while i < len(items):
+        token = items[i]
+        value = items[i + 1] if i + 1 < len(items) else None
+        dash = value is not None and value.startswith("-")
+        if token in _DASH_VALUES and dash and str(value).split("=", 1)[0] not in ours:
+            out.append(f"{token}={value}")
+            i += 2
+            continue
+        out.append(token)
+        i += 1
+    return out
+
+
+def _option_strings(parser: argparse.ArgumentParser) -> set[str]:
+    """Every option string of ``parser`` and of its subcommands."""
+    found: set[str] = set()
+    for action in parser._actions:
+        found.update(action.option_strings)
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                found |= _option_strings(sub)
+    return found
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    given = sys.argv[1:] if argv is None else argv
+    args = parser.parse_args(_glue_dash_values(given, _option_strings(parser)))
     if getattr(args, "gui", False):
         args.backend = "traci"
     # SIGTERM stops a command as Ctrl-C does: SUMO closed, nothing half-written
     old = signal.signal(signal.SIGTERM, _terminate) if _main_thread() else None
     try:
+        if args.func in (_cmd_run, _cmd_study_run, _cmd_reproduce, _cmd_bench):
+            from sumo_erss.sim.versions import check_sumo_versions
+
+            check_sumo_versions()  # once, before anything starts SUMO
         code: int = args.func(args)
-    except (InputError, ValueError) as exc:
+        sys.stdout.flush()  # here, so that a closed pipe is caught below
+    except BrokenPipeError:
+        return _stdout_closed()
+    except InputError as exc:
         print(f"sumo-erss: error: {exc}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
@@ -520,10 +627,29 @@ def main(argv: Sequence[str] | None = None) -> int:
         where = f"; nothing was written to {out}" if out and args.command == "run" else ""
         print(f"sumo-erss: interrupted{where}", file=sys.stderr)
         return 130
+    except Exception:  # not the user's input: a bug, reported with its traceback
+        import traceback
+
+        traceback.print_exc()
+        print(
+            "sumo-erss: internal error (a bug, not your input): please report it with the "
+            "traceback above",
+            file=sys.stderr,
+        )
+        return 1
     finally:
         if old is not None:
             signal.signal(signal.SIGTERM, old)
     return code
+
+
+def _stdout_closed() -> int:
+    """The reader of stdout went away (``sumo-erss kpis | head``): stop quietly, as Python's
+    docs advise (stdout onto devnull, so that the exit's flush does not fail again), with
+    the shell's code for a command a SIGPIPE ended."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
+    return 128 + signal.SIGPIPE
 
 
 def _main_thread() -> bool:

@@ -51,10 +51,27 @@ def test_run_writes_three_files(tmp_path: Path) -> None:
         ),
         (("run", "merge", "--set", "rss.foo=1"), "--set rss.foo: unknown key"),
         (("run", "merge", "--set", "seed=x"), "--set seed: 'x' is not a valid int"),
-        (("run", "merge", "--set", "rss.brake_min_mps2=0"), "RssParams.brake_min_mps2"),
+        (
+            ("run", "merge", "--set", "rss.brake_min_mps2=0"),
+            ": rss.brake_min_mps2: must be in (0, 20]",
+        ),
+        (
+            ("run", "merge", "--set", "rss.brake_min_mps2=9"),
+            "rss.brake_min_mps2: must be <= rss.brake",
+        ),
         (("run", "merge", "--set", "broken"), "expected key=value"),
+        (("reproduce", "--seeds", "0"), "reproduce --seeds: must be a number of seeds >= 1"),
+        (("reproduce", "--seeds", "-3"), "reproduce --seeds: must be a number of seeds >= 1"),
+        (("rss", "--preset", "nosuch"), "rss: rss.preset: unknown name 'nosuch'"),
+        (("rss", "--response-time", "-1"), "response_time_s"),
+        (("run", "merge", "--sumo-args", "-Z 1"), "sim.sumo_args: -Z is not an option of this"),
+        (("run", "merge", "--sumo-args", "-C x.xml"), "-C (--save-configuration) is set by"),
+        (("study", "run", "--scenario", "merge", "--planner", "sumo", "--seeds", "-1-2",
+          "--out", "never"), "--seeds: seeds are integers 0..2147483647"),
+        (("study", "run", "--scenario", "merge", "--planner", "sumo", "--seeds=-1",
+          "--out", "never"), "--seeds: seeds are integers 0..2147483647"),
     ],
-)
+)  # fmt: skip
 def test_bad_input_exit_2(args: tuple[str, ...], needle: str) -> None:
     out = cli(*args)
     assert out.returncode == 2, out.stdout + out.stderr
@@ -118,3 +135,70 @@ def test_failed_run_exits_1(tmp_path: Path, nogap_toml: Path) -> None:
     out = cli("run", str(nogap_toml), "--set", "sim.duration_s=24")
     assert out.returncode == 1, out.stdout + out.stderr
     assert "merge_failed" in out.stdout
+
+
+@pytest.mark.parametrize("command", [("kpis",), ("planners",), ("scenarios",), ("rss",)])
+def test_closed_stdout_is_quiet(command: tuple[str, ...]) -> None:
+    """``sumo-erss kpis | head``: the reader closes the pipe before the output is written;
+    the command stops with 141 (SIGPIPE's shell code) and no BrokenPipeError traceback."""
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "sumo_erss", *command],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    assert proc.stdout is not None and proc.stderr is not None
+    proc.stdout.close()  # the reader is gone before the child has started writing
+    err = proc.stderr.read()
+    assert proc.wait(timeout=60) == 141, err
+    assert err == ""
+
+
+def test_sumo_args_value_starting_with_dash(tmp_path: Path) -> None:
+    """``--sumo-args "--emission-output=em.xml"`` (no space: argparse took it for an option
+    of its own) reaches SUMO, which writes the file."""
+    out = cli("run", "merge", "--set", "sim.duration_s=1", "--sumo-args",
+              "--emission-output=em.xml", cwd=tmp_path)  # fmt: skip
+    assert out.returncode in (0, 1), out.stderr
+    assert (tmp_path / "em.xml").is_file()
+
+
+def test_short_sumo_option_checked_before_the_folder(tmp_path: Path) -> None:
+    out = cli("run", "merge", "--sumo-args", "-Z 1", "--out", str(tmp_path / "run"))
+    assert out.returncode == 2 and "-Z is not an option" in out.stderr, out.stderr
+    assert not (tmp_path / "run").exists()
+
+
+@pytest.mark.parametrize(
+    ("flag", "item", "needle"),
+    [
+        ("--grid", "rss.nosuch=1,2", "error: --grid rss.nosuch: unknown key; allowed under rss"),
+        ("--grid", "sim.duration_s=1,x", "error: --grid sim.duration_s: 'x' is not a valid float"),
+        ("--set", "sim.duration_s=x", "error: --set sim.duration_s: 'x' is not a valid float"),
+    ],
+)
+def test_study_key_errors_name_their_flag(flag: str, item: str, needle: str) -> None:
+    out = cli("study", "run", "--scenario", "merge", "--planner", "sumo", flag, item,
+              "--out", "never")  # fmt: skip
+    assert out.returncode == 2, out.stderr
+    assert needle in out.stderr and len(out.stderr.strip().splitlines()) == 1
+
+
+def test_study_unwritable_out_checked_first(tmp_path: Path) -> None:
+    """The --out check runs before the study starts its workers: its own message, not the
+    OSError the study folder's creation met."""
+    blocker = tmp_path / "file"
+    blocker.write_text("", encoding="utf-8")
+    for out_dir in (blocker, blocker / "sub"):
+        out = cli("study", "run", "--scenario", "merge", "--planner", "sumo", "--out",
+                  str(out_dir))  # fmt: skip
+        assert out.returncode == 2, out.stderr
+        assert f"--out {out_dir}: " in out.stderr and "Traceback" not in out.stderr
+        assert "is a file" in out.stderr or "no write access" in out.stderr, out.stderr
+
+
+def test_missing_network_names_the_file_once() -> None:
+    out = cli("run", "merge", "--set", "network=/nonexist.net.xml")
+    assert out.returncode == 2, out.stderr
+    assert "network: file not found: /nonexist.net.xml" in out.stderr
+    assert out.stderr.count("merge.toml") == 1, out.stderr
