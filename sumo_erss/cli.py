@@ -388,6 +388,11 @@ def _cmd_study_run(args: argparse.Namespace) -> int:
         print(
             f"{spec.name}: {res.total} runs ({res.skipped} already done, {res.ran} run on "
             f"{res.engine}, {res.failed} failed); wrote {res.runs_csv} and {res.summary_csv}"
+            + (
+                f"; {res.rejected} unreadable row(s) kept in runs.rejected.csv"
+                if res.rejected
+                else ""
+            )
         )
     return 1 if res.failed else 0
 

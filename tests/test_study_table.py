@@ -125,3 +125,16 @@ def test_a_refused_dask_study_writes_nothing(
     with pytest.raises(InputError, match="needs the dask extra"):
         run_study(ONE, out, dask="local", quiet=True)
     assert not out.exists() or not any(out.iterdir())
+
+
+def test_the_final_line_counts_the_rows_kept_aside(
+    study: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    out = _copy(study, tmp_path / "s")
+    header, first, second = (out / "runs.csv").read_text().splitlines()
+    (out / "runs.csv").write_text("\n".join([header, first, second + ",x"]) + "\n")
+    code = main(["study", "run", "--scenario", "merge", "--planner", "eramp-nc",
+                 "--seeds", "1-2", "-j", "1", "--out", str(out)])  # fmt: skip
+    assert code == 0
+    last = capsys.readouterr().out.strip().splitlines()[-1]
+    assert "1 unreadable row(s) kept in runs.rejected.csv" in last
