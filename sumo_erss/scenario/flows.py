@@ -10,6 +10,7 @@ from pathlib import Path
 from sumo_erss.errors import InputError
 from sumo_erss.road.merge import edge_of, lane_edges, read_net
 from sumo_erss.road.zones import MergeZone
+from sumo_erss.scenario.private_files import private_folder, write_private
 
 
 def flows_xml(
@@ -48,19 +49,19 @@ def flows_xml(
 
 
 def write_flows(net_file: Path, zone: MergeZone, main_vph_per_lane: float, ramp_vph: float) -> Path:
-    """The flows as a route file in the temporary folder (named by its content, so the
-    same demand on the same network reuses one file)."""
+    """The flows as a route file in this user's private temporary folder
+    (scenario/private_files.py), named by its content: the same demand on the same
+    network reuses one file, once its content is checked to be exactly this."""
     net = read_net(net_file)
     first = edge_of(zone.target_lanes[0])
     edge = net.getEdge(first)  # type: ignore[attr-defined]
     lanes = sum(1 for lane in edge.getLanes() if lane.allows("passenger"))  # no sidewalks
     text = flows_xml(zone, lanes, main_vph_per_lane, ramp_vph)
     digest = hashlib.sha256(f"{net_file.resolve()}\n{text}".encode()).hexdigest()[:16]
-    folder = Path(tempfile.gettempdir()) / "sumo-erss-flows"
-    folder.mkdir(exist_ok=True)
-    path = folder / f"{digest}.rou.xml"
-    if not path.is_file():
-        tmp = path.with_suffix(".tmp")
-        tmp.write_text(text, encoding="utf-8")
-        tmp.replace(path)
-    return path
+    try:
+        return write_private(private_folder("flows"), f"{digest}.rou.xml", text)
+    except OSError as exc:
+        raise InputError(
+            f"--demand: the generated route file cannot be written in {tempfile.gettempdir()} "
+            f"({exc.strerror or exc}); set TMPDIR to a writable folder"
+        ) from None
