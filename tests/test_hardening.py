@@ -266,7 +266,7 @@ def test_an_interrupted_run_writes_nothing_and_keeps_the_earlier_run(
     assert proc.returncode == 130, err
     assert err.strip().splitlines() == [f"sumo-erss: interrupted; nothing was written to {out}"]
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before
-    assert sorted(p.name for p in tmp_path.iterdir()) == [".run.lock", "run"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["run"]  # no lock left behind
 
 
 # 12. plot on folders that are not a run's

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import ctypes
-import fcntl
 import json
 import math
 import os
@@ -17,6 +16,7 @@ from typing import Any
 import pandas as pd
 
 from sumo_erss.errors import InputError
+from sumo_erss.metrics.folder_lock import folder_lock
 from sumo_erss.metrics.kpis import KPI_COLUMNS
 
 ID_COLUMNS: tuple[str, ...] = ("scenario", "planner", "seed", "status")
@@ -77,23 +77,12 @@ def claim_folder(out_dir: Path) -> Iterator[None]:
     out_dir = Path(out_dir)
     ensure_writable(out_dir)
     parent = out_dir.parent
-    parent.mkdir(parents=True, exist_ok=True)
-    lock_path = parent / f".{out_dir.name}.lock"
     try:
-        lock = open(lock_path, "a")  # noqa: SIM115 (held for the block)
+        parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise InputError(f"--out {out_dir}: folder cannot be written ({exc.strerror})") from None
-    try:
-        try:
-            fcntl.flock(lock.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            raise InputError(
-                f"--out {out_dir}: another run is writing this folder; wait for it or give "
-                "another --out"
-            ) from None
+    with folder_lock(out_dir):
         yield
-    finally:
-        lock.close()
 
 
 def _exchange(new: Path, old: Path) -> bool:
