@@ -70,10 +70,31 @@ def ensure_writable(out_dir: Path, *, run_folder: bool = True) -> Path:
     return out_dir
 
 
+class RunInterrupted(KeyboardInterrupt):
+    """A run stopped (SIGINT / SIGTERM) while it held its folder: ``written`` says whether
+    the new run folder had already taken the place of ``out`` (then ``out`` holds the new
+    run, whole), else ``out`` is as it was."""
+
+    def __init__(self, out: Path, written: bool) -> None:
+        super().__init__(f"{out}: {'written' if written else 'nothing written'}")
+        self.out = out
+        self.written = written
+
+
+def _identity(path: Path) -> tuple[int, int] | None:
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return (st.st_dev, st.st_ino)
+
+
 @contextmanager
 def claim_folder(out_dir: Path) -> Iterator[None]:
     """Hold ``out_dir`` for one writer: a second run given the same folder while this one
-    runs gets InputError (exit 2) instead of overwriting it silently."""
+    runs gets InputError (exit 2) instead of overwriting it silently. An interrupt in the
+    block comes out as RunInterrupted, which says whether ``out_dir`` was replaced (told
+    by the folder itself: only the holder replaces it)."""
     out_dir = Path(out_dir)
     ensure_writable(out_dir)
     parent = out_dir.parent
@@ -82,7 +103,12 @@ def claim_folder(out_dir: Path) -> Iterator[None]:
     except OSError as exc:
         raise InputError(f"--out {out_dir}: folder cannot be written ({exc.strerror})") from None
     with folder_lock(out_dir):
-        yield
+        before = _identity(out_dir)
+        try:
+            yield
+        except KeyboardInterrupt:
+            after = _identity(out_dir)
+            raise RunInterrupted(out_dir, after is not None and after != before) from None
 
 
 def _exchange(new: Path, old: Path) -> bool:
