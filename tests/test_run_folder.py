@@ -1,5 +1,6 @@
 """Replacing a run folder (review issue 27): an interrupt says whether the new run
-folder had already taken the old one's place (item 8)."""
+folder had already taken the old one's place (item 8), and the figures ``plot`` drew
+into the previous run folder are kept (item 13 a)."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ import pytest
 import sumo_erss
 from sumo_erss.cli import main
 from sumo_erss.metrics import export
-from sumo_erss.metrics.export import RunInterrupted, claim_folder
+from sumo_erss.metrics.export import RunInterrupted, claim_folder, figures_in
 from sumo_erss.runs import RunResult
 
 
@@ -76,6 +77,19 @@ def test_an_interrupt_before_writing_says_nothing_was_written(tmp_path: Path) ->
         raise KeyboardInterrupt
     assert not caught.value.written and not out.exists()
     assert isinstance(caught.value, KeyboardInterrupt)  # the CLI's handler still catches it
+
+
+def test_a_new_run_keeps_the_figures_plot_drew(tmp_path: Path, result: RunResult) -> None:
+    pytest.importorskip("matplotlib")
+    out = tmp_path / "run"
+    _earlier_run(out)
+    assert main(["plot", str(out), "--format", "png"]) == 0
+    figures = {p.name: p.read_bytes() for p in figures_in(out)}
+    assert set(figures) == {"paths.png", "motion.png", "speeds.png"}
+    with claim_folder(out):
+        result.write(out)
+    assert json.loads((out / "run.json").read_text())["seed"] == 2  # the new run
+    assert {p.name: p.read_bytes() for p in figures_in(out)} == figures  # kept as they were
 
 
 @pytest.mark.xfail(

@@ -111,6 +111,12 @@ def claim_folder(out_dir: Path) -> Iterator[None]:
             raise RunInterrupted(out_dir, after is not None and after != before) from None
 
 
+def figures_in(out_dir: Path) -> tuple[Path, ...]:
+    """The figures of ``sumo-erss plot`` in a run folder (after a run: those it kept from
+    the previous run, which it does not draw itself)."""
+    return tuple(Path(out_dir) / name for name in PLOT_FILES if (Path(out_dir) / name).is_file())
+
+
 def _exchange(new: Path, old: Path) -> bool:
     """Swap two paths atomically (Linux renameat2 RENAME_EXCHANGE); False if unsupported."""
     try:
@@ -168,7 +174,9 @@ def write_run(
     """Write the three files of one run into ``out_dir``, atomically: they are written into
     a folder beside it, which then takes its place, so a reader sees the previous run or
     this one, never a mix, and no file of another run is left next to these. SUMO's own
-    output files (``sumo_files``, by kind) are copied into ``out_dir/sumo/``."""
+    output files (``sumo_files``, by kind) are copied into ``out_dir/sumo/``. The figures
+    ``plot`` drew into the previous run folder are kept (copied into the new one): they
+    show the previous run until ``plot`` draws them again."""
     ensure_writable(Path(out_dir))
     out = Path(out_dir).resolve()
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -183,6 +191,8 @@ def write_run(
             (tmp / SUMO_DIR).mkdir()
             for path in sumo_files.values():
                 shutil.copy2(path, tmp / SUMO_DIR / path.name)
+        for figure in figures_in(out):  # plot's figures are not the run's: kept
+            shutil.copy2(figure, tmp / figure.name, follow_symlinks=False)
         replace_folder(tmp, out)
     except OSError as exc:
         raise InputError(f"--out {out}: folder cannot be written ({exc.strerror or exc})") from None
