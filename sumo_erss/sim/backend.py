@@ -12,11 +12,13 @@ import math
 import os
 import sys
 import tempfile
+import time
 from collections.abc import Mapping, Sequence
 from types import ModuleType
 from typing import Any
 
 from sumo_erss.sim.context_union import Position3, needed_radius_m, union_of_contexts
+from sumo_erss.sim.sumo_process import CONNECT_POLL_S, SumoProcess, connect_deadline
 from sumo_erss.sim.sumo_types import (
     CollisionRecord,
     ContextMode,
@@ -76,14 +78,18 @@ class SumoBackend:
         # (nothing here changes them; a command that did would have to drop the entry)
         self._static: dict[str, tuple[float, float, str]] = {}
         self._last_centre: dict[str, Position3] = {}
+        self._process: SumoProcess | None = None  # the TraCI backend's SUMO
 
     # ------------------------------------------------------------------ lifecycle
     def __enter__(self) -> SumoBackend:
         self.start()
         return self
 
-    def __exit__(self, *exc: object) -> None:
-        self.close()
+    def __exit__(self, exc_type: type[BaseException] | None, *exc: object) -> None:
+        # an interrupt (KeyboardInterrupt, SIGTERM as one) ends SUMO first: its
+        # connection may be mid-command, and the run is over anyway
+        interrupted = exc_type is not None and not issubclass(exc_type, Exception)
+        self.close(abandon=interrupted)
 
     def start(self) -> None:
         try:
@@ -101,13 +107,39 @@ class SumoBackend:
             if self.options.backend == "libsumo":
                 self._start_capturing_errors(api)
             else:
-                api.start(self.options.command())
+                self._start_remote(api)
             api.simulation.subscribe(
                 [tc.VAR_ARRIVED_VEHICLES_IDS, tc.VAR_COLLIDING_VEHICLES_NUMBER]
             )
             self._api = api
-        except Exception as exc:  # libsumo raises its own TraCIException / FatalTraCIError
+        except BaseException as exc:  # libsumo raises its own TraCIException / FatalTraCIError
+            self._end_process(grace_s=0.0)  # (also on KeyboardInterrupt: no SUMO left behind)
+            if not isinstance(exc, Exception):
+                raise
             raise SumoError(f"SUMO did not start: {exc}{self._said}") from exc
+
+    def _start_remote(self, api: ModuleType) -> None:
+        """Start SUMO in a process group of its own (sim/sumo_process.py) and connect to
+        it on 127.0.0.1, trying every 50 ms while it loads."""
+        process = self._process = SumoProcess(self.options.command())
+        deadline = connect_deadline()
+        while True:
+            code = process.exit_code()
+            if code is not None:
+                raise SumoError(f"SUMO exited (code {code}) before TraCI connected")
+            try:
+                api.connect(process.port, numRetries=0, host="127.0.0.1", label="default")
+                break
+            except api.FatalTraCIError:  # (not listening yet: SUMO still loads)
+                if time.monotonic() > deadline:
+                    raise
+                time.sleep(CONNECT_POLL_S)
+        api.switch("default")
+
+    def _end_process(self, grace_s: float) -> None:
+        process, self._process = self._process, None
+        if process is not None:
+            process.stop(grace_s)
 
     def _start_capturing_errors(self, api: ModuleType) -> None:
         """Start libsumo with what SUMO prints on stderr copied aside: its exception only
@@ -129,18 +161,26 @@ class SumoBackend:
                 lines = [ln.strip() for ln in text.splitlines() if ln.startswith("Error")]
                 self._said = f" ({'; '.join(lines[:3])})" if lines else ""
 
-    def close(self) -> None:
+    def close(self, abandon: bool = False) -> None:
+        """End the simulation; ``abandon``: end SUMO first (the TraCI backend's, after an
+        interrupt), without the last step a pending moveToXY needs."""
         api = self._api
-        if api is None:
-            return
+        if abandon:
+            self._end_process(grace_s=0.0)
         try:
-            if self._moved:
+            if api is None:
+                return
+            if self._moved and not abandon:
                 api.simulationStep()  # a pending moveToXY at close() breaks the next start
-            api.close()
+            if self.options.backend == "libsumo":
+                api.close()
+            else:
+                api.close(False)  # (SUMO is waited for below, with a time limit)
         except Exception:  # closing must never raise; the run already has its status
             pass
         finally:
             self._api = None
+            self._end_process(grace_s=2.0)  # after a normal close SUMO ends by itself
 
     @property
     def api(self) -> ModuleType:
