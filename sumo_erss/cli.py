@@ -188,7 +188,7 @@ def _run_one(args: argparse.Namespace, scenario: str) -> int:
     from contextlib import nullcontext
 
     from sumo_erss.api import run
-    from sumo_erss.metrics.export import claim_folder
+    from sumo_erss.metrics.export import claim_folder, figures_in
     from sumo_erss.scenario.load import parse_overrides
 
     overrides: dict[str, Any] = dict(parse_overrides(args.set or []))
@@ -215,6 +215,7 @@ def _run_one(args: argparse.Namespace, scenario: str) -> int:
                 result.write(out)
         finally:
             result.discard_sumo_files()
+    args.written = out is not None  # an interrupt from here on: the run folder is written
     row = {str(k): v for k, v in result.kpi_row().iloc[0].to_dict().items()}
     print(
         f"{result.scenario} / {result.planner} / seed {result.seed}: {result.status} "
@@ -230,6 +231,8 @@ def _run_one(args: argparse.Namespace, scenario: str) -> int:
         print(f"wrote {out / 'kpis.csv'}, {out / 'trajectory.csv'}, {out / 'run.json'}")
         for path in result.sumo_files.values():
             print(f"wrote {out / 'sumo' / path.name}")
+        for fig in figures_in(out):
+            print(f"kept {fig} (from the previous run; draw it again with sumo-erss plot)")
     return 0 if result.ok else 1
 
 
@@ -627,9 +630,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     except InputError as exc:
         print(f"sumo-erss: error: {exc}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt:
+    except KeyboardInterrupt as exc:
         out = getattr(args, "out", None)
-        where = f"; nothing was written to {out}" if out and args.command == "run" else ""
+        written = getattr(exc, "written", False) or getattr(args, "written", False)
+        done = "the new run was written to" if written else "nothing was written to"
+        where = f"; {done} {out}" if out and args.command == "run" else ""
         print(f"sumo-erss: interrupted{where}", file=sys.stderr)
         return 130
     except Exception:  # not the user's input: a bug, reported with its traceback

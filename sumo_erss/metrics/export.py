@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import ctypes
-import fcntl
 import json
 import math
 import os
@@ -17,6 +16,7 @@ from typing import Any
 import pandas as pd
 
 from sumo_erss.errors import InputError
+from sumo_erss.metrics.folder_lock import folder_lock
 from sumo_erss.metrics.kpis import KPI_COLUMNS
 
 ID_COLUMNS: tuple[str, ...] = ("scenario", "planner", "seed", "status")
@@ -70,30 +70,51 @@ def ensure_writable(out_dir: Path, *, run_folder: bool = True) -> Path:
     return out_dir
 
 
+class RunInterrupted(KeyboardInterrupt):
+    """A run stopped (SIGINT / SIGTERM) while it held its folder: ``written`` says whether
+    the new run folder had already taken the place of ``out`` (then ``out`` holds the new
+    run, whole), else ``out`` is as it was."""
+
+    def __init__(self, out: Path, written: bool) -> None:
+        super().__init__(f"{out}: {'written' if written else 'nothing written'}")
+        self.out = out
+        self.written = written
+
+
+def _identity(path: Path) -> tuple[int, int] | None:
+    try:
+        st = os.stat(path)
+    except OSError:
+        return None
+    return (st.st_dev, st.st_ino)
+
+
 @contextmanager
 def claim_folder(out_dir: Path) -> Iterator[None]:
     """Hold ``out_dir`` for one writer: a second run given the same folder while this one
-    runs gets InputError (exit 2) instead of overwriting it silently."""
+    runs gets InputError (exit 2) instead of overwriting it silently. An interrupt in the
+    block comes out as RunInterrupted, which says whether ``out_dir`` was replaced (told
+    by the folder itself: only the holder replaces it)."""
     out_dir = Path(out_dir)
     ensure_writable(out_dir)
     parent = out_dir.parent
-    parent.mkdir(parents=True, exist_ok=True)
-    lock_path = parent / f".{out_dir.name}.lock"
     try:
-        lock = open(lock_path, "a")  # noqa: SIM115 (held for the block)
+        parent.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise InputError(f"--out {out_dir}: folder cannot be written ({exc.strerror})") from None
-    try:
+    with folder_lock(out_dir):
+        before = _identity(out_dir)
         try:
-            fcntl.flock(lock.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            raise InputError(
-                f"--out {out_dir}: another run is writing this folder; wait for it or give "
-                "another --out"
-            ) from None
-        yield
-    finally:
-        lock.close()
+            yield
+        except KeyboardInterrupt:
+            after = _identity(out_dir)
+            raise RunInterrupted(out_dir, after is not None and after != before) from None
+
+
+def figures_in(out_dir: Path) -> tuple[Path, ...]:
+    """The figures of ``sumo-erss plot`` in a run folder (after a run: those it kept from
+    the previous run, which it does not draw itself)."""
+    return tuple(Path(out_dir) / name for name in PLOT_FILES if (Path(out_dir) / name).is_file())
 
 
 def _exchange(new: Path, old: Path) -> bool:
@@ -153,7 +174,9 @@ def write_run(
     """Write the three files of one run into ``out_dir``, atomically: they are written into
     a folder beside it, which then takes its place, so a reader sees the previous run or
     this one, never a mix, and no file of another run is left next to these. SUMO's own
-    output files (``sumo_files``, by kind) are copied into ``out_dir/sumo/``."""
+    output files (``sumo_files``, by kind) are copied into ``out_dir/sumo/``. The figures
+    ``plot`` drew into the previous run folder are kept (copied into the new one): they
+    show the previous run until ``plot`` draws them again."""
     ensure_writable(Path(out_dir))
     out = Path(out_dir).resolve()
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -168,6 +191,8 @@ def write_run(
             (tmp / SUMO_DIR).mkdir()
             for path in sumo_files.values():
                 shutil.copy2(path, tmp / SUMO_DIR / path.name)
+        for figure in figures_in(out):  # plot's figures are not the run's: kept
+            shutil.copy2(figure, tmp / figure.name, follow_symlinks=False)
         replace_folder(tmp, out)
     except OSError as exc:
         raise InputError(f"--out {out}: folder cannot be written ({exc.strerror or exc})") from None
