@@ -151,7 +151,7 @@ def _scenario_source(args: argparse.Namespace, tmp: Path) -> str:
             duration_s=max(duration, 1.0),
             warmup_s=sc.begin_s,
             additional=sc.additional_files,
-            step_length_s=sc.step_length_s or 0.1,
+            step_length_s=0.1 if sc.step_length_s is None else sc.step_length_s,
             demand_vph=_demand(args.demand),
         )
     path = tmp / "scenario.toml"

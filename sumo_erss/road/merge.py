@@ -128,10 +128,29 @@ def read_net(net_file: Path) -> object:
 def _read_net(path: str, mtime_ns: int, size: int) -> object:
     import sumolib
 
+    _check_net_root(path)
     try:
         return sumolib.net.readNet(path, withInternal=False)
     except Exception as exc:  # sumolib raises xml.sax / ValueError / IndexError variants
         raise InputError(f"{path}: not a readable SUMO network ({exc})") from exc
+
+
+def _check_net_root(path: str) -> None:
+    """InputError unless the file's root element is SUMO's ``<net>`` (sumolib reads a route
+    or additional file as an empty network without a word)."""
+    import gzip
+    import xml.etree.ElementTree as ET
+
+    try:
+        with gzip.open(path) if path.endswith(".gz") else open(path, "rb") as f:
+            first = next(ET.iterparse(f, events=("start",)), None)
+    except (ET.ParseError, OSError, EOFError) as exc:
+        raise InputError(f"{path}: not a readable SUMO network (malformed XML: {exc})") from None
+    root = "nothing" if first is None else first[1].tag.rsplit("}", 1)[-1]
+    if root != "net":
+        raise InputError(
+            f"{path}: not a SUMO network (its root element is <{root}>, a .net.xml has <net>)"
+        )
 
 
 def _lane(net: object, net_file: Path, lane_id: str, field: str) -> object:

@@ -4,6 +4,7 @@ them (paths relative to the file)."""
 
 from __future__ import annotations
 
+import math
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
@@ -78,5 +79,13 @@ def read_sumocfg(path: Path) -> SumoConfigFile:
         additional_files=files("additional-files"),
         begin_s=_number(root, "begin", path) or 0.0,
         end_s=_number(root, "end", path),
-        step_length_s=_number(root, "step-length", path),
+        step_length_s=_step_length(root, path),
     )
+
+
+def _step_length(root: ET.Element, path: Path) -> float | None:
+    """``<step-length>`` in seconds (None: not given); InputError unless it is > 0."""
+    value = _number(root, "step-length", path)
+    if value is not None and not (math.isfinite(value) and value > 0.0):
+        raise InputError(f"{path}: <step-length value={value:g}>: must be a number of seconds > 0")
+    return value
