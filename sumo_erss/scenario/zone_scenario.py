@@ -4,7 +4,8 @@ The zone gives the lanes, ``left_lanes`` and the ego's route; the ego starts on 
 ramp 50 m before the acceleration lane at the ramp's speed limit (SUMO drives it there;
 the takeover comes when it enters the acceleration lane), or at the start of the
 acceleration lane of a lane drop. The vehicle types are the package's own
-(``routes/vtypes.add.xml``); background traffic comes from the route files given, if any.
+(``routes/vtypes.add.xml``), those the route and additional files given do not define
+already; background traffic comes from the route files given, if any.
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from sumo_erss.scenario.config import (
     SimConfig,
     VehicleConfig,
 )
+from sumo_erss.scenario.vtypes import vtypes_for
 
 #: the ego starts this far before the acceleration lane on the ramp, m
 _RAMP_START_M = 50.0
@@ -94,6 +96,7 @@ def zone_scenario(
         background = BackgroundConfig(
             demand="none", routes=(("none", data_dir("routes") / "empty.rou.xml"),)
         )
+    extra = [Path(a).resolve() for a in additional]
     road = RoadConfig(z.target_lanes, z.merge_lanes, z.left_lanes)
     if warmup_s is None:  # with background traffic, let it fill the road first
         from sumo_erss.scenario.load import default_warmup_s
@@ -107,10 +110,7 @@ def zone_scenario(
         name=f"{net_file.name.split('.')[0]}:{z.id}",
         description=f"{z.kind} merge {z.id} of {net_file.name} ({z.merge_length_m:.0f} m)",
         network=net_file,
-        additional=(
-            data_dir("routes") / "vtypes.add.xml",
-            *(Path(a).resolve() for a in additional),
-        ),
+        additional=(*vtypes_for([*files, *extra]), *extra),
         seed=1,
         sim=SimConfig(
             step_length_s=step_length_s,
