@@ -85,6 +85,26 @@ def _check_route(net: Any, edges: list[str], where: str, file: Path) -> None:
             )
 
 
+def _check_route_file(net: Any, root: ET.Element, file: Path) -> None:
+    """Every route's edges, and the from / to / via edges of every trip, flow and vehicle,
+    are in the network (SUMO finds an unknown one only after it starts, and exits)."""
+    for el in root.iter():
+        tag = _local(el.tag)
+        name = f"<{tag} id={el.get('id', '(unnamed)')!r}>"
+        if tag == "route" and el.get("edges"):
+            _check_route(
+                net, str(el.get("edges")).split(), f"route {el.get('id', '(unnamed)')!r}", file
+            )
+        if tag not in ("trip", "flow", "vehicle"):
+            continue
+        for attr in ("from", "to", "via"):
+            for e in str(el.get(attr) or "").split():
+                if not net.hasEdge(e):
+                    raise InputError(
+                        f"{file}: {name} {attr}={e!r}: edge {e!r} is not in the network"
+                    )
+
+
 def _check_vehicle(
     cfg: ScenarioConfig, v: VehicleConfig, net: Any, types: set[str], vmax: dict[str, float]
 ) -> None:
@@ -204,14 +224,7 @@ def preflight(cfg: ScenarioConfig, cache: FileCache | None = None) -> None:
         route_root = cache.tree(route_file, f"route file of demand {cfg.background.demand!r}")
         if _local(route_root.tag) != "routes":
             raise InputError(f"{route_file}: expected a <routes> file, found <{route_root.tag}>")
-        for el in route_root.iter():
-            if _local(el.tag) == "route" and el.get("edges"):
-                _check_route(
-                    net,
-                    str(el.get("edges")).split(),
-                    f"route {el.get('id', '(unnamed)')!r}",
-                    route_file,
-                )
+        _check_route_file(net, route_root, route_file)
         route_roots.append(route_root)
     types = _type_ids([*roots, *route_roots])
     vmax = _type_max_speeds([*roots, *route_roots])
