@@ -92,7 +92,7 @@ def _cmd_net_inspect(args: argparse.Namespace) -> int:
         return 0
     zones = zones_of(net)
     if not zones:
-        print(f"{net}: no merge zone (no lane ends while its left neighbour goes on)")
+        print(f"{net}: no merge zone (no lane ends while a neighbour goes on)")
         return 0
     print(f"{'zone':<22} {'kind':<10} {'length':>7} {'limit':>6} {'ramp':>6} {'width':>5} "
           f"{'curv':>7}  ramp edge / merge lanes / target lanes")  # fmt: skip
@@ -102,6 +102,8 @@ def _cmd_net_inspect(args: argparse.Namespace) -> int:
             f"{z.ramp_speed_mps:6.1f} {z.lane_width_m:5.2f} {z.max_curvature_1pm:7.4f}  "
             f"{z.ramp_edge or '-'} / {','.join(z.merge_lanes)} / {','.join(z.target_lanes)}"
         )
+        if z.not_supported:
+            print(f"{'':<22} not supported: {z.not_supported}")
     return 0
 
 

@@ -44,16 +44,20 @@ def test_a_straight_highway_has_no_merge_zone() -> None:
 
 @needs_game
 @pytest.mark.parametrize(
-    ("net", "zones"),
+    ("net", "zones", "left_side"),
     [
-        ("ramp/ramp.net.xml", {"gneE7_0"}),
-        ("A10KW/osm.net.xml", {"264308374_0", "4054057_0"}),  # the east and west ramps
-        ("highway/highway.net.xml", {"E0_0"}),
+        ("ramp/ramp.net.xml", {"gneE7_0"}, set()),
+        ("A10KW/osm.net.xml", {"264308374_0", "4054057_0"}, set()),  # the east and west ramps
+        # a ramp zipped into the main road, then an acceleration lane; and a left-side ramp
+        ("highway/highway.net.xml", {"E0_0", "201283198.145_0"}, {"201285010_1"}),
     ],
 )
-def test_the_motorway_on_ramps_of_the_sumo_wheel(net: str, zones: set[str]) -> None:
+def test_the_motorway_on_ramps_of_the_sumo_wheel(
+    net: str, zones: set[str], left_side: set[str]
+) -> None:
     found = zones_of(GAME / net)
-    assert {z.id for z in found} == zones
+    assert {z.id for z in found} == zones | left_side
+    assert {z.id for z in found if z.not_supported} == left_side
     for z in found:
         assert z.kind is ZoneKind.ON_RAMP and z.ramp_edge
         assert 100.0 < z.merge_length_m < 300.0
@@ -283,8 +287,16 @@ def test_sidewalks_are_not_where_the_ego_or_the_ramp_traffic_start(tmp_path: Pat
 
 @needs_game
 def test_a_dead_end_with_a_u_turn_is_not_a_lane_drop() -> None:
-    # DRT: a two-lane street ends, its left lane turns round onto the other carriageway
-    assert zones_of(GAME / "DRT" / "osm.net.xml") == []
+    # DRT: a two-lane street ends, its left lane turns round onto the other carriageway.
+    # What DRT has are left lanes that end beside a lane that goes on (listed, refused)
+    import sumolib
+
+    net = sumolib.net.readNet(str(GAME / "DRT" / "osm.net.xml"))
+    zones = zones_of(GAME / "DRT" / "osm.net.xml")
+    assert {z.kind for z in zones} == {ZoneKind.LANE_DROP}
+    for z in zones:
+        assert z.not_supported and "lane drop on the left of the road" in z.not_supported
+        assert net.getLane(z.merge_lanes[-1]).getOutgoing() == []  # no U-turn: it ends
 
 
 def test_sumo_args_may_hold_commas_and_short_options_are_checked(tmp_path: Path) -> None:

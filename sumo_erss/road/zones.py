@@ -1,10 +1,16 @@
 """Merge zones of any SUMO network, found with sumolib.
 
-A merge zone is a lane that ends while its left neighbour continues: an on-ramp's
-acceleration lane (fed by a ramp edge) or a lane drop of the main carriageway. For each
-zone the acceleration lane is followed upstream (while it runs alongside the main road)
-and the target lane - the ending lane's left neighbour - upstream and downstream along
-its connections, so curved OSM geometry and junctions in between do not matter.
+A merge zone is a lane that ends while a neighbour continues: an on-ramp's acceleration
+lane (fed by a ramp edge), a lane drop of the main carriageway, or a zipper drop (the
+lane leads only where its neighbour leads, into an edge of fewer lanes). For each zone
+the acceleration lane is followed upstream (while it runs alongside the main road) and
+the target lane - the ending lane's neighbour - upstream and downstream along its
+connections, so curved OSM geometry and junctions in between do not matter.
+
+The planner merges to the left, into the lane above the merge lane's index (right-hand
+traffic, the ramp on the right). A zone of another kind - a merge to the right
+(left-hand traffic, a left-side ramp) - is listed with :attr:`MergeZone.not_supported`,
+the reason a run refuses it.
 """
 
 from __future__ import annotations
@@ -25,6 +31,7 @@ _TARGET_REACH_M = 400.0
 class ZoneKind(StrEnum):
     ON_RAMP = "on_ramp"  # an acceleration lane fed by a ramp edge
     LANE_DROP = "lane_drop"  # a lane of the carriageway ends
+    ZIPPER = "zipper"  # two lanes lead into one (a zipper junction): the outer one ends
 
 
 @dataclass(frozen=True)
@@ -44,6 +51,8 @@ class MergeZone:
     ramp_speed_mps: float  # of the ramp edge (or of the acceleration lane)
     lane_width_m: float
     max_curvature_1pm: float  # of the target lane along the zone
+    #: why a run cannot use this zone (None: it can); net inspect lists it, run refuses it
+    not_supported: str | None = None
 
     @property
     def ego_route(self) -> tuple[str, ...]:
@@ -69,14 +78,35 @@ def _continues(lane: Any) -> bool:
     return bool(_onward(lane))
 
 
-def _left(lane: Any) -> Any | None:
+#: the neighbour of a lane toward the higher lane index (+1: left in right-hand traffic)
+#: or the lower (-1)
+_UP, _DOWN = 1, -1
+
+
+def _beside(lane: Any, step: int = _UP) -> Any | None:
     lanes = lane.getEdge().getLanes()
-    i = lane.getIndex()
-    return lanes[i + 1] if i + 1 < len(lanes) else None
+    i = lane.getIndex() + step
+    return lanes[i] if 0 <= i < len(lanes) else None
 
 
 def _is_drivable(lane: Any) -> bool:
     return bool(lane.allows("passenger"))
+
+
+def _into(lane: Any) -> set[Any]:
+    return {c.getToLane() for c in _onward(lane)}
+
+
+def _ends_beside(lane: Any, other: Any) -> bool:
+    """``lane`` ends beside ``other``, which goes on: it has no way on, or (a zipper) it
+    leads only where ``other`` leads, into an edge of fewer lanes."""
+    if not _is_drivable(lane) or not _is_drivable(other) or not _continues(other):
+        return False
+    into = _into(lane)
+    if not into:
+        return True
+    fewer = all(t.getEdge().getLaneNumber() < lane.getEdge().getLaneNumber() for t in into)
+    return fewer and into <= _into(other)
 
 
 def find_merge_zones(net: Any) -> list[MergeZone]:
@@ -86,54 +116,83 @@ def find_merge_zones(net: Any) -> list[MergeZone]:
         if edge.getFunction() == "internal":
             continue
         for lane in edge.getLanes():
-            left = _left(lane)
-            if left is None or not _is_drivable(lane) or not _is_drivable(left):
-                continue
-            if _continues(lane) or not _continues(left):
-                continue  # a lane that ends while its left neighbour goes on
-            zones.append(_zone(lane))
+            up, down = _beside(lane, _UP), _beside(lane, _DOWN)
+            if up is not None and _ends_beside(lane, up):
+                zones.append(_zone(lane, _UP))
+            elif down is not None and _ends_beside(lane, down):
+                if lane.getOutgoing() and not _continues(lane):
+                    continue  # a lane that only turns round (a U-turn lane), no merge
+                if _continues(lane) and _ends_beside(down, lane):
+                    continue  # a zipper: the lower lane ends (found above)
+                zones.append(_zone(lane, _DOWN))
     return sorted(zones, key=lambda z: z.id)
 
 
-def _zone(end_lane: Any) -> MergeZone:
-    merge, ramp = _acceleration_chain(end_lane)
-    core = [_left(m) for m in merge]
+def _zone(end_lane: Any, step: int) -> MergeZone:
+    merge, ramp = _acceleration_chain(end_lane, step)
+    core = [_beside(m, step) for m in merge]
     target = _extend_target([c for c in core if c is not None], ramp)
     length = float(sum(m.getLength() for m in merge))
     shape = np.array([p for lane in target for p in lane.getShape()], dtype=float)
     ramp_speed = ramp.getSpeed() if ramp is not None else merge[0].getSpeed()
+    kind = ZoneKind.ON_RAMP if ramp is not None else ZoneKind.LANE_DROP
+    if ramp is None and _continues(end_lane):
+        kind = ZoneKind.ZIPPER
+    lanes = len(end_lane.getEdge().getLanes())
     return MergeZone(
         id=end_lane.getID(),
-        kind=ZoneKind.ON_RAMP if ramp is not None else ZoneKind.LANE_DROP,
+        kind=kind,
         merge_lanes=tuple(m.getID() for m in merge),
         target_lanes=tuple(t.getID() for t in target),
-        left_lanes=len(end_lane.getEdge().getLanes()) - end_lane.getIndex() - 2,
+        left_lanes=lanes - end_lane.getIndex() - 2 if step == _UP else end_lane.getIndex() - 1,
         ramp_edge=ramp.getID() if ramp is not None else None,
-        ramp_lane=_feeding_lane(merge[0], ramp),
+        ramp_lane=_feeding_lane(merge[0], ramp, step),
         merge_length_m=length,
         speed_limit_mps=float(min(c.getSpeed() for c in core if c is not None)),
         ramp_speed_mps=float(ramp_speed),
         lane_width_m=float(np.mean([m.getWidth() for m in merge])),
         max_curvature_1pm=_max_curvature(shape),
+        not_supported=_not_supported(end_lane, step, kind),
     )
 
 
-def _acceleration_chain(end_lane: Any) -> tuple[list[Any], Any | None]:
+def _not_supported(end_lane: Any, step: int, kind: ZoneKind) -> str | None:
+    """Why the planner cannot merge here (None: it can): it merges to the left, into the
+    lane above the merge lane's index."""
+    other: Any = _beside(end_lane, step)  # a zone's target lane: never None
+    a, b = np.array(other.getShape()[-2:], dtype=np.float64)
+    p = np.array(end_lane.getShape()[-1], dtype=np.float64)
+    u = (b - a) / max(float(np.hypot(*(b - a))), 1e-9)
+    merges_left = float(u[0] * (p - a)[1] - u[1] * (p - a)[0]) < 0.0  # the lane lies right
+    if step == _UP and merges_left:
+        return None
+    lefthand = merges_left != (step == _UP)  # the lane index grows to the right
+    what = {ZoneKind.ON_RAMP: "on-ramp", ZoneKind.LANE_DROP: "lane drop"}.get(kind, "zipper drop")
+    return (
+        f"{what} on the {'right' if merges_left else 'left'} of the road in "
+        f"{'left' if lefthand else 'right'}-hand traffic: the ego would merge to the "
+        f"{'left' if merges_left else 'right'} into the lane of "
+        f"{'higher' if step == _UP else 'lower'} index; the planner merges only to the left "
+        "into the lane of the next higher index (right-hand traffic)"
+    )
+
+
+def _acceleration_chain(end_lane: Any, step: int = _UP) -> tuple[list[Any], Any | None]:
     """The ending lane and its predecessors that run alongside the main road, upstream
     first; and the edge feeding the first of them (None: the lane starts with the road)."""
     chain = [end_lane]
     while sum(lane.getLength() for lane in chain) < _MERGE_REACH_M:
         first = chain[0]
         preds = [p for p in first.getIncoming() if p not in chain]
-        alongside = [p for p in preds if _left(p) is not None and _feeds_left(p, first)]
+        alongside = [p for p in preds if _feeds_beside(p, first, step)]
         if len(alongside) != 1:
             break
         chain.insert(0, alongside[0])
     first = chain[0]
-    feeders = [p for p in first.getIncoming() if _left(p) is None or not _feeds_left(p, first)]
+    feeders = [p for p in first.getIncoming() if not _feeds_beside(p, first, step)]
     feeder_edges = {p.getEdge() for p in feeders}  # a ramp of two lanes is one edge
     ramp = feeder_edges.pop() if len(feeder_edges) == 1 else None
-    beside = _left(first)
+    beside = _beside(first, step)
     if ramp is not None and beside is not None:
         main_preds = {p.getEdge().getID() for p in beside.getIncoming()}
         if ramp.getID() in main_preds:
@@ -141,18 +200,20 @@ def _acceleration_chain(end_lane: Any) -> tuple[list[Any], Any | None]:
     return chain, ramp
 
 
-def _feeding_lane(first: Any, ramp: Any | None) -> int:
+def _feeding_lane(first: Any, ramp: Any | None, step: int = _UP) -> int:
     """The index of the lane the ego starts in: the ramp's lane that leads into the first
-    acceleration lane (the rightmost such), or the first acceleration lane's own."""
+    acceleration lane (the outermost such), or the first acceleration lane's own."""
     if ramp is None:
         return int(first.getIndex())
     into = [p.getIndex() for p in first.getIncoming() if p.getEdge() is ramp and _is_drivable(p)]
-    return int(min(into)) if into else int(first.getIndex())
+    if not into:
+        return int(first.getIndex())
+    return int(min(into) if step == _UP else max(into))
 
 
-def _feeds_left(pred: Any, lane: Any) -> bool:
-    """``pred``'s left neighbour leads into ``lane``'s left neighbour (both run on)."""
-    pl, ll = _left(pred), _left(lane)
+def _feeds_beside(pred: Any, lane: Any, step: int = _UP) -> bool:
+    """``pred``'s neighbour (on the ``step`` side) leads into ``lane``'s (both run on)."""
+    pl, ll = _beside(pred, step), _beside(lane, step)
     return pl is not None and ll is not None and any(c.getToLane() is ll for c in _onward(pl))
 
 

@@ -34,7 +34,9 @@ _START_SPEED_MAX_MPS = 25.0
 
 
 def pick_zone(net_file: Path, zone: str | None) -> MergeZone:
-    """The zone called ``zone`` (None or "auto": the only one, or the longest) of a network."""
+    """The zone called ``zone`` (None or "auto": the longest on-ramp, else the longest zone,
+    the planner supports) of a network; InputError with the reason for a zone it does not
+    support (:attr:`MergeZone.not_supported`)."""
     zones = zones_of(net_file)
     if not zones:
         raise InputError(
@@ -42,11 +44,21 @@ def pick_zone(net_file: Path, zone: str | None) -> MergeZone:
             "give road.target_lanes and road.merge_lanes in a scenario file"
         )
     if zone in (None, "auto"):
-        return max(zones, key=lambda z: (z.kind == ZoneKind.ON_RAMP, z.merge_length_m))
+        usable = [z for z in zones if z.not_supported is None]
+        if not usable:
+            raise InputError(
+                f"{net_file}: no merge zone the planner supports; zone {zones[0].id!r}: "
+                f"not supported: {zones[0].not_supported}"
+            )
+        return max(usable, key=lambda z: (z.kind == ZoneKind.ON_RAMP, z.merge_length_m))
     by_id = {z.id: z for z in zones}
     if zone not in by_id:
         raise InputError(
             f"--zone: {zone!r} is not a merge zone of {net_file}; zones: {', '.join(by_id)}"
+        )
+    if by_id[zone].not_supported:
+        raise InputError(
+            f"--zone: zone {zone!r} of {net_file}: not supported: {by_id[zone].not_supported}"
         )
     return by_id[zone]
 

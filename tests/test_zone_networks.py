@@ -1,0 +1,148 @@
+"""The networks users have, built with netconvert: a right-hand on-ramp, the same with
+--lefthand, a left-side on-ramp, a zipper drop (two lanes into one). `net inspect` lists
+every zone; `run --network --zone` runs each one it lists as supported and refuses each
+other with the reason it lists."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import sumo_erss
+from sumo_erss.road.zones import ZoneKind, zones_of
+from sumo_erss.scenario.zone_scenario import zone_scenario
+
+_NODES = """<nodes>
+ <node id="a" x="0" y="0"/><node id="b" x="500" y="0"/><node id="c" x="750" y="0"{c}/>
+ <node id="d" x="1300" y="0"/><node id="r" x="200" y="{ramp_y}"/>
+</nodes>"""
+
+_RAMP = """<edges><edge id="A" from="a" to="b" numLanes="2" speed="30"/>
+<edge id="R" from="r" to="b" numLanes="1" speed="20"/>
+<edge id="B" from="b" to="c" numLanes="3" speed="30"/>
+<edge id="C" from="c" to="d" numLanes="2" speed="30"/></edges>"""
+
+#: the ramp into lane 0 (the right in right-hand traffic), or into lane 2 (the left)
+_RIGHT = """<connections><connection from="A" to="B" fromLane="0" toLane="1"/>
+<connection from="A" to="B" fromLane="1" toLane="2"/>
+<connection from="R" to="B" fromLane="0" toLane="0"/>
+<connection from="B" to="C" fromLane="1" toLane="0"/>
+<connection from="B" to="C" fromLane="2" toLane="1"/></connections>"""
+_LEFT = """<connections><connection from="A" to="B" fromLane="0" toLane="0"/>
+<connection from="A" to="B" fromLane="1" toLane="1"/>
+<connection from="R" to="B" fromLane="0" toLane="2"/>
+<connection from="B" to="C" fromLane="0" toLane="0"/>
+<connection from="B" to="C" fromLane="1" toLane="1"/></connections>"""
+
+_ZIPPER = """<edges><edge id="A" from="a" to="b" numLanes="2" speed="30"/>
+<edge id="B" from="b" to="c" numLanes="2" speed="30"/>
+<edge id="C" from="c" to="d" numLanes="1" speed="30"/></edges>"""
+
+#: kind -> (nodes' extras, edges, connections, netconvert options)
+_KINDS = {
+    "right_hand": ({"c": "", "ramp_y": "-100"}, _RAMP, _RIGHT, []),
+    "left_hand": ({"c": "", "ramp_y": "-100"}, _RAMP, _RIGHT, ["--lefthand"]),
+    "left_side": ({"c": "", "ramp_y": "100"}, _RAMP, _LEFT, []),
+    "zipper": ({"c": ' type="zipper"', "ramp_y": "-100"}, _ZIPPER, "<connections/>", []),
+}
+
+REASON_TAIL = "the planner merges only to the left into the lane of the next higher index"
+
+
+def _build(tmp: Path, kind: str) -> Path:
+    from sumo_erss.sim.sumo_types import sumo_binary
+
+    nodes, edges, connections, options = _KINDS[kind]
+    (tmp / "n.nod.xml").write_text(_NODES.format(**nodes))
+    (tmp / "n.edg.xml").write_text(edges)
+    (tmp / "n.con.xml").write_text(connections)
+    out = tmp / f"{kind}.net.xml"
+    subprocess.run(
+        [sumo_binary("netconvert"), "-n", "n.nod.xml", "-e", "n.edg.xml", "-x", "n.con.xml",
+         *options, "-o", str(out)], cwd=tmp, check=True, capture_output=True,
+    )  # fmt: skip
+    return out
+
+
+def _cli(*args: str, cwd: Path) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "sumo_erss", *args], cwd=cwd, capture_output=True, text=True
+    )
+
+
+def _inspect(net: Path, cwd: Path) -> dict[str, str | None]:
+    """zone id -> the reason `net inspect` gives for not supporting it (None: supported)."""
+    p = _cli("net", "inspect", str(net), cwd=cwd)
+    assert p.returncode == 0, p.stdout + p.stderr
+    _, *rows = p.stdout.splitlines()
+    out: dict[str, str | None] = {}
+    last = ""
+    for row in rows:
+        if row.startswith(" "):
+            out[last] = row.strip().removeprefix("not supported: ")
+        else:
+            last = row.split()[0]
+            out[last] = None
+    return out
+
+
+@pytest.mark.parametrize(
+    ("kind", "zone", "zone_kind", "supported"),
+    [
+        ("right_hand", "B_0", ZoneKind.ON_RAMP, True),
+        ("left_hand", "B_0", ZoneKind.ON_RAMP, False),
+        ("left_side", "B_2", ZoneKind.ON_RAMP, False),
+        ("zipper", "B_0", ZoneKind.ZIPPER, True),
+    ],
+)
+def test_net_inspect_and_run_agree_on_every_zone(
+    tmp_path: Path, kind: str, zone: str, zone_kind: ZoneKind, supported: bool
+) -> None:
+    net = _build(tmp_path, kind)
+    (found,) = zones_of(net)
+    assert found.id == zone and found.kind is zone_kind
+    listed = _inspect(net, tmp_path)
+    assert set(listed) == {zone}
+    p = _cli("run", "--network", str(net), "--zone", zone, "--set", "sim.duration_s=20",
+             "--out", str(tmp_path / "run"), cwd=tmp_path)  # fmt: skip
+    if supported:
+        assert listed[zone] is None
+        assert p.returncode == 0, p.stdout + p.stderr
+        assert "completed" in p.stdout
+    else:
+        reason = listed[zone]
+        assert reason and REASON_TAIL in reason
+        assert p.returncode == 2, p.stdout + p.stderr
+        assert len(p.stderr.strip().splitlines()) == 1 and f"not supported: {reason}" in p.stderr
+        # the automatic pick refuses it with the same reason
+        auto = _cli("run", "--network", str(net), cwd=tmp_path)
+        assert auto.returncode == 2 and f"not supported: {reason}" in auto.stderr
+
+
+def test_the_reasons_say_which_side_and_which_traffic(tmp_path: Path) -> None:
+    left_hand = zones_of(_build(tmp_path, "left_hand"))[0].not_supported or ""
+    left_side = zones_of(_build(tmp_path, "left_side"))[0].not_supported or ""
+    assert left_hand.startswith("on-ramp on the left of the road in left-hand traffic")
+    assert left_side.startswith("on-ramp on the left of the road in right-hand traffic")
+    assert "merge to the right" in left_hand and "merge to the right" in left_side
+
+
+@pytest.mark.parametrize("kind", ["right_hand", "zipper"])
+def test_the_ego_is_taken_over_in_the_merge_lane_and_merges(tmp_path: Path, kind: str) -> None:
+    net = _build(tmp_path, kind)
+    r = sumo_erss.run(zone_scenario(net, duration_s=20.0))
+    assert r.status == "completed", r.reason
+    assert any(e["kind"] == "takeover" for e in r.events)
+    ego = r.history[r.history["id"] == "ego"]
+    assert int(ego["lane"].iloc[0]) == -1 and int(ego["lane"].iloc[-1]) == 0
+    assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+
+
+def test_a_zipper_drop_is_two_lanes_into_one(tmp_path: Path) -> None:
+    (z,) = zones_of(_build(tmp_path, "zipper"))
+    assert z.merge_lanes == ("A_0", "B_0") and z.target_lanes == ("A_1", "B_1", "C_0")
+    assert z.left_lanes == 0 and z.ramp_edge is None
+    assert z.ego_route == ("A", "B", "C")
