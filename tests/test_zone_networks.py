@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 
 import pytest
@@ -77,7 +78,9 @@ def _inspect(net: Path, cwd: Path) -> dict[str, str | None]:
     """zone id -> the reason `net inspect` gives for not supporting it (None: supported)."""
     p = _cli("net", "inspect", str(net), cwd=cwd)
     assert p.returncode == 0, p.stdout + p.stderr
-    _, *rows = p.stdout.splitlines()
+    header, *rows = p.stdout.splitlines()
+    for unit in ("length_m", "limit_mps", "ramp_mps", "width_m", "curv_1pm"):
+        assert unit in header
     out: dict[str, str | None] = {}
     last = ""
     for row in rows:
@@ -146,3 +149,25 @@ def test_a_zipper_drop_is_two_lanes_into_one(tmp_path: Path) -> None:
     assert z.merge_lanes == ("A_0", "B_0") and z.target_lanes == ("A_1", "B_1", "C_0")
     assert z.left_lanes == 0 and z.ramp_edge is None
     assert z.ego_route == ("A", "B", "C")
+
+
+def test_the_printed_scenario_names_no_absolute_path(tmp_path: Path) -> None:
+    """`net inspect --toml` writes paths relative to the folder it runs in (where the file
+    is saved), and leaves the package's own files to the loader."""
+    net = _build(tmp_path, "right_hand")
+    work = tmp_path / "work"
+    work.mkdir()
+    p = _cli("net", "inspect", str(net), "--toml", cwd=work)
+    assert p.returncode == 0, p.stderr
+    data = tomllib.loads(p.stdout)
+    assert data["network"] == "../right_hand.net.xml"
+    assert "site-packages" not in p.stdout and str(tmp_path) not in p.stdout
+    assert data["road"]["zone"] == "B_0"
+    (work / "zone.toml").write_text(p.stdout)
+    # the folder moves, the network with it: the scenario still runs
+    moved = tmp_path / "elsewhere"
+    (moved / "work").mkdir(parents=True)
+    net.rename(moved / net.name)
+    (work / "zone.toml").rename(moved / "work" / "zone.toml")
+    r = sumo_erss.run(moved / "work" / "zone.toml", overrides={"sim.duration_s": 20.0})
+    assert r.status == "completed", r.reason

@@ -95,7 +95,7 @@ def test_inspect_prints_a_scenario_that_runs_as_it_stands(tmp_path: Path) -> Non
     toml = _cli("net", "inspect", str(net), "--toml", cwd=tmp_path)
     assert toml.returncode == 0
     (tmp_path / "zone.toml").write_text(toml.stdout)
-    assert toml.stdout == zone_toml(zone_scenario(net))
+    assert toml.stdout == zone_toml(zone_scenario(net), base=tmp_path)
     r = sumo_erss.run(tmp_path / "zone.toml", overrides={"sim.duration_s": 30.0})
     assert r.status == "completed", r.reason
 

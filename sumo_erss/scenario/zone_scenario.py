@@ -11,6 +11,7 @@ already; background traffic comes from the route files given, if any.
 from __future__ import annotations
 
 import json
+import os
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -25,7 +26,7 @@ from sumo_erss.scenario.config import (
     SimConfig,
     VehicleConfig,
 )
-from sumo_erss.scenario.vtypes import vtypes_for
+from sumo_erss.scenario.vtypes import package_vtypes, vtypes_for
 
 #: the ego starts this far before the acceleration lane on the ramp, m
 _RAMP_START_M = 50.0
@@ -109,7 +110,7 @@ def zone_scenario(
             demand="none", routes=(("none", data_dir("routes") / "empty.rou.xml"),)
         )
     extra = [Path(a).resolve() for a in additional]
-    road = RoadConfig(z.target_lanes, z.merge_lanes, z.left_lanes)
+    road = RoadConfig(z.target_lanes, z.merge_lanes, z.left_lanes, zone=z.id)
     if warmup_s is None:  # with background traffic, let it fill the road first
         from sumo_erss.scenario.load import default_warmup_s
 
@@ -146,17 +147,46 @@ def _toml_list(items: Sequence[str]) -> str:
     return "[" + ", ".join(_q(x) for x in items) + "]"
 
 
-def zone_toml(cfg: ScenarioConfig) -> str:
-    """A scenario file for a zone-built config that runs as it stands (paths absolute)."""
-    ego = cfg.vehicles[0]
+def _rel(path: Path, base: Path | None) -> str:
+    """``path`` as the scenario file writes it: relative to ``base`` (its folder), or
+    absolute without one."""
+    return str(path) if base is None else os.path.relpath(path, base.resolve())
+
+
+def _header(cfg: ScenarioConfig, base: Path | None) -> list[str]:
+    """The top-level keys. With ``base``, the package's own files (its vehicle types, the
+    empty demand) are left out: ``road.zone`` makes the loader take them from the
+    installed package, so the file does not name a site-packages path."""
+    lines = [f"name = {_q(cfg.name)}", f"description = {_q(cfg.description)}",
+             f"network = {_q(_rel(cfg.network, base))}"]  # fmt: skip
+    if base is None or tuple(cfg.additional) != (package_vtypes(),):
+        lines.append(f"additional = {_toml_list([_rel(a, base) for a in cfg.additional])}")
+    return [*lines, f"seed = {cfg.seed}"]
+
+
+def _background(cfg: ScenarioConfig, base: Path | None) -> list[str]:
     level = cfg.background.demand
+    files = cfg.background.route_files
+    if base is not None and level == "none" and files == (data_dir("routes") / "empty.rou.xml",):
+        return []
+    return [
+        "[background]",
+        f"demand = {_q(level)}",
+        f"routes = {{ {level} = {_toml_list([_rel(f, base) for f in files])} }}",
+        f"scale = {cfg.background.scale}",
+        "",
+    ]
+
+
+def zone_toml(cfg: ScenarioConfig, base: Path | None = None) -> str:
+    """A scenario file for a zone-built config that runs as it stands: paths absolute, or
+    (``base``: the folder the file is saved in) relative to ``base``, the package's own
+    files left to the loader (``road.zone``)."""
+    ego = cfg.vehicles[0]
+    zone = [f"zone = {_q(cfg.road.zone)}"] if base is not None and cfg.road.zone else []
     return "\n".join(
         [
-            f"name = {_q(cfg.name)}",
-            f"description = {_q(cfg.description)}",
-            f"network = {_q(cfg.network)}",
-            f"additional = {_toml_list([str(a) for a in cfg.additional])}",
-            f"seed = {cfg.seed}",
+            *_header(cfg, base),
             "",
             "[sim]",
             f"step_length_s = {cfg.sim.step_length_s}",
@@ -165,15 +195,12 @@ def zone_toml(cfg: ScenarioConfig) -> str:
             f"warmup_s = {cfg.sim.warmup_s}",
             "",
             "[road]",
+            *zone,
             f"target_lanes = {_toml_list(cfg.road.target_lanes)}",
             f"merge_lanes = {_toml_list(cfg.road.merge_lanes)}",
             f"left_lanes = {cfg.road.left_lanes}",
             "",
-            "[background]",
-            f"demand = {_q(level)}",
-            f"routes = {{ {level} = {_toml_list([str(f) for f in cfg.background.route_files])} }}",
-            f"scale = {cfg.background.scale}",
-            "",
+            *_background(cfg, base),
             "[planner]",
             f"name = {_q(cfg.planner.name)}",
             "",
