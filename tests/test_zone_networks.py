@@ -1,7 +1,7 @@
 """The networks users have, built with netconvert: a right-hand on-ramp, the same with
 --lefthand, a left-side on-ramp, a zipper drop (two lanes into one). `net inspect` lists
-every zone; `run --network --zone` runs each one it lists as supported and refuses each
-other with the reason it lists."""
+every zone, and `run --network --zone` runs each one it lists: the ego is taken over in
+the merge lane and merges (to the right, too: the reference line is mirrored)."""
 
 from __future__ import annotations
 
@@ -23,8 +23,11 @@ _NODES = """<nodes>
 
 _RAMP = """<edges><edge id="A" from="a" to="b" numLanes="2" speed="30"/>
 <edge id="R" from="r" to="b" numLanes="1" speed="20"/>
-<edge id="B" from="b" to="c" numLanes="3" speed="30"/>
+<edge id="B" from="b" to="c" numLanes="3" speed="30"{shape}/>
 <edge id="C" from="c" to="d" numLanes="2" speed="30"/></edges>"""
+#: a left-side ramp: the third lane is added on the left (netconvert lays an edge's lanes
+#: out to the right of its line: moved up one lane, the main lanes run straight on)
+_UP_ONE_LANE = ' shape="500,3.2 750,3.2"'
 
 #: the ramp into lane 0 (the right in right-hand traffic), or into lane 2 (the left)
 _RIGHT = """<connections><connection from="A" to="B" fromLane="0" toLane="1"/>
@@ -44,13 +47,11 @@ _ZIPPER = """<edges><edge id="A" from="a" to="b" numLanes="2" speed="30"/>
 
 #: kind -> (nodes' extras, edges, connections, netconvert options)
 _KINDS = {
-    "right_hand": ({"c": "", "ramp_y": "-100"}, _RAMP, _RIGHT, []),
-    "left_hand": ({"c": "", "ramp_y": "-100"}, _RAMP, _RIGHT, ["--lefthand"]),
-    "left_side": ({"c": "", "ramp_y": "100"}, _RAMP, _LEFT, []),
+    "right_hand": ({"c": "", "ramp_y": "-100"}, _RAMP.format(shape=""), _RIGHT, []),
+    "left_hand": ({"c": "", "ramp_y": "-100"}, _RAMP.format(shape=""), _RIGHT, ["--lefthand"]),
+    "left_side": ({"c": "", "ramp_y": "100"}, _RAMP.format(shape=_UP_ONE_LANE), _LEFT, []),
     "zipper": ({"c": ' type="zipper"', "ramp_y": "-100"}, _ZIPPER, "<connections/>", []),
 }
-
-REASON_TAIL = "the planner merges only to the left into the lane of the next higher index"
 
 
 def _build(tmp: Path, kind: str) -> Path:
@@ -93,47 +94,28 @@ def _inspect(net: Path, cwd: Path) -> dict[str, str | None]:
 
 
 @pytest.mark.parametrize(
-    ("kind", "zone", "zone_kind", "supported"),
+    ("kind", "zone", "zone_kind", "target"),
     [
-        ("right_hand", "B_0", ZoneKind.ON_RAMP, True),
-        ("left_hand", "B_0", ZoneKind.ON_RAMP, False),
-        ("left_side", "B_2", ZoneKind.ON_RAMP, False),
-        ("zipper", "B_0", ZoneKind.ZIPPER, True),
+        ("right_hand", "B_0", ZoneKind.ON_RAMP, "B_1"),
+        ("left_hand", "B_0", ZoneKind.ON_RAMP, "B_1"),  # lane 0 is the left one there
+        ("left_side", "B_2", ZoneKind.ON_RAMP, "B_1"),
+        ("zipper", "B_0", ZoneKind.ZIPPER, "B_1"),
     ],
 )
 def test_net_inspect_and_run_agree_on_every_zone(
-    tmp_path: Path, kind: str, zone: str, zone_kind: ZoneKind, supported: bool
+    tmp_path: Path, kind: str, zone: str, zone_kind: ZoneKind, target: str
 ) -> None:
     net = _build(tmp_path, kind)
     (found,) = zones_of(net)
-    assert found.id == zone and found.kind is zone_kind
-    listed = _inspect(net, tmp_path)
-    assert set(listed) == {zone}
+    assert found.id == zone and found.kind is zone_kind and target in found.target_lanes
+    assert _inspect(net, tmp_path) == {zone: None}
     p = _cli("run", "--network", str(net), "--zone", zone, "--set", "sim.duration_s=20",
              "--out", str(tmp_path / "run"), cwd=tmp_path)  # fmt: skip
-    if supported:
-        assert listed[zone] is None
-        assert p.returncode == 0, p.stdout + p.stderr
-        assert "completed" in p.stdout
-    else:
-        reason = listed[zone]
-        assert reason and REASON_TAIL in reason
-        assert p.returncode == 2, p.stdout + p.stderr
-        assert len(p.stderr.strip().splitlines()) == 1 and f"not supported: {reason}" in p.stderr
-        # the automatic pick refuses it with the same reason
-        auto = _cli("run", "--network", str(net), cwd=tmp_path)
-        assert auto.returncode == 2 and f"not supported: {reason}" in auto.stderr
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "completed (merged)" in p.stdout
 
 
-def test_the_reasons_say_which_side_and_which_traffic(tmp_path: Path) -> None:
-    left_hand = zones_of(_build(tmp_path, "left_hand"))[0].not_supported or ""
-    left_side = zones_of(_build(tmp_path, "left_side"))[0].not_supported or ""
-    assert left_hand.startswith("on-ramp on the left of the road in left-hand traffic")
-    assert left_side.startswith("on-ramp on the left of the road in right-hand traffic")
-    assert "merge to the right" in left_hand and "merge to the right" in left_side
-
-
-@pytest.mark.parametrize("kind", ["right_hand", "zipper"])
+@pytest.mark.parametrize("kind", ["right_hand", "left_hand", "left_side", "zipper"])
 def test_the_ego_is_taken_over_in_the_merge_lane_and_merges(tmp_path: Path, kind: str) -> None:
     net = _build(tmp_path, kind)
     r = sumo_erss.run(zone_scenario(net, duration_s=20.0))
@@ -141,7 +123,24 @@ def test_the_ego_is_taken_over_in_the_merge_lane_and_merges(tmp_path: Path, kind
     assert any(e["kind"] == "takeover" for e in r.events)
     ego = r.history[r.history["id"] == "ego"]
     assert int(ego["lane"].iloc[0]) == -1 and int(ego["lane"].iloc[-1]) == 0
+    assert abs(float(ego["d"].iloc[-1])) < 0.2  # centred on the target lane
+    assert float(ego["heading_error"].abs().max()) < 0.15  # a smooth change, no swerve
+    assert r.kpis["lateral_overshoot_m"] < 0.1
     assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
+
+
+def test_a_merge_to_the_right_is_a_mirrored_merge_to_the_left(tmp_path: Path) -> None:
+    from sumo_erss.road.merge import merge_geometry
+
+    for kind, side in (("right_hand", 1.0), ("left_hand", -1.0), ("left_side", -1.0)):
+        folder = tmp_path / kind
+        folder.mkdir()
+        net = _build(folder, kind)
+        (z,) = zones_of(net)
+        g = merge_geometry(net, z.target_lanes, z.merge_lanes, z.left_lanes)
+        assert g.reference.side == side, kind
+        assert g.merge_lane_d_m == pytest.approx(-3.2, abs=0.2), kind
+        assert g.road_high_d_m == pytest.approx(1.5 * 3.2, abs=0.01), kind  # one lane beyond
 
 
 def test_a_zipper_drop_is_two_lanes_into_one(tmp_path: Path) -> None:

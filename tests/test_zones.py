@@ -57,7 +57,14 @@ def test_the_motorway_on_ramps_of_the_sumo_wheel(
 ) -> None:
     found = zones_of(GAME / net)
     assert {z.id for z in found} == zones | left_side
-    assert {z.id for z in found if z.not_supported} == left_side
+    assert all(z.not_supported is None for z in found)
+    # a left-side ramp's target lane is the lane of the next lower index
+    for z in found:
+        lane, target = (
+            z.merge_lanes[-1],
+            next(t for t in z.target_lanes if t[:-2] == z.merge_lanes[-1][:-2]),
+        )
+        assert (int(lane[-1]) - int(target[-1]) == 1) == (z.id in left_side)
     for z in found:
         assert z.kind is ZoneKind.ON_RAMP and z.ramp_edge
         assert 100.0 < z.merge_length_m < 300.0
@@ -127,7 +134,7 @@ def test_bad_network_inputs_exit_2_with_one_line(tmp_path: Path) -> None:
     [
         # target lanes one lane too far left: the merge lane is not beside them
         ({"road.target_lanes": "main_in_1,merge_2,taper_2,main_out_1"},
-         "'merge_0' is not directly right of a target lane \\(its left neighbour is 'merge_1'"),
+         "'merge_0' is not directly beside a target lane \\(its neighbours: 'merge_1'"),
         # a gap in the chain
         ({"road.target_lanes": "main_in_0,taper_1,main_out_0"},
          "'main_in_0' does not lead into 'taper_1'"),
@@ -288,15 +295,16 @@ def test_sidewalks_are_not_where_the_ego_or_the_ramp_traffic_start(tmp_path: Pat
 @needs_game
 def test_a_dead_end_with_a_u_turn_is_not_a_lane_drop() -> None:
     # DRT: a two-lane street ends, its left lane turns round onto the other carriageway.
-    # What DRT has are left lanes that end beside a lane that goes on (listed, refused)
+    # What DRT has are left lanes that end beside a lane that goes on: left lane drops
     import sumolib
 
     net = sumolib.net.readNet(str(GAME / "DRT" / "osm.net.xml"))
     zones = zones_of(GAME / "DRT" / "osm.net.xml")
-    assert {z.kind for z in zones} == {ZoneKind.LANE_DROP}
+    assert len(zones) == 3 and {z.kind for z in zones} == {ZoneKind.LANE_DROP}
     for z in zones:
-        assert z.not_supported and "lane drop on the left of the road" in z.not_supported
-        assert net.getLane(z.merge_lanes[-1]).getOutgoing() == []  # no U-turn: it ends
+        end = net.getLane(z.merge_lanes[-1])
+        assert end.getOutgoing() == []  # no U-turn: it ends
+        assert end.getIndex() == end.getEdge().getLaneNumber() - 1  # the left lane
 
 
 def test_sumo_args_may_hold_commas_and_short_options_are_checked(tmp_path: Path) -> None:

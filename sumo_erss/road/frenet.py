@@ -1,7 +1,9 @@
 """A polyline reference line with (s, d) lane coordinates (HighwayEnv style).
 
 ``s`` is the arc length along the line (m), ``d`` the signed lateral offset
-(m, positive to the left of the driving direction). The input polyline is
+(m, positive to the left of the driving direction; a *mirrored* line, ``side = -1``,
+counts it positive to the right, so a merge to the right reads as one to the left:
+headings relative to it are then ``side * (heading - line heading)``). The input polyline is
 resampled at a uniform spacing; heading (rad, mathematical: 0 = +x, counter
 clockwise) and curvature (1/m) come from the resampled points, so curved
 SUMO lane shapes give smooth values.
@@ -102,10 +104,19 @@ class ReferenceLine:
     curvature: FloatArray  # (N,) 1/m
     _seg_dir: FloatArray = field(repr=False)  # (N-1, 2) unit segment directions
     _seg_len: FloatArray = field(repr=False)  # (N-1,)
+    #: +1: d positive to the left of the driving direction; -1: to the right (mirrored)
+    side: float = 1.0
+
+    def __post_init__(self) -> None:
+        if self.side not in (1.0, -1.0):
+            raise ValueError(f"ReferenceLine.side: must be 1 or -1, got {self.side}")
 
     @classmethod
-    def from_points(cls, points: ArrayLike, spacing_m: float = 1.0) -> ReferenceLine:
-        """Resample ``points`` ((N, 2), m) every ``spacing_m`` and build the frame."""
+    def from_points(
+        cls, points: ArrayLike, spacing_m: float = 1.0, side: float = 1.0
+    ) -> ReferenceLine:
+        """Resample ``points`` ((N, 2), m) every ``spacing_m`` and build the frame
+        (``side``: -1 for a mirrored one, d positive to the right)."""
         pts = np.asarray(points, dtype=np.float64)
         if pts.ndim != 2 or pts.shape[1] != 2 or pts.shape[0] < 2:
             raise ValueError("ReferenceLine.points: need an (N >= 2, 2) array of x, y in m")
@@ -134,7 +145,7 @@ class ReferenceLine:
         seg_r = np.diff(xy, axis=0)
         seg_len = np.hypot(seg_r[:, 0], seg_r[:, 1])
         seg_dir = seg_r / seg_len[:, None]
-        return cls(xy, s, heading, curvature, seg_dir, seg_len)
+        return cls(xy, s, heading, curvature, seg_dir, seg_len, float(side))
 
     @property
     def length_m(self) -> float:
@@ -206,7 +217,7 @@ class ReferenceLine:
         d = rx * -uy + ry * ux
         if not abs(d) < ls.walk_d_max[k]:  # (NaN too)
             return self._project_full(x, y)
-        return ls.s[k] + t, d, k
+        return ls.s[k] + t, d * self.side, k
 
     def _project_full(self, x: float, y: float) -> tuple[float, float, int]:
         k, s, d = self._locate(np.array([x], dtype=np.float64), np.array([y], dtype=np.float64))
@@ -272,7 +283,7 @@ class ReferenceLine:
         )
         s = self.s[k] + tk
         d = rel_x[rows, j] * -self._seg_dir[k, 1] + rel_y[rows, j] * self._seg_dir[k, 0]
-        return k, s, d
+        return k, s, d * self.side
 
     def heading_at(self, s: ArrayLike) -> FloatArray:
         """Heading of the line at arc length s, rad."""
@@ -287,7 +298,7 @@ class ReferenceLine:
     def to_xy(self, s: ArrayLike, d: ArrayLike) -> tuple[FloatArray, FloatArray]:
         """Point at (s, d): ``(x, y)`` in m (vectorised; extrapolates past the ends)."""
         sa = np.asarray(s, dtype=np.float64)
-        da = np.asarray(d, dtype=np.float64)
+        da = np.asarray(d, dtype=np.float64) * self.side
         k = np.clip(np.searchsorted(self.s, sa, side="right") - 1, 0, self._seg_len.size - 1)
         t = sa - self.s[k]
         ux, uy = self._seg_dir[k, 0], self._seg_dir[k, 1]

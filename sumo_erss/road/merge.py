@@ -4,7 +4,9 @@ A merge zone is described by the chain of lanes of the *target* lane (the
 main-road lane the ego merges into) and the chain of the *merge* lane (the
 acceleration lane, ending in a lane drop). Lane coordinates (s, d) are taken
 along the target lane's centreline: d = 0 is the target lane centre, the merge
-lane lies at d < 0 (to the right).
+lane lies at d < 0 (to the right; for a merge to the right - left-hand traffic, a
+left-side ramp - the reference line is mirrored, d positive to the right, so the merge
+lane again lies at d < 0 and the planner sees a merge to the left).
 """
 
 from __future__ import annotations
@@ -193,7 +195,8 @@ def merge_geometry(
         target_lanes: lane ids of the target lane, upstream to downstream.
         merge_lanes: lane ids of the acceleration lane, upstream to downstream
             (the last one ends in the lane drop).
-        left_lanes: main-road lanes left of the target lane (road boundary).
+        left_lanes: main-road lanes beyond the target lane, on the side away from the
+            merge lane (road boundary).
     """
     net = read_net(net_file)
     if not target_lanes or not merge_lanes:
@@ -205,9 +208,13 @@ def merge_geometry(
     s_m, d_m = ref.to_frenet(m_arr[:, 0], m_arr[:, 1])
     width = float(np.mean(widths))
     merge_d = float(np.median(d_m))
+    if merge_d > 0.0:  # a merge to the right: the mirrored line reads it as one to the left
+        ref = ReferenceLine.from_points(np.asarray(pts), spacing_m=1.0, side=-1.0)
+        s_m, d_m = ref.to_frenet(m_arr[:, 0], m_arr[:, 1])
+        merge_d = float(np.median(d_m))
     if merge_d >= 0.0:
         raise InputError(
-            f"{net_file}: road.merge_lanes must lie to the right of road.target_lanes "
+            f"{net_file}: road.merge_lanes must lie beside road.target_lanes "
             f"(found mean offset {merge_d:+.2f} m)"
         )
     edges, nodes = _corridor(net, (*target_lanes, *merge_lanes))

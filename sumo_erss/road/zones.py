@@ -7,14 +7,17 @@ the acceleration lane is followed upstream (while it runs alongside the main roa
 the target lane - the ending lane's neighbour - upstream and downstream along its
 connections, so curved OSM geometry and junctions in between do not matter.
 
-The planner merges to the left, into the lane above the merge lane's index (right-hand
-traffic, the ramp on the right). A zone of another kind - a merge to the right
-(left-hand traffic, a left-side ramp) - is listed with :attr:`MergeZone.not_supported`,
-the reason a run refuses it.
+Zones are found on either side of the road: the ending lane's neighbour of the next
+higher index (the left one in right-hand traffic) or of the next lower. A merge to the
+right (left-hand traffic, a left-side ramp) gets a mirrored reference line
+(``road/merge.py``), so the planner sees every merge as one to the left. A zone whose
+geometry cannot be built is listed with :attr:`MergeZone.not_supported`, the reason a
+run refuses it.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from enum import StrEnum
 from pathlib import Path
@@ -22,7 +25,8 @@ from typing import Any
 
 import numpy as np
 
-from sumo_erss.road.merge import lane_edges, read_net
+from sumo_erss.errors import InputError
+from sumo_erss.road.merge import lane_edges, merge_geometry, read_net
 
 #: how far the target lane is followed up- and downstream of the acceleration lane, m
 _TARGET_REACH_M = 400.0
@@ -152,28 +156,6 @@ def _zone(end_lane: Any, step: int) -> MergeZone:
         ramp_speed_mps=float(ramp_speed),
         lane_width_m=float(np.mean([m.getWidth() for m in merge])),
         max_curvature_1pm=_max_curvature(shape),
-        not_supported=_not_supported(end_lane, step, kind),
-    )
-
-
-def _not_supported(end_lane: Any, step: int, kind: ZoneKind) -> str | None:
-    """Why the planner cannot merge here (None: it can): it merges to the left, into the
-    lane above the merge lane's index."""
-    other: Any = _beside(end_lane, step)  # a zone's target lane: never None
-    a, b = np.array(other.getShape()[-2:], dtype=np.float64)
-    p = np.array(end_lane.getShape()[-1], dtype=np.float64)
-    u = (b - a) / max(float(np.hypot(*(b - a))), 1e-9)
-    merges_left = float(u[0] * (p - a)[1] - u[1] * (p - a)[0]) < 0.0  # the lane lies right
-    if step == _UP and merges_left:
-        return None
-    lefthand = merges_left != (step == _UP)  # the lane index grows to the right
-    what = {ZoneKind.ON_RAMP: "on-ramp", ZoneKind.LANE_DROP: "lane drop"}.get(kind, "zipper drop")
-    return (
-        f"{what} on the {'right' if merges_left else 'left'} of the road in "
-        f"{'left' if lefthand else 'right'}-hand traffic: the ego would merge to the "
-        f"{'left' if merges_left else 'right'} into the lane of "
-        f"{'higher' if step == _UP else 'lower'} index; the planner merges only to the left "
-        "into the lane of the next higher index (right-hand traffic)"
     )
 
 
@@ -253,5 +235,16 @@ def _max_curvature(shape: np.ndarray) -> float:
 
 
 def zones_of(net_file: Path) -> list[MergeZone]:
-    """The merge zones of ``net_file`` (InputError if it cannot be read)."""
-    return find_merge_zones(read_net(net_file))
+    """The merge zones of ``net_file`` (InputError if it cannot be read), each with the
+    reason a run would refuse it, if any (:attr:`MergeZone.not_supported`: what building
+    its merge geometry reports), so that what is listed and what runs agree."""
+    return [_checked(net_file, z) for z in find_merge_zones(read_net(net_file))]
+
+
+def _checked(net_file: Path, zone: MergeZone) -> MergeZone:
+    try:
+        merge_geometry(net_file, zone.target_lanes, zone.merge_lanes, zone.left_lanes)
+    except InputError as exc:
+        reason = str(exc).removeprefix(f"{net_file}: ")
+        return dataclasses.replace(zone, not_supported=reason)
+    return zone

@@ -184,27 +184,42 @@ def _check_chain(lanes: list[Any], field: str, src: object) -> None:
 
 def _check_road(cfg: ScenarioConfig, net: Any) -> None:
     """The lanes exist, each list is a connected chain, and every merge lane is directly
-    right of a target lane (the lane the ego merges into is its left neighbour)."""
+    beside a target lane, on the same side for all (the lane the ego merges into is its
+    neighbour of the next higher index or, for a merge to the right, the next lower)."""
     src = cfg.source or cfg.network
     target = _lanes(net, cfg.road.target_lanes, "target_lanes", src)
     merge = _lanes(net, cfg.road.merge_lanes, "merge_lanes", src)
     _check_chain(target, "target_lanes", src)
     _check_chain(merge, "merge_lanes", src)
     target_ids = {t.getID() for t in target}
+    steps = set()
     for m in merge:
         lanes = m.getEdge().getLanes()
-        left = lanes[m.getIndex() + 1].getID() if m.getIndex() + 1 < len(lanes) else None
-        if left not in target_ids:
-            beside = f"its left neighbour is {left!r}" if left else "it has no lane to its left"
+        beside = {
+            step: lanes[m.getIndex() + step].getID()
+            for step in (1, -1)
+            if 0 <= m.getIndex() + step < len(lanes)
+        }
+        found = [step for step, lid in beside.items() if lid in target_ids]
+        if not found:
+            names = ", ".join(repr(x) for x in beside.values()) or "none"
             raise InputError(
-                f"{src}: road.merge_lanes: {m.getID()!r} is not directly right of a target "
-                f"lane ({beside}; road.target_lanes: {', '.join(sorted(target_ids))})"
+                f"{src}: road.merge_lanes: {m.getID()!r} is not directly beside a target "
+                f"lane (its neighbours: {names}; road.target_lanes: "
+                f"{', '.join(sorted(target_ids))})"
             )
-    room = [t.getEdge().getLaneNumber() - 1 - t.getIndex() for t in target]
+        steps.add(found[0])
+    if len(steps) > 1:
+        raise InputError(f"{src}: road.merge_lanes: some lie left, some right of road.target_lanes")
+    step = steps.pop()
+    room = [
+        t.getEdge().getLaneNumber() - 1 - t.getIndex() if step == 1 else t.getIndex()
+        for t in target
+    ]
     if cfg.road.left_lanes > min(room):
         raise InputError(
-            f"{src}: road.left_lanes: the target lanes have at most {min(room)} lane(s) to "
-            f"their left, got {cfg.road.left_lanes}"
+            f"{src}: road.left_lanes: the target lanes have at most {min(room)} lane(s) "
+            f"beyond them, away from the merge lane, got {cfg.road.left_lanes}"
         )
 
 

@@ -109,7 +109,7 @@ class Perception(StepListener):
                     v.width_m,
                     lane,
                     v.id in self.connected,
-                    wrap_angle(v.heading_rad - hi),
+                    g.reference.side * wrap_angle(v.heading_rad - hi),
                     v.id in self.platoon,
                 )
             )
@@ -120,7 +120,7 @@ class Perception(StepListener):
         cx, cy = st.centre(self.vehicle)
         ref = self.geometry.reference
         s, d, self._ego_segment = ref.project_one(cx, cy, self._ego_segment)
-        heading_err = wrap_angle(st.yaw_rad - ref.heading_one(s))
+        heading_err = ref.side * wrap_angle(st.yaw_rad - ref.heading_one(s))
         return EgoObs(
             s,
             d,

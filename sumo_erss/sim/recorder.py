@@ -188,7 +188,8 @@ class HistoryRecorder(StepListener):
         v = step.snap.vehicles[me.id]
         lead, follow = self.pairs(me, me.id, step.scene)
         cx, cy = v.centre
-        heading_err = wrap_angle(v.heading_rad - self.geometry.reference.heading_one(me.s_m))
+        ref = self.geometry.reference
+        heading_err = ref.side * wrap_angle(v.heading_rad - ref.heading_one(me.s_m))
         self.recorder.add(
             t=step.time_s,
             id=me.id,

@@ -81,12 +81,13 @@ class PathTracker:
         fx = state.x_m + p.lf_m * math.cos(state.yaw_rad)
         fy = state.y_m + p.lf_m * math.sin(state.yaw_rad)
         s, d, self._segment = self.ref.project_one(fx, fy, self._segment)
-        slope = path.dd_ds(s)
+        side = self.ref.side  # the path's d (and the line's) to the left: side * d
+        slope = side * path.dd_ds(s)
         theta_ref = self.ref.heading_one(s)
         k_ref = self.ref.curvature_one(s)
         path_heading = theta_ref + math.atan(slope)
-        k_path = k_ref + path.d2d_ds2(s) / (1.0 + slope * slope) ** 1.5
-        e = d - path.d(s)
+        k_path = k_ref + side * path.d2d_ds2(s) / (1.0 + slope * slope) ** 1.5
+        e = side * (d - path.d(s))
         v = max(state.vx_mps, 0.0)
         # heading error of the front axle's velocity (course), so that no
         # steady-state offset is needed to hold the sideslip on curves
