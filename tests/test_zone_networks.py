@@ -170,3 +170,49 @@ def test_the_printed_scenario_names_no_absolute_path(tmp_path: Path) -> None:
     (work / "zone.toml").rename(moved / "work" / "zone.toml")
     r = sumo_erss.run(moved / "work" / "zone.toml", overrides={"sim.duration_s": 20.0})
     assert r.status == "completed", r.reason
+
+
+def test_every_zone_of_a_road_that_narrows_further_on_runs(tmp_path: Path) -> None:
+    """Four lanes with the ramp's, then three, then two: the target lane has one lane
+    beside it downstream, not the two it has at the ramp (run used to refuse the on-ramp
+    that net inspect listed: road.left_lanes too large)."""
+    from sumo_erss.sim.sumo_types import sumo_binary
+
+    (tmp_path / "n.nod.xml").write_text(
+        '<nodes><node id="a" x="0" y="0"/><node id="b" x="500" y="0"/>'
+        '<node id="c" x="750" y="0"/><node id="d" x="1000" y="0"/>'
+        '<node id="e" x="1500" y="0"/><node id="r" x="200" y="-100"/></nodes>'
+    )
+    lanes = {"A": ("a", "b", 3), "R": ("r", "b", 1), "B": ("b", "c", 4), "C": ("c", "d", 3),
+             "D": ("d", "e", 2)}  # fmt: skip
+    (tmp_path / "n.edg.xml").write_text(
+        "<edges>"
+        + "".join(
+            f'<edge id="{e}" from="{f}" to="{t}" numLanes="{n}" speed="{20 if e == "R" else 30}"/>'
+            for e, (f, t, n) in lanes.items()
+        )
+        + "</edges>"
+    )
+    links = [("A", "B", 0, 1), ("A", "B", 1, 2), ("A", "B", 2, 3), ("R", "B", 0, 0),
+             ("B", "C", 1, 0), ("B", "C", 2, 1), ("B", "C", 3, 2), ("C", "D", 0, 0),
+             ("C", "D", 1, 1)]  # fmt: skip
+    (tmp_path / "n.con.xml").write_text(
+        "<connections>"
+        + "".join(
+            f'<connection from="{a}" to="{b}" fromLane="{i}" toLane="{j}"/>' for a, b, i, j in links
+        )
+        + "</connections>"
+    )
+    net = tmp_path / "narrow.net.xml"
+    subprocess.run(
+        [sumo_binary("netconvert"), "-n", "n.nod.xml", "-e", "n.edg.xml", "-x", "n.con.xml",
+         "-o", str(net)], cwd=tmp_path, check=True, capture_output=True,
+    )  # fmt: skip
+    listed = _inspect(net, tmp_path)
+    assert listed == {"B_0": None, "C_2": None}  # the on-ramp and the left lane's drop
+    assert {z.id: z.left_lanes for z in zones_of(net)} == {"B_0": 1, "C_2": 1}
+    for zone in listed:
+        p = _cli("run", "--network", str(net), "--zone", zone, "--set", "sim.duration_s=20",
+                 cwd=tmp_path)  # fmt: skip
+        assert p.returncode == 0, (zone, p.stdout + p.stderr)
+        assert "completed (merged)" in p.stdout, zone

@@ -142,13 +142,12 @@ def _zone(end_lane: Any, step: int) -> MergeZone:
     kind = ZoneKind.ON_RAMP if ramp is not None else ZoneKind.LANE_DROP
     if ramp is None and _continues(end_lane):
         kind = ZoneKind.ZIPPER
-    lanes = len(end_lane.getEdge().getLanes())
     return MergeZone(
         id=end_lane.getID(),
         kind=kind,
         merge_lanes=tuple(m.getID() for m in merge),
         target_lanes=tuple(t.getID() for t in target),
-        left_lanes=lanes - end_lane.getIndex() - 2 if step == _UP else end_lane.getIndex() - 1,
+        left_lanes=min(_beyond(t, step) for t in (_beside(end_lane, step), *target)),
         ramp_edge=ramp.getID() if ramp is not None else None,
         ramp_lane=_feeding_lane(merge[0], ramp, step),
         merge_length_m=length,
@@ -156,6 +155,14 @@ def _zone(end_lane: Any, step: int) -> MergeZone:
         ramp_speed_mps=float(ramp_speed),
         lane_width_m=float(np.mean([m.getWidth() for m in merge])),
         max_curvature_1pm=_max_curvature(shape),
+    )
+
+
+def _beyond(lane: Any, step: int) -> int:
+    """How many lanes ``lane``'s edge has beyond it, away from the merge lane (``step``:
+    the side the merge lane's target lies on)."""
+    return int(
+        lane.getEdge().getLaneNumber() - 1 - lane.getIndex() if step == _UP else lane.getIndex()
     )
 
 
