@@ -300,10 +300,11 @@ def test_recorded_situations_of_a_real_run_match_ad_rss() -> None:
     both sides get the same lane coordinates."""
     import sumo_erss.api as api
     from sumo_erss.sim.rss_monitor import RssMonitor
+    from sumo_erss.sim.rss_params import VehicleRss
     from sumo_erss.sim.step import StepListener
 
     cfg = api.load("merge-dense", planner="eramp-c", seed=1)
-    judge = RssMonitor(cfg, cfg.rss, cfg.ego.id)
+    judge = RssMonitor(cfg, VehicleRss.of_scenario(cfg))
     recorded: list[Traffic] = []
 
     class Record(StepListener):

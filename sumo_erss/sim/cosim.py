@@ -48,6 +48,7 @@ from sumo_erss.sim.insertion import Insertion
 from sumo_erss.sim.perception import Perception
 from sumo_erss.sim.recorder import HistoryRecorder
 from sumo_erss.sim.rss_monitor import RssMonitor
+from sumo_erss.sim.rss_params import VehicleRss, planner_rss
 from sumo_erss.sim.scripted import ScriptedObstacles
 from sumo_erss.sim.step import Ending, RunState, Status, StepListener, StepState
 from sumo_erss.sim.takeover import Takeovers
@@ -163,8 +164,7 @@ def planner_context(
     cfg: ScenarioConfig, geometry: MergeGeometry, vehicle: BicycleParams
 ) -> PlannerContext:
     """What the planner is initialised with: the road, its parameters, the ego's size."""
-    # the planner never assumes less V2V delay (rho_cd in Lemma 1) than the link has
-    rss = cfg.rss.with_(comm_delay_s=max(cfg.rss.comm_delay_s, cfg.v2v.delay_s))
+    rss = planner_rss(cfg)  # (the V2V delay folded in)
     has_platoon = any(v.role == "platoon" for v in cfg.vehicles)
     spacing = PlatoonSpacing(cfg.platoon.time_gap_s, cfg.platoon.d_min_m) if has_platoon else None
     return PlannerContext(
@@ -207,6 +207,8 @@ class CoSimulation:
         vehicle = BicycleParams()
         context = planner_context(cfg, self.geometry, vehicle)
         self.planner = make_planner(planner_name, context)
+        # each vehicle's RSS parameters, the ego's the planner's: one set for all parts
+        self.rss = VehicleRss.of_scenario(cfg, context.rss)
         native = not planner_entry(planner_name).drives_ego  # SUMO drives the ego
         self._output_dir = output_dir
         # the GUI's view settings and the traffic KPIs' SUMO outputs get their temporary
@@ -231,7 +233,7 @@ class CoSimulation:
         )
         self.ego = self._ego_control(cfg, vehicle, perception, native)
         self.collisions = CollisionCheck(ego_id, vehicle, run, perception.on_corridor)
-        self.rss_monitor = RssMonitor(cfg, context.rss, ego_id)
+        self.rss_monitor = RssMonitor(cfg, self.rss)
         self.history = HistoryRecorder(
             self.geometry, vehicle, cfg.rss, ego_id, self.fleet.roles, native, run
         )

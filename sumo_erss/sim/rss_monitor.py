@@ -2,8 +2,9 @@
 
 Once per control period it hands every perceived vehicle (the ego, the connected and
 scripted vehicles, SUMO's) to :class:`~sumo_erss.safety.responsibility.ResponsibilityMonitor`
-with that vehicle's RSS parameters: the ego's own (the planner's, V2V delay included),
-the scenario's for the vehicles we command, and for SUMO-driven vehicles
+with that vehicle's RSS parameters (:class:`~.rss_params.VehicleRss`, the set the
+planner, the start speed and the history use too): the ego's own (the planner's, V2V
+delay included), the scenario's for the vehicles we command, and for SUMO-driven vehicles
 ``background.rss_presets[vType]``, else ``background.rss_preset``, else the scenario's
 (what the ego assumes of them). The step's dangerous pairs go into
 ``StepState.dangers`` for the history (docs/responsibility.md).
@@ -15,9 +16,10 @@ import math
 import time
 from typing import TYPE_CHECKING, Any
 
-from sumo_erss.safety.params import RssParams, rss_preset
+from sumo_erss.safety.params import RssParams
 from sumo_erss.safety.responsibility import Danger, ResponsibilityMonitor, RssArrays, Traffic
 from sumo_erss.scenario.config import ScenarioConfig
+from sumo_erss.sim.rss_params import VehicleRss
 from sumo_erss.sim.step import StepListener, StepState
 
 if TYPE_CHECKING:
@@ -27,16 +29,12 @@ if TYPE_CHECKING:
 class RssMonitor(StepListener):
     """Fills in ``StepState.dangers`` each step (judged once per control period)."""
 
-    def __init__(self, cfg: ScenarioConfig, ego_rss: RssParams, ego_id: str) -> None:
-        self.ego_id = ego_id
+    def __init__(self, cfg: ScenarioConfig, rss: VehicleRss) -> None:
+        self.ego_id = rss.ego_id
         self.every = cfg.sim.control_every
         self.monitor = ResponsibilityMonitor(cfg.sim.control_period_s, cfg.sim.observe_radius_m)
-        self.ego_rss = ego_rss
+        self.rss = rss  # each vehicle's parameters (the planner's, the start speed's ...)
         self.controlled = {v.id for v in cfg.vehicles}
-        self.scenario_rss = cfg.rss
-        bg = cfg.background
-        self.background_rss = rss_preset(bg.rss_preset) if bg.rss_preset else cfg.rss
-        self.by_type = {vt: rss_preset(name) for vt, name in bg.rss_presets}
         self._last: tuple[Danger, ...] = ()
         self.background_m = 0.0  # distance the SUMO-driven vehicles drove on the corridor, m
         self.wall_s = 0.0  # wall time spent judging after the warm-up (sumo-erss bench), s
@@ -44,12 +42,8 @@ class RssMonitor(StepListener):
         self._rows: dict[str, tuple[float, ...]] = {}  # each vehicle's parameters, once
 
     def params(self, vid: str, vtype: str) -> RssParams:
-        """The RSS parameters the vehicle is judged by."""
-        if vid == self.ego_id:
-            return self.ego_rss
-        if vid in self.controlled:
-            return self.scenario_rss
-        return self.by_type.get(vtype, self.background_rss)
+        """The RSS parameters the vehicle is judged by (:class:`~.rss_params.VehicleRss`)."""
+        return self.rss.of(vid, vtype)
 
     def after_step(self, sumo: SumoBackend, step: StepState) -> None:
         if step.index % self.every:
