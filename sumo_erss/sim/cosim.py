@@ -235,7 +235,7 @@ class CoSimulation:
         self.collisions = CollisionCheck(ego_id, vehicle, run, perception.on_corridor)
         self.rss_monitor = RssMonitor(cfg, self.rss)
         self.history = HistoryRecorder(
-            self.geometry, vehicle, cfg.rss, ego_id, self.fleet.roles, native, run
+            self.geometry, vehicle, self.rss, ego_id, self.fleet.roles, native, run
         )
         self.termination = Termination(cfg, self.geometry, not native, run)
         self.before: tuple[StepListener, ...] = (
@@ -272,7 +272,8 @@ class CoSimulation:
         )
         tracker = PathTracker(self.geometry.reference, vehicle, tp)
         speed = SpeedTracker(tp, cfg.actuator, cfg.planner.brake_comfort_mps2)
-        return BicycleEgo(cfg, vehicle, perception, self.takeovers, self.run_state, tracker, speed)
+        run = self.run_state
+        return BicycleEgo(cfg, vehicle, perception, self.takeovers, run, tracker, speed, self.rss)
 
     # ------------------------------------------------------------------ the loop
     def run(self) -> RunOutcome:

@@ -16,6 +16,7 @@ from sumo_erss.safety.rss import max_safe_rear_speed
 from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.sim.backend import LaneChangeMode, Snapshot, SpeedMode, SumoBackend, VehicleSnapshot
 from sumo_erss.sim.perception import Perception
+from sumo_erss.sim.rss_params import VehicleRss
 from sumo_erss.sim.step import RunState, StepListener, StepState
 from sumo_erss.sim.takeover import Takeovers
 from sumo_erss.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
@@ -124,8 +125,10 @@ class BicycleEgo(EgoControl):
         run: RunState,
         tracker: PathTracker,
         speed: SpeedTracker,
+        rss: VehicleRss,
     ) -> None:
         super().__init__(cfg, vehicle, perception, takeovers, run)
+        self.rss = rss  # each vehicle's parameters, as the planner and the monitor have them
         self.model = BicycleModel(vehicle, cfg.sim.substep_s, cfg.actuator.lag_s)
         self.tracker = tracker
         self.speed = speed
@@ -159,16 +162,22 @@ class BicycleEgo(EgoControl):
         """The takeover never begins in RSS violation: SUMO may insert a delayed ego at its
         full speed just behind a slower car (its own insertion gap is far shorter than
         D_rss^long); the ego then starts at the highest speed that is RSS-safe behind its
-        leader (Lemma 1, the monitor's parameters)."""
+        leader (Lemma 1 as the monitor judges the pair: the ego's parameters are the
+        planner's, V2V delay included, the leader's its own; the leader's speed along the
+        road)."""
         ego = self.perception.ego_obs(state)
         tracks = {o.id: o for o in self.perception.objects(snap)}
         ahead = [o for o in tracks.values() if o.lane == ego.lane and o.s_m > ego.s_m]
         if not ahead:
             return state
         lead = min(ahead, key=lambda o: o.s_m)
-        rss = self.cfg.rss
+        known = snap.vehicles.get(lead.id)
+        front = self.rss.of(lead.id, known.type_id if known is not None else "")
+        v_front = lead.speed_mps * math.cos(lead.heading_error_rad)
         gap = lead.s_m - ego.s_m - _START_MARGIN_M
-        v_safe = max_safe_rear_speed(gap, lead.speed_mps, rss, rss, ego.length_m, lead.length_m)
+        v_safe = max_safe_rear_speed(
+            gap, v_front, self.rss.of(self.ego_id), front, ego.length_m, lead.length_m
+        )
         if v_safe >= state.vx_mps:
             return state
         self.run.events.append(

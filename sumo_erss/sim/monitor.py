@@ -68,17 +68,20 @@ def measure(
     front_len_m: float,
     rss: RssParams,
     other: str,
+    front_rss: RssParams | None = None,
 ) -> PairMeasure:
-    """Gap, TTC and RSS margin of a rear/front pair along the road."""
+    """Gap, TTC and RSS margin of a rear/front pair along the road: ``rss`` are the rear
+    vehicle's RSS parameters, ``front_rss`` the front vehicle's (default the same)."""
+    front = rss if front_rss is None else front_rss
     centre = front_s_m - rear_s_m
     gap = centre - 0.5 * (rear_len_m + front_len_m)
     closing = rear_v_mps - front_v_mps
     ttc = gap / closing if closing > 1e-6 and gap > 0.0 else (0.0 if gap <= 0.0 else math.inf)
     try:  # Lemma 1 in Python floats: the numpy path's floats, bit for bit (safety/erss.py)
-        d = d_long_float(rear_v_mps, front_v_mps, rss, rss, 0.5 * (rear_len_m + front_len_m))
+        d = d_long_float(rear_v_mps, front_v_mps, rss, front, 0.5 * (rear_len_m + front_len_m))
     except OverflowError:  # (speeds no vehicle reaches: numpy overflows to inf instead)
         d = float(
-            safe_longitudinal_distance(rear_v_mps, front_v_mps, rss, rss, rear_len_m, front_len_m)
+            safe_longitudinal_distance(rear_v_mps, front_v_mps, rss, front, rear_len_m, front_len_m)
         )
     return PairMeasure(other, gap, ttc, centre - d)
 

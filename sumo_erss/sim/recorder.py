@@ -13,10 +13,10 @@ from typing import TYPE_CHECKING, Any
 
 from sumo_erss.metrics.history_table import HistoryTable
 from sumo_erss.planning.base import EgoObs, ObjectObs, Phase, Plan
-from sumo_erss.planning.scene import SceneIndex
 from sumo_erss.road.merge import TARGET_LANE, MergeGeometry
 from sumo_erss.safety.params import RssParams
 from sumo_erss.sim.monitor import PairMeasure, measure
+from sumo_erss.sim.rss_params import VehicleRss
 from sumo_erss.sim.step import Pair, RunState, StepListener, StepState
 from sumo_erss.vehicle.bicycle import BicycleParams, BicycleState
 from sumo_erss.vehicle.tracking import wrap_angle
@@ -138,7 +138,7 @@ class HistoryRecorder(StepListener):
         self,
         geometry: MergeGeometry,
         vehicle: BicycleParams,
-        rss: RssParams,
+        rss: VehicleRss,
         ego_id: str,
         roles: dict[str, str],
         native: bool,
@@ -146,7 +146,7 @@ class HistoryRecorder(StepListener):
     ) -> None:
         self.geometry = geometry
         self.vehicle = vehicle
-        self.rss = rss
+        self.rss = rss  # each vehicle's RSS parameters (the monitor's)
         self.ego_id = ego_id
         self.roles = roles
         self.native = native
@@ -165,28 +165,36 @@ class HistoryRecorder(StepListener):
             self._record_ego(step, st, step.ego, plan)
 
     def pairs(
-        self, me: ObjectObs | EgoObs, my_id: str, scene: SceneIndex[ObjectObs]
+        self, me: ObjectObs | EgoObs, my_id: str, step: StepState
     ) -> tuple[PairMeasure | None, PairMeasure | None]:
-        """Leader and follower of ``me`` in its lane: gap, TTC, RSS margin."""
-        f, r = scene.neighbours(me.lane, me.s_m, exclude=my_id)
-        rss = self.rss
+        """Leader and follower of ``me`` in its lane: gap, TTC, RSS margin (each vehicle
+        with its own RSS parameters, as the monitor judges it)."""
+        f, r = step.scene.neighbours(me.lane, me.s_m, exclude=my_id)
+        mine = self._rss(step, my_id)
         lead = follow = None
         if f is not None:
             lead = measure(
-                me.s_m, me.speed_mps, me.length_m, f.s_m, f.speed_mps, f.length_m, rss, f.id
-            )
+                me.s_m, me.speed_mps, me.length_m, f.s_m, f.speed_mps, f.length_m,
+                mine, f.id, self._rss(step, f.id),
+            )  # fmt: skip
         if r is not None:
             follow = measure(
-                r.s_m, r.speed_mps, r.length_m, me.s_m, me.speed_mps, me.length_m, rss, r.id
-            )
+                r.s_m, r.speed_mps, r.length_m, me.s_m, me.speed_mps, me.length_m,
+                self._rss(step, r.id), r.id, mine,
+            )  # fmt: skip
         return lead, follow
+
+    def _rss(self, step: StepState, vid: str) -> RssParams:
+        """The vehicle's RSS parameters (:class:`~.rss_params.VehicleRss`)."""
+        v = step.snap.vehicles.get(vid)
+        return self.rss.of(vid, v.type_id if v is not None else "")
 
     def _record_other(
         self, step: StepState, me: ObjectObs, role: str, phase: Phase, target_speed_mps: float
     ) -> None:
         """A history row for a vehicle we command but do not steer (connected, obstacle)."""
         v = step.snap.vehicles[me.id]
-        lead, follow = self.pairs(me, me.id, step.scene)
+        lead, follow = self.pairs(me, me.id, step)
         cx, cy = v.centre
         heading_err = wrap_angle(v.heading_rad - self.geometry.reference.heading_one(me.s_m))
         self.recorder.add(
@@ -211,9 +219,9 @@ class HistoryRecorder(StepListener):
         )
 
     def _record_ego(self, step: StepState, st: BicycleState, ego: EgoObs, plan: Plan) -> None:
-        lead, follow = self.pairs(ego, self.ego_id, step.scene)
+        lead, follow = self.pairs(ego, self.ego_id, step)
         in_target = dataclasses.replace(ego, lane=TARGET_LANE)
-        target = self.pairs(in_target, self.ego_id, step.scene)
+        target = self.pairs(in_target, self.ego_id, step)
         cx, cy = st.centre(self.vehicle)
         floor = plan.speed.brake_floor_mps2
         self.recorder.add(
