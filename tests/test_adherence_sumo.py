@@ -76,3 +76,31 @@ def test_assuming_a_vehicle_out_of_sight_keeps_the_ego_out_of_blame_at_the_lane_
     assert assumed.kpis["ego_responsible_s"] == 0.0
     reasons = [e.get("reason", "") for e in assumed.events]
     assert any("planner.occlusion" in r for r in reasons)
+
+
+def test_a_change_takes_no_longer_than_the_duration_its_rules_checked() -> None:
+    """rho_lc: ineq_1 / ineq_2 are evaluated with the duration the chosen path takes as the
+    ego drives it (from its speed, accelerating to v_e*), and the decision records it. A
+    re-merge from standstill took up to 0.9 s longer than the length / v_e* it was checked
+    with before. Tolerance: 0.5 s (the tracker's lag beyond the planned profile; the
+    re-check every period covers the rest of the change as driven)."""
+    over = []
+    checked = 0
+    for seed in (2, 3, 9, 12):
+        r = api.run("merge-dense", planner="eramp-nc", seed=seed)
+        t = r.table.floats("t")[r.table["id"] == "ego"]
+        s = r.table.floats("s")[r.table["id"] == "ego"]
+        ego = [e for e in r.events if e.get("vehicle") == "ego"]
+        for i, d in enumerate(ego):
+            if d["kind"] != "lane_change_decision" or "rho_lc_s" not in d:
+                continue
+            after = [e for e in ego[i + 1 :] if e["kind"] != "sigmoid_start"]
+            if not after or after[0]["kind"] != "merge_complete":
+                continue
+            end_s = 2.0 * d["p_c_m"] - d["s_m"]  # the sigmoid is symmetric about its CP
+            took = float(t[s >= end_s][0]) - d["t"]
+            checked += 1
+            if took > d["rho_lc_s"] + 0.5:
+                over.append((seed, d["t"], d["rho_lc_s"], round(took, 2)))
+    assert checked >= 3
+    assert over == []

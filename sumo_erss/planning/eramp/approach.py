@@ -14,7 +14,7 @@ from sumo_erss.planning.base import EgoObs, ObjectObs, Phase, Plan, PlanEvent, S
 from sumo_erss.planning.eramp.cooperation import CoopDecision
 from sumo_erss.planning.eramp.frame import STATIC_SPEED_MPS
 from sumo_erss.planning.eramp.gaps import GapChoice
-from sumo_erss.planning.eramp.occlusion import OccludedRear
+from sumo_erss.planning.eramp.occlusion import OccludedRear, change_times_s
 from sumo_erss.planning.eramp.speed import (
     SpeedCap,
     SpeedRule,
@@ -128,8 +128,10 @@ class Approach:
         path = SigmoidPath(sig)
         horizon = (sig.end_m - ego.s_m) / v_go
         risk, danger = self.risk.evaluate(path, ego, v_go, objects, horizon)
-        t_cp = max((sig.center_m - ego.s_m) / v_go, 0.0)
-        broken = self.gaps.recheck(self.state.gap, ego, target, t_cp, horizon)
+        # the rules are checked over the change as the ego will drive it: from its speed,
+        # accelerating to v_go (a re-merge from standstill lasts longer than its length / v_go)
+        t_cp, t_end = change_times_s(ego, sig.center_m, sig.end_m, v_go, self.ctx.config.accel_mps2)
+        broken = self.gaps.recheck(self.state.gap, ego, target, t_cp, t_end)
         if not broken and rear is None:
             broken = self.occluded.check(ego, target, sig.center_m, v_go)
         if broken:
@@ -141,15 +143,22 @@ class Approach:
         self.state.phase, self.state.sigmoid, self.state.v_star_mps = Phase.CHANGING, sig, v_go
         self.state.from_standstill = standstill
         self.state.waiting = False
-        event = self._decision_event(t, ego, best, sig, v_go, standstill)
+        event = self._decision_event(t, ego, best, sig, v_go, standstill, t_end)
         follow = follow_speed(self.frame, ego, ego.lane, objects)
         caps = [SpeedCap(SpeedRule.GAP, v_go), SpeedCap(SpeedRule.RSS_FOLLOW, follow)]
         return Plan(path, command(caps), self.state.phase, (event,), risk)
 
     @staticmethod
     def _decision_event(
-        t: float, ego: EgoObs, best: GapChoice, sig: Sigmoid, v_go: float, standstill: bool
+        t: float,
+        ego: EgoObs,
+        best: GapChoice,
+        sig: Sigmoid,
+        v_go: float,
+        standstill: bool,
+        t_end: float,
     ) -> PlanEvent:
+        """T_LC^dec; ``rho_lc_s`` is the change's duration that ineq_1 / ineq_2 checked."""
         return PlanEvent(
             t,
             "lane_change_decision",
@@ -163,7 +172,7 @@ class Approach:
                 ("v_max_mps", round(best.v_max_mps, 4)),
                 ("p_c_m", round(sig.center_m, 3)),
                 ("kappa_1pm", round(sig.slope_1pm, 5)),
-                ("rho_lc_s", round((sig.end_m - sig.start_m) / v_go, 3)),
+                ("rho_lc_s", round(t_end, 3)),
                 ("s_m", round(ego.s_m, 3)),
             ),
         )

@@ -32,7 +32,7 @@ from sumo_erss.planning.base import EgoObs, ObjectObs, PlannerContext
 from sumo_erss.planning.eramp.coop_asks import PartnerAsk, PartnerAsks
 from sumo_erss.planning.eramp.frame import MergeFrame
 from sumo_erss.planning.eramp.gaps import Branch, GapSearch
-from sumo_erss.planning.eramp.occlusion import OccludedRear
+from sumo_erss.planning.eramp.occlusion import OccludedRear, change_times_s
 from sumo_erss.planning.eramp.path_choice import PathChoice
 from sumo_erss.planning.paths import SigmoidPath
 from sumo_erss.planning.sigmoid import Sigmoid
@@ -232,8 +232,9 @@ class CoopOptions:
         asks = self._asks(ego, sig, rear, front, v_e)
         if asks is None:
             return None
-        t_cp = (sig.center_m - ego.s_m) / v_e
-        t_end = (sig.end_m - ego.s_m) / v_e
+        t_cp, t_end = change_times_s(
+            ego, sig.center_m, sig.end_m, v_e, self.frame.ctx.config.accel_mps2
+        )
         unshielded = [o for o in target if o.id not in shield]
         if unshielded and self.gaps.recheck_split(ego, unshielded, behind, t_cp, t_end):
             return None

@@ -12,7 +12,7 @@ import numpy as np
 from sumo_erss.comm.v2v import Message
 from sumo_erss.planning.base import EgoObs, ObjectObs, Phase, Plan, PlanEvent, SpeedCommand
 from sumo_erss.planning.eramp.approach import Approach
-from sumo_erss.planning.eramp.occlusion import OccludedRear
+from sumo_erss.planning.eramp.occlusion import OccludedRear, change_times_s
 from sumo_erss.planning.eramp.speed import (
     SpeedCap,
     SpeedRule,
@@ -175,8 +175,8 @@ class LaneChange:
         """Why the change must be revoked ("" if it need not), and the event of a change
         kept past its point of no return."""
         g, c = self.ctx.geometry, self.ctx.config
-        t_cp = max((sig.center_m - ego.s_m) / v, 0.0)
-        t_end = max((sig.end_m - ego.s_m) / v, 0.0)
+        v_go = max(self.state.v_star_mps, v)  # the speed the change is driven at
+        t_cp, t_end = change_times_s(ego, sig.center_m, sig.end_m, v_go, c.accel_mps2)
         bad = self.gaps.recheck(self.state.gap, ego, checked, t_cp, t_end)
         if not bad and not self._rear_seen(ego, checked):
             bad = self.occluded.check(ego, checked, sig.center_m, v)

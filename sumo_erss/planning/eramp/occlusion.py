@@ -16,6 +16,7 @@ import math
 from sumo_erss.planning.base import EgoObs, ObjectObs
 from sumo_erss.planning.config import Occlusion
 from sumo_erss.planning.eramp.frame import MergeFrame
+from sumo_erss.planning.eramp.speed import TRACKING_LAG_S
 from sumo_erss.safety.rss import safe_longitudinal_distance
 
 
@@ -31,6 +32,20 @@ def time_to_cover_s(dist_m: float, v0_mps: float, v_top_mps: float, accel_mps2: 
     if dist <= d_acc:
         return (math.sqrt(v0 * v0 + 2.0 * accel_mps2 * dist) - v0) / accel_mps2
     return (v1 - v0) / accel_mps2 + (dist - d_acc) / v1
+
+
+def change_times_s(
+    ego: EgoObs, cp_s_m: float, end_s_m: float, v_go_mps: float, accel_mps2: float
+) -> tuple[float, float]:
+    """(time to the CP, time to the end of the change), s, for the ego that accelerates from
+    its speed to ``v_go_mps`` and holds it: the durations ineq_1 and ineq_2 are checked
+    with (a change that starts below v_go lasts longer than its length over v_go)."""
+    v = max(ego.speed_mps, 0.0)
+    # the speed tracker reaches v_go about TRACKING_LAG_S later than the profile does
+    lag = TRACKING_LAG_S * max(v_go_mps - v, 0.0) / v_go_mps if v_go_mps > 0.0 else 0.0
+    t_cp = time_to_cover_s(cp_s_m - ego.s_m, v, v_go_mps, accel_mps2) + lag
+    t_end = time_to_cover_s(end_s_m - ego.s_m, v, v_go_mps, accel_mps2) + lag
+    return t_cp, t_end
 
 
 class OccludedRear:
