@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from sumo_erss.road.frenet import ReferenceLine, interp_one
+from sumo_erss.road.frenet import HEADING_WINDOW_M, ReferenceLine, interp_one
 
 
 def test_straight_line_round_trip() -> None:
@@ -47,6 +47,40 @@ def test_curved_round_trip(s0: float, d0: float) -> None:  # type: ignore[no-unt
     s, d = ref.to_frenet(x, y)
     assert float(s) == pytest.approx(s0, abs=0.05)
     assert float(d) == pytest.approx(d0, abs=0.02)
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.lists(st.tuples(st.floats(40.0, 170.0), st.floats(-0.08, 0.08)), min_size=2, max_size=5),
+    st.floats(-math.pi, math.pi), st.sampled_from([0.5, 1.0]),
+)  # fmt: skip
+def test_heading_is_the_lines_own_direction_along_long_segments(
+    segments: list[tuple[float, float]], start: float, spacing: float
+) -> None:
+    """OSM lane shapes are long straight segments that turn at their vertices (a10kw-west:
+    57-164 m, up to 0.075 rad). Along a segment, away from its vertices, the heading is
+    that segment's direction and the curvature 0: a heading that turned along the whole
+    segment disagreed with the line d is measured against (half a vertex's turn), and a
+    tracker that followed it drifted 0.5 m off the lane's centre."""
+    pts, cum, heading = [(0.0, 0.0)], [0.0], start
+    directions = []
+    for length, turn in segments:
+        heading += turn
+        directions.append(heading)
+        x, y = pts[-1]
+        pts.append((x + length * math.cos(heading), y + length * math.sin(heading)))
+        cum.append(cum[-1] + length)
+    ref = ReferenceLine.from_points(pts, spacing)
+    start_h = float(ref.heading[0]) - directions[0]  # the unwrapped line's 2 pi offset
+    margin = HEADING_WINDOW_M + 2.0 * spacing
+    for i, direction in enumerate(directions):
+        s = np.linspace(cum[i] + margin, cum[i + 1] - margin, 25)
+        np.testing.assert_allclose(ref.heading_at(s), direction + start_h, atol=1e-9)
+        np.testing.assert_allclose(ref.curvature_at(s), 0.0, atol=1e-9)
+    # the turns are kept: the heading gets from one segment's direction to the next's
+    assert float(ref.heading[-1]) - float(ref.heading[0]) == pytest.approx(
+        directions[-1] - directions[0], abs=1e-9
+    )
 
 
 def test_extrapolates_beyond_ends() -> None:

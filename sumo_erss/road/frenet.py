@@ -3,8 +3,13 @@
 ``s`` is the arc length along the line (m), ``d`` the signed lateral offset
 (m, positive to the left of the driving direction). The input polyline is
 resampled at a uniform spacing; heading (rad, mathematical: 0 = +x, counter
-clockwise) and curvature (1/m) come from the resampled points, so curved
-SUMO lane shapes give smooth values.
+clockwise) and curvature (1/m) come from the resampled points' own segments, so
+they describe the line that ``(s, d)`` are measured against: along a straight
+segment the heading is that segment's direction and the curvature 0, however long
+the segment (OSM shapes have segments of 50-160 m). A vertex's turn is spread
+linearly over :data:`HEADING_WINDOW_M` centred on it (at most the shorter segment
+next to it: a sampled arc keeps its exact heading and curvature), so that a
+vehicle can follow it.
 """
 
 from __future__ import annotations
@@ -21,6 +26,15 @@ FloatArray = NDArray[np.float64]
 
 #: Stride (in resampled vertices) of the coarse nearest-vertex search.
 _COARSE = 16
+
+#: The length over which a vertex's turn is spread in the heading, m. A car turns
+#: over some metres: its centre, 1.4 m behind the front axle, cuts a kink by about
+#: that times the turn; a wider window adds about a quarter of its width times the
+#: turn (the heading leads the polyline), a narrower one asks for a curvature the
+#: steering cannot follow at speed (a10kw-west, 15 runs: 6 m holds the lane within
+#: 0.095 m, 4 m and 8 m do not). Arcs sampled at most this finely keep their exact
+#: heading and curvature.
+HEADING_WINDOW_M = 6.0
 
 
 @dataclass(frozen=True, slots=True)
@@ -66,6 +80,31 @@ def _walk_bounds(seg_dir: FloatArray, seg_len: FloatArray) -> FloatArray:
         np.concatenate([pad, at_vertex, pad]), 2 * reach + 2
     )
     out: FloatArray = 0.5 * windows.min(axis=1)
+    return out
+
+
+def _turning_headings(pts: FloatArray, cum: FloatArray, s: FloatArray) -> FloatArray:
+    """The heading at arc lengths ``s`` of the polyline ``pts`` (arc lengths ``cum`` at
+    its points), rad, unwrapped: each segment's direction, the turn at a vertex spread
+    linearly over :data:`HEADING_WINDOW_M` centred on it (at most half of the shorter
+    segment next to it). Short segments (a sampled arc) are thus all turn: the heading
+    passes through
+    each segment's direction at its middle, linear in s between (exact on arcs); a long
+    one is straight but near its ends."""
+    seg = np.diff(pts, axis=0)
+    seg_heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
+    half = 0.5 * np.diff(cum)
+    # how far each inner vertex's turn reaches either side (the same both sides, so
+    # that the heading leaves the line where the polyline does)
+    reach = np.concatenate(
+        [[0.0], np.minimum(np.minimum(half[:-1], half[1:]), 0.5 * HEADING_WINDOW_M), [0.0]]
+    )
+    # per segment: where it starts to be straight (its direction) and where it stops
+    x_in = cum[:-1] + reach[:-1]
+    x_out = cum[1:] - reach[1:]
+    xp = np.column_stack([x_in, x_out]).ravel()
+    fp = np.repeat(seg_heading, 2)
+    out: FloatArray = np.interp(s, xp, fp)
     return out
 
 
@@ -119,17 +158,10 @@ class ReferenceLine:
         if pts.shape[0] < 2:
             raise ValueError("ReferenceLine.points: all points coincide")
         cum = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(pts, axis=0).T))])
-        seg = np.diff(pts, axis=0)
-        seg_heading = np.unwrap(np.arctan2(seg[:, 1], seg[:, 0]))
-        # vertex headings: mean of the adjacent segments; between vertices the
-        # heading varies linearly in s (exact curvature on sampled arcs)
-        vertex_heading = np.empty(pts.shape[0])
-        vertex_heading[0], vertex_heading[-1] = seg_heading[0], seg_heading[-1]
-        vertex_heading[1:-1] = 0.5 * (seg_heading[:-1] + seg_heading[1:])
         n = max(int(np.ceil(cum[-1] / spacing_m)), 1) + 1
         s = np.linspace(0.0, cum[-1], n)
         xy = np.column_stack([np.interp(s, cum, pts[:, 0]), np.interp(s, cum, pts[:, 1])])
-        heading = np.interp(s, cum, vertex_heading)
+        heading = _turning_headings(pts, cum, s)
         curvature = np.gradient(heading, s) if s.size > 2 else np.zeros_like(s)
         seg_r = np.diff(xy, axis=0)
         seg_len = np.hypot(seg_r[:, 0], seg_r[:, 1])
