@@ -19,6 +19,7 @@ from sumo_erss.sim.perception import Perception
 from sumo_erss.sim.step import RunState, StepListener, StepState
 from sumo_erss.sim.takeover import Takeovers
 from sumo_erss.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
+from sumo_erss.vehicle.takeover_pose import along_the_road
 from sumo_erss.vehicle.tracking import PathTracker, SpeedTracker, wrap_angle
 
 #: the RSS-safe start keeps this much more than D_rss^long (rounding at the edge), m
@@ -149,7 +150,9 @@ class BicycleEgo(EgoControl):
         """The takeover never begins in RSS violation: SUMO may insert a delayed ego at its
         full speed just behind a slower car (its own insertion gap is far shorter than
         D_rss^long); the ego then starts at the highest speed that is RSS-safe behind its
-        leader (Lemma 1, the monitor's parameters)."""
+        leader (Lemma 1, the monitor's parameters). It starts along the road at its
+        front bumper (:func:`~sumo_erss.vehicle.takeover_pose.along_the_road`)."""
+        state = along_the_road(state, self.perception.geometry.reference, self.vehicle)
         ego = self.perception.ego_obs(state)
         tracks = {o.id: o for o in self.perception.objects(snap)}
         ahead = [o for o in tracks.values() if o.lane == ego.lane and o.s_m > ego.s_m]
