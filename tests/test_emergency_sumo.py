@@ -235,20 +235,27 @@ def test_cooperative_platoon_braking_is_earlier_and_gentler_than_a_forced_one() 
 
 
 @pytest.mark.parametrize(
-    "scenario", ["emergency-brake", "emergency-swerve", "emergency-brake-3lane"]
+    ("scenario", "floor_name"),
+    [
+        ("emergency-brake", "brake_min_mps2"),  # 5.1: a_brake^min ahead of c_p^1
+        ("emergency-swerve", "brake_max_mps2"),  # 5.2.B: c_fv swerved, ego behind c_p^1
+        ("emergency-brake-3lane", "brake_min_mps2"),
+    ],
 )
-def test_cooperative_escape_keeps_the_a_brake_max_floor(scenario: str) -> None:
-    """Definitions 4/5: while the escape runs out of room behind the obstacle the plan asks
-    for at least a_brake^max; eRAMP-C's cooperative wrapper must pass that floor on (it
-    used to rebuild the plan and drop it, braking at most a_brake^min)."""
+def test_cooperative_escape_keeps_the_definitions_floor(scenario: str, floor_name: str) -> None:
+    """Definitions 4/5: RSS rule 1's proper response goes on during the cooperative escape
+    (issue 28: it was dropped while changing) with the floor the definition asks for;
+    eRAMP-C's cooperative wrapper must pass that floor on (it used to rebuild the plan and
+    drop it, braking at most a_brake^min), and a lower floor never replaces a higher one."""
     r = sumo_erss.run(scenario, planner="eramp-c")
     assert r.status == "completed", r.reason
     ego = r.history[r.history["role"] == "ego"].reset_index(drop=True)
-    a_max = r.config.rss.brake_max_mps2  # type: ignore[union-attr]
+    rss = r.config.rss  # type: ignore[union-attr]
     floor = ego["brake_floor_mps2"]
     changing = floor.notna() & (ego["phase"] == "changing")
     assert changing.sum() >= 1
-    assert (floor[changing] == a_max).all()
+    assert (floor[changing] == getattr(rss, floor_name)).sum() >= 1
+    assert floor[changing].isin([rss.brake_min_mps2, rss.brake_max_mps2]).all()
     # the tracker honours the floor: braking is urgent (the brake system's ramp, not the
     # comfort jerk) and the car's deceleration builds up while the floor holds
     above = floor.notna() & (ego["speed"] > ego["target_speed"] + 0.05)
@@ -256,4 +263,6 @@ def test_cooperative_escape_keeps_the_a_brake_max_floor(scenario: str) -> None:
     assert (ego["long_mode"].shift(-1)[above].dropna() == "urgent").all()  # next step acts
     accel = ego["accel"].to_numpy()
     idx = np.flatnonzero(above.to_numpy())
-    assert (accel[idx[1:]] <= accel[idx[1:] - 1] + 1e-9).all()
+    idx = idx[1:][np.diff(idx) == 1]  # within each episode of the floor
+    assert len(idx) >= 1
+    assert (accel[idx] <= accel[idx - 1] + 1e-9).all()

@@ -127,6 +127,8 @@ class ERampPlanner:
         while a cooperation request is pending and during a lane change, until the ego
         is laterally clear of the vehicle ahead (docs/responsibility.md)."""
         floor = self.emergency.proper_response_mps2(ego, objects, self._cooperating())
+        if plan.speed.brake_floor_mps2 is not None:  # (the escape's a_brake^max stays)
+            floor = max(floor, plan.speed.brake_floor_mps2)
         target = plan.speed.target_mps
         rule = plan.speed.rule
         for o in dangerous:
