@@ -219,6 +219,10 @@ def _run_one(args: argparse.Namespace, scenario: str) -> int:
         finally:
             result.discard_sumo_files()
     args.written = out is not None  # an interrupt from here on: the run folder is written
+    if result.traceback:  # status error: a bug inside the run, not the user's input
+        print(result.traceback, end="", file=sys.stderr)
+        kept = f" (kept in {out / 'run.json'})" if out is not None else ""
+        print(f"sumo-erss: internal error in the run{kept}: please report it", file=sys.stderr)
     row = {str(k): v for k, v in result.kpi_row().iloc[0].to_dict().items()}
     print(
         f"{result.scenario} / {result.planner} / seed {result.seed}: {result.status} "

@@ -145,7 +145,9 @@ def test_internal_failure_is_not_exit_2(
 
     monkeypatch.setattr(sumo_erss.runs, "compute_kpis", broken)
     code = main(["run", "merge", "--set", "sim.duration_s=1"])
-    err = capsys.readouterr().err
+    captured = capsys.readouterr()
+    err = captured.err
     assert code == 1, err
+    assert ": error (" in captured.out  # the run's status
     assert "Traceback" in err and "an internal check failed" in err
     assert "internal error" in err and "sumo-erss: error:" not in err
