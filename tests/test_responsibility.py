@@ -294,7 +294,7 @@ def test_after_an_overtake_the_car_now_behind_owes_the_response() -> None:
 
 def test_recorded_situations_of_a_real_run_match_ad_rss() -> None:
     """Pairs recorded from a real merge-dense run (every vehicle the monitor judged, at
-    every 2nd control period after the takeover: every dangerous pair and 1 in 40 of the
+    every control period after the takeover: every dangerous pair and 1 in 40 of the
     others) against ad-rss-lib's situation checking: the same longitudinal, lateral and
     dangerous states. The corridor is taken as straight lanes (ad-rss's road model here);
     both sides get the same lane coordinates."""
@@ -309,7 +309,7 @@ def test_recorded_situations_of_a_real_run_match_ad_rss() -> None:
 
     class Record(StepListener):
         def after_step(self, sumo: object, step: object) -> None:
-            if step.ego is not None and step.index % 2 == 0:  # type: ignore[attr-defined]
+            if step.ego is not None:  # type: ignore[attr-defined]
                 recorded.append(judge.traffic(step))  # type: ignore[arg-type]
 
     api.run(cfg, listeners=[Record()])
