@@ -115,6 +115,7 @@ class RunResult:
             "config": dataclasses.asdict(self.config) if self.config is not None else None,
             "traffic": dict(self.traffic),
             "events": [dict(e) for e in self.events],
+            "trajectory_rows": len(self.table),  # what trajectory.csv holds (plot checks it)
         }
 
     def discard_sumo_files(self) -> None:

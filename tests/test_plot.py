@@ -56,3 +56,19 @@ def test_plot_cli_refuses_an_unknown_format(tmp_path: Path) -> None:
         timeout=120,
     )
     assert out.returncode == 2 and "png, pdf, svg" in out.stderr
+
+
+def test_plot_refuses_a_truncated_trajectory(tmp_path: Path) -> None:
+    sumo_erss.run("merge", planner="eramp-nc", overrides={"sim.duration_s": 5}).write(tmp_path)
+    traj = tmp_path / "trajectory.csv"
+    lines = traj.read_text(encoding="utf-8").splitlines(keepends=True)
+    traj.write_text("".join(lines[: len(lines) // 2]), encoding="utf-8")  # cut mid-way
+    out = subprocess.run(
+        [sys.executable, "-m", "sumo_erss", "plot", str(tmp_path)],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert out.returncode == 2, out.stderr
+    assert "truncated" in out.stderr and "trajectory.csv" in out.stderr
+    assert not (tmp_path / "paths.png").exists()

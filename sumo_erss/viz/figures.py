@@ -72,6 +72,12 @@ def _read(run_dir: Path) -> tuple[pd.DataFrame, dict[str, Any]]:
         hist = pd.read_csv(traj)
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
         raise InputError(f"plot: {traj}: not a readable trajectory ({exc})") from None
+    rows = meta.get("trajectory_rows")
+    if isinstance(rows, int) and len(hist) != rows:
+        raise InputError(
+            f"plot: {traj}: {len(hist)} rows, but {meta_path.name} says the run wrote {rows}: "
+            "the file is truncated or was changed; run the scenario again with --out"
+        )
     missing = [c for c in _NEEDED if c not in hist.columns]
     if missing:
         raise InputError(
