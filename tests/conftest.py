@@ -2,11 +2,19 @@
 
 from __future__ import annotations
 
+import signal
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
+
+# A shell that starts the tests in the background (``make test &``) ignores SIGINT, and
+# an ignored signal stays ignored in every child: the tests that interrupt a sumo-erss
+# process with SIGINT would then wait for it in vain. Ctrl-C is what they test, so the
+# tests' own process takes SIGINT back.
+if signal.getsignal(signal.SIGINT) == signal.SIG_IGN:
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
 
 @pytest.fixture
