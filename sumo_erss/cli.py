@@ -293,7 +293,8 @@ def _study_spec(args: argparse.Namespace) -> object:
     import dataclasses
 
     from sumo_erss.scenario.load import parse_overrides
-    from sumo_erss.studies.grid import StudySpec, load_study, parse_grid_args
+    from sumo_erss.studies.grid import StudySpec, parse_grid_args
+    from sumo_erss.studies.study_file import load_study, override_study
 
     def names(items: list[str] | None) -> tuple[str, ...]:
         return tuple(n.strip() for item in items or [] for n in item.split(",") if n.strip())
@@ -301,21 +302,17 @@ def _study_spec(args: argparse.Namespace) -> object:
     axes = parse_grid_args(args.grid or [])
     fixed = tuple(parse_overrides(args.set or []).items())
     if args.study is not None:
-        spec = load_study(Path(args.study))
-        replace: dict[str, object] = {}
-        if args.scenario:
-            replace["scenarios"] = names(args.scenario)
-        if args.planner:
-            replace["planners"] = names(args.planner)
-        if args.seeds is not None:
-            replace["seeds"] = _seeds(args.seeds)
-        if axes:
-            replace["axes"] = (*spec.axes, *axes)
-        if fixed:
-            replace["fixed"] = (*spec.fixed, *fixed)
+        spec = override_study(
+            load_study(Path(args.study)),
+            scenarios=names(args.scenario),
+            planners=names(args.planner),
+            seeds=_seeds(args.seeds) if args.seeds is not None else (),
+            axes=axes,
+            fixed=fixed,
+        )
         if args.run_timeout is not None:
-            replace["run_timeout_s"] = args.run_timeout
-        return dataclasses.replace(spec, **replace)  # type: ignore[arg-type]
+            spec = dataclasses.replace(spec, run_timeout_s=args.run_timeout)
+        return spec
     if not args.scenario or not args.planner:
         raise InputError(
             "study run: give a study TOML, or --scenario and --planner (and --seeds, --grid)"
@@ -331,29 +328,34 @@ def _study_spec(args: argparse.Namespace) -> object:
 
 
 def _check_study_keys(spec: Any, args: argparse.Namespace) -> None:
-    """The swept and fixed keys against each scenario, each error naming where the key
-    was given: ``--grid``, ``--set`` or the study file's ``[grid]`` / ``[set]`` (the
-    study's own check would say ``--set`` for all of them)."""
+    """The swept and fixed keys against each scenario of each part, each error naming
+    where the key was given: ``--grid``, ``--set`` or the study file's ``[grid]`` /
+    ``[set]`` / ``[[part]]`` (the study's own check would say ``--set`` for all of them)."""
     from sumo_erss.scenario.catalogue import resolve
     from sumo_erss.scenario.load import apply_overrides, parse_overrides, read_toml
     from sumo_erss.studies.grid import parse_grid_args
 
     cli_axes = {a.key for a in parse_grid_args(args.grid or [])}
     cli_fixed = set(parse_overrides(args.set or []))
-    checks = [
-        ("--grid" if a.key in cli_axes else f"{args.study}: [grid]", a.key, v)
-        for a in spec.axes
-        for v in a.values
-    ]
-    checks += [("--set" if k in cli_fixed else f"{args.study}: [set]", k, v) for k, v in spec.fixed]
-    for scenario in spec.scenarios:
-        try:
-            raw = read_toml(resolve(scenario))
-        except InputError:
-            continue  # the study names the unknown scenario itself
-        for flag, key, value in checks:
-            text = value if isinstance(value, list | tuple) else str(value)
-            apply_overrides(raw, {key: text}, flag=flag)
+    own = {a.key for a in spec.axes} | {k for k, _ in spec.fixed}
+    for part in spec.parts_resolved():
+        table = f"{args.study}: " + (f"part {part.name!r} " if part.name else "")
+
+        def where(key: str, kind: str, cli: set[str], table: str = table) -> str:
+            if key in cli:
+                return f"--{kind}"
+            return f"{args.study}: [{kind}]" if key in own else f"{table}[{kind}]"
+
+        checks = [(where(a.key, "grid", cli_axes), a.key, v) for a in part.axes for v in a.values]
+        checks += [(where(k, "set", cli_fixed), k, v) for k, v in part.fixed]
+        for scenario in part.scenarios:
+            try:
+                raw = read_toml(resolve(scenario))
+            except InputError:
+                continue  # the study names the unknown scenario itself
+            for flag, key, value in checks:
+                text = value if isinstance(value, list | tuple) else str(value)
+                apply_overrides(raw, {key: text}, flag=flag)
 
 
 def _cmd_study_run(args: argparse.Namespace) -> int:

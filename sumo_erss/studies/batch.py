@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from sumo_erss.studies.engines import DaskEngine, Engine, LocalEngine, default_workers
-from sumo_erss.studies.grid import ResolvedCell, StudySpec, resolve_cells
+from sumo_erss.studies.grid import Part, ResolvedCell, StudySpec, resolve_cells
 from sumo_erss.studies.rows import columns, is_failure
 from sumo_erss.studies.table import REJECTED_CSV, RUNS_CSV, StudyFolder, check_out, read_runs
 from sumo_erss.version import __version__
@@ -199,8 +199,23 @@ def _study_meta(spec: StudySpec, cells: int) -> dict[str, object]:
         "seeds": list(spec.seeds),
         "grid": {a.key: list(a.values) for a in spec.axes},
         "set": dict(spec.fixed),
+        "params": list(spec.param_columns),
+        **({"parts": [_part_meta(p) for p in spec.parts]} if spec.parts else {}),
+        **({"only_scenarios": list(spec.only_scenarios)} if spec.only_scenarios else {}),
         "cells": cells,
         "sumo_erss_version": __version__,
+    }
+
+
+def _part_meta(part: Part) -> dict[str, object]:
+    """What ``study.json`` says about one ``[[part]]`` (empty planners / seeds: the study's)."""
+    return {
+        "name": part.name,
+        "scenarios": list(part.scenarios),
+        "planners": list(part.planners),
+        "seeds": list(part.seeds),
+        "grid": {a.key: list(a.values) for a in part.axes},
+        "set": dict(part.fixed),
     }
 
 

@@ -99,12 +99,70 @@ class Axis:
             raise InputError(f"grid.{self.key}: a value is listed twice in {list(self.values)}")
 
 
+def _check_unique(label: str, items: Sequence[str]) -> None:
+    if not items:
+        raise InputError(f"{label}: empty; give at least one")
+    if len(set(items)) != len(items):
+        raise InputError(f"{label}: an entry is listed twice in {list(items)}")
+
+
+def _check_keys(where: str, axes: Sequence[Axis], fixed: Sequence[tuple[str, Scalar]]) -> None:
+    keys = [a.key for a in axes]
+    if len(set(keys)) != len(keys):
+        raise InputError(f"{where}grid: a key is swept twice in {keys}")
+    clash = sorted(set(keys) & {k for k, _ in fixed})
+    if clash:
+        raise InputError(f"{where.rstrip('.') or 'study'}: {clash[0]!r} is both swept (grid) "
+                         "and fixed (set)")  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Part:
+    """One cross product of a study (a ``[[part]]`` table): its scenarios x planners x
+    seeds x axes, with its fixed keys. Empty ``planners`` / ``seeds``: the study's; the
+    study's own axes and fixed keys apply to every part too (:meth:`StudySpec.parts_resolved`)."""
+
+    scenarios: tuple[str, ...]
+    planners: tuple[str, ...] = ()
+    seeds: tuple[int, ...] = ()
+    axes: tuple[Axis, ...] = ()
+    fixed: tuple[tuple[str, Scalar], ...] = ()
+    name: str = ""
+
+    def __post_init__(self) -> None:
+        where = f"part {self.name!r}" if self.name else "part"
+        _check_unique(f"{where}.scenarios", self.scenarios)
+        if self.planners:
+            _check_unique(f"{where}.planners", self.planners)
+        _check_keys(f"{where}.", self.axes, self.fixed)
+
+    def size(self) -> int:
+        n = len(self.scenarios) * len(self.planners) * len(self.seeds)
+        for a in self.axes:
+            n *= len(a.values)
+        return n
+
+    def cells(self) -> Iterable[Cell]:
+        """The part's cells in a fixed order: scenario, then the axes, then planner, then
+        seed."""
+        keys = tuple(a.key for a in self.axes)
+        combos = list(itertools.product(*(a.values for a in self.axes)))
+        for scenario in self.scenarios:
+            for combo in combos:
+                params = tuple(zip(keys, combo, strict=True))
+                for planner in self.planners:
+                    for seed in self.seeds:
+                        yield Cell(scenario, planner, seed, params, self.fixed)
+
+
 @dataclass(frozen=True)
 class StudySpec:
-    """What to run: every scenario x planner x seed x combination of the axes' values.
+    """What to run: every scenario x planner x seed x combination of the axes' values,
+    and the same for each of its ``parts`` (the union of their cells; docs/studies.md).
 
     ``fixed`` are overrides applied to every cell (``[set]`` in a study TOML, ``--set`` on
-    the CLI). ``run_timeout_s`` None: a default from each scenario's duration.
+    the CLI). ``run_timeout_s`` None: a default from each scenario's duration. With
+    parts, ``scenarios`` may be empty (then the study's own cross product is empty).
     """
 
     scenarios: tuple[str, ...]
@@ -115,21 +173,17 @@ class StudySpec:
     name: str = "study"
     description: str = ""
     run_timeout_s: float | None = None
+    parts: tuple[Part, ...] = ()
+    only_scenarios: tuple[str, ...] = ()  # non-empty: only the cells of these scenarios
 
     def __post_init__(self) -> None:
-        for label, items in (("scenarios", self.scenarios), ("planners", self.planners)):
-            if not items:
-                raise InputError(f"study.{label}: empty; give at least one")
-            if len(set(items)) != len(items):
-                raise InputError(f"study.{label}: an entry is listed twice in {list(items)}")
+        if self.scenarios or not self.parts:
+            _check_unique("study.scenarios", self.scenarios)
+        _check_unique("study.planners", self.planners)
         if not self.seeds:
             raise InputError("study.seeds: empty; give seeds such as 1-20")
-        keys = [a.key for a in self.axes]
-        if len(set(keys)) != len(keys):
-            raise InputError(f"study.grid: a key is swept twice in {keys}")
-        clash = sorted(set(keys) & {k for k, _ in self.fixed})
-        if clash:
-            raise InputError(f"study: {clash[0]!r} is both swept (grid) and fixed (set)")
+        _check_keys("study.", self.axes, self.fixed)
+        self.parts_resolved()  # each part with the study's axes and keys: checked
         if self.run_timeout_s is not None and not (
             math.isfinite(self.run_timeout_s) and 1.0 <= self.run_timeout_s <= 86400.0
         ):
@@ -137,26 +191,50 @@ class StudySpec:
                 f"study.run_timeout_s: must be in 1 .. 86400 s, got {self.run_timeout_s!r}"
             )
 
+    def parts_resolved(self) -> tuple[Part, ...]:
+        """The study's own cross product (when it has scenarios) and each part, with the
+        study's planners and seeds where a part gives none and the study's axes and fixed
+        keys added to every part's (a key in both: InputError)."""
+        out = []
+        if self.scenarios:
+            out.append(Part(self.scenarios, self.planners, self.seeds, self.axes, self.fixed))
+        for part in self.parts:
+            where = f"part {part.name!r}" if part.name else "part"
+            both = sorted({k for k, _ in part.fixed} & {k for k, _ in self.fixed})
+            if both:
+                raise InputError(f"{where}.set: {both[0]!r} is fixed in the study's [set] too")
+            out.append(
+                Part(
+                    part.scenarios,
+                    part.planners or self.planners,
+                    part.seeds or self.seeds,
+                    (*part.axes, *self.axes),
+                    (*self.fixed, *part.fixed),
+                    part.name,
+                )
+            )
+        return tuple(out)
+
     @property
     def param_columns(self) -> tuple[str, ...]:
-        """One table column per swept key, named after the key."""
-        return tuple(a.key for a in self.axes)
+        """One table column per swept key over all parts, named after the key (in the
+        order they first appear)."""
+        keys = [a.key for p in self.parts_resolved() for a in p.axes]
+        return tuple(dict.fromkeys(keys))
 
     def size(self) -> int:
-        n = len(self.scenarios) * len(self.planners) * len(self.seeds)
-        for a in self.axes:
-            n *= len(a.values)
-        return n
+        if self.only_scenarios:
+            return sum(1 for _ in self.cells())
+        return sum(p.size() for p in self.parts_resolved())
 
     def cells(self) -> Iterable[Cell]:
-        """The grid in a fixed order: scenario, then the axes, then planner, then seed."""
-        combos = list(itertools.product(*(a.values for a in self.axes)))
-        for scenario in self.scenarios:
-            for combo in combos:
-                params = tuple(zip(self.param_columns, combo, strict=True))
-                for planner in self.planners:
-                    for seed in self.seeds:
-                        yield Cell(scenario, planner, seed, params, self.fixed)
+        """The study's own grid, then each part's, each in a fixed order: scenario, then
+        the axes, then planner, then seed (only ``only_scenarios``' when given; the table
+        keeps the columns of the whole study)."""
+        for part in self.parts_resolved():
+            for cell in part.cells():
+                if not self.only_scenarios or cell.scenario in self.only_scenarios:
+                    yield cell
 
 
 @dataclass(frozen=True)
@@ -261,7 +339,7 @@ def resolve_cells(spec: StudySpec) -> list[ResolvedCell]:
     from sumo_erss.planning.registry import planner_entry
     from sumo_erss.runs import load
 
-    for p in spec.planners:
+    for p in dict.fromkeys(q for part in spec.parts_resolved() for q in part.planners):
         try:
             planner_entry(p)
         except InputError as exc:
@@ -272,9 +350,9 @@ def resolve_cells(spec: StudySpec) -> list[ResolvedCell]:
     files = FileCache()
     out: list[ResolvedCell] = []
     seen: dict[str, Cell] = {}
-    base_hash: dict[tuple[str, str, tuple[tuple[str, Scalar], ...]], tuple[str, float, str]] = {}
+    base_hash: dict[tuple[Any, ...], tuple[str, float, str]] = {}
     for cell in spec.cells():
-        key = (cell.scenario, cell.planner, cell.params)
+        key = (cell.scenario, cell.planner, cell.params, cell.fixed)
         if key not in base_hash:
             try:
                 cfg = load(cell.scenario, planner=cell.planner, overrides=cell.overrides())

@@ -118,7 +118,8 @@ def write_report(
     out = Path(out)
     meta = _study_meta(out)
     runs = read_runs(out)
-    params = [k for k in meta.get("grid", {}) if k in runs.columns]
+    swept = meta.get("params", list(meta.get("grid", {})))  # "params": all parts' keys
+    params = [k for k in swept if k in runs.columns]
     summary = summarise(runs, params)
     try:
         figures, captions = _figures(runs, params, out, formats)

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
 from sumo_erss.errors import InputError
-from sumo_erss.studies.grid import Axis, StudySpec, _check_value, parse_seeds
+from sumo_erss.studies.grid import Axis, Part, Scalar, StudySpec, _check_value, parse_seeds
 
 
 def _names(value: Any, where: str, file: Path) -> tuple[str, ...]:
@@ -27,7 +28,51 @@ _STUDY_KEYS = (
     "run_timeout_s",
     "set",
     "grid",
+    "part",
 )
+_PART_KEYS = ("name", "scenarios", "planners", "seeds", "set", "grid")
+
+
+def _axes_and_fixed(
+    raw: Mapping[str, Any], where: str
+) -> tuple[tuple[Axis, ...], tuple[tuple[str, Scalar], ...]]:
+    """A table's ``[grid]`` (swept keys) and ``[set]`` (fixed keys); ``where`` prefixes
+    errors (``path: `` or ``path: part 'x': ``)."""
+    grid = raw.get("grid", {})
+    fixed = raw.get("set", {})
+    if not isinstance(grid, Mapping) or not isinstance(fixed, Mapping):
+        raise InputError(f"{where}[grid] and [set] must be tables of key = value(s)")
+    axes = []
+    for key, values in grid.items():
+        vals = values if isinstance(values, list) else [values]
+        axes.append(Axis(str(key), tuple(_check_value(v, f"{where}grid.{key}") for v in vals)))
+    sets = tuple((str(k), _check_value(v, f"{where}set.{k}")) for k, v in fixed.items())
+    return tuple(axes), sets
+
+
+def _part(raw: Any, index: int, path: Path) -> Part:
+    """One ``[[part]]`` table (the first is part 1)."""
+    if not isinstance(raw, Mapping):
+        raise InputError(f"{path}: part: use [[part]] tables, got {raw!r}")
+    name = raw.get("name", f"part {index}")
+    if not isinstance(name, str) or not name:
+        raise InputError(f"{path}: part {index}: name: must be a non-empty string")
+    where = f"{path}: part {name!r}: "
+    unknown = sorted(set(raw) - set(_PART_KEYS))
+    if unknown:
+        raise InputError(f"{where}unknown key {unknown[0]!r}; allowed: {', '.join(_PART_KEYS)}")
+    if "scenarios" not in raw:
+        raise InputError(f"{where}missing required key 'scenarios'")
+    axes, fixed = _axes_and_fixed(raw, where)
+    scenarios = tuple(_scenario_ref(s, path) for s in _names(raw["scenarios"], "scenarios", path))
+    planners = (
+        _names(raw["planners"], f"part {name!r}: planners", path) if "planners" in raw else ()
+    )
+    seeds = parse_seeds(raw["seeds"], f"{where}seeds") if "seeds" in raw else ()
+    try:
+        return Part(scenarios, planners, seeds, axes, fixed, name)
+    except InputError as exc:
+        raise InputError(f"{path}: {exc}") from None
 
 
 def load_study(path: Path) -> StudySpec:
@@ -47,18 +92,17 @@ def load_study(path: Path) -> StudySpec:
     unknown = sorted(set(raw) - set(_STUDY_KEYS))
     if unknown:
         raise InputError(f"{path}: unknown key {unknown[0]!r}; allowed: {', '.join(_STUDY_KEYS)}")
+    raw_parts = raw.get("part", [])
+    if not isinstance(raw_parts, list):
+        raise InputError(f"{path}: part: use [[part]] tables (a list), got {raw_parts!r}")
     for req in ("scenarios", "planners", "seeds"):
-        if req not in raw:
+        if req not in raw and not (req == "scenarios" and raw_parts):
             raise InputError(f"{path}: missing required key {req!r}")
-    scenarios = tuple(_scenario_ref(s, path) for s in _names(raw["scenarios"], "scenarios", path))
-    grid = raw.get("grid", {})
-    fixed = raw.get("set", {})
-    if not isinstance(grid, Mapping) or not isinstance(fixed, Mapping):
-        raise InputError(f"{path}: [grid] and [set] must be tables of key = value(s)")
-    axes = []
-    for key, values in grid.items():
-        vals = values if isinstance(values, list) else [values]
-        axes.append(Axis(str(key), tuple(_check_value(v, f"{path}: grid.{key}") for v in vals)))
+    scenarios = tuple(
+        _scenario_ref(s, path) for s in _names(raw.get("scenarios", []), "scenarios", path)
+    )
+    axes, fixed = _axes_and_fixed(raw, f"{path}: ")
+    parts = tuple(_part(p, i, path) for i, p in enumerate(raw_parts, start=1))
     timeout = raw.get("run_timeout_s")
     if timeout is not None and (isinstance(timeout, bool) or not isinstance(timeout, int | float)):
         raise InputError(f"{path}: run_timeout_s: must be a number of seconds, got {timeout!r}")
@@ -70,11 +114,12 @@ def load_study(path: Path) -> StudySpec:
             scenarios=scenarios,
             planners=_names(raw["planners"], "planners", path),
             seeds=parse_seeds(raw["seeds"], f"{path}: seeds"),
-            axes=tuple(axes),
-            fixed=tuple((str(k), _check_value(v, f"{path}: set.{k}")) for k, v in fixed.items()),
+            axes=axes,
+            fixed=fixed,
             name=name,
             description=str(raw.get("description", "")),
             run_timeout_s=None if timeout is None else float(timeout),
+            parts=parts,
         )
     except InputError as exc:
         raise InputError(f"{path}: {exc}") from None
@@ -86,3 +131,52 @@ def _scenario_ref(name: str, study_file: Path) -> str:
         p = Path(name)
         return str(p if p.is_absolute() else (study_file.parent / p).resolve())
     return name
+
+
+def override_study(
+    spec: StudySpec,
+    *,
+    scenarios: tuple[str, ...] = (),
+    planners: tuple[str, ...] = (),
+    seeds: tuple[int, ...] = (),
+    axes: tuple[Axis, ...] = (),
+    fixed: tuple[tuple[str, Scalar], ...] = (),
+) -> StudySpec:
+    """A study with the command line's choices (docs/studies.md, "Parts"): ``planners``
+    and ``seeds`` replace the study's and every part's; ``axes`` and ``fixed`` are added
+    to the study's, so they apply to every part (a ``--set`` key replaces a part's own
+    value of it). ``scenarios`` replace a study's without parts; with parts they pick the
+    cells of those scenarios, the table keeping the whole study's columns (a name no part
+    has: InputError)."""
+    parts = list(spec.parts)
+    if planners or seeds or fixed:
+        keys = {k for k, _ in fixed}
+        parts = [
+            dataclasses.replace(
+                p,
+                planners=() if planners else p.planners,
+                seeds=() if seeds else p.seeds,
+                fixed=tuple((k, v) for k, v in p.fixed if k not in keys),
+            )
+            for p in parts
+        ]
+    own, only = scenarios or spec.scenarios, spec.only_scenarios
+    if scenarios and parts:
+        known = {s for p in spec.parts_resolved() for s in p.scenarios}
+        missing = [s for s in scenarios if s not in known]
+        if missing:
+            raise InputError(
+                f"--scenario {missing[0]}: not in the study; its scenarios: "
+                + ", ".join(sorted(known))
+            )
+        own, only = spec.scenarios, scenarios
+    return dataclasses.replace(
+        spec,
+        scenarios=own,
+        planners=planners or spec.planners,
+        seeds=seeds or spec.seeds,
+        axes=(*spec.axes, *axes),
+        fixed=(*spec.fixed, *fixed),
+        parts=tuple(parts),
+        only_scenarios=only,
+    )
