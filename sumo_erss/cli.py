@@ -293,8 +293,8 @@ def _study_spec(args: argparse.Namespace) -> object:
     import dataclasses
 
     from sumo_erss.scenario.load import parse_overrides
-    from sumo_erss.studies.grid import StudySpec, parse_grid_args
-    from sumo_erss.studies.study_file import load_study, override_study
+    from sumo_erss.studies.grid import StudySpec
+    from sumo_erss.studies.study_file import load_study, override_study, parse_grid_args
 
     def names(items: list[str] | None) -> tuple[str, ...]:
         return tuple(n.strip() for item in items or [] for n in item.split(",") if n.strip())
@@ -333,7 +333,7 @@ def _check_study_keys(spec: Any, args: argparse.Namespace) -> None:
     ``[set]`` / ``[[part]]`` (the study's own check would say ``--set`` for all of them)."""
     from sumo_erss.scenario.catalogue import resolve
     from sumo_erss.scenario.load import apply_overrides, parse_overrides, read_toml
-    from sumo_erss.studies.grid import parse_grid_args
+    from sumo_erss.studies.study_file import parse_grid_args
 
     cli_axes = {a.key for a in parse_grid_args(args.grid or [])}
     cli_fixed = set(parse_overrides(args.set or []))

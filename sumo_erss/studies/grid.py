@@ -377,37 +377,6 @@ def resolve_cells(spec: StudySpec) -> list[ResolvedCell]:
 # ---------------------------------------------------------------- parsing a spec
 
 
-def _split_values(text: str) -> tuple[Scalar, ...]:
-    """``"light,medium"`` -> ("light", "medium"); ``"0,0.3"`` -> (0, 0.3)."""
-    out: list[Scalar] = []
-    for part in text.split(","):
-        part = part.strip()
-        if not part:
-            continue
-        try:
-            out.append(int(part))
-            continue
-        except ValueError:
-            pass
-        try:
-            number = float(part)
-            out.append(number if math.isfinite(number) else part)
-        except ValueError:
-            out.append(part)
-    return tuple(out)
-
-
-def parse_grid_args(items: Sequence[str]) -> tuple[Axis, ...]:
-    """``["background.demand=light,medium", ...]`` -> axes (InputError on bad syntax)."""
-    axes = []
-    for item in items:
-        key, sep, values = item.partition("=")
-        if not sep or not key.strip():
-            raise InputError(f"--grid {item!r}: expected key=v1,v2,..., e.g. v2v.loss_prob=0,0.3")
-        axes.append(Axis(key.strip(), _split_values(values)))
-    return tuple(axes)
-
-
 def load_study(path: Path) -> StudySpec:
     """Read a study TOML (:func:`sumo_erss.studies.study_file.load_study`)."""
     from sumo_erss.studies.study_file import load_study as load

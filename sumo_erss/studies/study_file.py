@@ -1,14 +1,47 @@
-"""Reading a study TOML (``studies/*.toml``) into a :class:`StudySpec` (docs/studies.md)."""
+"""Reading a study TOML (``studies/*.toml``) or the command line's ``--grid`` into a
+:class:`StudySpec` (docs/studies.md)."""
 
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Mapping
+import math
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 from sumo_erss.errors import InputError
 from sumo_erss.studies.grid import Axis, Part, Scalar, StudySpec, _check_value, parse_seeds
+
+
+def _split_values(text: str) -> tuple[Scalar, ...]:
+    """``"light,medium"`` -> ("light", "medium"); ``"0,0.3"`` -> (0, 0.3)."""
+    out: list[Scalar] = []
+    for part in text.split(","):
+        part = part.strip()
+        if not part:
+            continue
+        try:
+            out.append(int(part))
+            continue
+        except ValueError:
+            pass
+        try:
+            number = float(part)
+            out.append(number if math.isfinite(number) else part)
+        except ValueError:
+            out.append(part)
+    return tuple(out)
+
+
+def parse_grid_args(items: Sequence[str]) -> tuple[Axis, ...]:
+    """``["background.demand=light,medium", ...]`` -> axes (InputError on bad syntax)."""
+    axes = []
+    for item in items:
+        key, sep, values = item.partition("=")
+        if not sep or not key.strip():
+            raise InputError(f"--grid {item!r}: expected key=v1,v2,..., e.g. v2v.loss_prob=0,0.3")
+        axes.append(Axis(key.strip(), _split_values(values)))
+    return tuple(axes)
 
 
 def _names(value: Any, where: str, file: Path) -> tuple[str, ...]:
