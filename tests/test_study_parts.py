@@ -146,3 +146,21 @@ def test_cli_overrides_combine_with_parts(tmp_path: Path) -> None:
     with pytest.raises(InputError, match="--scenario merge-dense: not in the study"):
         override_study(spec, scenarios=("merge-dense",))
     assert isinstance(override_study(spec), StudySpec)
+
+
+def test_the_adherence_study_covers_every_scenario_and_variation() -> None:
+    from sumo_erss.scenario.catalogue import bundled
+
+    spec = load_study(ROOT / "studies" / "adherence.toml")
+    cells = resolve_cells(spec)
+    assert 1500 <= len(cells) <= 2000
+    seeds: dict[tuple[str, str], set[int]] = {}
+    for c in cells:
+        seeds.setdefault((c.cell.scenario, c.cell.planner), set()).add(c.cell.seed)
+    assert set(seeds) == {(s, p) for s in bundled() for p in ("eramp-c", "eramp-nc")}
+    assert min(len(v) for v in seeds.values()) >= 20
+    for key in ("vehicles.fv.brake_decel_mps2", "vehicles.fv.brake_at_s", "rss.preset",
+                "vehicles.fv.swerve_at_s", "vehicles.o2.pos_m", "vehicles.ego.speed_mps",
+                "background.demand", "v2v.loss_prob", "v2v.delay_s", "v2v.non_responsive",
+                "background.connected_share", "planner.occlusion"):  # fmt: skip
+        assert key in spec.param_columns
