@@ -110,6 +110,7 @@ def write_report(
 ) -> list[Path]:
     """Write ``report.md`` into the study folder ``out``, and its figures when matplotlib
     is there (a line on ``stream``, stderr by default, says when they were skipped)."""
+    from sumo_erss.studies.adherence import adherence_section
     from sumo_erss.studies.summary import summarise
 
     bad = [f for f in formats if f not in _FORMATS]
@@ -144,6 +145,8 @@ def write_report(
         "values, too narrow at small n). `_wilson95`: Wilson 95 % interval of a share.",
         "",
         *_table(summary, params),
+        "",
+        *adherence_section(out, runs, meta, params),
         "",
         "## Figures",
         "",
