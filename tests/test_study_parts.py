@@ -131,7 +131,10 @@ def test_a_study_with_parts_runs_resumes_and_summarises(
     assert main(["study", "run", str(study), "--out", str(out), "--scenario", "merge"]) == 0
     assert "2 runs (2 already done, 0 run" in capsys.readouterr().out
     assert main(["study", "report", str(out)]) == 0
-    assert key in (out / "report.md").read_text()
+    report = (out / "report.md").read_text()
+    assert (
+        key in report and "part braking: emergency-brake, vehicles.fv.brake_decel_mps2 in" in report
+    )
 
 
 def test_cli_overrides_combine_with_parts(tmp_path: Path) -> None:

@@ -134,7 +134,12 @@ def write_report(
         "",
         f"{len(runs)} runs: scenarios {', '.join(meta.get('scenarios', []))}; planners "
         f"{', '.join(meta.get('planners', []))}; {len(meta.get('seeds', []))} seeds"
-        + "".join(f"; {k} in {v}" for k, v in meta.get("grid", {}).items()),
+        + "".join(f"; {k} in {v}" for k, v in meta.get("grid", {}).items())
+        + "".join(
+            f"; part {p.get('name', '')}: {', '.join(p.get('scenarios', []))}"
+            + "".join(f", {k} in {v}" for k, v in p.get("grid", {}).items())
+            for p in meta.get("parts", [])
+        ),
         "",
         "Status counts: " + ", ".join(f"{k} {v}" for k, v in runs["status"].value_counts().items()),
         "",
