@@ -110,6 +110,7 @@ def write_report(
 ) -> list[Path]:
     """Write ``report.md`` into the study folder ``out``, and its figures when matplotlib
     is there (a line on ``stream``, stderr by default, says when they were skipped)."""
+    from sumo_erss.studies.adherence import adherence_section
     from sumo_erss.studies.summary import summarise
 
     bad = [f for f in formats if f not in _FORMATS]
@@ -118,7 +119,8 @@ def write_report(
     out = Path(out)
     meta = _study_meta(out)
     runs = read_runs(out)
-    params = [k for k in meta.get("grid", {}) if k in runs.columns]
+    swept = meta.get("params", list(meta.get("grid", {})))  # "params": all parts' keys
+    params = [k for k in swept if k in runs.columns]
     summary = summarise(runs, params)
     try:
         figures, captions = _figures(runs, params, out, formats)
@@ -132,7 +134,12 @@ def write_report(
         "",
         f"{len(runs)} runs: scenarios {', '.join(meta.get('scenarios', []))}; planners "
         f"{', '.join(meta.get('planners', []))}; {len(meta.get('seeds', []))} seeds"
-        + "".join(f"; {k} in {v}" for k, v in meta.get("grid", {}).items()),
+        + "".join(f"; {k} in {v}" for k, v in meta.get("grid", {}).items())
+        + "".join(
+            f"; part {p.get('name', '')}: {', '.join(p.get('scenarios', []))}"
+            + "".join(f", {k} in {v}" for k, v in p.get("grid", {}).items())
+            for p in meta.get("parts", [])
+        ),
         "",
         "Status counts: " + ", ".join(f"{k} {v}" for k, v in runs["status"].value_counts().items()),
         "",
@@ -143,6 +150,8 @@ def write_report(
         "values, too narrow at small n). `_wilson95`: Wilson 95 % interval of a share.",
         "",
         *_table(summary, params),
+        "",
+        *adherence_section(out, runs, meta, params),
         "",
         "## Figures",
         "",
