@@ -110,6 +110,7 @@ def _study_spec(
 ) -> StudySpec:
     """The study: a TOML with the arguments given replacing its fields, or the arguments."""
     from sumo_erss.studies.grid import StudySpec, load_study, parse_seeds
+    from sumo_erss.studies.study_file import override_study
 
     if spec is None:
         return StudySpec(
@@ -122,21 +123,17 @@ def _study_spec(
         )
     if not isinstance(spec, str | Path):
         raise InputError(f"study: spec must be a path to a study TOML, got {spec!r}")
-    s = load_study(Path(spec))
-    replace: dict[str, Any] = {}
-    if scenarios is not None:
-        replace["scenarios"] = _names(scenarios, "scenarios")
-    if planners is not None:
-        replace["planners"] = _names(planners, "planners")
-    if seeds is not None:
-        replace["seeds"] = parse_seeds(seeds, "study: seeds")
-    if grid:
-        replace["axes"] = (*s.axes, *_axes(grid))
-    if overrides:
-        replace["fixed"] = (*s.fixed, *overrides.items())
+    s = override_study(
+        load_study(Path(spec)),
+        scenarios=_names(scenarios, "scenarios") if scenarios is not None else (),
+        planners=_names(planners, "planners") if planners is not None else (),
+        seeds=parse_seeds(seeds, "study: seeds") if seeds is not None else (),
+        axes=_axes(grid or {}),
+        fixed=tuple((overrides or {}).items()),
+    )  # (as the command line does: docs/studies.md, "Parts")
     if run_timeout_s is not None:
-        replace["run_timeout_s"] = float(run_timeout_s)
-    return dataclasses.replace(s, **replace)
+        s = dataclasses.replace(s, run_timeout_s=float(run_timeout_s))
+    return s
 
 
 def _axes(grid: Mapping[str, Sequence[Any] | Any]) -> tuple[Any, ...]:

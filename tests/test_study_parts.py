@@ -167,3 +167,15 @@ def test_the_adherence_study_covers_every_scenario_and_variation() -> None:
                 "background.demand", "v2v.loss_prob", "v2v.delay_s", "v2v.non_responsive",
                 "background.connected_share", "planner.occlusion"):  # fmt: skip
         assert key in spec.param_columns
+
+
+def test_the_python_api_combines_its_arguments_with_parts_as_the_cli_does(
+    tmp_path: Path,
+) -> None:
+    from sumo_erss.api import _study_spec
+
+    path = _write(tmp_path, _TWO_PARTS)
+    only = _study_spec(path, "merge", None, None, None, None, None)
+    assert [c.scenario for c in only.cells()] == ["merge", "merge"]
+    seeds = _study_spec(path, None, None, 7, None, None, None)
+    assert {c.seed for c in seeds.cells()} == {7} and seeds.size() == 3
