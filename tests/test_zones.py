@@ -394,3 +394,24 @@ def test_the_source_demand_runs_with_real_traffic_around_the_ego() -> None:
     assert r.kpis["collisions_geom"] == 0 and r.kpis["collisions_sumo"] == 0
     ids = set(r.history["tlead_id"].dropna()) | set(r.history["tfollow_id"].dropna())
     assert sum(str(i).startswith(("veh", "truck")) for i in ids) >= 5
+
+
+def test_toml_of_a_bundled_network_names_it_as_a_package_file(tmp_path: Path) -> None:
+    """A scenario printed for a network the package ships names it as
+    ``sumo_erss:networks/...``, so the file keeps working when the package moves (a path
+    into site-packages, relative or absolute, breaks then); a bad reference is one line."""
+    from sumo_erss.scenario.catalogue import data_dir
+
+    net = data_dir("networks") / "onramp" / "onramp.net.xml"
+    toml = _cli("net", "inspect", str(net), "--toml", cwd=tmp_path)
+    assert toml.returncode == 0
+    assert 'network = "sumo_erss:networks/onramp/onramp.net.xml"' in toml.stdout
+    assert str(data_dir("networks").resolve()) not in toml.stdout and "../" not in toml.stdout
+    (tmp_path / "zone.toml").write_text(toml.stdout)
+    r = sumo_erss.run(tmp_path / "zone.toml", overrides={"sim.duration_s": 20.0})
+    assert r.status in ("completed", "duration_reached"), r.reason
+    bad = toml.stdout.replace("sumo_erss:networks/", "sumo_erss:nets/")
+    (tmp_path / "bad.toml").write_text(bad)
+    p = _cli("run", str(tmp_path / "bad.toml"), cwd=tmp_path)
+    assert p.returncode == 2 and "Traceback" not in p.stderr
+    assert "network" in p.stderr and "KIND one of" in p.stderr

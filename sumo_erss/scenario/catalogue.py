@@ -17,6 +17,35 @@ def data_dir(kind: str) -> Path:
     return Path(str(files("sumo_erss") / "_data" / kind))
 
 
+#: how a scenario file names one of the package's own data files, wherever it is installed
+PACKAGE_PREFIX = "sumo_erss:"
+_DATA_KINDS = ("networks", "routes", "scenarios", "studies")
+
+
+def package_ref(path: Path) -> str | None:
+    """``sumo_erss:networks/x/x.net.xml`` for a file of the bundled data (None otherwise)."""
+    resolved = Path(path).resolve()
+    for kind in _DATA_KINDS:
+        root = data_dir(kind).resolve()
+        if resolved.is_relative_to(root):
+            return f"{PACKAGE_PREFIX}{kind}/{resolved.relative_to(root).as_posix()}"
+    return None
+
+
+def from_package_ref(value: str) -> Path | None:
+    """The file a ``sumo_erss:KIND/...`` reference names (None: not such a reference);
+    InputError for a kind that is not one of the bundled data folders."""
+    if not value.startswith(PACKAGE_PREFIX):
+        return None
+    kind, _, rest = value[len(PACKAGE_PREFIX) :].partition("/")
+    if kind not in _DATA_KINDS or not rest:
+        raise InputError(
+            f"{value!r}: a package file is {PACKAGE_PREFIX}KIND/PATH with KIND one of "
+            + ", ".join(_DATA_KINDS)
+        )
+    return data_dir(kind) / rest
+
+
 def scenarios_dir() -> Path:
     """The folder of the bundled scenario TOMLs."""
     return data_dir("scenarios")

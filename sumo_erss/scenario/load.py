@@ -23,6 +23,7 @@ from sumo_erss.comm.v2v import V2VConfig
 from sumo_erss.errors import InputError
 from sumo_erss.planning.config import PlannerConfig
 from sumo_erss.safety.params import RSS_PRESETS, RssParams, rss_preset
+from sumo_erss.scenario.catalogue import from_package_ref
 from sumo_erss.scenario.config import (
     BackgroundConfig,
     RoadConfig,
@@ -226,7 +227,11 @@ def parse_overrides(items: Sequence[str]) -> dict[str, str]:
 def _path(base: Path, value: Any, where: str, file: Path, *, must_exist: bool = True) -> Path:
     if not isinstance(value, str) or not value:
         raise InputError(f"{file}: {where}: must be a file path string, got {value!r}")
-    p = Path(value)
+    try:
+        packaged = from_package_ref(value)  # sumo_erss:networks/... wherever it is installed
+    except InputError as exc:
+        raise InputError(f"{file}: {where}: {exc}") from None
+    p = packaged if packaged is not None else Path(value)
     p = p if p.is_absolute() else (base / p)
     p = p.resolve()
     if must_exist and not p.is_file():

@@ -18,7 +18,7 @@ from pathlib import Path
 from sumo_erss.errors import InputError
 from sumo_erss.planning.config import PlannerConfig
 from sumo_erss.road.zones import MergeZone, ZoneKind, zones_of
-from sumo_erss.scenario.catalogue import data_dir
+from sumo_erss.scenario.catalogue import data_dir, package_ref
 from sumo_erss.scenario.config import (
     BackgroundConfig,
     RoadConfig,
@@ -149,8 +149,11 @@ def _toml_list(items: Sequence[str]) -> str:
 
 def _rel(path: Path, base: Path | None) -> str:
     """``path`` as the scenario file writes it: relative to ``base`` (its folder), or
-    absolute without one."""
-    return str(path) if base is None else os.path.relpath(path, base.resolve())
+    absolute without one; a file of the package's own data as ``sumo_erss:KIND/...``,
+    which holds wherever the package is installed."""
+    if base is None:
+        return str(path)
+    return package_ref(path) or os.path.relpath(path, base.resolve())
 
 
 def _header(cfg: ScenarioConfig, base: Path | None) -> list[str]:
