@@ -100,6 +100,7 @@ def test_the_lock_never_follows_a_planted_link(tmp_path: Path) -> None:
         run_study(ONE, out, quiet=True)
     assert victim.read_text() == "precious\n" and not (tmp_path / "absent").exists()
     assert not (out / "runs.csv").exists()
+    assert sorted(p.name for p in out.iterdir()) == [".lock"]  # no workers' logs/ left
 
 
 def test_a_single_runs_folder_is_refused(

@@ -166,6 +166,22 @@ class _Warm:
                 path.rmdir()  # only an empty folder
 
 
+@contextlib.contextmanager
+def _opened(folder: StudyFolder, warm: _Warm | None) -> Iterator[StudyFolder]:
+    """The study folder, held; a folder that refuses this study (another writer holds it,
+    a link is planted at its lock) leaves nothing behind: the warmed workers' logs go."""
+    try:
+        folder.__enter__()
+    except BaseException:
+        if warm is not None:
+            warm.discard()
+        raise
+    try:
+        yield folder
+    finally:
+        folder.__exit__(*sys.exc_info())
+
+
 def _warm_local_engine(
     make: Callable[[], Engine], dask: str | None, runs: int, out: Path
 ) -> _Warm | None:
@@ -282,7 +298,7 @@ def run_study(
     meta = _study_meta(spec, len(cells))
     order = [c.run_id for c in cells]
     try:
-        with StudyFolder(out, cols, meta) as folder:
+        with _opened(StudyFolder(out, cols, meta), warm) as folder:
             todo = [c for c in cells if c.run_id not in folder.done]
             skipped = len(cells) - len(todo)
             resumed = Counter(
