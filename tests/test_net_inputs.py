@@ -80,6 +80,11 @@ def test_net_inspect_on_a_route_file_says_it_is_not_a_network(tmp_path: Path) ->
          "<trip id='t2'> from='mainin'"),
         ('<flow id="f1" type="bg_car" begin="0" end="10" number="3" from="main_in" '
          'to="main_out" via="merge tapr"/>', "<flow id='f1'> via='tapr'"),
+        ('<trip id="t3" type="bg_car" depart="0" from="main_out" to="merge"/>',
+         "<trip id='t3'>: no route from edge 'main_out' to edge 'merge'"),
+        ('<flow id="f2" type="bg_car" begin="0" end="10" number="3" from="ramp" '
+         'to="main_out" via="main_in"/>',
+         "<flow id='f2'>: no route from edge 'ramp' to edge 'main_in'"),
     ],
 )  # fmt: skip
 def test_trip_and_flow_edges_are_checked_before_sumo_starts(

@@ -72,6 +72,10 @@ def _type_max_speeds(roots: Iterable[ET.Element]) -> dict[str, float]:
     return out
 
 
+#: trips from more start edges than this are checked for connectivity by SUMO alone
+_MAX_REACH_SOURCES = 200
+
+
 def _check_route(net: Any, edges: list[str], where: str, file: Path) -> None:
     for e in edges:
         if not net.hasEdge(e):
@@ -88,6 +92,7 @@ def _check_route(net: Any, edges: list[str], where: str, file: Path) -> None:
 def _check_route_file(net: Any, root: ET.Element, file: Path) -> None:
     """Every route's edges, and the from / to / via edges of every trip, flow and vehicle,
     are in the network (SUMO finds an unknown one only after it starts, and exits)."""
+    reach: dict[str, set[str] | None] = {}  # start edge -> the edges one reaches from it
     for el in root.iter():
         tag = _local(el.tag)
         name = f"<{tag} id={el.get('id', '(unnamed)')!r}>"
@@ -103,6 +108,32 @@ def _check_route_file(net: Any, root: ET.Element, file: Path) -> None:
                     raise InputError(
                         f"{file}: {name} {attr}={e!r}: edge {e!r} is not in the network"
                     )
+        _check_trip_connects(net, el, name, file, reach)
+
+
+def _check_trip_connects(
+    net: Any, el: ET.Element, name: str, file: Path, reach: dict[str, set[str] | None]
+) -> None:
+    """A trip's or flow's from -> via... -> to can be driven (SUMO's router finds no route
+    otherwise and the run fails after it starts). Each start edge's reachable set is
+    computed once (``reach``); past ``_MAX_REACH_SOURCES`` start edges (a random-trips file
+    on a large network) the rest are left to SUMO."""
+    start, end = el.get("from"), el.get("to")
+    if start is None or end is None:
+        return  # a vehicle with a route, or a flow given by junctions / a route
+    stops = [start, *str(el.get("via") or "").split(), end]
+    for a, b in itertools.pairwise(stops):
+        if a == b:
+            continue
+        if a not in reach:
+            too_many = len(reach) >= _MAX_REACH_SOURCES
+            reach[a] = None if too_many else {e.getID() for e in net.getReachable(net.getEdge(a))}
+        reachable = reach[a]
+        if reachable is not None and b not in reachable:
+            raise InputError(
+                f"{file}: {name}: no route from edge {a!r} to edge {b!r} in the network "
+                "(the edges exist but do not connect)"
+            )
 
 
 def _check_vehicle(
