@@ -219,7 +219,8 @@ def _run_one(args: argparse.Namespace, scenario: str) -> int:
         finally:
             result.discard_sumo_files()
     args.written = out is not None  # an interrupt from here on: the run folder is written
-    if result.traceback:  # status error: a bug inside the run, not the user's input
+    last = result.traceback.strip().splitlines()[-1] if result.traceback else ""
+    if last and "SumoError" not in last:  # a bug inside the run (SUMO's own errors: its reason)
         print(result.traceback, end="", file=sys.stderr)
         kept = f" (kept in {out / 'run.json'})" if out is not None else ""
         print(f"sumo-erss: internal error in the run{kept}: please report it", file=sys.stderr)

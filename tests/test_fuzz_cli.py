@@ -151,3 +151,22 @@ def test_internal_failure_is_not_exit_2(
     assert ": error (" in captured.out  # the run's status
     assert "Traceback" in err and "an internal check failed" in err
     assert "internal error" in err and "sumo-erss: error:" not in err
+
+
+def test_a_run_sumo_refuses_is_its_message_without_a_traceback(
+    capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """SUMO's own error (it refused a route after it started) is not a bug of ours: exit 1,
+    SUMO's message as the status's reason, no Python traceback on the screen."""
+    import sumo_erss.runs
+    from sumo_erss.sim.backend import SumoError
+
+    def refused(*args: object, **kwargs: object) -> None:
+        raise SumoError("SUMO step 0 failed: Vehicle 't1' has no valid route.")
+
+    monkeypatch.setattr(sumo_erss.runs, "compute_kpis", refused)
+    code = main(["run", "merge", "--set", "sim.duration_s=1"])
+    captured = capsys.readouterr()
+    assert code == 1
+    assert "has no valid route" in captured.out
+    assert "Traceback" not in captured.err
