@@ -136,3 +136,20 @@ def test_the_histories_margins_use_the_monitors_parameters() -> None:
             kind = "ego" if cfg.ego.id in (me, other) else ("ours" if other in ours else "sumo")
             checked[kind] += 1
     assert all(n > 10 for n in checked.values()), checked
+
+
+def test_the_planner_assumes_the_scenarios_parameters_of_the_others() -> None:
+    """The V2V delay is the ego's own: its rules fold it into the ego's response time, not
+    into the other vehicles' (the monitor judges SUMO's cars and the platoon by the
+    scenario's [rss])."""
+    import sumo_erss.api as api
+    from sumo_erss.road.merge import merge_geometry
+    from sumo_erss.sim.cosim import planner_context
+    from sumo_erss.vehicle.bicycle import BicycleParams
+
+    cfg = api.load("merge-dense", overrides={"v2v.delay_s": 0.3})
+    r = cfg.road
+    geo = merge_geometry(cfg.network, r.target_lanes, r.merge_lanes, r.left_lanes)
+    ctx = planner_context(cfg, geo, BicycleParams())
+    assert ctx.rss.comm_delay_s == 0.3
+    assert ctx.assumed_rss == cfg.rss and ctx.assumed_rss.comm_delay_s == cfg.rss.comm_delay_s

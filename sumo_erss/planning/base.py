@@ -172,6 +172,15 @@ class PlannerContext:
     # how much later than an instant a_brake^max the ego's brakes stop it, as time at its
     # speed: the actuator lag plus the brake ramp's b_max / (2 j) (docs/vehicle.md), s
     brake_delay_s: float = 0.0
+    #: the RSS parameters the ego assumes of the other vehicles in its rules (the
+    #: scenario's ``[rss]``, as the monitor judges them; None: the ego's own ``rss``, which
+    #: has the ego's V2V delay folded in)
+    others_rss: RssParams | None = None
+
+    @property
+    def assumed_rss(self) -> RssParams:
+        """What the ego assumes of the other vehicles."""
+        return self.rss if self.others_rss is None else self.others_rss
 
 
 class Planner(Protocol):

@@ -185,6 +185,7 @@ def planner_context(
         brake_delay_s=(
             cfg.actuator.lag_s + cfg.rss.brake_max_mps2 / (2.0 * cfg.actuator.brake_jerk_mps3)
         ),
+        others_rss=cfg.rss,  # (the V2V delay is the ego's own, not the others')
     )
 
 

@@ -67,7 +67,7 @@ class EmergencyRules:
         Lemma 2's (each with its lateral speed toward the other), with the ego's RSS
         parameters. While one exists the ego owes RSS's proper response, whatever its
         phase: a lane change ends the danger only once the ego is laterally clear."""
-        p = self.frame.ctx.rss
+        p, q = self.frame.ctx.rss, self.frame.ctx.assumed_rss  # (the ego's, the other's)
         v_e = max(ego.speed_mps, 0.0)
         v_lat_e = ego.speed_mps * math.sin(ego.heading_error_rad)
         out = []
@@ -75,14 +75,16 @@ class EmergencyRules:
             if o.s_m <= ego.s_m:
                 continue
             v_o = max(o.speed_mps, 0.0)
-            d_long = rss.safe_longitudinal_distance(v_e, v_o, p, p, ego.length_m, o.length_m)
+            d_long = rss.safe_longitudinal_distance(v_e, v_o, p, q, ego.length_m, o.length_m)
             if o.s_m - ego.s_m > float(d_long):
                 continue
             v_lat_o = o.speed_mps * math.sin(o.heading_error_rad)
             left_is_ego = ego.d_m >= o.d_m
             v_l, v_r = (v_lat_e, v_lat_o) if left_is_ego else (v_lat_o, v_lat_e)
             # Lemma 2's frame points from the left vehicle toward the right one
-            d_lat = rss.safe_lateral_distance(-v_l, -v_r, p, p, ego.width_m, o.width_m)
+            left, right = (p, q) if left_is_ego else (q, p)
+            w_l, w_r = (ego.width_m, o.width_m) if left_is_ego else (o.width_m, ego.width_m)
+            d_lat = rss.safe_lateral_distance(-v_l, -v_r, left, right, w_l, w_r)
             if abs(ego.d_m - o.d_m) <= float(d_lat):
                 out.append(o)
         return tuple(out)

@@ -35,7 +35,7 @@ class MergeFrame:
     # ----------------------------------------------------------------- RSS states
     def state(self, o: ObjectObs) -> LongState:
         return LongState(
-            o.s_m, max(o.speed_mps, 0.0), self.ctx.rss, VehicleSize(o.length_m, o.width_m)
+            o.s_m, max(o.speed_mps, 0.0), self.ctx.assumed_rss, VehicleSize(o.length_m, o.width_m)
         )
 
     def ego_state(self, ego: EgoObs, speed: float | None = None) -> LongState:
@@ -47,7 +47,7 @@ class MergeFrame:
         return LongState(
             np.array([o.s_m for o in objs]),
             np.array([max(o.speed_mps, 0.0) for o in objs]),
-            self.ctx.rss,
+            self.ctx.assumed_rss,
             self.ego_size,
             length_m=np.array([o.length_m for o in objs]),
         )

@@ -88,7 +88,7 @@ class GapSearch:
             parked = LongState(
                 col.x[static],
                 col.v[static],
-                f.ctx.rss.with_(accel_max_mps2=0.0),
+                f.ctx.assumed_rss.with_(accel_max_mps2=0.0),
                 f.ego_size,
                 length_m=col.length[static],
             )

@@ -69,10 +69,11 @@ class OccludedRear:
         t_cp = time_to_cover_s(dist, ego.speed_mps, v_go_mps, c.accel_mps2)
         v_hidden = self.speed_mps(target)
         gap = c.sensor_range_m + dist - v_hidden * t_cp
-        p = ctx.rss
         size = ctx.ego_size
         need = float(
-            safe_longitudinal_distance(v_hidden, v_go_mps, p, p, size.length_m, size.length_m)
+            safe_longitudinal_distance(
+                v_hidden, v_go_mps, ctx.assumed_rss, ctx.rss, size.length_m, size.length_m
+            )
         )
         if math.isfinite(gap) and gap >= need:
             return ""
