@@ -157,13 +157,16 @@ def test_merge_dense_twenty_seeds() -> None:
 def test_merge_dense_v2v_delay_never_causes_a_collision(delay: float) -> None:
     """20 seeds of merge-dense with a slow link: no collision, the platoon spacing kept, the
     ego never RSS-responsible, and eRAMP-C merges in every seed it merges in with the fast
-    link but two (at 0.3 s). Seed 17 failed on both links until the rectangle rule
-    (risk.enters_danger) let the fast link merge; on the slow one it still stops at the
-    lane end. In seed 10 the partner's reply comes 0.7 s after the request instead of
-    0.2 s; by then the committed path would cut in where classic RSS finds a target-lane
-    car too close, so the ego revokes before its lateral motion begins rather than be
-    responsible for a cut-in (three tries, then no gap). Before that rule, at 0.3 s: 19/20
-    as on the fast link, the first v_o* asked 14.9 m/s instead of 16.2 m/s, the
+    link but four (at 0.3 s: seeds 10 and 17, and since a braking partner covers only its
+    V2V chain, 15 and 20, where a car that is not connected follows the platoon too closely
+    for the ego's ineq_1 with its 1.13 s response time; with the chain rule and the others
+    assumed to have the ego's delay too, 11 was lost as well). Seed 17 failed on both links
+    until the rectangle rule (risk.enters_danger) let the fast link merge; on the slow one
+    it still stops at the lane end. In seed 10 the partner's reply comes 0.7 s after the
+    request instead of 0.2 s; by then the committed path would cut in where classic RSS
+    finds a target-lane car too close, so the ego revokes before its lateral motion begins
+    rather than be responsible for a cut-in (three tries, then no gap). Before that rule, at
+    0.3 s: 19/20 as on the fast link, the first v_o* asked 14.9 m/s instead of 16.2 m/s, the
     platoon's speed drop 10.2 m/s instead of 9.0 m/s."""
     lost = []
     for seed in range(1, 21):
@@ -175,7 +178,7 @@ def test_merge_dense_v2v_delay_never_causes_a_collision(delay: float) -> None:
         if r.status != "completed" and dense(seed).status == "completed":
             assert r.status == "merge_failed", (seed, r.status, r.reason)
             lost.append(seed)
-    assert len(lost) <= 2, lost
+    assert len(lost) <= (4 if delay > 0.1 else 2), lost
 
 
 def test_merge_dense_late_revoke_is_kept_in_sumo() -> None:
