@@ -219,11 +219,9 @@ def _run_one(args: argparse.Namespace, scenario: str) -> int:
         finally:
             result.discard_sumo_files()
     args.written = out is not None  # an interrupt from here on: the run folder is written
-    last = result.traceback.strip().splitlines()[-1] if result.traceback else ""
-    if last and "SumoError" not in last:  # a bug inside the run (SUMO's own errors: its reason)
-        print(result.traceback, end="", file=sys.stderr)
-        kept = f" (kept in {out / 'run.json'})" if out is not None else ""
-        print(f"sumo-erss: internal error in the run{kept}: please report it", file=sys.stderr)
+    if result.traceback and "SumoError" not in result.traceback.strip().splitlines()[-1]:
+        kept = f" (kept in {out / 'run.json'})" if out is not None else ""  # a bug of ours
+        print(f"{result.traceback}sumo-erss: internal error in the run{kept}", file=sys.stderr)
     row = {str(k): v for k, v in result.kpi_row().iloc[0].to_dict().items()}
     print(
         f"{result.scenario} / {result.planner} / seed {result.seed}: {result.status} "

@@ -16,7 +16,7 @@ FUNCTION_LINES = 60
 
 #: over the limit today: the most lines each may have (to be split, issue 29)
 MODULES_OVER: dict[str, int] = {
-    "cli.py": 681,
+    "cli.py": 680,
     "metrics/kpis.py": 485,
     "safety/erss.py": 604,
     "safety/responsibility.py": 554,
