@@ -86,3 +86,12 @@ def test_without_matplotlib_the_report_is_written_and_says_why_no_figures(
     report = (out / "report.md").read_text()
     assert "| merge | eramp-nc |" in report and "figures skipped" in report
     assert not list(out.glob("*.png"))
+
+
+def test_a_command_line_studys_report_is_titled_by_its_folder(study: Path, tmp_path: Path) -> None:
+    import shutil
+
+    out = tmp_path / "dense-loss"
+    shutil.copytree(study, out)
+    assert main(["study", "report", str(out), "--format", "png"]) == 0
+    assert (out / "report.md").read_text().startswith("# Study dense-loss\n")  # not "study"

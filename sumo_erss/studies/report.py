@@ -128,7 +128,7 @@ def write_report(
         figures, captions = [], [_NO_FIGURES + "."]
         print(f"sumo-erss: {_NO_FIGURES}", file=stream if stream is not None else sys.stderr)
     lines = [
-        f"# Study {meta.get('name', out.name)}",
+        f"# Study {_title(meta, out)}",
         "",
         str(meta.get("description", "")),
         "",
@@ -160,3 +160,10 @@ def write_report(
     report = out / "report.md"
     report.write_text("\n".join(lines) + "\n", encoding="utf-8")
     return [report, *figures]
+
+
+def _title(meta: dict[str, Any], out: Path) -> str:
+    """The study's name, or its folder's for a study given on the command line (whose
+    name is the default "study")."""
+    name = str(meta.get("name") or "")
+    return out.name if name in ("", "study") else name
