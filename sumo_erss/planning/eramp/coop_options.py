@@ -347,12 +347,13 @@ class CoopOptions:
 
 def v2v_chain(behind: list[ObjectObs]) -> list[ObjectObs]:
     """A braking partner (the last of ``behind``, ordered by s) and the connected vehicles
-    that follow it without a gap in the chain: the vehicles its agreement covers
+    that follow it by CACC without a gap in the chain (the scenario's platoon; SUMO's
+    V2V-equipped cars follow by SUMO's model): the vehicles its agreement covers
     (docs/responsibility.md, "Cooperation"). A vehicle that is not connected ends the
     chain; it and those behind it are checked by the ego's own rules."""
     chain: list[ObjectObs] = []
     for o in reversed(behind):
-        if chain and not o.connected:
+        if chain and not o.platoon:  # (a V2V-equipped car SUMO drives does not follow by CACC)
             break
         chain.append(o)
     return chain
