@@ -160,7 +160,8 @@ class LaneChange:
         )
         kept: tuple[PlanEvent, ...] = ()
         if not crossed:
-            bad, kept = self._still_tenable(t, ego, checked, sig, v, risk)
+            rear_seen = any(o.s_m <= ego.s_m for o in target)  # (a partner behind too)
+            bad, kept = self._still_tenable(t, ego, checked, sig, v, risk, rear_seen)
             if not bad and danger and abs(ego.d_m - sig.bias_m) < LATERAL_START_M:
                 # the lateral motion has not begun: starting it now would be the ego's
                 # cut-in by RSS (risk.enters_danger); nothing has moved yet to revoke
@@ -170,7 +171,14 @@ class LaneChange:
         return self._changing_speed(ego, objects, path, checked, risk, kept, crossed)
 
     def _still_tenable(
-        self, t: float, ego: EgoObs, checked: list[ObjectObs], sig: Sigmoid, v: float, risk: float
+        self,
+        t: float,
+        ego: EgoObs,
+        checked: list[ObjectObs],
+        sig: Sigmoid,
+        v: float,
+        risk: float,
+        rear_seen: bool,
     ) -> tuple[str, tuple[PlanEvent, ...]]:
         """Why the change must be revoked ("" if it need not), and the event of a change
         kept past its point of no return."""
@@ -178,8 +186,8 @@ class LaneChange:
         v_go = max(self.state.v_star_mps, v)  # the speed the change is driven at
         t_cp, t_end = change_times_s(ego, sig.center_m, sig.end_m, v_go, c.accel_mps2)
         bad = self.gaps.recheck(self.state.gap, ego, checked, t_cp, t_end)
-        if not bad and not self._rear_seen(ego, checked):
-            bad = self.occluded.check(ego, checked, sig.center_m, v)
+        if not bad and not rear_seen:  # (a hidden car cannot pass a perceived one)
+            bad = self.occluded.check(ego, checked, sig.center_m, v_go)
         if sig.end_m > self.frame.s_drop() + 1e-6:
             bad = "(10c) untenable: the change would end after the lane drop"
         if risk > c.risk_factor * self.fields.eps:
@@ -195,16 +203,6 @@ class LaneChange:
                 kept = (PlanEvent(t, "lane_change_kept", details),)
             bad = ""
         return bad, kept
-
-    def _rear_seen(self, ego: EgoObs, checked: list[ObjectObs]) -> bool:
-        """A perceived vehicle is behind the gap, or a cooperation partner covers that side
-        (a hidden vehicle cannot reach the ego without passing it)."""
-        gap = self.state.gap
-        if gap is not None and gap.rear is not None:
-            return True
-        return any(o.s_m <= ego.s_m for o in checked) or bool(
-            self.coop is not None and self.coop.exempt_ids(checked)
-        )
 
     def _revoke(
         self, t: float, ego: EgoObs, objects: tuple[ObjectObs, ...], risk: float, why: str

@@ -41,6 +41,8 @@ def change_times_s(
     its speed to ``v_go_mps`` and holds it: the durations ineq_1 and ineq_2 are checked
     with (a change that starts below v_go lasts longer than its length over v_go)."""
     v = max(ego.speed_mps, 0.0)
+    if 0.0 < v_go_mps < v:  # it slows down to v_go first: the change lasts its length / v_go
+        return (cp_s_m - ego.s_m) / v_go_mps, (end_s_m - ego.s_m) / v_go_mps
     # the speed tracker reaches v_go about TRACKING_LAG_S later than the profile does
     lag = TRACKING_LAG_S * max(v_go_mps - v, 0.0) / v_go_mps if v_go_mps > 0.0 else 0.0
     t_cp = time_to_cover_s(cp_s_m - ego.s_m, v, v_go_mps, accel_mps2) + lag
@@ -66,7 +68,7 @@ class OccludedRear:
         if c.occlusion != Occlusion.ASSUME_VEHICLE:
             return ""
         dist = cp_s_m - ego.s_m
-        t_cp = time_to_cover_s(dist, ego.speed_mps, v_go_mps, c.accel_mps2)
+        t_cp, _ = change_times_s(ego, cp_s_m, cp_s_m, v_go_mps, c.accel_mps2)  # (its lag too)
         v_hidden = self.speed_mps(target)
         gap = c.sensor_range_m + dist - v_hidden * t_cp
         size = ctx.ego_size
