@@ -72,11 +72,7 @@ class EmergencyRules:
         v_lat_e = ego.speed_mps * math.sin(ego.heading_error_rad)
         out = []
         for o in objects:
-            # ahead without overlap, in the lane the ego leaves or enters: braking answers
-            # only that (a car alongside, or beyond the target lane, is a lateral matter:
-            # the sigmoid stops the ego's lateral motion in its lane)
-            clear_ahead = o.s_m - 0.5 * o.length_m > ego.s_m + 0.5 * ego.length_m
-            if not clear_ahead or o.lane not in (MERGE_LANE, TARGET_LANE):
+            if o.s_m <= ego.s_m:
                 continue
             v_o = max(o.speed_mps, 0.0)
             d_long = rss.safe_longitudinal_distance(v_e, v_o, p, q, ego.length_m, o.length_m)
