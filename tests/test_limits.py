@@ -1,4 +1,4 @@
-"""Limits that stay (DESIGN.md section 9): no module above 400 lines, no function above 60.
+"""Limits that stay (issue 29): no module above 400 lines, no function above 60.
 
 The modules and functions already over a limit are listed with the size they have now;
 they may shrink, never grow, and leave the list once they are within the limit (the

@@ -1,4 +1,4 @@
-"""One clock (DESIGN section 9): the loop alone steps SUMO and owns the step index, the
+"""One clock (docs/architecture.md): the loop alone steps SUMO and owns the step index, the
 simulated time and the warm-up; the time agrees with SUMO's own. Real SUMO runs of the
 bundled ``merge`` scenario (the ego is taken over in its first tenths of a second)."""
 

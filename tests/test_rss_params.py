@@ -1,4 +1,4 @@
-"""One RSS parameter set per vehicle (DESIGN.md section 9): the ego's start speed at the
+"""One RSS parameter set per vehicle (docs/responsibility.md): the ego's start speed at the
 takeover, the history's margin columns and the monitor judge each vehicle by the same
 parameters, the ego's the planner's with the V2V delay folded in. Real SUMO runs."""
 

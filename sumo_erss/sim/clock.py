@@ -2,7 +2,7 @@
 
 The co-simulation loop alone advances it, once per SUMO step; every part of a step reads
 the time from it (``before_step``'s index and time, a snapshot's time after the step).
-The time is the index times the step length (DESIGN section 2), and it must agree with
+The time is the index times the step length (docs/architecture.md), and it must agree with
 SUMO's: a snapshot of another step (a part that stepped SUMO itself) or a SUMO time that
 differs at the end is an internal error (:class:`ClockError`, the run's status error).
 """

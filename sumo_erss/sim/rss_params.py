@@ -1,4 +1,4 @@
-"""One RSS parameter set per vehicle (DESIGN.md section 9).
+"""One RSS parameter set per vehicle (docs/responsibility.md, "One parameter set per vehicle").
 
 The planner, the ego's RSS-safe start speed at the takeover, the history's margin columns
 and the responsibility monitor all ask :class:`VehicleRss` for a vehicle's parameters,
