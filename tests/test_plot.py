@@ -34,7 +34,7 @@ def test_plot_formats_lanes_and_markers(tmp_path: Path) -> None:
     )
     assert all(p.read_bytes()[:4] == b"%PDF" for p in paths if p.suffix == ".pdf")
     svg = (tmp_path / "c" / "paths.svg").read_text()
-    for label in ("lane boundaries", "end of the merge lane", "T_LC^dec", "merge end"):
+    for label in ("lane boundary", "end of the merge lane", "T_LC^dec", "merge end"):
         assert label in svg, label
     assert "T_LC^dec" in (tmp_path / "c" / "speeds.svg").read_text()
 

@@ -13,6 +13,7 @@ from typing import Any, TextIO
 import pandas as pd
 
 from sumo_erss.errors import InputError
+from sumo_erss.studies.intervals import wilson_ci
 from sumo_erss.studies.table import STUDY_JSON, read_runs
 
 _FORMATS = ("png", "pdf", "svg")
@@ -67,7 +68,9 @@ def _figures(
         ]
         for key in params:
             made.append((key, box_plots(sub, key, out, formats, tag, params)))
-            made.append((key, completion_plot(sub, key, out, formats, tag, params)))
+            made.append(
+                (key, completion_plot(sub, key, out, formats, tag, params, interval=wilson_ci))
+            )
         for axis, paths in made:
             figures += paths
             first = next(p for p in paths if p.suffix == f".{formats[0]}")
