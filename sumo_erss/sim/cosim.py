@@ -44,6 +44,7 @@ from sumo_erss.sim.clock import Clock, ClockConfig
 from sumo_erss.sim.collisions import CollisionCheck
 from sumo_erss.sim.ego_control import BicycleEgo, EgoControl, SumoDrivenEgo
 from sumo_erss.sim.fleet import ConnectedFleet
+from sumo_erss.sim.gui_overlay import bind_overlays
 from sumo_erss.sim.insertion import Insertion
 from sumo_erss.sim.perception import Perception
 from sumo_erss.sim.recorder import HistoryRecorder
@@ -260,7 +261,7 @@ class CoSimulation:
             self.collisions,
             self.rss_monitor,
             self.history,
-            *listeners,
+            *bind_overlays(listeners, run, self.geometry, self.rss_monitor),
         )
 
     def _ego_control(
