@@ -16,7 +16,6 @@ FUNCTION_LINES = 60
 
 #: over the limit today: the most lines each may have (to be split, issue 29)
 MODULES_OVER: dict[str, int] = {
-    "cli.py": 680,
     "metrics/kpis.py": 485,
     "safety/erss.py": 604,
     "safety/responsibility.py": 554,
@@ -26,7 +25,6 @@ MODULES_OVER: dict[str, int] = {
     "studies/reproduce.py": 508,
 }
 FUNCTIONS_OVER: dict[str, int] = {
-    "cli.py:build_parser": 111,
     "sim/cosim.py:__init__": 70,
     "studies/batch.py:run_study": 67,
     "vehicle/bicycle.py:step": 61,

@@ -114,7 +114,7 @@ def test_the_cli_does_not_say_nothing_was_written_after_the_replace(
 def test_an_interrupt_while_the_kpis_are_printed_says_the_run_was_written(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    import sumo_erss.cli as cli
+    import sumo_erss.cli.run as cli
 
     out = tmp_path / "run"
 

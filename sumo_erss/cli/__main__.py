@@ -1,0 +1,3 @@
+from sumo_erss.cli import main
+
+raise SystemExit(main())
