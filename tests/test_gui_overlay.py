@@ -90,3 +90,13 @@ def test_show_rss_draws_the_plan_and_the_pairs_in_sumo_gui(
     assert _pixels(tmp_path / "plain.png", PLAN_COLOUR) < 20  # not sumo-gui's own colours
     assert _pixels(tmp_path / "plain.png", PAIR_COLOURS[PairState.UNSAFE]) < 20
     assert drawer.drawn["plan"] > 0 and drawer.drawn["lead"] > 0 and drawer.drawn["pair"] > 0
+
+
+def test_run_gui_show_rss_on_the_command_line(display: str) -> None:
+    import sys
+
+    env = {**os.environ, "DISPLAY": display}
+    p = subprocess.run([sys.executable, "-m", "sumo_erss", "run", "merge", "--gui", "--show-rss"],
+                       capture_output=True, text=True, env=env, timeout=300)  # fmt: skip
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert "merge / eramp-nc / seed 1: completed" in p.stdout

@@ -130,6 +130,11 @@ def _add_run_sumo_options(r: argparse.ArgumentParser) -> None:
     r.add_argument(
         "--gui-stay", action="store_true", help="sumo-gui: keep the window open at the end"
     )
+    r.add_argument(
+        "--show-rss",
+        action="store_true",
+        help="sumo-gui: draw the RSS distances, the plan and the pairs' states (docs/figures.md)",
+    )
     r.add_argument("--backend", default="libsumo", choices=("libsumo", "traci"))
     r.add_argument(
         "--sumo-output",
@@ -155,7 +160,27 @@ def _add_plot(sub: Subparsers) -> None:
     pt = sub.add_parser("plot", help="draw the paper's figures for a run folder (viz extra)")
     pt.add_argument("run_dir", help="a folder written by 'run --out'")
     pt.add_argument("--format", default="png", help="comma-separated: png, pdf, svg (default png)")
+    pt.add_argument(
+        "--frame",
+        default="lane",
+        choices=("lane", "world"),
+        help="paths in lane coordinates s, d (default) or world x, y",
+    )
+    pt.add_argument(
+        "--width",
+        default="two",
+        choices=("one", "two"),
+        help="a journal's one column (3.5 in) or two (7 in, default)",
+    )
+    pt.add_argument("--titles", action="store_true", help="a title on each figure (default none)")
     _runs(pt, "run:cmd_plot")
+    an = sub.add_parser("animate", help="an animation of a run folder in s, d (viz extra)")
+    an.add_argument("run_dir", help="a folder written by 'run --out'")
+    an.add_argument("--format", default="gif", help="gif (Pillow, default) or mp4 (needs ffmpeg)")
+    an.add_argument("--fps", type=float, default=10.0, help="frames per second (default 10)")
+    an.add_argument("--every", type=int, default=2, help="simulation steps per frame (default 2)")
+    an.add_argument("--out", default=None, help="the file (default RUN_DIR/animation.FORMAT)")
+    _runs(an, "run:cmd_animate")
 
 
 def _add_reproduce(sub: Subparsers) -> None:

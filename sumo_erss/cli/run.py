@@ -19,7 +19,10 @@ from sumo_erss.scenario.load import parse_overrides
 from sumo_erss.scenario.sumocfg import read_sumocfg
 from sumo_erss.scenario.zone_scenario import zone_scenario, zone_toml
 from sumo_erss.sim.cosim import GuiOptions
-from sumo_erss.viz.figures import plot_run
+from sumo_erss.sim.gui_overlay import RssOverlay
+from sumo_erss.viz.animate import animate_run
+from sumo_erss.viz.figures import Frame, plot_run
+from sumo_erss.viz.style import Column, FigureStyle
 
 
 def _format_kpis(row: dict[str, object]) -> str:
@@ -87,8 +90,8 @@ def _scenario_source(args: argparse.Namespace, tmp: Path) -> str:
 def _gui(args: argparse.Namespace) -> bool | GuiOptions:
     """--gui with its --delay / --gui-stay (InputError for those without --gui)."""
     if not args.gui:
-        if args.delay is not None or args.gui_stay:
-            raise InputError("--delay / --gui-stay: only with --gui")
+        if args.delay is not None or args.gui_stay or args.show_rss:
+            raise InputError("--delay / --gui-stay / --show-rss: only with --gui")
         return False
     delay = 0.0 if args.delay is None else args.delay
     if not math.isfinite(delay) or not 0.0 <= delay <= 10000.0:
@@ -120,6 +123,7 @@ def _run_one(args: argparse.Namespace, scenario: str) -> int:
             overrides=overrides,
             backend=args.backend,
             gui=_gui(args),
+            listeners=[RssOverlay()] if args.show_rss else [],
         )
         try:
             if out is not None:
@@ -152,6 +156,14 @@ def _run_one(args: argparse.Namespace, scenario: str) -> int:
 
 def cmd_plot(args: argparse.Namespace) -> int:
     formats = tuple(f.strip() for f in args.format.split(",") if f.strip())
-    for path in plot_run(Path(args.run_dir), formats):
+    style = FigureStyle(column=Column(args.width), titles=args.titles)
+    for path in plot_run(Path(args.run_dir), formats, Frame(args.frame), style):
         print(f"wrote {path}")
+    return 0
+
+
+def cmd_animate(args: argparse.Namespace) -> int:
+    out = Path(args.out) if args.out else None
+    path = animate_run(Path(args.run_dir), args.format, args.fps, args.every, out)
+    print(f"wrote {path}")
     return 0

@@ -31,10 +31,12 @@ def kpi_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
 RUN_FILES: tuple[str, ...] = ("kpis.csv", "trajectory.csv", "run.json")
 #: the folder of SUMO's own outputs inside a run folder (``sim.sumo_outputs``)
 SUMO_DIR = "sumo"
-#: the figures ``sumo-erss plot`` draws into a run folder (exact names: any other file,
-#: a figure of the user's included, makes the folder not a run's)
-PLOT_FILES: tuple[str, ...] = tuple(
-    f"{stem}.{ext}" for stem in ("paths", "motion", "speeds") for ext in ("png", "pdf", "svg")
+#: the figures ``sumo-erss plot`` and ``animate`` draw into a run folder (exact names: any
+#: other file, a figure of the user's included, makes the folder not a run's)
+PLOT_FILES: tuple[str, ...] = (
+    *(f"{stem}.{ext}" for stem in ("paths", "motion", "speeds") for ext in ("png", "pdf", "svg")),
+    "animation.gif",  # sumo-erss animate
+    "animation.mp4",
 )
 
 
