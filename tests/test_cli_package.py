@@ -26,7 +26,7 @@ def _handlers(parser: argparse.ArgumentParser) -> dict[str, tuple[str, bool]]:
 
 def test_every_command_names_a_function_that_exists() -> None:
     handlers = _handlers(build_parser())
-    assert len(handlers) == 11, handlers
+    assert len(handlers) == 12, handlers  # (animate: issue 33)
     for name, (spec, _) in handlers.items():
         assert callable(command(spec)), name
     starts = {name for name, (_, starts_sumo) in handlers.items() if starts_sumo}
