@@ -14,6 +14,8 @@ $(STAMP): pyproject.toml
 
 demo: $(STAMP)
 	$(BIN)/sumo-erss run merge --planner eramp-nc --seed 1 --out out/demo
+	$(BIN)/sumo-erss plot out/demo --format png,pdf,svg
+	$(BIN)/sumo-erss animate out/demo
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

@@ -173,6 +173,7 @@ def _add_plot(sub: Subparsers) -> None:
         help="a journal's one column (3.5 in) or two (7 in, default)",
     )
     pt.add_argument("--titles", action="store_true", help="a title on each figure (default none)")
+    pt.add_argument("--dpi", type=int, default=200, help="PNG resolution, dots per inch (200)")
     _runs(pt, "run:cmd_plot")
     an = sub.add_parser("animate", help="an animation of a run folder in s, d (viz extra)")
     an.add_argument("run_dir", help="a folder written by 'run --out'")

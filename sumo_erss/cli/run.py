@@ -156,7 +156,7 @@ def _run_one(args: argparse.Namespace, scenario: str) -> int:
 
 def cmd_plot(args: argparse.Namespace) -> int:
     formats = tuple(f.strip() for f in args.format.split(",") if f.strip())
-    style = FigureStyle(column=Column(args.width), titles=args.titles)
+    style = FigureStyle(column=Column(args.width), titles=args.titles, dpi=args.dpi)
     for path in plot_run(Path(args.run_dir), formats, Frame(args.frame), style):
         print(f"wrote {path}")
     return 0
