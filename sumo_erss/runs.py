@@ -284,7 +284,8 @@ def _result(
     cfg: ScenarioConfig, outcome: RunOutcome, kpis: dict[str, Any], files: dict[str, Path]
 ) -> RunResult:
     traffic = {k: v for k, v in outcome.traffic.items() if k != "kpis"}
-    wall = outcome.wall_time_s
+    timing = outcome.timing
+    wall = timing.wall_s
     return RunResult(
         scenario=cfg.name,
         planner=cfg.planner.name,
@@ -298,12 +299,12 @@ def _result(
         timing={
             "wall_s": wall,
             "sim_s": outcome.sim_time_s,
-            "sumo_s": outcome.sumo_time_s,
-            "loop_s": outcome.loop_time_s,
-            "loop_after_warmup_s": outcome.after_warmup_s,
-            "monitor_s": outcome.monitor_s,
-            "fleet_s": outcome.fleet_s,
-            "connected_steps": float(outcome.connected_steps),
+            "sumo_s": timing.sumo_s,
+            "loop_s": timing.loop_s,
+            "loop_after_warmup_s": timing.loop_after_warmup_s,
+            "monitor_s": timing.monitor_s,
+            "fleet_s": timing.fleet_s,
+            "connected_steps": float(timing.connected_steps),
             "sim_s_per_wall_s": outcome.sim_time_s / wall if wall > 0 else float("nan"),
         },
         sumo_files=files,

@@ -27,7 +27,6 @@ MODULES_OVER: dict[str, int] = {
 }
 FUNCTIONS_OVER: dict[str, int] = {
     "cli.py:build_parser": 111,
-    "sim/cosim.py:__init__": 70,
     "studies/batch.py:run_study": 67,
     "vehicle/bicycle.py:step": 61,
 }

@@ -144,7 +144,7 @@ def test_the_planner_assumes_the_scenarios_parameters_of_the_others() -> None:
     scenario's [rss])."""
     import sumo_erss.api as api
     from sumo_erss.road.merge import merge_geometry
-    from sumo_erss.sim.cosim import planner_context
+    from sumo_erss.sim.parts import planner_context
     from sumo_erss.vehicle.bicycle import BicycleParams
 
     cfg = api.load("merge-dense", overrides={"v2v.delay_s": 0.3})

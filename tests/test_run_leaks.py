@@ -11,6 +11,7 @@ import pytest
 
 import sumo_erss
 import sumo_erss.runs
+import sumo_erss.sim.cosim
 from sumo_erss.sim.cosim import CoSimulation
 
 _SHORT = {"sim.duration_s": 4.0, "sim.sumo_outputs": "fcd,tripinfo"}
@@ -65,20 +66,21 @@ def test_a_gui_simulation_built_but_never_run_leaves_no_folder(tmp_root: Path) -
 def test_the_gui_settings_are_written_when_the_run_starts_and_removed_after(
     tmp_root: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    """sumo-gui itself is not started here (no display): the run's start fails after the
-    settings were written; the folder goes on that path too."""
+    """sumo-gui itself is not started here (no display): SUMO's start fails after the
+    settings were written (the run's status error); the folder goes on that path too."""
     seen: list[Path] = []
     cfg = sumo_erss.runs.load("merge", overrides={"sim.duration_s": 2.0})
     sim = CoSimulation(cfg, "eramp-c", backend="traci", gui=True)
 
-    def no_sumo(started: float) -> object:
-        assert sim.options.gui_settings is not None
-        seen.append(sim.options.gui_settings)
-        assert "<viewsettings>" in sim.options.gui_settings.read_text()
-        raise RuntimeError("no display")
+    class NoDisplay(sumo_erss.sim.cosim.SumoBackend):
+        def start(self) -> None:
+            assert self.options.gui_settings is not None
+            seen.append(self.options.gui_settings)
+            assert "<viewsettings>" in self.options.gui_settings.read_text()
+            raise RuntimeError("no display")
 
-    monkeypatch.setattr(sim, "_run", no_sumo)
-    with pytest.raises(RuntimeError, match="no display"):
-        sim.run()
+    monkeypatch.setattr(sumo_erss.sim.cosim, "SumoBackend", NoDisplay)
+    outcome = sim.run()
+    assert outcome.status == "error" and "no display" in outcome.reason
     assert seen and not seen[0].exists()
     assert _ours(tmp_root) == []

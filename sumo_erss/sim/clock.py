@@ -10,7 +10,6 @@ differs at the end is an internal error (:class:`ClockError`, the run's status e
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator
 from dataclasses import dataclass
 
 from sumo_erss.sim.backend import Snapshot
@@ -62,10 +61,10 @@ class Clock:
         """The next step is the first after the warm-up."""
         return self.index == self.config.warmup_steps
 
-    def ticks(self) -> Iterator[int]:
-        """The index of each step still to run (the loop's ``for``)."""
-        while self.index < self.config.steps:
-            yield self.index
+    @property
+    def done(self) -> bool:
+        """Every step of the run has been made."""
+        return self.index >= self.config.steps
 
     def advance(self, snap: Snapshot) -> None:
         """SUMO made one step and ``snap`` is what it read: the clock moves one step."""

@@ -1,62 +1,48 @@
 """The co-simulation loop: one readable loop from SUMO step to SUMO command.
 
-Each step the loop's parts run in this order (each a :class:`~.step.StepListener`):
+Each step the loop's parts run in this order (each a :class:`~.step.StepListener`, built
+by :func:`~.parts.build_parts`):
 
 =====================  ============================================================
-before SUMO's step     :class:`~.insertion.Insertion`, the ego control (moveToXY)
+before SUMO's step     the ego control applies its plan (:mod:`.ego_control`),
+                       :class:`~.insertion.Insertion`, the ego control (moveToXY)
 after SUMO's step      :class:`~.adoption.Adoption`, the ego control (takeover),
-                       :class:`~.perception.Perception`, :class:`~.v2v_round.V2VRound`
-                       (V2V, the ego's plan, the connected vehicles' commands),
-                       :class:`~.collisions.CollisionCheck`,
+                       :class:`~.perception.Perception`, the V2V round (delivery, the
+                       ego's plan, the connected vehicles' commands: :mod:`.v2v_round`),
+                       :class:`~.collisions.CollisionCheck`, the RSS monitor,
                        :class:`~.recorder.HistoryRecorder`, then the user's listeners
-then                   :class:`~.termination.Termination`'s rules, and the ego control
-                       applies the plan (:mod:`.ego_control`)
+then                   :class:`~.termination.Termination`'s rules
 =====================  ============================================================
 
-A run ends in a :class:`RunOutcome`; KPIs are computed afterwards from the history alone
-(``metrics/kpis.py``).
+:meth:`CoSimulation.run` runs it to the end; an outside caller (a Gym environment) steps
+it itself: :meth:`~CoSimulation.start`, :meth:`~CoSimulation.step` until it returns an
+:class:`~.step.Ending`, :meth:`~CoSimulation.close`, and may command the ego in between
+(:meth:`~CoSimulation.command_ego`). A run ends in a :class:`RunOutcome`; KPIs are
+computed afterwards from the history alone (``metrics/kpis.py``). The wall-clock timing
+is one :class:`~.timing.LoopTimer` watching the loop.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import math
 import shutil
 import tempfile
-import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from sumo_erss.comm.v2v import V2VBus
 from sumo_erss.metrics.history_table import HistoryTable
 from sumo_erss.metrics.traffic import dangerous_by_type, traffic_kpis
-from sumo_erss.planning.base import PlannerContext, SteeringLimits
-from sumo_erss.planning.registry import make_planner, planner_entry
-from sumo_erss.road.merge import MergeGeometry, merge_geometry
-from sumo_erss.safety.erss_coop import PlatoonSpacing
-from sumo_erss.safety.params import VehicleSize
+from sumo_erss.road.merge import MergeGeometry
 from sumo_erss.scenario.config import ScenarioConfig
-from sumo_erss.sim.adoption import Adoption
 from sumo_erss.sim.backend import SumoBackend, SumoOptions
-from sumo_erss.sim.clock import Clock, ClockConfig
-from sumo_erss.sim.collisions import CollisionCheck
-from sumo_erss.sim.ego_control import BicycleEgo, EgoControl, SumoDrivenEgo
-from sumo_erss.sim.fleet import ConnectedFleet
-from sumo_erss.sim.insertion import Insertion
-from sumo_erss.sim.perception import Perception
-from sumo_erss.sim.recorder import HistoryRecorder
-from sumo_erss.sim.rss_monitor import RssMonitor
-from sumo_erss.sim.rss_params import VehicleRss, planner_rss
-from sumo_erss.sim.scripted import ScriptedObstacles
-from sumo_erss.sim.step import Ending, RunState, Status, StepListener, StepState
-from sumo_erss.sim.takeover import Takeovers
-from sumo_erss.sim.termination import Termination
+from sumo_erss.sim.clock import Clock
+from sumo_erss.sim.ego_control import BicycleEgo, EgoCommand
+from sumo_erss.sim.parts import build_parts, clock_config
+from sumo_erss.sim.step import Ending, Status, StepListener, StepState
+from sumo_erss.sim.timing import Timing
 from sumo_erss.sim.traffic_outputs import TrafficOutputs, traffic_outputs
-from sumo_erss.sim.v2v_round import V2VRound
-from sumo_erss.vehicle.bicycle import BicycleParams
-from sumo_erss.vehicle.tracking import PathTracker, SpeedTracker, TrackingParams
 
 
 @dataclass
@@ -67,15 +53,9 @@ class RunOutcome:
     reason: str
     history: HistoryTable  # read by column; ``.frame()`` is the DataFrame
     events: list[dict[str, Any]] = field(default_factory=list)
-    wall_time_s: float = 0.0
     sim_time_s: float = 0.0
-    sumo_time_s: float = 0.0
     merged: bool = False
-    loop_time_s: float = 0.0  # the stepping loop alone (no SUMO start-up or close), s
-    after_warmup_s: float = 0.0  # the loop's part after the warm-up, s
-    monitor_s: float = 0.0  # the RSS monitor's part of the loop, s
-    fleet_s: float = 0.0  # the connected vehicles' V2V and commands, s
-    connected_steps: int = 0  # connected vehicles commanded, summed over the steps
+    timing: Timing = field(default_factory=Timing)  # the loop timer's (run.json's timing)
     #: the traffic KPIs (``kpis``), the RSS monitor's totals and the dangerous rate by type
     traffic: dict[str, Any] = field(default_factory=dict)
     traceback: str = ""  # status error from an exception: where it was raised
@@ -160,37 +140,9 @@ def with_traffic_outputs(
     )
 
 
-def planner_context(
-    cfg: ScenarioConfig, geometry: MergeGeometry, vehicle: BicycleParams
-) -> PlannerContext:
-    """What the planner is initialised with: the road, its parameters, the ego's size."""
-    rss = planner_rss(cfg)  # (the V2V delay folded in)
-    has_platoon = any(v.role == "platoon" for v in cfg.vehicles)
-    spacing = PlatoonSpacing(cfg.platoon.time_gap_s, cfg.platoon.d_min_m) if has_platoon else None
-    return PlannerContext(
-        geometry,
-        cfg.planner,
-        rss,
-        VehicleSize(vehicle.length_m, vehicle.width_m),
-        cfg.sim.step_length_s,
-        cfg.ego.id,
-        platoon_spacing=spacing,
-        steering=SteeringLimits(
-            math.tan(vehicle.max_steer_rad) / vehicle.wheelbase_m,
-            2.0 * vehicle.max_steer_rad / vehicle.max_steer_rate_radps,
-        ),
-        coop_reaction_s=(
-            cfg.v2v.delay_s + cfg.v2v.response_delay_s + 2.0 * cfg.sim.control_period_s
-        ),
-        brake_delay_s=(
-            cfg.actuator.lag_s + cfg.rss.brake_max_mps2 / (2.0 * cfg.actuator.brake_jerk_mps3)
-        ),
-        others_rss=cfg.rss,  # (the V2V delay is the ego's own, not the others')
-    )
-
-
 class CoSimulation:
-    """One scenario run with one planner. Build, then call :meth:`run` once."""
+    """One scenario run with one planner: build, then :meth:`run` it once, or step it
+    from outside (:meth:`start`, :meth:`step` until an :class:`Ending`, :meth:`close`)."""
 
     def __init__(
         self,
@@ -202,83 +154,38 @@ class CoSimulation:
         output_dir: Path | None = None,
     ) -> None:
         self.cfg = cfg
-        self.geometry = merge_geometry(
-            cfg.network, cfg.road.target_lanes, cfg.road.merge_lanes, cfg.road.left_lanes
-        )
-        vehicle = BicycleParams()
-        context = planner_context(cfg, self.geometry, vehicle)
-        self.planner = make_planner(planner_name, context)
-        # each vehicle's RSS parameters, the ego's the planner's: one set for all parts
-        self.rss = VehicleRss.of_scenario(cfg, context.rss)
-        native = not planner_entry(planner_name).drives_ego  # SUMO drives the ego
+        self.parts = parts = build_parts(cfg, planner_name, listeners)
+        self.geometry, self.planner, self.run_state = parts.geometry, parts.planner, parts.run
+        self.rss_monitor, self.ego = parts.rss_monitor, parts.ego
+        self.clock = Clock(clock_config(cfg.sim))  # the loop's alone (step)
+        self.options = sumo_options(cfg, backend, gui, output_dir)
         self._output_dir = output_dir
         # the GUI's view settings and the traffic KPIs' SUMO outputs get their temporary
-        # folders when the run starts (run()), so a simulation built but never run leaves
-        # nothing behind
+        # folders when the run starts (start()), so a simulation built but never run
+        # leaves nothing behind
         self._gui_dir: Path | None = None
         self.traffic_files: TrafficOutputs | None = None
-        self.options = sumo_options(cfg, backend, gui, output_dir)
-        self.run_state = run = RunState()
-        sim = cfg.sim
-        steps = ClockConfig(sim.step_length_s, sim.steps, round(sim.warmup_s / sim.step_length_s))
-        self.clock = Clock(steps)  # the loop's alone (_loop)
-        self._loop_s = 0.0  # wall time of the stepping loop alone, s
-        self._after_warmup_s = 0.0  # ... of its part after the warm-up, s
-        self._warm_at = 0.0
-        self.takeovers = Takeovers()
-        self.fleet = ConnectedFleet(cfg, V2VBus(cfg.v2v, cfg.seed), cfg.ego.id)
-        self.obstacles = ScriptedObstacles(cfg)
-        ego_id = cfg.ego.id
-        perception = Perception(
-            self.geometry, vehicle, cfg.road.left_lanes, ego_id, self.fleet, run, self.fleet.ids
-        )
-        self.ego = self._ego_control(cfg, vehicle, perception, native)
-        self.collisions = CollisionCheck(ego_id, vehicle, run, perception.on_corridor)
-        self.rss_monitor = RssMonitor(cfg, self.rss)
-        self.history = HistoryRecorder(
-            self.geometry, vehicle, self.rss, ego_id, self.fleet.roles, native, run
-        )
-        self.termination = Termination(cfg, self.geometry, not native, run)
-        self.before: tuple[StepListener, ...] = (
-            Insertion(cfg.vehicles, cfg.sim.warmup_s, run),
-            self.ego,
-            *listeners,
-        )
-        self.after: tuple[StepListener, ...] = (
-            Adoption(self.fleet, self.obstacles, self.takeovers),
-            self.ego,
-            perception,
-            V2VRound(
-                self.planner,
-                self.fleet,
-                ego_id,
-                cfg.sim.control_every,
-                cfg.sim.step_length_s,
-                run,
-                self.takeovers,
-            ),
-            self.collisions,
-            self.rss_monitor,
-            self.history,
-            *listeners,
-        )
-
-    def _ego_control(
-        self, cfg: ScenarioConfig, vehicle: BicycleParams, perception: Perception, native: bool
-    ) -> EgoControl:
-        if native:
-            return SumoDrivenEgo(cfg, vehicle, perception, self.takeovers, self.run_state)
-        tp = TrackingParams(
-            accel_limit_mps2=cfg.planner.accel_mps2, brake_limit_mps2=cfg.rss.brake_max_mps2
-        )
-        tracker = PathTracker(self.geometry.reference, vehicle, tp)
-        speed = SpeedTracker(tp, cfg.actuator, cfg.planner.brake_comfort_mps2)
-        run = self.run_state
-        return BicycleEgo(cfg, vehicle, perception, self.takeovers, run, tracker, speed, self.rss)
+        self._sumo: SumoBackend | None = None
+        self._ending: Ending | None = None
+        self._acting: StepState | None = None  # the step whose plan the ego applies next
 
     # ------------------------------------------------------------------ the loop
     def run(self) -> RunOutcome:
-        started = time.perf_counter()
+        """Start, step to the end, close."""
+        self.start()
+        while not isinstance(self.step(), Ending):
+            pass
+        return self.close()
+
+    def steps(self) -> Iterator[StepState]:
+        """Each step's state, after the step's parts ran, until the run ends."""
+        while not isinstance(state := self.step(), Ending):
+            yield state
+
+    def start(self) -> None:
+        """Start SUMO (with the GUI's view settings and the traffic KPIs' outputs). A
+        SUMO that does not start ends the run at once (status error, :meth:`step`)."""
+        self.parts.timer.run_started()
         try:
             if self.options.gui:
                 self._gui_settings()
@@ -286,12 +193,115 @@ class CoSimulation:
                 self.options, self.traffic_files = with_traffic_outputs(
                     self.options, self.cfg, self.geometry, self._output_dir
                 )
-            return self._run(started)
+            sumo = SumoBackend(self.options)
+            try:
+                sumo.start()
+            except Exception as exc:  # SUMO refused: the run's status says so
+                self._ending = Ending.failure(exc)
+                return
+            self._sumo = sumo
+            self.parts.timer.loop_started()
+        except BaseException:
+            self._discard_files()
+            raise
+
+    def step(self) -> StepState | Ending:
+        """One SUMO step with every part around it: the step's state, or how the run
+        ended (then again on every later call)."""
+        if self._ending is not None:
+            return self._ending
+        sumo = self._sumo
+        if sumo is None:
+            raise RuntimeError("CoSimulation.step: call start() first")
+        try:
+            result = self._step(sumo)
+        except Exception as exc:  # SUMO failed, or a bug inside the run: status error
+            result = Ending.failure(exc)  # (bad input was refused before SUMO started)
+        except BaseException:  # an interrupt: SUMO ends first, the run is over
+            self._close_sumo(abandon=True)
+            self._discard_files()
+            raise
+        if isinstance(result, Ending):
+            self._ending = result
+            self.parts.timer.loop_ended()
+        return result
+
+    def command_ego(self, command: EgoCommand | None) -> None:
+        """What the ego follows from the next step on instead of the planner's plan (a
+        :class:`~sumo_erss.planning.base.Plan` or an
+        :class:`~.ego_control.Actuation`), until replaced; None: the plan again."""
+        if not isinstance(self.ego, BicycleEgo):
+            raise ValueError("command_ego: SUMO drives this ego (the sumo planner)")
+        self.ego.command = command
+
+    def _step(self, sumo: SumoBackend) -> StepState | Ending:
+        """The step: the clock is advanced here alone (no part steps SUMO)."""
+        parts, clock = self.parts, self.clock
+        if self._acting is not None:  # the last step's plan, for this step
+            parts.ego.act(self._acting)
+            self._acting = None
+        if clock.done:
+            return parts.termination.duration_reached()
+        if clock.at_warmup_end:
+            parts.timer.warmup_ended()
+        k = clock.index
+        for part in parts.before:
+            part.before_step(sumo, k, clock.time_s)
+        snap = parts.timer.sumo_step(sumo)
+        clock.advance(snap)
+        parts.run.last_time_s = snap.time_s
+        end = parts.termination.left_network(snap)
+        if end is not None:
+            return end
+        step = StepState(k, snap)
+        for part in parts.after:
+            part.after_step(sumo, step)
+        end = parts.termination.check(sumo, step)
+        if end is not None:
+            return end
+        if step.ego is not None:
+            self._acting = step
+        return step
+
+    def close(self) -> RunOutcome:
+        """End the run (early, if it has not ended: status duration_reached), close SUMO
+        and build the outcome; the temporary files go."""
+        end = self._ending
+        if end is None:
+            end = self._ending = self.parts.termination.duration_reached()
+        self.parts.timer.loop_ended()
+        try:
+            if self._sumo is not None:
+                end = self._finish(self._sumo, end)
+            return self._outcome(end)
         finally:
-            if self._gui_dir is not None:
-                shutil.rmtree(self._gui_dir, ignore_errors=True)
-            if self.traffic_files is not None:  # (after the KPIs were read from it)
-                self.traffic_files.discard()
+            self._discard_files()
+
+    def _finish(self, sumo: SumoBackend, end: Ending) -> Ending:
+        """The clock against SUMO's own time, the vehicles handed back, SUMO closed."""
+        try:
+            if not end.traceback:  # (after a failure SUMO is only closed)
+                self.clock.verify(float(sumo.api.simulation.getTime()))  # SUMO's own
+                takeovers = self.parts.takeovers
+                for vid in takeovers.ids():
+                    if vid in sumo.present():
+                        takeovers.release(sumo, vid)
+        except Exception as exc:
+            end = Ending.failure(exc)
+        self._close_sumo(abandon=False)
+        return end
+
+    def _close_sumo(self, abandon: bool) -> None:
+        sumo, self._sumo = self._sumo, None
+        if sumo is not None:
+            sumo.close(abandon=abandon)
+
+    def _discard_files(self) -> None:
+        if self._gui_dir is not None:
+            shutil.rmtree(self._gui_dir, ignore_errors=True)
+            self._gui_dir = None
+        if self.traffic_files is not None:  # (after the KPIs were read from it)
+            self.traffic_files.discard()
 
     def _gui_settings(self) -> None:
         """sumo-gui's view settings, in a temporary folder removed when the run ends."""
@@ -301,61 +311,19 @@ class CoSimulation:
         settings.write_text(xml, encoding="utf-8")
         self.options = dataclasses.replace(self.options, gui_settings=settings)
 
-    def _run(self, started: float) -> RunOutcome:
-        try:
-            with SumoBackend(self.options) as sumo:
-                t_loop = time.perf_counter()
-                end = self._loop(sumo)
-                self.clock.verify(float(sumo.api.simulation.getTime()))  # SUMO's own
-                done = time.perf_counter()
-                self._loop_s = done - t_loop
-                self._after_warmup_s = done - self._warm_at
-                for vid in self.takeovers.ids():
-                    if vid in sumo.present():
-                        self.takeovers.release(sumo, vid)
-        except Exception as exc:  # SUMO failed, or a bug inside the run: status error
-            end = Ending.failure(exc)  # (bad input was refused before SUMO started)
-        return self._outcome(end, time.perf_counter() - started)
-
-    def _loop(self, sumo: SumoBackend) -> Ending:
-        """The steps: the clock is advanced here alone (no part steps SUMO)."""
-        run, clock = self.run_state, self.clock
-        self._warm_at = time.perf_counter()
-        for k in clock.ticks():
-            if clock.at_warmup_end:
-                self._warm_at = time.perf_counter()  # the loop after the warm-up starts
-            for part in self.before:
-                part.before_step(sumo, k, clock.time_s)
-            t0 = time.perf_counter()
-            snap = sumo.step()
-            run.sumo_time_s += time.perf_counter() - t0
-            clock.advance(snap)
-            run.last_time_s = snap.time_s
-            end = self.termination.left_network(snap)
-            if end is not None:
-                return end
-            step = StepState(k, snap)
-            for part in self.after:
-                part.after_step(sumo, step)
-            end = self.termination.check(sumo, step)
-            if end is not None:
-                return end
-            if step.ego is not None:
-                self.ego.act(step)
-        return self.termination.duration_reached()
-
-    def _outcome(self, end: Ending, wall_s: float) -> RunOutcome:
-        run = self.run_state
+    def _outcome(self, end: Ending) -> RunOutcome:
+        parts, run = self.parts, self.parts.run
+        timing = parts.timer.report()  # (before the traffic KPIs: not the run's time)
         events = sorted(
             run.events
-            + self.fleet.events()
-            + self.obstacles.events
-            + self.collisions.geom_log.events
-            + self.collisions.sumo_log.events
-            + self.rss_monitor.events(),
+            + parts.fleet.events()
+            + parts.obstacles.events
+            + parts.collisions.geom_log.events
+            + parts.collisions.sumo_log.events
+            + parts.rss_monitor.events(),
             key=lambda e: float(e["t"]),
         )
-        history = self.history.recorder.table()
+        history = parts.history.recorder.table()
         try:
             traffic = self._traffic(events, history)
         except Exception as exc:  # a bug in the traffic KPIs: the run's status says so
@@ -366,15 +334,9 @@ class CoSimulation:
             reason=end.reason,
             history=history,
             events=events,
-            wall_time_s=wall_s,
             sim_time_s=run.last_time_s,
-            sumo_time_s=run.sumo_time_s,
             merged=run.merged_at_s is not None,
-            loop_time_s=self._loop_s,
-            after_warmup_s=self._after_warmup_s,
-            monitor_s=self.rss_monitor.wall_s,
-            fleet_s=run.fleet_time_s,
-            connected_steps=run.connected_steps,
+            timing=timing,
             traffic=traffic,
             traceback=end.traceback,
         )

@@ -4,13 +4,23 @@
 
 Both take the ego over once SUMO has inserted it (the other scenario vehicles are
 watched from then on) and keep :attr:`RunState.ego_state` current.
+
+What the bicycle ego follows is the planner's plan, unless an outside caller (a Gym
+environment, say) commands it (:attr:`BicycleEgo.command`, set through
+:meth:`~.cosim.CoSimulation.command_ego`): a :class:`~sumo_erss.planning.base.Plan` of
+its own (a path and a speed, tracked as the planner's are), or an :class:`Actuation`
+(a steering angle and an acceleration, applied through the vehicle model's limits).
+The planner keeps planning meanwhile (its phase, events and V2V messages are the run's
+record); only what the ego follows changes (docs/architecture.md).
 """
 
 from __future__ import annotations
 
 import dataclasses
 import math
+from dataclasses import dataclass
 
+from sumo_erss.planning.base import Plan
 from sumo_erss.road.merge import edge_of
 from sumo_erss.safety.rss import max_safe_rear_speed
 from sumo_erss.scenario.config import ScenarioConfig
@@ -25,6 +35,27 @@ from sumo_erss.vehicle.tracking import PathTracker, SpeedTracker, wrap_angle
 
 #: the RSS-safe start keeps this much more than D_rss^long (rounding at the edge), m
 _START_MARGIN_M = 0.01
+
+
+@dataclass(frozen=True, slots=True)
+class Actuation:
+    """A direct command for the ego: the front-wheel steering angle (rad, left > 0) and
+    the longitudinal acceleration (m/s^2, braking < 0). The vehicle model bounds the
+    steering by its angle and rate limits; the acceleration is clipped to the speed
+    tracker's limits (``planner.accel_mps2`` up, ``rss.brake_max_mps2`` down) and
+    follows through the actuator's lag."""
+
+    steer_rad: float
+    accel_mps2: float
+
+    def __post_init__(self) -> None:
+        for name in ("steer_rad", "accel_mps2"):
+            if not math.isfinite(getattr(self, name)):
+                raise ValueError(f"Actuation.{name}: must be finite, got {getattr(self, name)}")
+
+
+#: what the ego can be commanded to follow from outside the planner
+EgoCommand = Plan | Actuation
 
 
 class EgoControl(StepListener):
@@ -134,6 +165,9 @@ class BicycleEgo(EgoControl):
         self.tracker = tracker
         self.speed = speed
         self._last_cmd_mps2 = 0.0  # the previous acceleration command (before the lag)
+        #: an outside caller's command, followed instead of the planner's plan (None: the
+        #: plan); it holds until it is replaced
+        self.command: EgoCommand | None = None
 
     def before_step(self, sumo: SumoBackend, index: int, t_s: float) -> None:
         state = self.run.ego_state
@@ -142,21 +176,27 @@ class BicycleEgo(EgoControl):
             sumo.move_to_xy(self.ego_id, cx, cy, state.yaw_rad)
 
     def act(self, step: StepState) -> None:
-        state, plan = self.run.ego_state, self.run.plan
-        if state is None or plan is None:
+        state = self.run.ego_state
+        follow = self.command if self.command is not None else self.run.plan
+        if state is None or follow is None:
             return
         dt = self.cfg.sim.step_length_s
-        steer = self.tracker.steer(state, plan.path)
-        accel, mode = self.speed.accel(
-            state.vx_mps,
-            plan.speed.target_mps,
-            self._last_cmd_mps2,
-            dt,
-            plan.speed.brake_limit_mps2,
-            plan.speed.brake_floor_mps2,
-        )
+        if isinstance(follow, Actuation):
+            limits = self.speed.params
+            steer = follow.steer_rad
+            accel = min(max(follow.accel_mps2, -limits.brake_limit_mps2), limits.accel_limit_mps2)
+            self.run.long_mode = None
+        else:
+            steer = self.tracker.steer(state, follow.path)
+            accel, self.run.long_mode = self.speed.accel(
+                state.vx_mps,
+                follow.speed.target_mps,
+                self._last_cmd_mps2,
+                dt,
+                follow.speed.brake_limit_mps2,
+                follow.speed.brake_floor_mps2,
+            )
         self._last_cmd_mps2 = accel
-        self.run.long_mode = mode
         self.run.ego_state = self.model.step(state, steer, accel, dt)
 
     def _start_state(self, state: BicycleState, snap: Snapshot) -> BicycleState:

@@ -13,7 +13,6 @@ delay included), the scenario's for the vehicles we command, and for SUMO-driven
 from __future__ import annotations
 
 import math
-import time
 from collections.abc import Mapping
 from typing import TYPE_CHECKING, Any
 
@@ -59,8 +58,6 @@ class RssMonitor(StepListener):
         self.controlled = {v.id for v in cfg.vehicles}
         self._last: tuple[Danger, ...] = ()
         self.background_m = 0.0  # distance the SUMO-driven vehicles drove on the corridor, m
-        self.wall_s = 0.0  # wall time spent judging after the warm-up (sumo-erss bench), s
-        self._warm_k = round(cfg.sim.warmup_s / cfg.sim.step_length_s)
         self._rows: dict[str, tuple[float, ...]] = {}  # each vehicle's parameters, once
 
     def params(self, vid: str, vtype: str) -> RssParams:
@@ -71,10 +68,7 @@ class RssMonitor(StepListener):
         if step.index % self.every:
             step.dangers = self._last
             return
-        t0 = time.perf_counter()
         self._judge(step)
-        if step.index >= self._warm_k:  # (the bench compares it with the loop after it)
-            self.wall_s += time.perf_counter() - t0
 
     def _judge(self, step: StepState) -> None:
         period = self.monitor.period_s

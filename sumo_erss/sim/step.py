@@ -114,11 +114,8 @@ class RunState:
     plan: Plan | None = None  # the ego's current plan
     merged_at_s: float | None = None  # time of the planner's merge_complete event
     events: list[dict[str, Any]] = field(default_factory=list)  # the loop's own events
-    sumo_time_s: float = 0.0  # wall time spent inside SUMO's step
     last_time_s: float = 0.0  # simulated time of the last step
     long_mode: LongMode | None = None  # how the ego's last acceleration command was limited
-    fleet_time_s: float = 0.0  # wall time of the connected vehicles' V2V and commands
-    connected_steps: int = 0  # connected vehicles commanded, summed over the steps
 
 
 class StepListener:

@@ -55,7 +55,7 @@ def planner_replay(args: tuple[str, str, tuple[int, ...], int]) -> ReplayTiming:
     the lane change, merged), ``repeats`` times per seed."""
     scenario, planner_name, seeds, repeats = args
     from sumo_erss.planning.registry import make_planner
-    from sumo_erss.sim.cosim import planner_context
+    from sumo_erss.sim.parts import planner_context
     from sumo_erss.vehicle.bicycle import BicycleParams
 
     by_phase: dict[str, list[float]] = {}
