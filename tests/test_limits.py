@@ -27,8 +27,6 @@ MODULES_OVER: dict[str, int] = {
 }
 FUNCTIONS_OVER: dict[str, int] = {
     "cli.py:build_parser": 111,
-    "studies/batch.py:run_study": 67,
-    "vehicle/bicycle.py:step": 61,
 }
 
 

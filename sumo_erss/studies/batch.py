@@ -285,12 +285,7 @@ def run_study(
         return make_engine(workers, dask, keep, out / "logs")
 
     warm = _warm_local_engine(make, dask, spec.size(), out)
-    try:
-        cells = resolve_cells(spec)
-    except BaseException:
-        if warm is not None:
-            warm.discard()
-        raise
+    cells = _cells(spec, warm)
     # a Dask engine is made (and refused: no extra, no scheduler) before the folder is
     engine: Engine | None = warm.engine if warm is not None else None
     engine = make() if dask is not None else engine
@@ -311,9 +306,7 @@ def run_study(
                 folder.finalize(order)
             description = engine.description if todo and engine else "nothing to run"
             mine = set(order)
-            failed = sum(
-                is_failure(folder.done[rid]["status"]) for rid in mine if rid in folder.done
-            )
+            failed = sum(is_failure(folder.done[r]["status"]) for r in mine & folder.done.keys())
             others = len(folder.done.keys() - mine)
             rejected = folder.rejected
             summary = write_summary(out, spec, mine)  # under the lock: no other writer now
@@ -332,6 +325,16 @@ def run_study(
         run_ids=tuple(order),
         rejected=rejected,
     )
+
+
+def _cells(spec: StudySpec, warm: _Warm | None) -> list[ResolvedCell]:
+    """The study's cells; the warmed workers go when the grid cannot be resolved."""
+    try:
+        return resolve_cells(spec)
+    except BaseException:
+        if warm is not None:
+            warm.discard()
+        raise
 
 
 def _notes(out: Path, others: int, rejected: int, quiet: bool, stream: TextIO | None) -> None:

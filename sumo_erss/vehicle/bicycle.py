@@ -145,6 +145,17 @@ def _derivatives(
     return dx, dy, r, dvx, dvy, dr
 
 
+def _midpoint(
+    p: BicycleParams, h: float, yaw: float, vx: float, vy: float, r: float, steer: float, a: float
+) -> tuple[float, float, float, float, float, float]:
+    """The derivatives at the midpoint of a substep of ``h`` s (the RK2 step's slope)."""
+    k1 = _derivatives(p, yaw, vx, vy, r, steer, a)
+    hm = 0.5 * h
+    return _derivatives(
+        p, yaw + hm * k1[2], vx + hm * k1[3], vy + hm * k1[4], r + hm * k1[5], steer, a
+    )
+
+
 class BicycleModel:
     """Integrates :class:`BicycleState` under steering/acceleration commands."""
 
@@ -192,11 +203,7 @@ class BicycleModel:
             if vx <= 0.0 and a <= 0.0:  # starting: no drive yet
                 vx, vy, r = 0.0, 0.0, 0.0
                 continue
-            k1 = _derivatives(p, yaw, vx, vy, r, steer, a)
-            hm = 0.5 * h
-            k2 = _derivatives(
-                p, yaw + hm * k1[2], vx + hm * k1[3], vy + hm * k1[4], r + hm * k1[5], steer, a
-            )
+            k2 = _midpoint(p, h, yaw, vx, vy, r, steer, a)
             x += h * k2[0]
             y += h * k2[1]
             yaw += h * k2[2]
