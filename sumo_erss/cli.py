@@ -265,7 +265,7 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
 
 
 def _cmd_bench(args: argparse.Namespace) -> int:
-    from sumo_erss.studies.bench import bench_json, run_bench
+    from sumo_erss.bench.run import bench_json, run_bench
 
     out = Path(args.json)
     folder = out.parent

@@ -4,8 +4,8 @@ import math
 
 import pytest
 
-from sumo_erss.studies.bench import run_bench
-from sumo_erss.studies.bench_parts import planner_replay
+from sumo_erss.bench.parts import planner_replay
+from sumo_erss.bench.run import run_bench
 
 
 def test_the_planner_is_timed_on_replayed_runs_through_every_phase() -> None:
@@ -41,7 +41,8 @@ def test_bench_quick_reports_all_ratios() -> None:
 def test_bench_json_holds_the_rows_the_machine_and_the_versions() -> None:
     import json
 
-    from sumo_erss.studies.bench import BenchRow, bench_json
+    from sumo_erss.bench.row import BenchRow
+    from sumo_erss.bench.run import bench_json
 
     rows = [BenchRow("closed loop / bare SUMO", 17.4, "x", "<= 4", False, "loops only")]
     doc = json.loads(json.dumps(bench_json(rows)))
@@ -59,8 +60,8 @@ def test_the_memory_floor_is_bare_sumo_without_pandas() -> None:
 
     code = (
         "import sys\n"
-        "from sumo_erss.studies.bench import _bare_peak_mib\n"
-        "peak = _bare_peak_mib(('merge-dense', 1, 65.0))\n"
+        "from sumo_erss.bench.loop import bare_peak_mib\n"
+        "peak = bare_peak_mib(('merge-dense', 1, 65.0))\n"
         "print('pandas' in sys.modules, peak)\n"
     )
     out = subprocess.run(
@@ -69,7 +70,7 @@ def test_the_memory_floor_is_bare_sumo_without_pandas() -> None:
     assert out[0] == "False"
     only_import = subprocess.run(
         [sys.executable, "-c", "import libsumo\n"
-         "from sumo_erss.studies.bench_parts import peak_rss_mib\n"
+         "from sumo_erss.bench.row import peak_rss_mib\n"
          "print(peak_rss_mib())"],
         capture_output=True, text=True, check=True,
     ).stdout  # fmt: skip

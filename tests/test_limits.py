@@ -22,7 +22,6 @@ MODULES_OVER: dict[str, int] = {
     "safety/responsibility.py": 554,
     "scenario/load.py": 424,
     "sim/backend.py": 457,
-    "studies/bench.py": 410,
     "studies/reproduce.py": 508,
 }
 FUNCTIONS_OVER: dict[str, int] = {

@@ -1,6 +1,6 @@
 """``sumo-erss bench``'s rows about parts of a run (docs/performance.md): the planner on
 replayed observations, each connected vehicle's cost, one run's peak memory and the
-import time. Each measurement runs in a fresh process (bench.py's ``_in_process``)."""
+import time. Each measurement runs in a fresh process (``bench.row.in_process``)."""
 
 from __future__ import annotations
 
@@ -14,6 +14,9 @@ from enum import Enum
 from typing import Any
 
 import numpy as np
+
+from sumo_erss.bench.loop import bare_peak_mib
+from sumo_erss.bench.row import BenchRow, in_process, med_min, peak_rss_mib
 
 
 @dataclass(frozen=True)
@@ -146,24 +149,6 @@ def bare_with_subscriptions(args: tuple[str, int, float, Observers, str]) -> dic
             "connected_steps": float(connected_steps)}  # fmt: skip
 
 
-def peak_rss_mib() -> float:
-    """This program's peak resident memory, MiB: Linux's VmHWM, which starts afresh at
-    exec. ``getrusage``'s ru_maxrss does not: a child started by a large parent (pytest,
-    the bench itself) reports the parent's size until it outgrows it. Elsewhere
-    ru_maxrss (kB on Linux, bytes on macOS)."""
-    try:
-        with open("/proc/self/status", encoding="ascii") as status:
-            for line in status:
-                if line.startswith("VmHWM:"):
-                    return float(line.split()[1]) / 1024.0
-    except OSError:
-        pass
-    import resource
-
-    peak = float(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
-    return peak / 1024.0**2 if sys.platform == "darwin" else peak / 1024.0
-
-
 def peak_memory_mib(args: tuple[str, str, int]) -> dict[str, float]:
     """One run's peak resident memory in this (fresh) process, MiB; whether the run
     imported pandas (1.0) or not (0.0); and the simulated seconds it covered."""
@@ -212,3 +197,102 @@ def p99(values: list[float]) -> float:
 
 def median(values: list[float]) -> float:
     return statistics.median(values) if values else float("nan")
+
+
+def planner_rows(seeds: tuple[int, ...], repeats: int) -> list[BenchRow]:
+    """eramp-c's plan() on observations replayed from merge-dense runs, by phase."""
+    rt = in_process(planner_replay, ("merge-dense", "eramp-c", seeds, repeats))
+    lc = rt.by_phase_ms.get("changing", [])
+    med, tail = median(lc), p99(lc)
+    phases = ", ".join(
+        f"{ph} {median(v):.2f}/{p99(v):.2f}" for ph, v in sorted(rt.by_phase_ms.items())
+    )
+    where = (
+        f"eramp-c on merge-dense seeds {','.join(map(str, seeds))} replayed {repeats}x "
+        f"({len(lc)} lane-change calls, median {rt.neighbours_changing:.0f} neighbours; "
+        f"replay plans the recorded phases: {rt.decisions_match})"
+    )
+    return [
+        BenchRow("plan() in the lane change, median", med, "ms", "<= 0.3", med <= 0.3,
+                 f"{where}; median/p99 ms by phase: {phases}"),
+        BenchRow("plan() in the lane change, p99", tail, "ms", "<= 1", tail <= 1.0, where),
+    ]  # fmt: skip
+
+
+def connected_row(repeats: int) -> BenchRow:
+    """Each connected vehicle's cost per step (its V2V and command in the loop, plus its
+    context subscription in SUMO) against a background vehicle's (bare SUMO per vehicle).
+
+    The row divides differences of loops of about 0.1 s, which this machine's drift moves
+    by as much: each configuration runs once per repeat, interleaved, and the row is the
+    median of the per-repeat ratios (each part in the detail the median of its per-repeat
+    values). Taking each configuration's fastest repeat instead made the subscription's
+    share negative: the fastest runs of two configurations are not side by side."""
+    configs = {
+        "none": (Observers.NONE, "one"),
+        "fleet": (Observers.FLEET, "one"),
+        "each": (Observers.FLEET, "each"),
+        "ego": (Observers.EGO, "one"),
+        "all": (Observers.ALL, "one"),
+    }
+    runs: dict[str, list[dict[str, float]]] = {k: [] for k in ("v2v", *configs)}
+    for _ in range(repeats):
+        c = in_process(connected_cost, ("merge-dense", 1))
+        runs["v2v"].append(c)
+        for name, (observers, contexts) in configs.items():
+            args = ("merge-dense", 1, c["sim_s"], observers, contexts)
+            runs[name].append(in_process(bare_with_subscriptions, args))
+
+    def cost_us(k: int) -> dict[str, float]:
+        """Per vehicle-step costs in repeat ``k``, us."""
+
+        def share(with_: str, without: str) -> float:
+            a, b = runs[with_][k], runs[without][k]
+            return 1e6 * (a["loop_s"] - b["loop_s"]) / max(a["connected_steps"], 1.0)
+
+        v2v, none = runs["v2v"][k], runs["none"][k]
+        return {
+            "v2v": 1e6 * v2v["fleet_s"] / max(v2v["connected_steps"], 1.0),
+            "fleet": share("fleet", "none"),
+            "each": share("each", "none"),
+            "marginal": share("all", "ego"),
+            "background": 1e6 * none["loop_s"] / max(none["vehicle_steps"], 1.0),
+        }
+
+    def ratio(u: dict[str, float]) -> float:
+        # the subscription's share: the larger of the fleet's alone and the fleet's added
+        # to the ego's context (as in the closed loop), so that noise never flatters
+        return (u["v2v"] + max(u["fleet"], u["marginal"])) / u["background"]
+
+    costs = [cost_us(k) for k in range(repeats)]
+    value, value_min = med_min([ratio(u) for u in costs])
+    med = {key: statistics.median(u[key] for u in costs) for key in costs[0]}
+    return BenchRow(
+        "connected / background vehicle", value, "x", "<= 5", value <= 5.0,
+        f"per vehicle-step, medians of {repeats} interleaved repeats: V2V + command "
+        f"{med['v2v']:.1f} us, its share of the one context subscription "
+        f"{med['fleet']:.1f} us (with a subscription each {med['each']:.1f} us; added to "
+        f"the ego's own context, as in the closed loop, {med['marginal']:.1f} us), a "
+        f"background vehicle in bare SUMO {med['background']:.1f} us; the ratio takes the "
+        f"larger share; min {value_min:.1f}x; merge-dense eramp-c seed 1",
+    )  # fmt: skip
+
+
+def memory_and_import_rows(repeats: int) -> list[BenchRow]:
+    mem = in_process(peak_memory_mib, ("merge-dense", "eramp-c", 1))
+    bare = in_process(bare_peak_mib, ("merge-dense", 1, mem["sim_s"]))
+    pandas_mib = in_process(pandas_import_mib, None)
+    imp = import_times_s(repeats)
+    return [
+        BenchRow("peak RSS of one run", mem["peak_mib"], "MiB", "<= 110", mem["peak_mib"] <= 110,
+                 f"merge-dense eramp-c seed 1 in a fresh process, which "
+                 f"{'imported' if mem['pandas_imported'] else 'did not import'} pandas "
+                 f"(import pandas alone adds {pandas_mib:.0f} MiB); bare SUMO over the same "
+                 f"{mem['sim_s']:.1f} simulated s with the same outputs {bare:.0f} MiB "
+                 f"(with the sumo_erss modules that start it, about 4 MiB)"),
+        BenchRow("import sumo_erss", imp["import_s"], "s", "<= 0.1", imp["import_s"] <= 0.1,
+                 f"fresh interpreter, above `python -c pass` ({imp['python_s']:.3f} s), "
+                 f"min of {repeats}"),
+        BenchRow("sumo-erss --help", imp["help_s"], "s", "<= 0.15", imp["help_s"] <= 0.15,
+                 f"python -m sumo_erss --help, the same way, min of {repeats}"),
+    ]  # fmt: skip

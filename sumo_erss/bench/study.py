@@ -26,6 +26,7 @@ from dataclasses import dataclass
 from multiprocessing import get_context
 from pathlib import Path
 
+from sumo_erss.bench.row import BenchRow
 from sumo_erss.studies.grid import StudySpec
 
 
@@ -117,3 +118,51 @@ def measure(runs: int, repeats: int) -> dict[str, Series]:
         },
         repeats,
     )
+
+
+def study_rows(runs: int, repeats: int) -> list[BenchRow]:
+    """Study scaling, Dask against the pool, and the study machinery's cost per run
+    (ratios per repeat, median and min over the interleaved repeats)."""
+    m = measure(runs, repeats)
+
+    def per_repeat(fn: Callable[[int], float]) -> tuple[float, float]:
+        vals = [fn(i) for i in range(repeats)]
+        return statistics.median(vals), min(vals)
+
+    def v(key: str, i: int) -> float:
+        return m[key].values[i]
+
+    scale, scale_min = per_repeat(lambda i: (v("study_1", i) / v("study_2", i))
+                                  / (v("cpu_1", i) / v("cpu_2", i)))  # fmt: skip
+    dask, dask_min = per_repeat(lambda i: v("dask_2", i) / v("study_2", i))
+    cost, cost_min = per_repeat(lambda i: v("study_1", i) / v("serial", i))
+    s1, s2, c1, c2 = (m[k].median for k in ("study_1", "study_2", "cpu_1", "cpu_2"))
+    return [
+        BenchRow(
+            "study 2 workers / ceiling",
+            scale,
+            "x",
+            ">= 0.95",
+            scale >= 0.95,
+            f"{runs} merge-dense runs: 1 worker {s1:.2f} s, 2 workers {s2:.2f} s "
+            f"({s1 / s2:.2f}x); pure-Python job {c1 / c2:.2f}x; min {scale_min:.2f}",
+        ),
+        BenchRow(
+            "dask local / pool",
+            dask,
+            "x",
+            "<= 1.10",
+            dask <= 1.10,
+            f"LocalCluster 2 workers {m['dask_2'].median:.2f} s vs pool {s2:.2f} s; "
+            f"min {dask_min:.2f}",
+        ),
+        BenchRow(
+            "study / serial run()",
+            cost,
+            "x",
+            "<= 1.05",
+            cost <= 1.05,
+            f"1-worker study {s1:.2f} s vs sumo_erss.run loop {m['serial'].median:.2f} s; "
+            f"min {cost_min:.2f}",
+        ),
+    ]

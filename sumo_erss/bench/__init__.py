@@ -1,0 +1,1 @@
+"""``sumo-erss bench``: the performance ratios of docs/performance.md (``run.run_bench``)."""
