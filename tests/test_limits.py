@@ -16,7 +16,6 @@ FUNCTION_LINES = 60
 
 #: over the limit today: the most lines each may have (to be split, issue 29)
 MODULES_OVER: dict[str, int] = {
-    "cli.py": 680,
     "metrics/kpis.py": 485,
     "safety/erss.py": 604,
     "safety/responsibility.py": 554,
@@ -24,9 +23,7 @@ MODULES_OVER: dict[str, int] = {
     "sim/backend.py": 457,
     "studies/reproduce.py": 508,
 }
-FUNCTIONS_OVER: dict[str, int] = {
-    "cli.py:build_parser": 111,
-}
+FUNCTIONS_OVER: dict[str, int] = {}
 
 
 def _modules() -> dict[str, Path]:
