@@ -109,8 +109,8 @@ def _study_spec(
     run_timeout_s: float | None,
 ) -> StudySpec:
     """The study: a TOML with the arguments given replacing its fields, or the arguments."""
-    from sumo_erss.studies.grid import StudySpec, load_study, parse_seeds
-    from sumo_erss.studies.study_file import override_study
+    from sumo_erss.studies.grid import StudySpec, parse_seeds
+    from sumo_erss.studies.study_file import load_study, override_study
 
     if spec is None:
         return StudySpec(

@@ -19,7 +19,8 @@ import sumo_erss
 from sumo_erss.cli import main
 from sumo_erss.errors import InputError
 from sumo_erss.studies.batch import run_study
-from sumo_erss.studies.grid import Axis, StudySpec, load_study, parse_seeds, resolve_cells
+from sumo_erss.studies.grid import Axis, StudySpec, parse_seeds, resolve_cells
+from sumo_erss.studies.study_file import load_study
 from sumo_erss.studies.summary import summarise
 from sumo_erss.studies.table import StudyFolder
 

@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import dataclasses
 import enum
-import math
 import tomllib
 import types
 import typing
@@ -31,6 +30,7 @@ from sumo_erss.scenario.config import (
     SimConfig,
     VehicleConfig,
 )
+from sumo_erss.scenario.zone_fill import default_warmup_s, fill_from_zone
 from sumo_erss.vehicle.actuator import ActuatorParams
 from sumo_erss.vehicle.platoon import CaccParams
 
@@ -239,16 +239,6 @@ def _path(base: Path, value: Any, where: str, file: Path, *, must_exist: bool = 
     return p
 
 
-def default_warmup_s(network: Path, road: RoadConfig) -> float:
-    """The warm-up of a scenario with background traffic that sets none: the time a car at
-    the speed limit needs to drive the whole target-lane chain, rounded up to 10 s, so the
-    traffic has reached the merge before the ego enters (without it, every demand level
-    gives the same run: the ego merges before the first background car arrives)."""
-    from sumo_erss.road.merge import fill_time_s
-
-    return 10.0 * math.ceil(fill_time_s(network, road.target_lanes) / 10.0)
-
-
 def read_toml(path: Path) -> dict[str, Any]:
     """A TOML file's content; InputError naming the file if it is not TOML or not UTF-8."""
     try:
@@ -317,48 +307,15 @@ def load_scenario(
 
 
 def _fill_from_zone(data: dict[str, Any], path: Path) -> dict[str, Any]:
-    """``[road] zone = "auto"`` (or a zone id): the lanes from the network's merge zone
-    where the file gives none, and an ego starting on its ramp where no vehicle has the
-    ego role (or the ego has no route)."""
+    """``[road] zone = "auto"`` (or a zone id): the lanes and the ego from the network's
+    merge zone (``zone_fill.py``)."""
     road = data.get("road")
     if not isinstance(road, dict) or not road.get("zone"):
         return data
-    from sumo_erss.scenario.zone_scenario import ego_start, pick_zone
-
     if not isinstance(data.get("network"), str):
         raise InputError(f"{path}: road.zone needs network = the .net.xml")
     net = _path(path.parent, data["network"], "network", path)
-    zone_id = str(road["zone"])
-    zone = pick_zone(net, None if zone_id == "auto" else zone_id)
-    road = {
-        "target_lanes": list(zone.target_lanes),
-        "merge_lanes": list(zone.merge_lanes),
-        "left_lanes": zone.left_lanes,
-        **road,
-    }
-    vehicles = [dict(v) for v in data.get("vehicles", []) if isinstance(v, dict)]
-    egos = [v for v in vehicles if v.get("role") == "ego"]
-    _, pos, speed = ego_start(net, zone)
-    start = {
-        "route": list(zone.ego_route),
-        "lane": zone.ramp_lane,
-        "pos_m": pos,
-        "speed_mps": speed,
-    }
-    if not egos:
-        vehicles.insert(0, {"id": "ego", "role": "ego", "type_id": "ego_car", **start})
-    elif "route" not in egos[0]:
-        egos[0].update({k: v for k, v in start.items() if k not in egos[0]})
-    out = {**data, "road": road, "vehicles": vehicles}
-    if "additional" not in data:  # the package's vehicle types (ego_car, bg_car, ...)
-        from sumo_erss.scenario.catalogue import data_dir
-
-        out["additional"] = [str(data_dir("routes") / "vtypes.add.xml")]
-    if "background" not in data:
-        from sumo_erss.scenario.catalogue import data_dir
-
-        out["background"] = {"routes": {"none": str(data_dir("routes") / "empty.rou.xml")}}
-    return out
+    return fill_from_zone(data, net, str(road["zone"]))
 
 
 def _check_top_level(data: Mapping[str, Any], path: Path) -> None:

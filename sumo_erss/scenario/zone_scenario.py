@@ -17,7 +17,6 @@ from pathlib import Path
 
 from sumo_erss.errors import InputError
 from sumo_erss.planning.config import PlannerConfig
-from sumo_erss.road.zones import MergeZone, ZoneKind, zones_of
 from sumo_erss.scenario.catalogue import data_dir, package_ref
 from sumo_erss.scenario.config import (
     BackgroundConfig,
@@ -27,55 +26,7 @@ from sumo_erss.scenario.config import (
     VehicleConfig,
 )
 from sumo_erss.scenario.vtypes import package_vtypes, vtypes_for
-
-#: the ego starts this far before the acceleration lane on the ramp, m
-_RAMP_START_M = 50.0
-#: the ego's speed never starts above this, m/s (a ramp rated for motorway speed)
-_START_SPEED_MAX_MPS = 25.0
-
-
-def pick_zone(net_file: Path, zone: str | None) -> MergeZone:
-    """The zone called ``zone`` (None or "auto": the longest on-ramp, else the longest zone,
-    the planner supports) of a network; InputError with the reason for a zone it does not
-    support (:attr:`MergeZone.not_supported`)."""
-    zones = zones_of(net_file)
-    if not zones:
-        raise InputError(
-            f"{net_file}: no merge zone (a lane that ends while its left neighbour goes on); "
-            "give road.target_lanes and road.merge_lanes in a scenario file"
-        )
-    if zone in (None, "auto"):
-        usable = [z for z in zones if z.not_supported is None]
-        if not usable:
-            raise InputError(
-                f"{net_file}: no merge zone the planner supports; zone {zones[0].id!r}: "
-                f"not supported: {zones[0].not_supported}"
-            )
-        return max(usable, key=lambda z: (z.kind == ZoneKind.ON_RAMP, z.merge_length_m))
-    by_id = {z.id: z for z in zones}
-    if zone not in by_id:
-        raise InputError(
-            f"--zone: {zone!r} is not a merge zone of {net_file}; zones: {', '.join(by_id)}"
-        )
-    if by_id[zone].not_supported:
-        raise InputError(
-            f"--zone: zone {zone!r} of {net_file}: not supported: {by_id[zone].not_supported}"
-        )
-    return by_id[zone]
-
-
-def ego_start(net_file: Path, zone: MergeZone) -> tuple[str, float, float]:
-    """(first edge, position on it, speed) of the ego for ``zone``."""
-    from sumo_erss.road.merge import read_net
-
-    net = read_net(net_file)
-    route = zone.ego_route
-    first = net.getEdge(route[0])  # type: ignore[attr-defined]
-    length = float(first.getLength())
-    on_ramp = zone.ramp_edge is not None
-    pos = max(length - _RAMP_START_M, 0.0) if on_ramp else min(5.0, 0.5 * length)
-    speed = min(zone.ramp_speed_mps, _START_SPEED_MAX_MPS)
-    return route[0], pos, speed
+from sumo_erss.scenario.zone_fill import default_warmup_s, ego_start, pick_zone
 
 
 def zone_scenario(
@@ -112,8 +63,6 @@ def zone_scenario(
     extra = [Path(a).resolve() for a in additional]
     road = RoadConfig(z.target_lanes, z.merge_lanes, z.left_lanes, zone=z.id)
     if warmup_s is None:  # with background traffic, let it fill the road first
-        from sumo_erss.scenario.load import default_warmup_s
-
         warmup_s = default_warmup_s(net_file, road) if files else 0.0
     ego = VehicleConfig(
         id="ego", role="ego", type_id="ego_car", route=z.ego_route, lane=z.ramp_lane, pos_m=pos,

@@ -372,13 +372,3 @@ def resolve_cells(spec: StudySpec) -> list[ResolvedCell]:
         seen[run_id] = cell
         out.append(ResolvedCell(cell, run_id, config_hash, timeout, name))
     return out
-
-
-# ---------------------------------------------------------------- parsing a spec
-
-
-def load_study(path: Path) -> StudySpec:
-    """Read a study TOML (:func:`sumo_erss.studies.study_file.load_study`)."""
-    from sumo_erss.studies.study_file import load_study as load
-
-    return load(path)
