@@ -14,6 +14,7 @@ from sumo_erss.sim.backend import (
     SumoError,
     SumoOptions,
 )
+from sumo_erss.sim.context_hub import ContextHub
 from sumo_erss.sim.takeover import Takeovers
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -90,13 +91,13 @@ def _observed_run(
     after the other, the first leaves the network first. Every step's vehicles, in
     order, with their values; and how often the one-context hub was (re)subscribed."""
     subscribed = [0]
-    hub = SumoBackend._subscribe_hub
+    hub = ContextHub.subscribe
 
-    def count(self: SumoBackend, centres: object) -> None:
+    def count(self: ContextHub, centres: object) -> None:
         subscribed[0] += 1
         hub(self, centres)  # type: ignore[arg-type]
 
-    monkeypatch.setattr(SumoBackend, "_subscribe_hub", count)
+    monkeypatch.setattr(ContextHub, "subscribe", count)
     radii = {"obs_a": 60.0, "obs_b": 250.0, "obs_c": 25.0}
     enter = {"obs_a": 5, "obs_b": 120, "obs_c": 200}
     steps: list = []

@@ -17,7 +17,7 @@ from collections.abc import Mapping, Sequence
 from types import ModuleType
 from typing import Any
 
-from sumo_erss.sim.context_union import Position3, needed_radius_m, union_of_contexts
+from sumo_erss.sim.context_hub import ContextHub
 from sumo_erss.sim.sumo_process import CONNECT_POLL_S, SumoProcess, connect_deadline
 from sumo_erss.sim.sumo_types import (
     CollisionRecord,
@@ -70,14 +70,11 @@ class SumoBackend:
         self._moved = False
         self._vars: list[int] = []
         self._said = ""
-        # ContextMode.ONE: the observer whose context subscription covers every
-        # observer's circle, and that subscription's radius (m)
-        self._hub: str | None = None
-        self._hub_radius_m = 0.0
+        # ContextMode.ONE: one context subscription that covers every observer's circle
+        self._hub: ContextHub | None = None
         # what does not change during a vehicle's trip: length (m), width (m), vType
         # (nothing here changes them; a command that did would have to drop the entry)
         self._static: dict[str, tuple[float, float, str]] = {}
-        self._last_centre: dict[str, Position3] = {}
         self._process: SumoProcess | None = None  # the TraCI backend's SUMO
 
     # ------------------------------------------------------------------ lifecycle
@@ -111,6 +108,7 @@ class SumoBackend:
             api.simulation.subscribe(
                 [tc.VAR_ARRIVED_VEHICLES_IDS, tc.VAR_COLLIDING_VEHICLES_NUMBER]
             )
+            self._hub = ContextHub(api, tc, self._vars, self._observers, self._call)
             self._api = api
         except BaseException as exc:  # libsumo raises its own TraCIException / FatalTraCIError
             self._end_process(grace_s=0.0)  # (also on KeyboardInterrupt: no SUMO left behind)
@@ -188,6 +186,13 @@ class SumoBackend:
             raise SumoError("SUMO is not running")
         return self._api
 
+    @property
+    def hub(self) -> ContextHub:
+        """The observers' one context subscription (ContextMode.ONE)."""
+        if self._hub is None or self._api is None:
+            raise SumoError("SUMO is not running")
+        return self._hub
+
     # ------------------------------------------------------------------ stepping
     def step(self) -> Snapshot:
         """Advance one step and read everything through subscriptions."""
@@ -202,12 +207,10 @@ class SumoBackend:
                 self._observers.pop(vid, None)
                 self._watched.pop(vid, None)
                 self._static.pop(vid, None)
-                self._last_centre.pop(vid, None)
-                if vid == self._hub:
-                    self._hub = None  # (SUMO ended its subscriptions)
+                self.hub.arrived(vid)
             raw: dict[str, dict[int, Any]] = {}
             if self.options.contexts is ContextMode.ONE:
-                raw = self._one_context() if self._observers else {}
+                raw = self.hub.contexts() if self._observers else {}
             else:
                 for vid in self._observers:
                     raw.update(api.vehicle.getContextSubscriptionResults(vid))
@@ -229,89 +232,6 @@ class SumoBackend:
         return Snapshot(self._step, t, vehicles, collisions, arrived)
 
     # ------------------------------------------------------------------ one context
-    #: the hub's radius beyond what covers every observer now, m: observers drift apart
-    #: by a few m per step, so the subscription is renewed every few dozen steps at most
-    HUB_MARGIN_M = 50.0
-    #: the covered radius stays this far inside the hub's: the triangle inequality that
-    #: puts each observer's circle inside the hub's holds for the exact distances, not
-    #: necessarily for their rounded doubles, m
-    HUB_SLACK_M = 1.0
-
-    def _one_context(self) -> dict[str, dict[int, Any]]:
-        """Every observer's context, from the hub's context subscription alone
-        (sim/context_union.py), renewed at once when its radius no longer covers them."""
-        api, pos = self.api, self._tc.VAR_POSITION3D
-        observers = self._observers
-        for _ in range(2):
-            if self._hub is None:
-                self._subscribe_hub(self._centres({}))
-            hub = self._hub
-            if hub is None:
-                return {}
-            # by id, as SUMO orders a context (TraCI's client merges a renewed
-            # subscription's answer into the dict it holds, new vehicles last)
-            found = dict(sorted(api.vehicle.getContextSubscriptionResults(hub).items()))
-            positions: dict[str, Position3] = {vid: r[pos] for vid, r in found.items()}
-            centres = self._centres(positions)
-            if hub not in centres:
-                self._drop_hub()  # off the network: another observer is the hub
-                continue
-            need = needed_radius_m(centres[hub], observers, centres)
-            radius = self._hub_radius_m
-            if need <= radius - self.HUB_SLACK_M and need + 2.0 * self.HUB_MARGIN_M >= radius:
-                return union_of_contexts(found, positions, observers, centres)
-            self._drop_hub()
-            self._subscribe_hub(centres)
-        raise SumoError("the observers' context subscription could not cover them")
-
-    def _centres(self, positions: Mapping[str, Position3]) -> dict[str, Position3]:
-        """Every observer's position, m: from the hub's context, else asked of SUMO (an
-        observer driven off the lanes is in no context, its own included, yet SUMO
-        searches around where it is). When SUMO reports no position (a vehicle held off
-        the network after moveToXY), its search still centres on the last position it
-        had, as here; one never inserted yet has none, and no context."""
-        api, out = self.api, {}
-        invalid = self._tc.INVALID_DOUBLE_VALUE
-        for vid in self._observers:
-            at = positions.get(vid)
-            if at is None:
-                p = tuple(api.vehicle.getPosition3D(vid))  # (x, y) only when invalid
-                if len(p) == 3 and invalid not in p[:2]:
-                    at = (float(p[0]), float(p[1]), float(p[2]))
-                else:
-                    at = self._last_centre.get(vid)
-            if at is not None:
-                out[vid] = self._last_centre[vid] = at
-        return out
-
-    def _subscribe_hub(self, centres: Mapping[str, Position3]) -> None:
-        """The first observer on the network becomes the hub, with a radius that covers
-        every observer's circle (SUMO evaluates a new subscription at once)."""
-        hub = next((vid for vid in self._observers if vid in centres), None)
-        if hub is None:
-            return
-        radius = needed_radius_m(centres[hub], self._observers, centres) + self.HUB_MARGIN_M
-        self._call(
-            f"subscribeContext {hub}",
-            self.api.vehicle.subscribeContext,
-            hub,
-            self._tc.CMD_GET_VEHICLE_VARIABLE,
-            radius,
-            self._vars,
-        )
-        self._hub, self._hub_radius_m = hub, radius
-
-    def _drop_hub(self) -> None:
-        if self._hub is not None:
-            self._call(
-                f"unsubscribeContext {self._hub}",
-                self.api.vehicle.unsubscribeContext,
-                self._hub,
-                self._tc.CMD_GET_VEHICLE_VARIABLE,
-                self._hub_radius_m,
-            )
-        self._hub = None
-
     def _convert(self, vid: str, r: Mapping[int, Any]) -> VehicleSnapshot:
         tc = self._tc
         x, y, _ = r[tc.VAR_POSITION3D]
@@ -391,7 +311,7 @@ class SumoBackend:
         else:  # (as subscribeContext would, SUMO refuses a vehicle it does not know)
             self._call(f"subscribeContext {vid}", self.api.vehicle.getLaneID, vid)
         self._observers[vid] = float(radius_m)
-        self._drop_hub()  # the next step's hub covers this observer too
+        self.hub.drop()  # the next step's hub covers this observer too
 
     def watch(self, vid: str) -> None:
         """Subscribe to one vehicle (read every step even outside all contexts)."""
