@@ -19,7 +19,6 @@ MODULES_OVER: dict[str, int] = {
     "metrics/kpis.py": 485,
     "safety/erss.py": 604,
     "safety/responsibility.py": 554,
-    "sim/backend.py": 457,
     "studies/reproduce.py": 508,
 }
 FUNCTIONS_OVER: dict[str, int] = {}
