@@ -7,8 +7,8 @@ import json
 import os
 from pathlib import Path
 
+from sumo_erss.bench.run import bench_json, run_bench
 from sumo_erss.errors import InputError
-from sumo_erss.studies.bench import bench_json, run_bench
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
