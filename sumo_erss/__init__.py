@@ -28,7 +28,7 @@ __all__ = ["RunResult", "__version__", "run", "study"]
 
 def __getattr__(name: str) -> Any:
     if name in ("RunResult", "run", "study"):
-        from sumo_erss import api
+        from sumo_erss import api  # noqa: PLC0415 (import sumo_erss stays light: the API on first use)
 
         return getattr(api, name)
     raise AttributeError(f"module 'sumo_erss' has no attribute {name!r}")

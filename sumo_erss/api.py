@@ -7,12 +7,17 @@ libsumo limit). The CLI is a thin layer over it.
 from __future__ import annotations
 
 import dataclasses
+import tempfile
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from sumo_erss.errors import InputError
 from sumo_erss.runs import RunResult, load, run
+from sumo_erss.studies.batch import run_study
+from sumo_erss.studies.grid import Axis, StudySpec, parse_seeds
+from sumo_erss.studies.study_file import load_study, override_study
+from sumo_erss.studies.table import read_runs
 
 if TYPE_CHECKING:  # pandas is imported where a DataFrame is made: a run alone needs none
     import pandas as pd
@@ -47,11 +52,6 @@ def study(
     ``"local"`` (a Dask LocalCluster) or a scheduler address ``"tcp://host:port"``.
     Bad input raises InputError before any run starts.
     """
-    import tempfile
-
-    from sumo_erss.studies.batch import run_study
-    from sumo_erss.studies.table import read_runs
-
     _check_study_arguments(grid, overrides, run_timeout_s, scenarios, planners)
     s = _study_spec(spec, scenarios, planners, seeds, grid, overrides, run_timeout_s)
     if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int)):
@@ -109,9 +109,6 @@ def _study_spec(
     run_timeout_s: float | None,
 ) -> StudySpec:
     """The study: a TOML with the arguments given replacing its fields, or the arguments."""
-    from sumo_erss.studies.grid import StudySpec, parse_seeds
-    from sumo_erss.studies.study_file import load_study, override_study
-
     if spec is None:
         return StudySpec(
             scenarios=_names(scenarios, "scenarios"),
@@ -137,8 +134,6 @@ def _study_spec(
 
 
 def _axes(grid: Mapping[str, Sequence[Any] | Any]) -> tuple[Any, ...]:
-    from sumo_erss.studies.grid import Axis
-
     out = []
     for key, values in grid.items():
         vals = tuple(values) if isinstance(values, list | tuple) else (values,)

@@ -10,6 +10,19 @@ import sys
 from collections.abc import Callable
 from typing import Any
 
+from sumo_erss.cli import build_parser
+from sumo_erss.planning.config import LaneChangeTrigger, Occlusion
+from sumo_erss.safety.params import RSS_PRESETS
+from sumo_erss.scenario.config import (
+    DEMAND_LEVELS,
+    SUMO_OUTPUT_FORMATS,
+    SUMO_OUTPUTS,
+    VEHICLE_ROLES,
+    BackgroundConfig,
+    VehicleConfig,
+)
+from sumo_erss.scenario.load import _SECTIONS
+
 
 def _subparsers(parser: argparse.ArgumentParser) -> dict[str, argparse.ArgumentParser]:
     for action in parser._actions:
@@ -20,8 +33,6 @@ def _subparsers(parser: argparse.ArgumentParser) -> dict[str, argparse.ArgumentP
 
 def cli_md() -> str:
     """Every command's ``--help``, in the order of ``sumo-erss --help``."""
-    from sumo_erss.cli import build_parser
-
     parser = build_parser()
     version = f"{sys.version_info.major}.{sys.version_info.minor}"
     parts = [
@@ -240,9 +251,6 @@ _COMPANIONS: dict[str, Callable[[Any], dict[str, Any]]] = {
 
 
 def _sections() -> list[tuple[str, type, dict[str, Any]]]:
-    from sumo_erss.scenario.config import BackgroundConfig, VehicleConfig
-    from sumo_erss.scenario.load import _SECTIONS
-
     needs = {"road": {"target_lanes": ("t_0",), "merge_lanes": ("m_0",)}}
     out: list[tuple[str, type, dict[str, Any]]] = [
         (k, c, needs.get(k, {})) for k, c in _SECTIONS.items()
@@ -253,15 +261,6 @@ def _sections() -> list[tuple[str, type, dict[str, Any]]]:
 
 
 def _choices() -> dict[str, tuple[str, ...]]:
-    from sumo_erss.planning.config import LaneChangeTrigger, Occlusion
-    from sumo_erss.safety.params import RSS_PRESETS
-    from sumo_erss.scenario.config import (
-        DEMAND_LEVELS,
-        SUMO_OUTPUT_FORMATS,
-        SUMO_OUTPUTS,
-        VEHICLE_ROLES,
-    )
-
     return {
         "background.demand": DEMAND_LEVELS,
         "background.rss_preset": ("", *RSS_PRESETS),

@@ -98,7 +98,7 @@ class RunResult:
             "status": self.status,
             **self.kpis,
         }
-        from sumo_erss.metrics.export import kpi_frame
+        from sumo_erss.metrics.export import kpi_frame  # noqa: PLC0415 (export imports pandas: a run imports none)
 
         return kpi_frame([row])
 
@@ -127,7 +127,7 @@ class RunResult:
 
     def write(self, out_dir: Path | str) -> Path:
         """Write kpis.csv, trajectory.csv and run.json into ``out_dir``."""
-        from sumo_erss.metrics.export import write_run
+        from sumo_erss.metrics.export import write_run  # noqa: PLC0415 (export imports pandas: a run imports none)
 
         out = Path(out_dir)
         write_run(out, self.kpi_row(), self.history, self.meta(), self.sumo_files)

@@ -26,7 +26,7 @@ def _closed_loop(args: tuple[str, str, str, int]) -> tuple[float, float, float, 
     in neither."""
     scenario, planner, backend, seed = args
     t0 = time.perf_counter()
-    from sumo_erss.runs import run
+    from sumo_erss.runs import run  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
 
     r = run(scenario, planner=planner, seed=seed, backend=backend)
     total = time.perf_counter() - t0
@@ -42,10 +42,10 @@ def _bare(args: tuple[str, int, float, bool]) -> tuple[float, float, float]:
     SSM device in every vehicle, tripinfo, the induction loops)."""
     scenario, seed, sim_s, outputs = args
     t0 = time.perf_counter()
-    from sumo_erss.road.merge import merge_geometry
-    from sumo_erss.scenario.catalogue import resolve
-    from sumo_erss.scenario.load import load_scenario
-    from sumo_erss.sim.cosim import sumo_options, with_traffic_outputs
+    from sumo_erss.road.merge import merge_geometry  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
+    from sumo_erss.scenario.catalogue import resolve  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
+    from sumo_erss.scenario.load import load_scenario  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
+    from sumo_erss.sim.cosim import sumo_options, with_traffic_outputs  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
 
     # sumo_erss.load's way for a name and a seed, with no more of sumo_erss than starting
     # SUMO takes: bare_peak_mib reads this process's peak memory
@@ -83,7 +83,7 @@ def _bare_loop(
     t0: float,
 ) -> tuple[float, float, float]:
     """:func:`_bare`'s stepping: (loop s after the warm-up, start-up s, steps timed)."""
-    from sumo_erss.sim.backend import SumoBackend
+    from sumo_erss.sim.backend import SumoBackend  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
 
     with SumoBackend(options) as sumo:
         t_loop = t_warm = time.perf_counter()

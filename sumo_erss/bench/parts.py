@@ -4,6 +4,7 @@ import time. Each measurement runs in a fresh process (``bench.row.in_process``)
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import statistics
 import subprocess
@@ -31,8 +32,8 @@ class ReplayTiming:
 def record_observations(scenario: str, planner: str, seed: int) -> tuple[Any, Any, list[Any]]:
     """Run ``scenario`` once and keep every Observation the planner was given (with its
     V2V deliveries): (config, simulation, observations)."""
-    from sumo_erss.runs import load
-    from sumo_erss.sim.cosim import CoSimulation
+    from sumo_erss.runs import load  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
+    from sumo_erss.sim.cosim import CoSimulation  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
 
     cfg = load(scenario, planner=planner, seed=seed)
     sim = CoSimulation(cfg, planner)
@@ -57,9 +58,9 @@ def planner_replay(args: tuple[str, str, tuple[int, ...], int]) -> ReplayTiming:
     keeps its state, so every phase is reached as it was: approach, waiting for replies,
     the lane change, merged), ``repeats`` times per seed."""
     scenario, planner_name, seeds, repeats = args
-    from sumo_erss.planning.registry import make_planner
-    from sumo_erss.sim.parts import planner_context
-    from sumo_erss.vehicle.bicycle import BicycleParams
+    from sumo_erss.planning.registry import make_planner  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
+    from sumo_erss.sim.parts import planner_context  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
+    from sumo_erss.vehicle.bicycle import BicycleParams  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
 
     by_phase: dict[str, list[float]] = {}
     neighbours: list[int] = []
@@ -88,7 +89,7 @@ def connected_cost(args: tuple[str, int]) -> dict[str, float]:
     """Per vehicle and step: a connected vehicle's cost (its V2V, CACC command and context
     subscription) and a background vehicle's (bare SUMO stepping per vehicle), s."""
     scenario, seed = args
-    from sumo_erss.runs import run
+    from sumo_erss.runs import run  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
 
     r = run(scenario, planner="eramp-c", seed=seed)
     fleet_s, steps = float(r.timing["fleet_s"]), float(r.timing["connected_steps"])
@@ -111,11 +112,10 @@ def bare_with_subscriptions(args: tuple[str, int, float, Observers, str]) -> dic
     step. Returns the loop's wall time, the vehicle-steps and the connected vehicles'
     observing steps."""
     scenario, seed, sim_s, observers, contexts = args
-    import dataclasses
 
-    from sumo_erss.runs import load
-    from sumo_erss.sim.backend import ContextMode, SumoBackend
-    from sumo_erss.sim.cosim import sumo_options
+    from sumo_erss.runs import load  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
+    from sumo_erss.sim.backend import ContextMode, SumoBackend  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
+    from sumo_erss.sim.cosim import sumo_options  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
 
     cfg = load(scenario, seed=seed)
     steps = max(round(sim_s / cfg.sim.step_length_s), 1)
@@ -153,7 +153,7 @@ def peak_memory_mib(args: tuple[str, str, int]) -> dict[str, float]:
     """One run's peak resident memory in this (fresh) process, MiB; whether the run
     imported pandas (1.0) or not (0.0); and the simulated seconds it covered."""
     scenario, planner, seed = args
-    from sumo_erss.runs import run
+    from sumo_erss.runs import run  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
 
     r = run(scenario, planner=planner, seed=seed)
     return {"peak_mib": peak_rss_mib(), "pandas_imported": float("pandas" in sys.modules),
@@ -164,7 +164,7 @@ def pandas_import_mib(_: object) -> float:
     """What ``import pandas`` alone adds to a fresh process's peak memory, MiB (what a run
     would carry if it imported pandas; ``result.history`` and the output files do)."""
     base = peak_rss_mib()
-    import pandas  # noqa: F401
+    import pandas  # noqa: F401, PLC0415 (what import pandas adds is measured)
 
     return peak_rss_mib() - base
 

@@ -3,6 +3,7 @@ fresh process, ratios per interleaved repeat reported as median and min."""
 
 from __future__ import annotations
 
+import resource
 import statistics
 import sys
 from collections.abc import Callable
@@ -46,7 +47,6 @@ def peak_rss_mib() -> float:
                     return float(line.split()[1]) / 1024.0
     except OSError:
         pass
-    import resource
 
     peak = float(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
     return peak / 1024.0**2 if sys.platform == "darwin" else peak / 1024.0

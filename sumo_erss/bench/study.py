@@ -27,6 +27,7 @@ from multiprocessing import get_context
 from pathlib import Path
 
 from sumo_erss.bench.row import BenchRow
+from sumo_erss.studies.batch import run_study
 from sumo_erss.studies.grid import StudySpec
 
 
@@ -36,8 +37,6 @@ def _spec(runs: int) -> StudySpec:
 
 def study_wall_s(runs: int, workers: int, dask: str | None = None) -> float:
     """Wall time of a fresh study of ``runs`` runs (validation to summary), s."""
-    from sumo_erss.studies.batch import run_study
-
     with tempfile.TemporaryDirectory(prefix="sumo-erss-bench-") as tmp:
         t0 = time.perf_counter()
         run_study(_spec(runs), Path(tmp) / "study", workers=workers, dask=dask, quiet=True)

@@ -73,6 +73,6 @@ class HistoryTable:
 
     def frame(self) -> pd.DataFrame:
         """The rows as a DataFrame (pandas is imported here)."""
-        import pandas as pd
+        import pandas as pd  # noqa: PLC0415 (pandas only when a DataFrame is asked for: a run imports none)
 
         return pd.DataFrame(list(self._rows), columns=list(self.columns))

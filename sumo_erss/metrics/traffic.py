@@ -66,7 +66,7 @@ def _rows(path: Path, element: str) -> list[dict[str, str]]:
             return [dict(e.attrib) for e in ET.parse(path).getroot().iter(element)]
         except ET.ParseError:
             return []
-    import pandas as pd
+    import pandas as pd  # noqa: PLC0415 (pandas only when a DataFrame is asked for: a run imports none)
 
     frame = pd.read_csv(path, sep=";") if path.suffix == ".csv" else pd.read_parquet(path)
     # SUMO prefixes the element's own attributes (tripinfo_timeLoss, conflict_ego) but not

@@ -7,10 +7,15 @@ import os
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass
+from importlib.metadata import entry_points
 from typing import Any
 
 from sumo_erss.errors import InputError
 from sumo_erss.planning.base import Planner, PlannerContext
+from sumo_erss.planning.cmp import CmpPlanner
+from sumo_erss.planning.eramp import ERampCooperativePlanner, ERampPlanner
+from sumo_erss.planning.gmp import GmpPlanner
+from sumo_erss.planning.sumo_native import SumoNativePlanner
 
 
 @dataclass(frozen=True)
@@ -22,32 +27,22 @@ class PlannerEntry:
 
 
 def _eramp_nc() -> Planner:
-    from sumo_erss.planning.eramp import ERampPlanner
-
     return ERampPlanner()
 
 
 def _eramp_c() -> Planner:
-    from sumo_erss.planning.eramp import ERampCooperativePlanner
-
     return ERampCooperativePlanner()
 
 
 def _cmp() -> Planner:
-    from sumo_erss.planning.cmp import CmpPlanner
-
     return CmpPlanner()
 
 
 def _gmp() -> Planner:
-    from sumo_erss.planning.gmp import GmpPlanner
-
     return GmpPlanner()
 
 
 def _sumo() -> Planner:
-    from sumo_erss.planning.sumo_native import SumoNativePlanner
-
     return SumoNativePlanner()
 
 
@@ -92,8 +87,6 @@ def _external_entries() -> tuple[PlannerEntry, ...]:
     """Planners other packages register under the entry-point group ``sumo_erss.planners``
     (``name = "package.module:Class"``; the class is called with no arguments, then
     ``initialize(ctx)``)."""
-    from importlib.metadata import entry_points
-
     out = []
     for ep in entry_points(group="sumo_erss.planners"):
         out.append(PlannerEntry(ep.name, f"plugin planner {ep.value}", _lazy_factory(ep.value)))

@@ -12,13 +12,16 @@ lane again lies at d < 0 and the planner sees a merge to the left).
 from __future__ import annotations
 
 import functools
+import gzip
 import math
+import xml.etree.ElementTree as ET
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+import sumolib
 from numpy.typing import ArrayLike, NDArray
 
 from sumo_erss.errors import InputError
@@ -128,8 +131,6 @@ def read_net(net_file: Path) -> object:
 
 @functools.lru_cache(maxsize=4)
 def _read_net(path: str, mtime_ns: int, size: int) -> object:
-    import sumolib
-
     _check_net_root(path)
     try:
         return sumolib.net.readNet(path, withInternal=False)
@@ -140,9 +141,6 @@ def _read_net(path: str, mtime_ns: int, size: int) -> object:
 def _check_net_root(path: str) -> None:
     """InputError unless the file's root element is SUMO's ``<net>`` (sumolib reads a route
     or additional file as an empty network without a word)."""
-    import gzip
-    import xml.etree.ElementTree as ET
-
     try:
         with gzip.open(path) if path.endswith(".gz") else open(path, "rb") as f:
             first = next(ET.iterparse(f, events=("start",)), None)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import tomllib
+from importlib.resources import files
 from pathlib import Path
 
 from sumo_erss.errors import InputError
@@ -12,8 +13,6 @@ def data_dir(kind: str) -> Path:
     """A folder of the bundled data (``scenarios``, ``studies``, ``networks``, ``routes``),
     found with importlib.resources: inside the installed package, which carries them
     (in a source checkout ``sumo_erss/_data`` links to the top-level folders)."""
-    from importlib.resources import files
-
     return Path(str(files("sumo_erss") / "_data" / kind))
 
 

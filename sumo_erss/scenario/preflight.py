@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from sumo_erss.errors import InputError
+from sumo_erss.road.merge import read_net
 from sumo_erss.scenario.config import ScenarioConfig, VehicleConfig
 from sumo_erss.scenario.sumo_options import check_sumo_args
 
@@ -33,8 +34,6 @@ class FileCache:
 
     def net(self, path: Path) -> Any:
         if path not in self.nets:
-            from sumo_erss.road.merge import read_net
-
             self.nets[path] = read_net(path)
         return self.nets[path]
 

@@ -13,6 +13,8 @@ import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
+from sumo_erss.scenario.config import SUMO_ARGS_RESERVED
+
 
 def sumo_binary(name: str) -> str:
     """Path of a SUMO binary: next to this Python (the eclipse-sumo wheel), else on PATH."""
@@ -60,8 +62,6 @@ def check_sumo_args(args: tuple[str, ...], where: str = "sim.sumo_args") -> None
     """Every option in ``args``, long (``--name``) or short (``-n``), is one of the
     installed SUMO's, and a short one is not the short name of a reserved option
     (ValueError naming the first that is not, with the closest known names)."""
-    from sumo_erss.scenario.config import SUMO_ARGS_RESERVED
-
     if not any(_is_option(token) for token in args):
         return  # nothing to look up: SUMO's option list is not read
     known = known_sumo_options()

@@ -25,6 +25,7 @@ from sumo_erss.scenario.config import (
     SimConfig,
     VehicleConfig,
 )
+from sumo_erss.scenario.flows import write_flows
 from sumo_erss.scenario.vtypes import package_vtypes, vtypes_for
 from sumo_erss.scenario.zone_fill import default_warmup_s, ego_start, pick_zone
 
@@ -48,8 +49,6 @@ def zone_scenario(
     _, pos, speed = ego_start(net_file, z)
     files = [Path(r).resolve() for r in routes]
     if demand_vph is not None:  # generated flows: (veh/h per main lane, veh/h on the ramp)
-        from sumo_erss.scenario.flows import write_flows
-
         files.append(write_flows(net_file, z, *demand_vph))
     for f in files:
         if not f.is_file():

@@ -45,7 +45,7 @@ __all__ = [
 
 def _load_module(backend: str) -> ModuleType:
     if backend == "libsumo":
-        import libsumo
+        import libsumo  # noqa: PLC0415 (the backend asked for; a broken libsumo is a row's reason)
 
         lib: ModuleType = libsumo
         return lib
@@ -452,6 +452,6 @@ class SumoBackend:
 def libsumo_version() -> str:
     """The version of the libsumo this process loads, e.g. ``1.28.0`` (sim/versions.py
     checks it against the sumo binary's)."""
-    import libsumo
+    import libsumo  # noqa: PLC0415 (a broken libsumo is a row's reason, not a crash on import)
 
     return str(libsumo.__version__)

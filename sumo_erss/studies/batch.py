@@ -359,7 +359,7 @@ def _notes(out: Path, others: int, rejected: int, quiet: bool, stream: TextIO | 
 
 def write_summary(out: Path, spec: StudySpec, run_ids: set[str] | None = None) -> Path:
     """``summary.csv`` of the study's rows (those of ``run_ids`` when given)."""
-    from sumo_erss.studies.summary import summarise
+    from sumo_erss.studies.summary import summarise  # noqa: PLC0415 (summary imports pandas: api.run imports none)
 
     runs = read_runs(out)
     if run_ids is not None:

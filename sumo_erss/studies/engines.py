@@ -18,6 +18,7 @@ cells (the tests compare them).
 from __future__ import annotations
 
 import contextlib
+import logging
 import math
 import os
 import threading
@@ -199,7 +200,7 @@ class DaskEngine:
                 raise InputError(f"--dask {address}: cannot reach the scheduler ({exc})") from None
             n = len(self.client.scheduler_info().get("workers", {}))
             self.description = f"Dask scheduler {address}, {n} worker(s)"
-        from sumo_erss.studies.dask_worker import PLUGIN_PREFIX, RunnerPlugin
+        from sumo_erss.studies.dask_worker import PLUGIN_PREFIX, RunnerPlugin  # noqa: PLC0415 (dask_worker needs the dask extra)
 
         # this study's own plugin and task keys: another study on the same scheduler keeps
         # its worker processes and its keys
@@ -212,7 +213,7 @@ class DaskEngine:
     def results(self, cells: Sequence[ResolvedCell]) -> Iterator[tuple[ResolvedCell, Answer]]:
         from distributed import as_completed
 
-        from sumo_erss.studies.dask_worker import run_on_dask_worker
+        from sumo_erss.studies.dask_worker import run_on_dask_worker  # noqa: PLC0415 (dask_worker needs the dask extra)
 
         keep = None if self.keep_dir is None else str(self.keep_dir)
         by_key: dict[str, ResolvedCell] = {}
@@ -245,7 +246,7 @@ class DaskEngine:
     def stop(self) -> None:
         """Cancel what has not started and kill the simulations that run (Dask itself
         cannot stop a running task)."""
-        from sumo_erss.studies.dask_worker import interrupt_runners
+        from sumo_erss.studies.dask_worker import interrupt_runners  # noqa: PLC0415 (dask_worker needs the dask extra)
 
         if self._futures:
             self.client.cancel(self._futures, force=True)
@@ -253,8 +254,6 @@ class DaskEngine:
             self.client.run(interrupt_runners, self._plugin)
 
     def close(self) -> None:
-        import logging
-
         with contextlib.suppress(Exception):
             self.client.unregister_worker_plugin(self._plugin)
         # a message still in flight when the in-process cluster shuts down is logged by

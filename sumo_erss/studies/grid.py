@@ -22,6 +22,9 @@ from pathlib import Path
 from typing import Any
 
 from sumo_erss.errors import InputError
+from sumo_erss.planning.registry import planner_entry
+from sumo_erss.runs import load
+from sumo_erss.scenario.preflight import FileCache, preflight
 
 #: Values an axis may take: what a TOML scalar can be.
 Scalar = str | int | float | bool
@@ -336,15 +339,11 @@ def default_timeout_s(warmup_s: float, duration_s: float) -> float:
 def resolve_cells(spec: StudySpec) -> list[ResolvedCell]:
     """Resolve and validate every cell's config; the first bad cell raises InputError
     naming it (no run has started)."""
-    from sumo_erss.planning.registry import planner_entry
-    from sumo_erss.runs import load
-
     for p in dict.fromkeys(q for part in spec.parts_resolved() for q in part.planners):
         try:
             planner_entry(p)
         except InputError as exc:
             raise InputError(f"study.planners: {exc}") from None
-    from sumo_erss.scenario.preflight import FileCache, preflight
 
     cache: dict[Path, str] = {}
     files = FileCache()

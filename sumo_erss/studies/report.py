@@ -13,7 +13,15 @@ from typing import Any, TextIO
 import pandas as pd
 
 from sumo_erss.errors import InputError
+from sumo_erss.studies.adherence import adherence_section
+from sumo_erss.studies.summary import summarise
 from sumo_erss.studies.table import STUDY_JSON, read_runs
+from sumo_erss.viz.study_figures import (
+    box_plots,
+    completion_plot,
+    pooled_note,
+    require_pyplot,
+)
 
 _FORMATS = ("png", "pdf", "svg")
 
@@ -47,13 +55,6 @@ def _figures(
     runs: pd.DataFrame, params: Sequence[str], out: Path, formats: Sequence[str]
 ) -> tuple[list[Path], list[str]]:
     """The figures and one caption line each (what it pools); none without matplotlib."""
-    from sumo_erss.viz.study_figures import (
-        box_plots,
-        completion_plot,
-        pooled_note,
-        require_pyplot,
-    )
-
     require_pyplot()
     figures: list[Path] = []
     captions: list[str] = []
@@ -110,9 +111,6 @@ def write_report(
 ) -> list[Path]:
     """Write ``report.md`` into the study folder ``out``, and its figures when matplotlib
     is there (a line on ``stream``, stderr by default, says when they were skipped)."""
-    from sumo_erss.studies.adherence import adherence_section
-    from sumo_erss.studies.summary import summarise
-
     bad = [f for f in formats if f not in _FORMATS]
     if bad:
         raise InputError(f"--format: {bad[0]!r}; allowed: {', '.join(_FORMATS)}")

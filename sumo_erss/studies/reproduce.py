@@ -22,9 +22,12 @@ import pandas as pd
 
 from sumo_erss.errors import InputError
 from sumo_erss.metrics.export import ensure_writable, replace_folder
-from sumo_erss.runs import run
-from sumo_erss.safety.params import VehicleSize
+from sumo_erss.road.merge import merge_geometry
+from sumo_erss.runs import load, run
+from sumo_erss.safety import erss
+from sumo_erss.safety.params import RSS_PRESETS, VehicleSize, rss_preset
 from sumo_erss.scenario.config import ScenarioConfig
+from sumo_erss.viz.figures import plot_study
 
 PLANNERS: tuple[str, ...] = ("cmp", "gmp", "eramp-nc", "eramp-c", "sumo")
 
@@ -238,8 +241,6 @@ def _table1_differences(t: pd.DataFrame, facts: dict[str, float]) -> list[str]:
 
 
 def _table1_md(t: pd.DataFrame, scenario: str = "merge") -> str:
-    from sumo_erss.runs import load
-
     cfg = load(scenario)
     v0 = cfg.ego.speed_mps
     facts = {
@@ -305,9 +306,6 @@ def _ahead_speed_needed(cfg: ScenarioConfig, preset: str, ego_speed_mps: float) 
     """ineq_1 at the start of ``cfg`` (``merge`` / ``merge-paper``): the least v_e* that
     lets the ego merge ahead of the main-lane car (``safety.erss.merge_ahead_noncoop``;
     rho_lc and positions from the scenario), m/s; inf if no speed up to 100 m/s does."""
-    from sumo_erss.safety import erss
-    from sumo_erss.safety.params import rss_preset
-
     ego, main = cfg.ego, next(v for v in cfg.vehicles if v.id == "main")
     rss = rss_preset(preset)
     size = VehicleSize()
@@ -319,9 +317,6 @@ def _ahead_speed_needed(cfg: ScenarioConfig, preset: str, ego_speed_mps: float) 
 
 def _speed_cap_mps(scenario: str = "merge-paper") -> float:
     """``scenario``'s speed cap: the desired speed, at most the target lane's limit."""
-    from sumo_erss.road.merge import merge_geometry
-    from sumo_erss.runs import load
-
     cfg = load(scenario)
     g = merge_geometry(
         cfg.network, cfg.road.target_lanes, cfg.road.merge_lanes, cfg.road.left_lanes
@@ -332,9 +327,6 @@ def _speed_cap_mps(scenario: str = "merge-paper") -> float:
 def sensitivity(planners: Sequence[str], seed: int) -> pd.DataFrame:
     """merge-paper under every RSS preset and both initial ego speeds: ML, MT and AMS of
     each potential-field planner, eRAMP-NC's branch, and the speed ineq_1 would need."""
-    from sumo_erss.runs import load
-    from sumo_erss.safety.params import RSS_PRESETS
-
     cfg = load("merge-paper")
     rows = []
     for preset in RSS_PRESETS:
@@ -500,8 +492,6 @@ def _reproduce_into(
     files["table1.md"].write_text(md, encoding="utf-8")
     files["emergency.md"].write_text(_emergency_md(te), encoding="utf-8")
     if figures:
-        from sumo_erss.viz.figures import plot_study
-
         for study, kpis in (("merge", merge), ("emergency", emergency)):
             for path in plot_study(out, study, kpis):
                 files[path.name] = path

@@ -13,6 +13,9 @@ from collections.abc import Mapping, Sequence
 from importlib import metadata
 from typing import Any
 
+from sumo_erss.metrics.kpis import KPI_COLUMNS
+from sumo_erss.sim.step import Status
+
 ID_COLUMNS: tuple[str, ...] = ("run_id", "config_hash", "scenario", "planner", "seed")
 STATUS_COLUMNS: tuple[str, ...] = ("status", "reason")
 COST_COLUMNS: tuple[str, ...] = (
@@ -41,8 +44,6 @@ def read_status(status: str, reason: str) -> str:
 def is_failure(status: str) -> bool:
     """The tool failed this run (error, time_limit; an unknown status too): the study
     exits 1. Outcomes of the experiment (a collision, a failed merge) are not failures."""
-    from sumo_erss.sim.step import Status
-
     try:
         return Status(status).is_tool_failure
     except ValueError:
@@ -51,8 +52,6 @@ def is_failure(status: str) -> bool:
 
 def columns(param_columns: Sequence[str]) -> tuple[str, ...]:
     """The table's columns, in order, for a study sweeping ``param_columns``."""
-    from sumo_erss.metrics.kpis import KPI_COLUMNS
-
     return (*ID_COLUMNS, *param_columns, *STATUS_COLUMNS, *KPI_COLUMNS, *COST_COLUMNS)
 
 
@@ -99,7 +98,6 @@ def make_row(
         row[key] = value
     row["status"] = status
     row["reason"] = one_line(reason)
-    from sumo_erss.metrics.kpis import KPI_COLUMNS
 
     for col in KPI_COLUMNS:
         value = (kpis or {}).get(col, math.nan)

@@ -10,6 +10,8 @@ from pathlib import Path
 from typing import Any
 
 from sumo_erss.errors import InputError
+from sumo_erss.scenario.catalogue import bundled_studies
+from sumo_erss.scenario.load import read_toml
 from sumo_erss.studies.grid import Axis, Part, Scalar, StudySpec, _check_value, parse_seeds
 
 
@@ -112,14 +114,11 @@ def load_study(path: Path) -> StudySpec:
     """Read a study TOML (see ``studies/*.toml`` and docs/studies.md)."""
     path = Path(path)
     if not path.is_file():
-        from sumo_erss.scenario.catalogue import bundled_studies
-
         known = bundled_studies()
         if path.suffix != ".toml" and str(path) in known:
             path = known[str(path)]
         else:
             raise InputError(f"{path}: study file not found; bundled studies: {', '.join(known)}")
-    from sumo_erss.scenario.load import read_toml
 
     raw = read_toml(path)
     unknown = sorted(set(raw) - set(_STUDY_KEYS))

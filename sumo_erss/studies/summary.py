@@ -19,6 +19,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
+from sumo_erss.sim.step import Status
 from sumo_erss.studies.intervals import bootstrap_mean_ci, wilson_ci
 
 #: KPIs summarised with mean / std / median / CI.
@@ -56,8 +57,6 @@ def _stats(values: pd.Series, name: str) -> dict[str, Any]:
 def _shares(status: pd.Series) -> dict[str, float]:
     """The share of runs in each status, and Wilson intervals of the completed and
     collision shares."""
-    from sumo_erss.sim.step import Status
-
     n = len(status)
     out: dict[str, float] = {f"{s.value}_share": float((status == s.value).mean()) for s in Status}
     for s in (Status.COMPLETED, Status.COLLISION):

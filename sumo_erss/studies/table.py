@@ -230,7 +230,7 @@ def read_runs(out: Path) -> Any:
     """The study's table as a DataFrame (pandas is imported here, not in the run path).
     Ids, names, statuses and reasons are text; only an empty cell is missing. An old
     table's ``timeout`` is read as ``time_limit`` or ``duration_reached`` (its reason)."""
-    import pandas as pd
+    import pandas as pd  # noqa: PLC0415 (pandas only here, not in the run path)
 
     path = Path(out) / RUNS_CSV
     if not path.is_file():

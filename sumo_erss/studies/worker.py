@@ -24,6 +24,8 @@ import time
 from pathlib import Path
 from typing import Any, TextIO
 
+from sumo_erss.studies.rows import make_row, versions
+
 
 def _watch_parent(parent_pid: int) -> None:
     """Exit at once when the parent is gone (kill -9 of the study leaves no worker)."""
@@ -47,14 +49,12 @@ def execute(
 ) -> dict[str, Any]:
     """Run one cell; every outcome of the run itself is a row (never raises).
     ``import_error``: why the package could not be imported when the worker started."""
-    from sumo_erss.studies.rows import make_row
-
     payload = job["cell"]
     t0 = time.perf_counter()
     try:
         if import_error is not None:
             raise ImportError(import_error)
-        from sumo_erss.runs import run
+        from sumo_erss.runs import run  # noqa: PLC0415 (a broken install is each row's reason)
 
         result = run(
             payload["scenario"],
@@ -85,8 +85,6 @@ def execute(
 
 
 def serve(jobs: TextIO, answers: TextIO, import_error: str | None = None) -> None:
-    from sumo_erss.studies.rows import versions
-
     env = versions()
     for line in jobs:
         if not line.strip():
@@ -106,7 +104,7 @@ def main() -> None:
     # rows of the jobs (the worker's environment sets one numpy / BLAS thread)
     import_error = None
     try:
-        import sumo_erss.runs  # noqa: F401
+        import sumo_erss.runs  # noqa: F401, PLC0415 (a broken install is each row's reason)
     except Exception as exc:  # a broken install: each row says why
         import_error = f"{type(exc).__name__}: {exc}"
     serve(sys.stdin, answers, import_error)

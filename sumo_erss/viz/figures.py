@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 import pandas as pd
+import sumolib
 
 from sumo_erss.errors import InputError
 
@@ -32,8 +33,6 @@ def _pyplot() -> Any:
 
 def _lanes(meta: dict[str, Any]) -> tuple[list[np.ndarray], list[np.ndarray], float]:
     """(all lane polylines, merge-lane polylines, lane width) from the run's network."""
-    import sumolib
-
     cfg = meta.get("config") or {}
     net_file = Path(str(cfg.get("network", "")))
     if not net_file.is_file():

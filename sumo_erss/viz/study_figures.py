@@ -9,6 +9,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pandas as pd
 
 from sumo_erss.viz.figures import _pyplot
@@ -44,8 +45,6 @@ def _subset(runs: pd.DataFrame, column: str | None, value: Any) -> pd.DataFrame:
 def _points(ax: Any, data: list[Any], pos: list[float], width: float, colour: Any) -> None:
     """Every run as a point (spread across the box's width), n above each group, and a
     box only where there are enough runs for quartiles to mean something."""
-    import numpy as np
-
     big = [(x, p) for x, p in zip(data, pos, strict=True) if len(x) >= MIN_BOX_N]
     if big:
         bp = ax.boxplot(
