@@ -306,7 +306,7 @@ def test_plot_refuses_folders_it_cannot_draw(
 def test_reproduce_twice_leaves_nothing_of_the_first_call(tmp_path: Path) -> None:
     import pandas as pd
 
-    from sumo_erss.studies.reproduce import reproduce
+    from sumo_erss.reproduce import reproduce
 
     out = tmp_path / "repro"
     reproduce(out, seeds=(1, 2), planners=("eramp-nc",), figures=False)

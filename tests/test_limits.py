@@ -20,7 +20,6 @@ MODULES_OVER: dict[str, int] = {
     "safety/erss.py": 604,
     "safety/responsibility.py": 554,
     "sim/backend.py": 457,
-    "studies/reproduce.py": 508,
 }
 FUNCTIONS_OVER: dict[str, int] = {}
 

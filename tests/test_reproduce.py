@@ -5,7 +5,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from sumo_erss.studies.reproduce import EMERGENCY_COLUMNS, TABLE1_COLUMNS, reproduce
+from sumo_erss.reproduce import reproduce
+from sumo_erss.reproduce.paper import EMERGENCY_COLUMNS, TABLE1_COLUMNS
 
 
 def test_short_reproduce(tmp_path: Path) -> None:
@@ -67,8 +68,8 @@ def test_merge_paper_and_the_sensitivity_sweep(tmp_path: Path) -> None:
     """reproduce also runs `merge-paper` and sweeps it over every RSS preset and both initial
     ego speeds. Where ineq_1 (computed by the code) needs more than the planner's speed cap
     to merge ahead of the main-lane car, eRAMP-NC must have merged behind it."""
+    from sumo_erss.reproduce.sensitivity import SWEEP_SPEEDS_MPS, speed_cap_mps
     from sumo_erss.safety.params import RSS_PRESETS
-    from sumo_erss.studies.reproduce import SWEEP_SPEEDS_MPS, _speed_cap_mps
 
     reproduce(tmp_path, seeds=(1,), planners=("eramp-nc", "eramp-c"), figures=False)
     tp = pd.read_csv(tmp_path / "table1_paper.csv")
@@ -79,7 +80,7 @@ def test_merge_paper_and_the_sensitivity_sweep(tmp_path: Path) -> None:
     )
     sweep = pd.read_csv(tmp_path / "sensitivity.csv")
     assert len(sweep) == len(RSS_PRESETS) * len(SWEEP_SPEEDS_MPS)
-    cap = _speed_cap_mps()
+    cap = speed_cap_mps()
     for _, r in sweep.iterrows():
         if r["ahead_needs_mps"] > cap:
             assert r["eramp_nc_branch"] == "behind", r
@@ -96,7 +97,8 @@ def test_every_difference_from_table_i_says_why(tmp_path: Path) -> None:
     sigmoid's slope and the merge length it implies, the baselines' overshoot."""
     import math
 
-    from sumo_erss.studies.reproduce import _INTERVAL_LOGIT, PAPER_TABLE1
+    from sumo_erss.reproduce.paper import PAPER_TABLE1
+    from sumo_erss.reproduce.tables import INTERVAL_LOGIT
 
     pf = ("cmp", "eramp-nc", "eramp-c")
     reproduce(tmp_path, seeds=(1,), planners=pf, figures=False)
@@ -117,7 +119,7 @@ def test_every_difference_from_table_i_says_why(tmp_path: Path) -> None:
     assert math.isfinite(kappa) and f"kappa = {kappa:.4f}" in md
     # the merge interval of that sigmoid is the ML measured, within a step of travel
     ml = float(t1.loc["eramp-c", "merge_length_m"])
-    assert abs(_INTERVAL_LOGIT / kappa - ml) < 0.1 * ml
+    assert abs(INTERVAL_LOGIT / kappa - ml) < 0.1 * ml
     if str(t1.loc["eramp-nc", "decision_branch"]).startswith("behind"):
         assert "ineq_1 needs v_e* >=" in md
 

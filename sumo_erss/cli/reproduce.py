@@ -6,7 +6,7 @@ import argparse
 from pathlib import Path
 
 from sumo_erss.errors import InputError
-from sumo_erss.studies.reproduce import reproduce
+from sumo_erss.reproduce import reproduce
 
 
 def cmd_reproduce(args: argparse.Namespace) -> int:
