@@ -31,7 +31,7 @@ def test_the_kpi_reference_matches_the_metric_registry() -> None:
 def test_the_cli_reference_matches_the_parser() -> None:
     import sys
 
-    from sumo_erss.reference import cli_md
+    from sumo_erss.devtools.reference import cli_md
 
     page = (DOCS / "cli.md").read_text(encoding="utf-8")
     version = f"(Python {sys.version_info.major}.{sys.version_info.minor}:"
@@ -39,26 +39,25 @@ def test_the_cli_reference_matches_the_parser() -> None:
         pytest.skip("docs/cli.md was generated with another Python (argparse's layout differs)")
 
     assert (DOCS / "cli.md").read_text(encoding="utf-8") == cli_md(), (
-        "regenerate docs/cli.md: python -c 'from sumo_erss.reference import cli_md; "
-        'open("docs/cli.md", "w").write(cli_md())\''
+        "regenerate docs/cli.md: python -m sumo_erss.devtools.reference docs"
     )
 
 
 def test_the_scenario_reference_matches_the_config_dataclasses() -> None:
     import dataclasses
 
-    from sumo_erss.reference import KEY_DOCS, _sections, scenario_md
+    from sumo_erss.devtools.reference import KEY_DOCS, _sections, scenario_md
 
     keys = {f"{sec}.{f.name}" for sec, cls, _ in _sections() for f in dataclasses.fields(cls)}
     assert keys == set(KEY_DOCS), sorted(keys ^ set(KEY_DOCS))  # every key has a meaning
     assert (DOCS / "scenario-reference.md").read_text(encoding="utf-8") == scenario_md(), (
-        "regenerate docs/scenario-reference.md from sumo_erss.reference.scenario_md()"
+        "regenerate docs/scenario-reference.md: python -m sumo_erss.devtools.reference docs"
     )
 
 
 def test_the_probed_ranges_are_the_validators() -> None:
+    from sumo_erss.devtools.reference import scenario_md
     from sumo_erss.planning.config import PlannerConfig
-    from sumo_erss.reference import scenario_md
 
     text = scenario_md()
     # spot checks by hand against the validators' own messages
@@ -75,7 +74,7 @@ def test_the_probed_ranges_are_the_validators() -> None:
 
 
 def test_the_sentinel_ranges_are_the_validators() -> None:
-    from sumo_erss.reference import SENTINELS
+    from sumo_erss.devtools.reference import SENTINELS
     from sumo_erss.scenario.config import VehicleConfig
 
     for key in SENTINELS:
@@ -90,3 +89,12 @@ def test_the_sentinel_ranges_are_the_validators() -> None:
 
         assert ok(-1.0) and ok(0.0) and ok(1e6), key
         assert not ok(-0.5) and not ok(-2.0), key
+
+
+def test_the_devtool_writes_both_reference_pages(tmp_path: Path) -> None:
+    from sumo_erss.devtools.reference import cli_md, main, scenario_md
+
+    assert main([str(tmp_path)]) == 0
+    assert (tmp_path / "cli.md").read_text(encoding="utf-8") == cli_md()
+    assert (tmp_path / "scenario-reference.md").read_text(encoding="utf-8") == scenario_md()
+    assert main([str(tmp_path / "nonexistent")]) == 2

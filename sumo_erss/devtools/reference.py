@@ -1,5 +1,6 @@
 """Reference pages generated from the code (docs/cli.md, docs/scenario-reference.md), so
-that they cannot drift: tests/test_docs.py regenerates them and compares."""
+that they cannot drift: tests/test_docs.py regenerates them and compares.
+``python -m sumo_erss.devtools.reference docs`` writes both into ``docs``."""
 
 from __future__ import annotations
 
@@ -330,3 +331,19 @@ def scenario_md() -> str:
             )
         parts.append("")
     return "\n".join(parts)
+
+
+def main(argv: list[str]) -> int:
+    """Write docs/cli.md and docs/scenario-reference.md into the folder ``argv[0]``."""
+    if len(argv) != 1 or not os.path.isdir(argv[0]):
+        print("usage: python -m sumo_erss.devtools.reference DOCS_DIR", file=sys.stderr)
+        return 2
+    for name, text in (("cli.md", cli_md()), ("scenario-reference.md", scenario_md())):
+        with open(os.path.join(argv[0], name), "w", encoding="utf-8") as f:
+            f.write(text)
+        print(f"wrote {os.path.join(argv[0], name)}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))
