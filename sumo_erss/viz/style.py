@@ -113,7 +113,7 @@ def pyplot() -> Any:
 def rc(style: FigureStyle) -> dict[str, Any]:
     """matplotlib settings of the paper look: TrueType fonts embedded in PDF (Type 42, not
     Type 3, which journals refuse), SVG text kept as text, the palette as the cycle."""
-    from cycler import cycler
+    from matplotlib.rcsetup import cycler
 
     pt = style.font_pt
     return {
