@@ -2,7 +2,7 @@
 ``error``: its reason the exception's one line, its traceback kept in run.json, SUMO
 closed, and ``sumo-erss run`` exits 1, never 2 (2 is bad input, found before SUMO starts).
 
-The planners are defined here and given as ``test_run_failures:Class`` (README "Your own
+The planners are defined here and given as ``test_run_failures:Class`` (docs/api.md "Your own
 planner"), on real SUMO runs of the bundled ``merge`` scenario.
 """
 

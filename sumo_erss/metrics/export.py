@@ -1,4 +1,4 @@
-"""Writing a run to disk: kpis.csv, trajectory.csv, run.json (the README's output section)."""
+"""Writing a run to disk: kpis.csv, trajectory.csv, run.json (docs/running.md's output)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""KPIs of the README's output section, computed from the recorded history alone.
+"""KPIs of docs/running.md's output section (docs/kpis.md), from the recorded history alone.
 
 The history is the trajectory table (``sim/recorder.py`` columns). The merge
 interval is geometric and the same for every planner: it starts at the first step

@@ -26,7 +26,7 @@ if TYPE_CHECKING:
 
     from sumo_erss.sim.backend import SumoBackend
 
-#: Columns of trajectory.csv, in order (the README's output section first, then monitor columns:
+#: Columns of trajectory.csv, in order (docs/running.md's output first, then monitor columns:
 #: ``lead_*`` / ``follow_*`` in the vehicle's current lane, ``tlead_*`` / ``tfollow_*``
 #: in the target lane - for the ego; empty for connected vehicles).
 TRAJECTORY_COLUMNS: tuple[str, ...] = (
