@@ -117,7 +117,7 @@ def test_the_histories_margins_use_the_monitors_parameters() -> None:
         assert monitor.params(vid, track.vtype) == expected
         return expected
 
-    h = sim.history.recorder.table()
+    h = sim.parts.history.recorder.table()
     checked = {"ego": 0, "ours": 0, "sumo": 0}
     for k in range(len(h["t"])):
         t, me = float(h["t"][k]), str(h["id"][k])
