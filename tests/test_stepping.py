@@ -54,6 +54,8 @@ def test_a_caller_may_stop_early_and_every_later_step_says_so() -> None:
     assert outcome.status is Status.DURATION_REACHED
     assert outcome.sim_time_s == pytest.approx(2.5, abs=1e-9)
     assert isinstance(sim.step(), Ending)
+    with pytest.raises(RuntimeError, match="runs once"):
+        sim.start()
 
 
 def _drive(sim: CoSimulation, command: Callable[[EgoObs], Plan | Actuation]) -> RunOutcome:

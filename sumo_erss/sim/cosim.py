@@ -185,6 +185,8 @@ class CoSimulation:
     def start(self) -> None:
         """Start SUMO (with the GUI's view settings and the traffic KPIs' outputs). A
         SUMO that does not start ends the run at once (status error, :meth:`step`)."""
+        if self._sumo is not None or self._ending is not None:
+            raise RuntimeError("CoSimulation.start: a simulation runs once")
         self.parts.timer.run_started()
         try:
             if self.options.gui:
