@@ -1,9 +1,11 @@
-"""Golden KPI cases: the runs whose kpis.csv rows must not change under a refactoring.
+"""Golden cases: the runs whose behaviour a refactoring must not change.
 
-``python tests/golden/cases.py freeze`` (re)writes ``tests/golden/kpis.csv`` from the
-current tree; ``tests/test_golden.py`` (slow) re-runs every case and compares each row
-exactly, as text. Freeze again only in a commit that changes behaviour on purpose, and say
-so in that commit.
+``python tests/golden/cases.py freeze`` (re)writes ``tests/golden/kpis.csv`` (one KPI row
+per case) and ``tests/golden/runs.jsonl`` (per case its events and the trajectory of each
+controlled vehicle) from the current tree; ``tests/test_golden.py`` (slow) re-runs every
+case and compares with ``compare.py``: discrete facts exactly, numbers within a relative
+tolerance. Freeze again only in a commit that changes behaviour on purpose, and say what
+moved in that commit.
 
 The cases: the reproduce study's runs (merge and emergency-brake, five planners, seed 1),
 merge-dense seeds 1-60 for both eRAMP planners, and every emergency and static scenario
@@ -12,6 +14,10 @@ over the variations of the slow tests.
 
 from __future__ import annotations
 
+import csv
+import io
+import json
+import math
 import sys
 from collections.abc import Iterator
 from concurrent.futures import ProcessPoolExecutor
@@ -20,8 +26,14 @@ from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
 
+import pandas as pd
+
+import sumo_erss
+from sumo_erss.metrics.export import KPI_COLUMNS
+
 HERE = Path(__file__).resolve().parent
 GOLDEN_CSV = HERE / "kpis.csv"
+GOLDEN_RUNS = HERE / "runs.jsonl"
 
 
 @dataclass(frozen=True)
@@ -88,51 +100,84 @@ def cases() -> list[Case]:
     return out
 
 
-#: the trajectory columns whose exact text is digested per case (those of the first freeze;
-#: a column added later does not enter the digest, so adding one is not a change)
-TRAJECTORY_DIGEST_COLUMNS = (
-    "t", "id", "x", "y", "s", "d", "speed", "accel", "heading", "yaw_rate", "sideslip",
-    "steer", "role", "heading_error", "lane", "phase", "target_speed", "risk",
-    "brake_floor_mps2", "lead_id", "lead_gap_m", "follow_id", "follow_gap_m",
-    "tlead_id", "tfollow_id", "collision_geom", "collision_sumo",
-)  # fmt: skip
+#: every how many steps a vehicle's number columns are sampled (0.1 s steps: once a second)
+SAMPLE_EVERY = 10
+#: significant digits kept of a frozen number (rounding 5e-10, far below REL_TOL)
+DIGITS = 9
 
 
-def run_case(case: Case) -> str:
-    """The case's kpis.csv row as CSV text (label first, no header), with the sha256 of
-    its trajectory's digest columns and of its events as the last two fields."""
-    import hashlib
-    import json
+def _num(v: Any) -> Any:
+    f = float(v)
+    return f if not math.isfinite(f) else float(f"{f:.{DIGITS}g}")
 
-    import sumo_erss
 
+def _vehicle(rows: pd.DataFrame) -> dict[str, Any]:
+    """One vehicle's steps: text and integer columns run-length coded at every step, the
+    real columns sampled every SAMPLE_EVERY steps plus their min, max and mean."""
+    t = rows["t"].tolist()
+    text: dict[str, list[list[Any]]] = {}
+    reals = [c for c in rows.columns if c != "id" and rows[c].dtype.kind == "f"]
+    for col in rows.columns:
+        if col in reals or col == "id":
+            continue
+        runs: list[list[Any]] = []
+        for ti, v in zip(t, rows[col].tolist(), strict=True):
+            v = "" if pd.isna(v) else v
+            if not runs or runs[-1][1] != v:
+                runs.append([_num(ti), v])
+        text[col] = runs
+    picks = sorted({*range(0, len(rows), SAMPLE_EVERY), len(rows) - 1})
+    sampled = rows.iloc[picks]
+    stats = {}
+    for name in ("min", "max", "mean"):
+        stats[name] = {c: _num(getattr(rows[c], name)()) for c in reals}
+    return {
+        "steps": len(rows),
+        "text": text,
+        "sampled": {c: [_num(v) for v in sampled[c].tolist()] for c in reals},
+        **stats,
+    }
+
+
+def run_case(case: Case) -> tuple[str, str]:
+    """The case's kpis.csv row (CSV text, label first, no header) and its runs.jsonl line
+    (its events and the trajectory of each controlled vehicle, see ``_vehicle``)."""
     r = sumo_erss.run(case.scenario, planner=case.planner, seed=case.seed, overrides=case.overrides)
     row = r.kpi_row()
     row.insert(0, "label", case.label)
-    traj = r.history[list(TRAJECTORY_DIGEST_COLUMNS)].to_csv(index=False, lineterminator="\n")
-    row["trajectory_sha256"] = hashlib.sha256(traj.encode()).hexdigest()[:16]
-    events = json.dumps(r.events, sort_keys=True, default=str)
-    row["events_sha256"] = hashlib.sha256(events.encode()).hexdigest()[:16]
-    return str(row.to_csv(index=False, header=False, lineterminator="\n"))
+    kpis = str(row.to_csv(index=False, header=False, lineterminator="\n"))
+    history = r.history
+    record = {
+        "label": case.label,
+        "planner": case.planner,
+        "seed": case.seed,
+        "events": json.loads(json.dumps(r.events, sort_keys=True, default=str)),
+        "vehicles": {str(v): _vehicle(rows) for v, rows in history.groupby("id", sort=True)},
+    }
+    return kpis, json.dumps(record, sort_keys=True) + "\n"
 
 
 def header() -> str:
-    from sumo_erss.metrics.export import KPI_COLUMNS
-
     cols = ("label", "scenario", "planner", "seed", "status", *KPI_COLUMNS)
-    return ",".join((*cols, "trajectory_sha256", "events_sha256")) + "\n"
+    return ",".join(cols) + "\n"
 
 
-def run_all(workers: int = 2) -> Iterator[str]:
+def run_all(workers: int = 2) -> Iterator[tuple[str, str]]:
     # one SUMO per process (a libsumo limit): a fresh worker for every run
     ctx = get_context("spawn")
     with ProcessPoolExecutor(workers, mp_context=ctx, max_tasks_per_child=1) as pool:
         yield from pool.map(run_case, cases())
 
 
+def read_kpis(text: str) -> list[dict[str, str]]:
+    """kpis.csv text as one dict per row (column -> cell text)."""
+    return list(csv.DictReader(io.StringIO(text)))
+
+
 if __name__ == "__main__":
     if sys.argv[1:] != ["freeze"]:
         sys.exit("usage: python tests/golden/cases.py freeze")
-    rows = list(run_all())
-    GOLDEN_CSV.write_text(header() + "".join(rows))
-    print(f"wrote {len(rows)} rows to {GOLDEN_CSV}")
+    results = list(run_all())
+    GOLDEN_CSV.write_text(header() + "".join(k for k, _ in results))
+    GOLDEN_RUNS.write_text("".join(r for _, r in results))
+    print(f"wrote {len(results)} rows to {GOLDEN_CSV} and {GOLDEN_RUNS}")
