@@ -470,7 +470,7 @@ def test_cooperative_re_merge_from_standstill_asks_the_connected_car_behind(
     2.1 with an ego that accelerates from standstill) and the asked target speed keeps
     the car D_rss^long behind the ego at the CP and at the end of the change."""
     from sumo_erss.comm.v2v import CooperationRequest
-    from sumo_erss.safety import erss
+    from sumo_erss.safety.rss import d_long_m
 
     s_wait = ctx.geometry.merge_end_s_m - 30.0  # where a waiting ego stands
     partner = ObjectObs("c1", s_wait - 100.0, 0.0, 24.0, 0.0, 4.6, 1.8, 0, connected=True)
@@ -496,8 +496,8 @@ def test_cooperative_re_merge_from_standstill_asks_the_connected_car_behind(
         x = partner.s_m + 24.0 * during - 2.0 * during**2
         x += req.target_speed_mps * max(t - t_b, 0.0)
         v_p = max(req.target_speed_mps, 24.0 - 4.0 * t)
-        d = erss.safe_longitudinal_distance(v_p, v_e, ctx.rss, ctx.rss, 4.6, 4.8)
-        assert x + float(d) <= point + 1e-6
+        d = d_long_m(v_p, v_e, ctx.rss, ctx.rss, 4.6, 4.8)
+        assert x + d <= point + 1e-6
 
 
 def test_a_revoked_change_rolls_back_only_while_the_body_reaches_the_target_lane(

@@ -18,7 +18,6 @@ FUNCTION_LINES = 60
 MODULES_OVER: dict[str, int] = {
     "cli.py": 680,
     "metrics/kpis.py": 485,
-    "safety/erss.py": 604,
     "safety/responsibility.py": 554,
     "scenario/load.py": 424,
     "sim/backend.py": 457,

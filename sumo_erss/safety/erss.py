@@ -1,10 +1,15 @@
-"""eRSS rules of the paper, Definitions 1-5, as pure vectorised functions.
+"""eRSS rules of the paper, Definitions 1 and 3-4 (Definitions 2 and 5: ``erss_coop.py``).
 
 Every rule takes the longitudinal states it needs and returns a
 :class:`RuleResult`: whether the paper's inequality holds *now* (at the
 vehicles' current speeds), the speed the rule implies (the ego's threshold
 speed v_e*, or a connected vehicle's cooperative target speed v_o* / v_p*),
 and whether such a speed exists within the stated acceleration limits.
+
+Each rule has one definition, in Python floats, for one ego and one other vehicle. A
+:class:`LongState` may also hold a column of vehicles (numpy arrays that broadcast, as
+the gap search's target lane): the rule then answers for each row with that same
+definition (:func:`rows`), so a vehicle's answer never depends on the others.
 
 Positions are arc lengths s along a common reference line (m, increasing in
 the driving direction), speeds m/s, times s. Equations are named by their
@@ -16,12 +21,12 @@ functions with other vehicles:
 * ``ineq_6`` / ``ineq_7`` / ``ineq_8`` (Definition 4) are ``ineq_1`` / ``ineq_2`` against
   the platoon members and the swerved c_fv as target-lane vehicles
   (:func:`merge_ahead_noncoop`, :func:`merge_behind_noncoop` in the gap search);
-* ``ineq_3`` / ``ineq_9`` are :func:`coop_brake_target_at_cp` (``ineq_9``: with the CTG
-  spacing of :func:`ctg_spacing_m` as ``extra_m``);
-* ``ineq_4`` / ``ineq_11`` / ``ineq_12`` are :func:`merge_behind_coop` (the last two with
-  the CTG spacing as ``extra_m``);
+* ``ineq_3`` / ``ineq_9`` are ``erss_coop.coop_brake_target_at_cp`` (``ineq_9``: with
+  the CTG spacing of ``erss_coop.ctg_spacing_m`` as ``extra_m``);
+* ``ineq_4`` / ``ineq_11`` / ``ineq_12`` are ``erss_coop.merge_behind_coop`` (the last
+  two with the CTG spacing as ``extra_m``);
 * ``ineq_5`` is :func:`static_obstacles_max_speed`, ``ineq_13``
-  :func:`emergency_swerve_ahead_coop`.
+  ``erss_coop.emergency_swerve_ahead_coop``.
 
 Choices where the paper leaves something open (each is tested):
 
@@ -58,20 +63,22 @@ Choices where the paper leaves something open (each is tested):
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from sumo_erss.safety.params import RssParams, VehicleSize
-from sumo_erss.safety.rss import FloatArray, safe_longitudinal_distance
+from sumo_erss.safety.rss import FloatArray, d_long_m
 
 BoolArray = NDArray[np.bool_]
 
 _BISECT_ITERATIONS = 42
 SPEED_CAP_MPS = 100.0
+
+#: (speed, feasible, holds) of a rule for one row
+Answer = tuple[float, bool, bool]
 
 
 @dataclass(frozen=True)
@@ -114,14 +121,17 @@ class LongState:
 
     @property
     def length(self) -> FloatArray:
-        if self.length_m is None:
-            return np.asarray(self.size.length_m, dtype=np.float64)
-        return np.asarray(self.length_m, dtype=np.float64)
+        return np.asarray(self.lengths_m, dtype=np.float64)
+
+    @property
+    def lengths_m(self) -> ArrayLike:
+        """The vehicle length(s), m: ``length_m`` when given, else the size's."""
+        return self.size.length_m if self.length_m is None else self.length_m
 
 
 @dataclass(frozen=True)
 class RuleResult:
-    """Outcome of one eRSS rule.
+    """Outcome of one eRSS rule (0-d arrays for one vehicle, one entry per row of a column).
 
     Attributes:
         holds: the inequality holds at the current speeds (no action needed).
@@ -136,388 +146,132 @@ class RuleResult:
 
 
 def check_time(name: str, value: float) -> None:
-    if not np.isfinite(value) or value < 0.0:
+    if not math.isfinite(value) or value < 0.0:
         raise ValueError(f"{name}: must be a finite time >= 0 s, got {value!r}")
 
 
-def d_long(v_rear: ArrayLike, v_front: ArrayLike, rear: LongState, front: LongState) -> FloatArray:
-    return safe_longitudinal_distance(
-        v_rear, v_front, rear.params, front.params, rear.length, front.length
+def rows(*values: ArrayLike) -> tuple[tuple[int, ...], list[Sequence[float]]]:
+    """Each value as a sequence of Python floats, one per row: ``((), [[x], ...])`` when
+    every value is one number, else the values broadcast to their common shape (the
+    shape first, then each value flattened)."""
+    if all(isinstance(v, float | int) for v in values):
+        return (), [(float(v),) for v in values]  # type: ignore[arg-type]
+    arrays = np.broadcast_arrays(*(np.asarray(v, dtype=np.float64) for v in values))
+    return arrays[0].shape, [a.ravel().tolist() for a in arrays]
+
+
+def result(shape: tuple[int, ...], answers: Sequence[Answer]) -> RuleResult:
+    """The rows' answers as a :class:`RuleResult` of ``shape``."""
+    speed, feasible, holds = zip(*answers, strict=True) if answers else ((), (), ())
+    return RuleResult(
+        holds=np.array(holds, dtype=np.bool_).reshape(shape),
+        speed_mps=np.array(speed, dtype=np.float64).reshape(shape),
+        feasible=np.array(feasible, dtype=np.bool_).reshape(shape),
     )
 
 
 def boundary(
-    g: Callable[[FloatArray], FloatArray],
-    lo: ArrayLike,
-    hi: ArrayLike,
-    *,
-    increasing: bool,
-) -> tuple[FloatArray, BoolArray]:
-    """Edge of {v in [lo, hi] : g(v) >= 0} for monotone g (vectorised bisection).
-
-    For increasing g returns the smallest such v, for decreasing g the
-    largest. ``feasible`` is False where the set is empty (speed then is the
-    end of the range closest to feasibility).
-    """
-    lo_a = np.asarray(lo, dtype=np.float64)
-    hi_a = np.asarray(hi, dtype=np.float64)
-    if lo_a.ndim == 0 and hi_a.ndim == 0 and np.ndim(g(lo_a)) == 0:
-        # one speed range and a g of one vehicle (g may close over arrays: then the
-        # vectorised bisection below)
-        return _boundary_scalar(g, float(lo_a), float(hi_a), increasing)
-    lo_a, hi_a = np.broadcast_arrays(lo_a, hi_a)
-    lo_a, hi_a = lo_a.copy(), hi_a.copy()
-    inner, outer = (hi_a, lo_a) if increasing else (lo_a, hi_a)
-    feasible = np.asarray(g(inner) >= 0.0)
-    already = np.asarray(g(outer) >= 0.0)
-    a, b = lo_a.copy(), hi_a.copy()
-    for _ in range(_BISECT_ITERATIONS):
-        mid = 0.5 * (a + b)
-        ok = g(mid) >= 0.0
-        if increasing:
-            b = np.where(ok, mid, b)
-            a = np.where(ok, a, mid)
-        else:
-            a = np.where(ok, mid, a)
-            b = np.where(ok, b, mid)
-    edge = b if increasing else a
-    speed = np.where(already, outer, np.where(feasible, edge, inner))
-    return np.asarray(speed, dtype=np.float64), np.asarray(feasible, dtype=np.bool_)
-
-
-def _boundary_scalar(
-    g: Callable[[FloatArray], FloatArray], lo: float, hi: float, increasing: bool
-) -> tuple[FloatArray, BoolArray]:
-    """:func:`boundary` for one speed range: the same bisection in Python floats (the same
-    IEEE arithmetic, so the same result), without numpy's per-call cost on 0-d arrays."""
-    speed, feasible = boundary_float(
-        lambda v: float(g(cast(FloatArray, np.float64(v)))), lo, hi, increasing=increasing
-    )
-    return np.asarray(speed, dtype=np.float64), np.asarray(feasible, dtype=np.bool_)
-
-
-def boundary_float(
     g: Callable[[float], float], lo: float, hi: float, *, increasing: bool
 ) -> tuple[float, bool]:
-    """:func:`boundary` for a g of one Python float: (speed, feasible)."""
+    """Edge of {v in [lo, hi] : g(v) >= 0} for monotone g, by bisection: (speed, feasible).
+
+    For increasing g the smallest such v, for decreasing g the largest. ``feasible`` is
+    False where the set is empty (the speed is then the end of the range closest to
+    feasibility).
+    """
     inner, outer = (hi, lo) if increasing else (lo, hi)
     feasible = g(inner) >= 0.0
-    already = g(outer) >= 0.0
+    if g(outer) >= 0.0:
+        return outer, feasible
     a, b = lo, hi
     for _ in range(_BISECT_ITERATIONS):
         mid = 0.5 * (a + b)
-        if g(mid) >= 0.0:
-            if increasing:
-                b = mid
-            else:
-                a = mid
-        elif increasing:
-            a = mid
-        else:
+        if (g(mid) >= 0.0) == increasing:
             b = mid
-    edge = b if increasing else a
-    speed = outer if already else (edge if feasible else inner)
-    return speed, feasible
-
-
-def d_long_float(
-    v_rear: float, v_front: float, rear: RssParams, front: RssParams, half_m: float
-) -> float:
-    """:func:`d_long` of one pair in Python floats, bit for bit what the numpy path gives
-    the rules' scalar callers: there the rear's speed after rho is a numpy scalar, squared
-    by ``pow`` (as Python's ``**``), and the front's a 0-d array, squared as ``x * x``."""
-    rho = rear.total_delay_s
-    a = rear.accel_max_mps2
-    v_after = v_rear + a * rho
-    kin = (
-        v_rear * rho
-        + 0.5 * a * rho**2
-        + v_after**2 / (2.0 * rear.brake_min_mps2)
-        - v_front * v_front / (2.0 * front.brake_max_mps2)
-    )
-    return half_m + max(kin, 0.0)
-
-
-#: the float paths square with Python's ``**``, which raises where numpy overflows to
-#: inf: beyond these (no road vehicle) the numpy paths run
-_FLOAT_PATH_MAX_SPEED_MPS = 1e6
-_FLOAT_PATH_MAX_POS_M = 1e12
-
-
-def is_scalar_pair(*states: LongState) -> bool:
-    """Every state is one vehicle with its own RssParams (the planner's usual case), at
-    speeds and positions the float paths take."""
-    return all(
-        np.ndim(st.x_m) == 0
-        and np.ndim(st.v_mps) == 0
-        and (st.length_m is None or np.ndim(st.length_m) == 0)
-        and isinstance(st.params, RssParams)
-        and abs(float(st.v_mps)) <= _FLOAT_PATH_MAX_SPEED_MPS  # type: ignore[arg-type]
-        and abs(float(st.x_m)) <= _FLOAT_PATH_MAX_POS_M  # type: ignore[arg-type]
-        for st in states
-    )
-
-
-# --------------------------------------------------------------------------
-# Definition 1: merging in non-cooperative driving
-# --------------------------------------------------------------------------
-
-
-def _min_front_speed(
-    ego: LongState,
-    x_rear_m: FloatArray,
-    v_rear_mps: FloatArray,
-    rear: LongState,
-    horizon_s: float,
-    v_max_mps: float,
-) -> tuple[FloatArray, BoolArray, FloatArray]:
-    """Smallest ego speed v in [0, v_max] with ``X + v h - D_long(v_r, v) >= x_r`` (closed form).
-
-    The ego is the *front* car of Lemma 1. With ``K0 = v_r rho + a rho^2/2 +
-    (v_r + a rho)^2 / (2 b)`` (the rear car's terms) the kinematic part is
-    ``K0 - v^2 / (2 B_ego)``, zero at ``v_k = sqrt(2 B_ego K0)``; below ``v_k``
-    the condition is a quadratic in v, above it linear. Returns
-    ``(speed, feasible, g(v_ego))``.
-    """
-    if is_scalar_pair(ego, rear) and np.ndim(x_rear_m) == 0 and np.ndim(v_rear_mps) == 0:
-        return _min_front_speed_float(
-            ego, float(x_rear_m), float(v_rear_mps), rear, horizon_s, v_max_mps
-        )
-    if _few_rows(ego, rear, x_rear_m, v_rear_mps):
-        return _min_front_speed_rows(ego, x_rear_m, v_rear_mps, rear, horizon_s, v_max_mps)
-    rp, ep = rear.params, ego.params
-    rho, a, b, big_b = rp.total_delay_s, rp.accel_max_mps2, rp.brake_min_mps2, ep.brake_max_mps2
-    h = horizon_s
-    half = 0.5 * (rear.length + ego.length)
-    k0 = v_rear_mps * rho + 0.5 * a * rho**2 + (v_rear_mps + a * rho) ** 2 / (2.0 * b)
-    c = ego.x - x_rear_m - half
-    v_k = np.sqrt(2.0 * big_b * np.maximum(k0, 0.0))
-
-    def g(v: FloatArray) -> FloatArray:
-        out: FloatArray = c + v * h - np.maximum(k0 - v**2 / (2.0 * big_b), 0.0)
-        return out
-
-    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        quad = big_b * (-h + np.sqrt(h * h - 2.0 * (c - k0) / big_b))
-        lin = np.where(h > 0.0, -c / h, np.inf)
-    root = np.where(g(np.zeros_like(c)) >= 0.0, 0.0, np.where(c + v_k * h >= 0.0, quad, lin))
-    root = np.maximum(root, 0.0)
-    feasible = np.asarray(root <= v_max_mps)
-    speed = np.where(feasible, root, v_max_mps).astype(np.float64)
-    now = g(np.broadcast_to(ego.v, speed.shape).astype(np.float64))
-    return speed, feasible, now
-
-
-#: up to this many other vehicles a rule runs per vehicle in Python floats (numpy's cost
-#: per call exceeds the arithmetic on a few elements); more go through numpy
-_ROWS_MAX = 16
-
-
-def _few_rows(ego: LongState, other: LongState, x_m: ArrayLike, v_mps: ArrayLike) -> bool:
-    """One ego against a column of a few vehicles (1-D positions and speeds, the lengths
-    per vehicle or one size), all with RssParams, at speeds the float paths take."""
-    xs, vs = np.asarray(x_m), np.asarray(v_mps)
-    if not (xs.ndim == 1 and xs.shape == vs.shape and 0 < xs.size <= _ROWS_MAX):
-        return False
-    if other.length_m is not None and np.shape(other.length_m) not in ((), xs.shape):
-        return False
-    return (
-        is_scalar_pair(ego)
-        and isinstance(other.params, RssParams)
-        and bool(np.all(np.abs(vs) <= _FLOAT_PATH_MAX_SPEED_MPS))
-        and bool(np.all(np.abs(xs) <= _FLOAT_PATH_MAX_POS_M))
-    )
-
-
-def _rows(values: ArrayLike, n: int) -> list[float]:
-    return np.broadcast_to(np.asarray(values, dtype=np.float64), (n,)).tolist()  # type: ignore[no-any-return]
-
-
-def _results(
-    speed: object, feasible: object, now: object
-) -> tuple[FloatArray, BoolArray, FloatArray]:
-    """The float paths' answers (one value each, or a list per vehicle) as the numpy
-    paths' arrays."""
-    return (
-        np.array(speed, dtype=np.float64),
-        np.array(feasible, dtype=np.bool_),
-        np.array(now, dtype=np.float64),
-    )
-
-
-def _min_front_one(
-    ego: tuple[float, float, float],
-    rear: tuple[float, float, float],
-    rp: RssParams,
-    ep: RssParams,
-    h: float,
-    v_max_mps: float,
-    pow_square: bool,
-) -> tuple[float, bool, float]:
-    """:func:`_min_front_speed` for one rear vehicle in Python floats: ``ego`` and
-    ``rear`` are (x, v, length). The rear's speed after rho squares by ``pow`` where the
-    numpy path held it as a numpy scalar (``pow_square``), as ``x * x`` where it was an
-    array element; the results are then the numpy path's bit for bit."""
-    (x_e, v_e, l_e), (x_r, v_r, l_r) = ego, rear
-    rho, a, b, big_b = rp.total_delay_s, rp.accel_max_mps2, rp.brake_min_mps2, ep.brake_max_mps2
-    half = 0.5 * (l_r + l_e)
-    u = v_r + a * rho
-    k0 = v_r * rho + 0.5 * a * rho**2 + (u**2 if pow_square else u * u) / (2.0 * b)
-    c = x_e - x_r - half
-    v_k = _sqrt(2.0 * big_b * max(k0, 0.0))
-
-    def g(v: float) -> float:
-        return c + v * h - max(k0 - v * v / (2.0 * big_b), 0.0)
-
-    quad = big_b * (-h + _sqrt(h * h - 2.0 * (c - k0) / big_b))
-    lin = -c / h if h > 0.0 else math.inf
-    root = 0.0 if g(0.0) >= 0.0 else (quad if c + v_k * h >= 0.0 else lin)
-    root = max(root, 0.0)
-    ok = root <= v_max_mps
-    return (root if ok else v_max_mps), ok, g(v_e)
-
-
-def _max_rear_one(
-    ego: tuple[float, float, float],
-    front: tuple[float, float, float],
-    ep: RssParams,
-    fp: RssParams,
-    h: float,
-    v_max_mps: float,
-    pow_square: bool,
-) -> tuple[float, bool, float]:
-    """:func:`_max_rear_speed` for one front vehicle in Python floats: ``ego`` and
-    ``front`` are (x, v, length); ``pow_square`` as in :func:`_min_front_one`, for the
-    ego's speed after rho."""
-    (x_e, v_e, l_e), (x_f, v_f, l_f) = ego, front
-    rho, a, b, big_b = ep.total_delay_s, ep.accel_max_mps2, ep.brake_min_mps2, fp.brake_max_mps2
-    half = 0.5 * (l_e + l_f)
-    q = v_f * v_f / (2.0 * big_b)
-    c = x_f + v_f * h - x_e - half
-
-    def g(v: float) -> float:
-        u = v + a * rho
-        kin = v * rho + 0.5 * a * rho**2 + (u**2 if pow_square else u * u) / (2.0 * b) - q
-        return c - v * h - max(kin, 0.0)
-
-    u_k = b * (-rho + _sqrt(rho**2 + 2.0 * (0.5 * a * rho**2 + q) / b))
-    v_b = max(u_k - a * rho, 0.0)
-    r = c + a * rho * h + 0.5 * a * rho**2 + q
-    quad = b * (-(rho + h) + _sqrt((rho + h) ** 2 + 2.0 * r / b)) - a * rho
-    lin = c / h if h > 0.0 else (v_b if c >= 0.0 else -math.inf)
-    root = quad if g(v_b) >= 0.0 else lin
-    ok = g(0.0) >= 0.0
-    return (min(max(root, 0.0), v_max_mps) if ok else 0.0), ok, g(v_e)
-
-
-def _ego_row(ego: LongState) -> tuple[float, float, float]:
-    return float(ego.x_m), float(ego.v_mps), float(ego.length)  # type: ignore[arg-type]
-
-
-def _min_front_speed_rows(
-    ego: LongState,
-    x_rear_m: ArrayLike,
-    v_rear_mps: ArrayLike,
-    rear: LongState,
-    horizon_s: float,
-    v_max_mps: float,
-) -> tuple[FloatArray, BoolArray, FloatArray]:
-    """:func:`_min_front_speed` against a column of rear vehicles, element by element in
-    Python floats, bit for bit the numpy path: there every speed is an array element, so
-    it squares as ``x * x`` (tests/test_erss_fast_paths.py)."""
-    n = int(np.size(x_rear_m))
-    rows = zip(_rows(x_rear_m, n), _rows(v_rear_mps, n), _rows(rear.length, n), strict=True)
-    e = _ego_row(ego)
-    v_max = float(v_max_mps)
-    out = [_min_front_one(e, r, rear.params, ego.params, horizon_s, v_max, False) for r in rows]
-    return _results(*zip(*out, strict=True))
-
-
-def _max_rear_speed_rows(
-    ego: LongState, front: LongState, horizon_s: float, v_max_mps: float
-) -> tuple[FloatArray, BoolArray, FloatArray]:
-    """:func:`_max_rear_speed` against a column of front vehicles, element by element in
-    Python floats, bit for bit the numpy path (array elements square as ``x * x``)."""
-    n = int(np.size(front.x_m))
-    rows = zip(_rows(front.x_m, n), _rows(front.v_mps, n), _rows(front.length, n), strict=True)
-    e = _ego_row(ego)
-    v_max = float(v_max_mps)
-    out = [_max_rear_one(e, f, ego.params, front.params, horizon_s, v_max, False) for f in rows]
-    return _results(*zip(*out, strict=True))
-
-
-def _min_front_speed_float(
-    ego: LongState,
-    x_rear_m: float,
-    v_rear_mps: float,
-    rear: LongState,
-    horizon_s: float,
-    v_max_mps: float,
-) -> tuple[FloatArray, BoolArray, FloatArray]:
-    """:func:`_min_front_speed` for one ego and one rear vehicle in Python floats, bit for
-    bit the numpy path (tests/test_erss_fast_paths.py). ``v_rear_mps`` is squared with
-    ``**`` (``pow``), as the numpy path squares the numpy scalar its callers pass; a caller
-    passing a 0-d array there would have numpy square it as ``x * x``."""
-    r = (x_rear_m, v_rear_mps, float(rear.length))
-    one = _min_front_one(_ego_row(ego), r, rear.params, ego.params, horizon_s, v_max_mps, True)
-    return _results(*one)
-
-
-def _max_rear_speed(
-    ego: LongState, front: LongState, horizon_s: float, v_max_mps: float
-) -> tuple[FloatArray, BoolArray, FloatArray]:
-    """Largest ego speed v in [0, v_max] with ``X + v h + D_long(v, v_f) <= X_f + v_f h``.
-
-    The ego is the *rear* car of Lemma 1. With ``u = v + a rho`` the kinematic
-    part is ``u^2 / (2 b) + u rho - a rho^2 / 2 - v_f^2 / (2 B_f)``, zero at
-    ``u_k``; above ``v_k = u_k - a rho`` the condition is a quadratic in u, below
-    it linear. Returns ``(speed, feasible, g(v_ego))`` (closed form).
-    """
-    if is_scalar_pair(ego, front):
-        return _max_rear_speed_float(ego, front, horizon_s, v_max_mps)
-    if _few_rows(ego, front, front.x_m, front.v_mps):
-        return _max_rear_speed_rows(ego, front, horizon_s, v_max_mps)
-    ep, fp = ego.params, front.params
-    rho, a, b, big_b = ep.total_delay_s, ep.accel_max_mps2, ep.brake_min_mps2, fp.brake_max_mps2
-    h = horizon_s
-    half = 0.5 * (ego.length + front.length)
-    q = front.v**2 / (2.0 * big_b)
-    c = front.x + front.v * h - ego.x - half
-
-    def kin(v: FloatArray) -> FloatArray:
-        out: FloatArray = v * rho + 0.5 * a * rho**2 + (v + a * rho) ** 2 / (2.0 * b) - q
-        return out
-
-    def g(v: FloatArray) -> FloatArray:
-        out: FloatArray = c - v * h - np.maximum(kin(v), 0.0)
-        return out
-
-    u_k = b * (-rho + np.sqrt(rho**2 + 2.0 * (0.5 * a * rho**2 + q) / b))
-    v_b = np.maximum(u_k - a * rho, 0.0)
-    r = c + a * rho * h + 0.5 * a * rho**2 + q
-    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-        quad = b * (-(rho + h) + np.sqrt((rho + h) ** 2 + 2.0 * r / b)) - a * rho
-        lin = np.where(h > 0.0, c / h, np.where(c >= 0.0, v_b, -np.inf))
-    root = np.where(g(v_b) >= 0.0, quad, lin)
-    feasible = np.asarray(g(np.zeros_like(c)) >= 0.0)
-    speed = np.where(feasible, np.clip(root, 0.0, v_max_mps), 0.0).astype(np.float64)
-    now = g(np.broadcast_to(ego.v, speed.shape).astype(np.float64))
-    return speed, feasible, now
+        else:
+            a = mid
+    return ((b if increasing else a) if feasible else inner), feasible
 
 
 def _sqrt(x: float) -> float:
     return math.sqrt(x) if x >= 0.0 else math.nan
 
 
-def _max_rear_speed_float(
-    ego: LongState, front: LongState, horizon_s: float, v_max_mps: float
-) -> tuple[FloatArray, BoolArray, FloatArray]:
-    """:func:`_max_rear_speed` for one ego and one front vehicle in Python floats, bit for
-    bit the numpy path (tests/test_erss_fast_paths.py)."""
-    one = _max_rear_one(
-        _ego_row(ego), _ego_row(front), ego.params, front.params, horizon_s, v_max_mps, True
-    )
-    return _results(*one)
+# --------------------------------------------------------------------------
+# The two closed forms: the ego as Lemma 1's front car, and as its rear car
+# --------------------------------------------------------------------------
+
+
+def min_speed_ahead(
+    ego: tuple[float, float], rear: tuple[float, float], half_m: float, rp: RssParams,
+    ep: RssParams, h_s: float, v_max_mps: float,
+) -> Answer:  # fmt: skip
+    """Smallest ego speed v in [0, v_max] with ``X + v h - D_long(v_r, v) >= x_r``, the ego
+    as the *front* car of Lemma 1; ``ego`` and ``rear`` are (position, speed), ``half_m``
+    the half-lengths (``holds``: the condition at the ego's speed).
+
+    With ``K0`` the rear car's reach (:func:`~sumo_erss.safety.rss.rear_reach_m`) the
+    kinematic part is ``K0 - v^2 / (2 B_ego)``, zero at ``v_k = sqrt(2 B_ego K0)``; below
+    ``v_k`` the condition is a quadratic in v, above it linear.
+    """
+    (x_e, v_e), (x_r, v_r) = ego, rear
+    rho, a, b, big_b = rp.total_delay_s, rp.accel_max_mps2, rp.brake_min_mps2, ep.brake_max_mps2
+    u = v_r + a * rho
+    k0 = v_r * rho + 0.5 * a * rho * rho + u * u / (2.0 * b)
+    c = x_e - x_r - half_m
+    v_k = _sqrt(2.0 * big_b * max(k0, 0.0))
+
+    def g(v: float) -> float:
+        return c + v * h_s - max(k0 - v * v / (2.0 * big_b), 0.0)
+
+    if g(0.0) >= 0.0:
+        root = 0.0
+    elif c + v_k * h_s >= 0.0:
+        root = big_b * (-h_s + _sqrt(h_s * h_s - 2.0 * (c - k0) / big_b))
+    else:
+        root = -c / h_s if h_s > 0.0 else math.inf
+    root = max(root, 0.0)
+    ok = root <= v_max_mps
+    return (root if ok else v_max_mps), ok, g(v_e) >= 0.0
+
+
+def max_speed_behind_one(
+    ego: tuple[float, float], front: tuple[float, float], half_m: float, ep: RssParams,
+    fp: RssParams, h_s: float, v_max_mps: float,
+) -> Answer:  # fmt: skip
+    """Largest ego speed v in [0, v_max] with ``X + v h + D_long(v, v_f) <= X_f + v_f h``,
+    the ego as the *rear* car of Lemma 1; ``ego`` and ``front`` are (position, speed),
+    ``half_m`` the half-lengths.
+
+    With ``u = v + a rho`` the kinematic part is ``u^2 / (2 b) + u rho - a rho^2 / 2 -
+    v_f^2 / (2 B_f)``, zero at ``u_k``; above ``v_k = u_k - a rho`` the condition is a
+    quadratic in u, below it linear.
+    """
+    (x_e, v_e), (x_f, v_f) = ego, front
+    rho, a, b, big_b = ep.total_delay_s, ep.accel_max_mps2, ep.brake_min_mps2, fp.brake_max_mps2
+    q = v_f * v_f / (2.0 * big_b)
+    c = x_f + v_f * h_s - x_e - half_m
+
+    def g(v: float) -> float:
+        u = v + a * rho
+        kin = v * rho + 0.5 * a * rho * rho + u * u / (2.0 * b) - q
+        return c - v * h_s - max(kin, 0.0)
+
+    if not g(0.0) >= 0.0:
+        return 0.0, False, g(v_e) >= 0.0
+    u_k = b * (-rho + _sqrt(rho * rho + 2.0 * (0.5 * a * rho * rho + q) / b))
+    v_b = max(u_k - a * rho, 0.0)
+    if g(v_b) >= 0.0:
+        r = c + a * rho * h_s + 0.5 * a * rho * rho + q
+        root = b * (-(rho + h_s) + _sqrt((rho + h_s) * (rho + h_s) + 2.0 * r / b)) - a * rho
+    else:
+        root = c / h_s if h_s > 0.0 else v_b
+    return min(max(root, 0.0), v_max_mps), True, g(v_e) >= 0.0
+
+
+# --------------------------------------------------------------------------
+# Definition 1: merging in non-cooperative driving
+# --------------------------------------------------------------------------
 
 
 def merge_ahead_noncoop(
@@ -533,11 +287,25 @@ def merge_ahead_noncoop(
     """
     check_time("rho_lc_s", rho_lc_s)
     h = 0.5 * rho_lc_s
-    a_o = rear.params.accel_max_mps2
-    rear_pos = rear.x + rear.v * h + a_o * rho_lc_s**2 / 8.0
-    v_rear_worst = rear.v + a_o * h
-    speed, feasible, now = _min_front_speed(ego, rear_pos, v_rear_worst, rear, h, v_max_mps)
-    return RuleResult(holds=np.asarray(now >= 0.0), speed_mps=speed, feasible=feasible)
+    rp, ep = rear.params, ego.params
+    a_o = rp.accel_max_mps2
+    shape, (xe, ve, le, xr, vr, lr) = rows(
+        ego.x_m, ego.v_mps, ego.lengths_m, rear.x_m, rear.v_mps, rear.lengths_m
+    )
+    shift = a_o * rho_lc_s * rho_lc_s / 8.0
+    answers = [
+        min_speed_ahead(
+            (x_e, v_e),
+            (x_r + v_r * h + shift, v_r + a_o * h),
+            0.5 * (l_r + l_e),
+            rp,
+            ep,
+            h,
+            v_max_mps,
+        )
+        for x_e, v_e, l_e, x_r, v_r, l_r in zip(xe, ve, le, xr, vr, lr, strict=True)
+    ]
+    return result(shape, answers)
 
 
 def max_speed_behind(
@@ -545,8 +313,17 @@ def max_speed_behind(
 ) -> RuleResult:
     """Largest v with ``X + v h + D_long(v, v_f) <= X_f + v_f h`` (``ineq_2`` form)."""
     check_time("horizon_s", horizon_s)
-    speed, feasible, now = _max_rear_speed(ego, front, horizon_s, v_max_mps)
-    return RuleResult(holds=np.asarray(now >= 0.0), speed_mps=speed, feasible=feasible)
+    ep, fp = ego.params, front.params
+    shape, (xe, ve, le, xf, vf, lf) = rows(
+        ego.x_m, ego.v_mps, ego.lengths_m, front.x_m, front.v_mps, front.lengths_m
+    )
+    answers = [
+        max_speed_behind_one(
+            (x_e, v_e), (x_f, v_f), 0.5 * (l_e + l_f), ep, fp, horizon_s, v_max_mps
+        )
+        for x_e, v_e, l_e, x_f, v_f, l_f in zip(xe, ve, le, xf, vf, lf, strict=True)
+    ]
+    return result(shape, answers)
 
 
 def merge_behind_noncoop(
@@ -575,16 +352,20 @@ def static_obstacles_max_speed(
     obstacle. ``speed_mps`` is the largest ego speed that satisfies it;
     infeasible when the gap is too small even at standstill.
     """
-    half_gap = 0.5 * (second.x - first.x)
-    zero = np.zeros_like(second.v)
+    ep, sp = ego.params, second.params
+    shape, (ve, le, x1, x2, l2) = rows(
+        ego.v_mps, ego.lengths_m, first.x_m, second.x_m, second.lengths_m
+    )
+    answers: list[Answer] = []
+    for v_e, l_e, x_1, x_2, l_2 in zip(ve, le, x1, x2, l2, strict=True):
+        half_gap = 0.5 * (x_2 - x_1)
 
-    def g(v: FloatArray) -> FloatArray:
-        out: FloatArray = half_gap - d_long(v, zero, ego, second)
-        return out
+        def g(v: float, half_gap: float = half_gap, l_e: float = l_e, l_2: float = l_2) -> float:
+            return half_gap - d_long_m(v, 0.0, ep, sp, l_e, l_2)
 
-    speed, feasible = boundary(g, 0.0, v_max_mps, increasing=False)
-    holds = np.asarray(g(np.broadcast_to(ego.v, speed.shape).astype(np.float64)) >= 0.0)
-    return RuleResult(holds=holds, speed_mps=speed, feasible=feasible)
+        speed, ok = boundary(g, 0.0, v_max_mps, increasing=False)
+        answers.append((speed, ok, g(v_e) >= 0.0))
+    return result(shape, answers)
 
 
 # --------------------------------------------------------------------------

@@ -2,12 +2,12 @@
 for the merge) and Definition 5 (a connected platoon with constant-time-gap spacing).
 
 Same conventions as :mod:`sumo_erss.safety.erss` (positions along a common reference
-line, m; speeds m/s; times s; results as :class:`~sumo_erss.safety.erss.RuleResult`).
+line, m; speeds m/s; times s; results as :class:`~sumo_erss.safety.erss.RuleResult`;
+one definition per rule in Python floats, asked once per row of a column).
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,16 +16,17 @@ from numpy.typing import ArrayLike
 from sumo_erss.checks import check_range
 from sumo_erss.safety.erss import (
     SPEED_CAP_MPS,
+    Answer,
     LongState,
     RuleResult,
     boundary,
-    boundary_float,
     check_time,
-    d_long,
-    is_scalar_pair,
     max_speed_behind,
+    result,
+    rows,
 )
-from sumo_erss.safety.rss import FloatArray
+from sumo_erss.safety.params import RssParams
+from sumo_erss.safety.rss import FloatArray, front_stop_m, rear_reach_m
 
 
 def ctg_spacing_m(
@@ -36,12 +37,12 @@ def ctg_spacing_m(
     length_b_m: ArrayLike,
 ) -> FloatArray:
     """Constant-time-gap spacing ``v tau + D_p,safe^min + (l_a + l_b)/2`` (m)."""
-    result: FloatArray = (
+    result_m: FloatArray = (
         np.asarray(v_follower_mps, dtype=np.float64) * time_gap_s
         + d_min_m
         + 0.5 * (np.asarray(length_a_m, dtype=np.float64) + np.asarray(length_b_m))
     )
-    return result
+    return result_m
 
 
 # --------------------------------------------------------------------------
@@ -49,90 +50,25 @@ def ctg_spacing_m(
 # --------------------------------------------------------------------------
 
 
-def _coop_accel_target(
-    ego: LongState,
-    coop: LongState,
-    ego_pos_m: FloatArray,
-    v_ego_at_cp: FloatArray,
-    rho_ct_s: float,
-    extra_m: Callable[[FloatArray], FloatArray],
-    v_limit_mps: float,
-) -> RuleResult:
-    """Smallest target v* >= v_c of a front cooperating vehicle accelerating at most a_max.
-
-    Constraint: ``ego_pos <= X_c + (v_c + v*)/2 rho_ct - D_long(ego, coop at v*) - extra``.
+def coop_accel_target(
+    ego_pos_m: float, v_ego_at_cp_mps: float, coop: tuple[float, float], half_m: float,
+    ep: RssParams, cp: RssParams, rho_ct_s: float, extra_m: float, v_limit_mps: float,
+) -> Answer:  # fmt: skip
+    """Smallest target v* >= v_c of a front cooperating vehicle accelerating at most a_max
+    (``coop``: its position and speed), with the constraint
+    ``ego_pos <= X_c + (v_c + v*)/2 rho_ct - D_long(ego at v_ego_at_cp, coop at v*) - extra``.
     """
-    check_time("rho_ct_s", rho_ct_s)
-
-    def g(v: FloatArray) -> FloatArray:
-        d = d_long(v_ego_at_cp, v, ego, coop)
-        out: FloatArray = coop.x + 0.5 * (coop.v + v) * rho_ct_s - d - extra_m(v) - ego_pos_m
-        return out
-
-    v_c = coop.v
-    hi = np.maximum(v_c, v_limit_mps)
-    speed, _ = boundary(g, v_c, hi, increasing=True)
-    highest = np.minimum(v_c + coop.params.accel_max_mps2 * rho_ct_s, v_limit_mps)
-    feasible = np.asarray((g(speed) >= -1e-9) & (speed <= highest + 1e-12))
-    holds = np.asarray(g(np.broadcast_to(v_c, speed.shape).astype(np.float64)) >= 0.0)
-    return RuleResult(holds=holds, speed_mps=speed, feasible=feasible)
-
-
-def _coop_accel_target_float(
-    ego: LongState,
-    coop: LongState,
-    ego_pos_m: float,
-    v_ego_at_cp: float,
-    rho_ct_s: float,
-    extra_m: float,
-    v_limit_mps: float,
-) -> RuleResult:
-    """:func:`_coop_accel_target` for one ego and one partner in Python floats (the same
-    result bit for bit, tests/test_erss_fast_paths.py)."""
-    ep, cp = ego.params, coop.params
-    half = 0.5 * (float(ego.length) + float(coop.length))
-    x_c, v_c = float(coop.x_m), float(coop.v_mps)  # type: ignore[arg-type]
-
-    # d_long_float(v_ego_at_cp, v, ep, cp, half) with the terms that do not depend on v
-    # computed once: the same operations in the same order, so the same floats
-    rho, a = ep.total_delay_s, ep.accel_max_mps2
-    v_after = v_ego_at_cp + a * rho
-    rear_terms = v_ego_at_cp * rho + 0.5 * a * rho**2 + v_after**2 / (2.0 * ep.brake_min_mps2)
-    two_b_front = 2.0 * cp.brake_max_mps2
+    x_c, v_c = coop
+    reach = rear_reach_m(v_ego_at_cp_mps, ep)
 
     def g(v: float) -> float:
-        d = half + max(rear_terms - v * v / two_b_front, 0.0)
+        d = half_m + max(reach - front_stop_m(v, cp), 0.0)
         return x_c + 0.5 * (v_c + v) * rho_ct_s - d - extra_m - ego_pos_m
 
-    hi = max(v_c, v_limit_mps)
-    speed, _ = boundary_float(g, v_c, hi, increasing=True)
+    speed, _ = boundary(g, v_c, max(v_c, v_limit_mps), increasing=True)
     highest = min(v_c + cp.accel_max_mps2 * rho_ct_s, v_limit_mps)
     feasible = (g(speed) >= -1e-9) and (speed <= highest + 1e-12)
-    return RuleResult(
-        holds=np.asarray(g(v_c) >= 0.0),
-        speed_mps=np.asarray(speed, dtype=np.float64),
-        feasible=np.asarray(feasible),
-    )
-
-
-def _merge_behind_coop_float(
-    ego: LongState,
-    front: LongState,
-    rho_ct_s: float,
-    v_limit_mps: float,
-    ego_brakes: bool,
-    extra_m: float,
-) -> RuleResult:
-    """:func:`merge_behind_coop` for one ego and one partner in Python floats."""
-    x, v = float(ego.x_m), float(ego.v_mps)  # type: ignore[arg-type]
-    if not ego_brakes:
-        return _coop_accel_target_float(ego, front, x + v * rho_ct_s, v, rho_ct_s, extra_m,
-                                        v_limit_mps)  # fmt: skip
-    b = ego.params.brake_min_mps2
-    t_stop = v / b
-    travel = v * rho_ct_s - 0.5 * b * rho_ct_s**2 if t_stop >= rho_ct_s else v * v / (2.0 * b)
-    v_after = max(v - b * rho_ct_s, 0.0)
-    return _coop_accel_target_float(ego, front, x + travel, v_after, rho_ct_s, extra_m, v_limit_mps)
+    return speed, feasible, g(v_c) >= 0.0
 
 
 def merge_behind_coop(
@@ -156,25 +92,25 @@ def merge_behind_coop(
     member (Definition 5.1.B / 5.1.C); 0 for Definition 2.
     """
     check_time("rho_ct_s", rho_ct_s)
-    extra_arr = np.asarray(extra_m, dtype=np.float64)
-    if is_scalar_pair(ego, front) and extra_arr.ndim == 0:
-        return _merge_behind_coop_float(
-            ego, front, rho_ct_s, v_limit_mps, ego_brakes, float(extra_arr)
-        )
-
-    def extra(v: FloatArray) -> FloatArray:
-        return np.broadcast_to(extra_arr, np.shape(v)).astype(np.float64)
-
-    if not ego_brakes:
-        travel = ego.v * rho_ct_s
-        return _coop_accel_target(ego, front, ego.x + travel, ego.v, rho_ct_s, extra, v_limit_mps)
-    b = ego.params.brake_min_mps2
-    t_stop = ego.v / b
-    travel = np.where(
-        t_stop >= rho_ct_s, ego.v * rho_ct_s - 0.5 * b * rho_ct_s**2, ego.v**2 / (2.0 * b)
+    ep, fp = ego.params, front.params
+    b = ep.brake_min_mps2
+    shape, (xe, ve, le, xf, vf, lf, extra) = rows(
+        ego.x_m, ego.v_mps, ego.lengths_m, front.x_m, front.v_mps, front.lengths_m, extra_m
     )
-    v_after = np.maximum(ego.v - b * rho_ct_s, 0.0)
-    return _coop_accel_target(ego, front, ego.x + travel, v_after, rho_ct_s, extra, v_limit_mps)
+    answers: list[Answer] = []
+    for x, v, l_e, x_f, v_f, l_f, ex in zip(xe, ve, le, xf, vf, lf, extra, strict=True):
+        if not ego_brakes:
+            travel, v_after = v * rho_ct_s, v
+        else:
+            stops = v / b < rho_ct_s
+            travel = v * v / (2.0 * b) if stops else v * rho_ct_s - 0.5 * b * rho_ct_s * rho_ct_s
+            v_after = max(v - b * rho_ct_s, 0.0)
+        half = 0.5 * (l_e + l_f)
+        target = coop_accel_target(
+            x + travel, v_after, (x_f, v_f), half, ep, fp, rho_ct_s, ex, v_limit_mps
+        )
+        answers.append(target)
+    return result(shape, answers)
 
 
 # --------------------------------------------------------------------------
@@ -237,67 +173,37 @@ def coop_brake_target_at_cp(
     """
     check_time("t_cp_s", t_cp_s)
     check_time("delay_s", delay_s)
-    if is_scalar_pair(ego, coop) and np.ndim(p_c_m) == 0 and np.ndim(extra_m) == 0:
-        pc_f, extra_f = float(np.asarray(p_c_m)), float(np.asarray(extra_m))
-        return _coop_brake_target_float(ego, coop, pc_f, t_cp_s, extra_f, delay_s)
-    b = coop.params.brake_min_mps2
-    p_c = np.asarray(p_c_m, dtype=np.float64)
-    extra = np.asarray(extra_m, dtype=np.float64)
-    v_c = coop.v
+    ep, cp = ego.params, coop.params
+    shape, (ve, le, xc, vc, lc, pc, extra) = rows(
+        ego.v_mps, ego.lengths_m, coop.x_m, coop.v_mps, coop.lengths_m, p_c_m, extra_m
+    )
+    answers = [
+        _brake_target(v_e, (x_c, v_c), 0.5 * (l_c + l_e), ep, cp, (p_c, ex), t_cp_s, delay_s)
+        for v_e, l_e, x_c, v_c, l_c, p_c, ex in zip(ve, le, xc, vc, lc, pc, extra, strict=True)
+    ]
+    return result(shape, answers)
+
+
+def _brake_target(
+    v_e: float, coop: tuple[float, float], half_m: float, ep: RssParams, cp: RssParams,
+    at_m: tuple[float, float], t_cp_s: float, delay_s: float,
+) -> Answer:  # fmt: skip
+    """:func:`coop_brake_target_at_cp` for one partner (``coop``: its position and speed;
+    ``at_m``: P_c and the extra spacing): the largest v* <= v_c with the partner's CP
+    position plus D_long plus the spacing at most P_c."""
+    x_c, v_c = coop
+    p_c, extra = at_m
+    b = cp.brake_min_mps2
     hold = min(delay_s, t_cp_s)
     t_brake = t_cp_s - hold  # time left for braking before the CP
-
-    def g(v: FloatArray) -> FloatArray:
-        t_b = np.maximum(v_c - v, 0.0) / b
-        during = np.minimum(t_brake, t_b)
-        x = (
-            coop.x
-            + v_c * (hold + during)
-            - 0.5 * b * during**2
-            + v * np.maximum(t_brake - t_b, 0.0)
-        )
-        v_at_cp = np.maximum(v, v_c - b * t_brake)
-        out: FloatArray = p_c - x - d_long(v_at_cp, ego.v, coop, ego) - extra
-        return out
-
-    speed, feasible = boundary(g, 0.0, v_c, increasing=False)
-    holds = np.asarray(g(np.broadcast_to(v_c, speed.shape).astype(np.float64)) >= 0.0)
-    return RuleResult(holds=holds, speed_mps=speed, feasible=feasible)
-
-
-def _coop_brake_target_float(
-    ego: LongState, coop: LongState, p_c_m: float, t_cp_s: float, extra_m: float, delay_s: float
-) -> RuleResult:
-    """:func:`coop_brake_target_at_cp` for one ego and one partner in Python floats (the
-    same result bit for bit, tests/test_erss_fast_paths.py)."""
-    ep, cp = ego.params, coop.params
-    b = cp.brake_min_mps2
-    half = 0.5 * (float(coop.length) + float(ego.length))
-    x_c, v_c, v_e = float(coop.x_m), float(coop.v_mps), float(ego.v_mps)  # type: ignore[arg-type]
-    hold = min(delay_s, t_cp_s)
-    t_brake = t_cp_s - hold
-
-    # d_long_float(v_at_cp, v_e, cp, ep, half) with the terms that do not depend on v
-    # computed once: the same operations in the same order, so the same floats
-    rho, a = cp.total_delay_s, cp.accel_max_mps2
-    accel_term = 0.5 * a * rho**2
-    two_b_rear = 2.0 * cp.brake_min_mps2
-    front_term = v_e * v_e / (2.0 * ep.brake_max_mps2)
-    half_b = 0.5 * b
-    v_floor = v_c - b * t_brake
+    stop_e = front_stop_m(v_e, ep)
 
     def g(v: float) -> float:
         t_b = max(v_c - v, 0.0) / b
         during = min(t_brake, t_b)
-        x = x_c + v_c * (hold + during) - half_b * during**2 + v * max(t_brake - t_b, 0.0)
-        v_at_cp = max(v, v_floor)
-        v_after = v_at_cp + a * rho
-        kin = v_at_cp * rho + accel_term + v_after**2 / two_b_rear - front_term
-        return p_c_m - x - (half + max(kin, 0.0)) - extra_m
+        x = x_c + v_c * (hold + during) - 0.5 * b * during * during + v * max(t_brake - t_b, 0.0)
+        v_at_cp = max(v, v_c - b * t_brake)
+        return p_c - x - (half_m + max(rear_reach_m(v_at_cp, cp) - stop_e, 0.0)) - extra
 
-    speed, feasible = boundary_float(g, 0.0, v_c, increasing=False)
-    return RuleResult(
-        holds=np.asarray(g(v_c) >= 0.0),
-        speed_mps=np.asarray(speed, dtype=np.float64),
-        feasible=np.asarray(feasible),
-    )
+    speed, feasible = boundary(g, 0.0, v_c, increasing=False)
+    return speed, feasible, g(v_c) >= 0.0

@@ -11,9 +11,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from sumo_erss.safety.erss import d_long_float
 from sumo_erss.safety.params import RssParams
-from sumo_erss.safety.rss import safe_longitudinal_distance
+from sumo_erss.safety.rss import d_long_m
 
 
 @dataclass(frozen=True, slots=True)
@@ -77,12 +76,7 @@ def measure(
     gap = centre - 0.5 * (rear_len_m + front_len_m)
     closing = rear_v_mps - front_v_mps
     ttc = gap / closing if closing > 1e-6 and gap > 0.0 else (0.0 if gap <= 0.0 else math.inf)
-    try:  # Lemma 1 in Python floats: the numpy path's floats, bit for bit (safety/erss.py)
-        d = d_long_float(rear_v_mps, front_v_mps, rss, front, 0.5 * (rear_len_m + front_len_m))
-    except OverflowError:  # (speeds no vehicle reaches: numpy overflows to inf instead)
-        d = float(
-            safe_longitudinal_distance(rear_v_mps, front_v_mps, rss, front, rear_len_m, front_len_m)
-        )
+    d = d_long_m(rear_v_mps, front_v_mps, rss, front, rear_len_m, front_len_m)
     return PairMeasure(other, gap, ttc, centre - d)
 
 
