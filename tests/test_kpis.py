@@ -8,7 +8,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from sumo_erss.metrics.kpis import KPI_COLUMNS, compute_kpis, merge_interval
+from sumo_erss.metrics.kpis import KPI_COLUMNS, compute_kpis
+from sumo_erss.metrics.merge_interval import merge_interval
 from sumo_erss.sim.recorder import TRAJECTORY_COLUMNS, Recorder
 
 DT = 0.1
@@ -239,26 +240,27 @@ def test_jerk_kpis_by_hand() -> None:
     assert math.isnan(native["max_comfort_jerk_mps3"])
 
 
-# --- the KPIs without pandas (metrics/history_table.py) ---------------------------------
+# --- NaN-skipping extremes, missing cells, a DataFrame or the loop's table ---------------
 
 _float_or_nan = st.one_of(
-    st.just(math.nan), st.just(0.0), st.just(-0.0), st.floats(-50.0, 50.0, allow_nan=False)
+    st.just(math.nan), st.just(0.0), st.floats(-50.0, 50.0, allow_nan=False), st.just(math.inf)
 )
 
 
 @settings(max_examples=300, deadline=None)
-@given(st.lists(_float_or_nan, min_size=1, max_size=12))
-def test_nan_skipping_max_and_min_are_pandas_bit_for_bit(values: list[float]) -> None:
-    """The history's metrics took pandas' Series.max / Series.min: NaN skipped, NaN when
-    all are; and which of 0.0 / -0.0 wins is pandas' too (checked through copysign)."""
-    from sumo_erss.metrics.kpis import _nanmax, _nanmin
+@given(st.lists(_float_or_nan, min_size=0, max_size=12))
+def test_nan_max_and_nan_min_skip_nan(values: list[float]) -> None:
+    """docs/kpis.md: a peak (a lowest value) is the largest (smallest) value that is not
+    NaN, infinities included, and NaN when no value is."""
+    from sumo_erss.metrics.cells import nan_max, nan_min
 
-    a = np.array(values, dtype=np.float64)
-    for ours, theirs in ((_nanmax(a), pd.Series(a).max()), (_nanmin(a), pd.Series(a).min())):
-        if math.isnan(theirs):
-            assert math.isnan(ours)
-        else:
-            assert ours == theirs and math.copysign(1.0, ours) == math.copysign(1.0, theirs)
+    kept = [v for v in values if not math.isnan(v)]
+    hi, lo = nan_max(np.array(values)), nan_min(values)
+    if not kept:
+        assert math.isnan(hi) and math.isnan(lo)
+    else:
+        assert hi == max(kept) and lo == min(kept)
+        assert all(lo <= v <= hi for v in kept)
 
 
 @settings(max_examples=200, deadline=None)
@@ -269,18 +271,27 @@ def test_nan_skipping_max_and_min_are_pandas_bit_for_bit(values: list[float]) ->
         max_size=15,
     )
 )
-def test_platoon_speed_drop_is_the_groupby_it_replaced(rows: list[tuple[object, float]]) -> None:
-    """Missing ids are dropped as groupby drops them; NaN speeds and signed zeros too."""
+def test_platoon_speed_drop_is_the_largest_drop_below_a_members_first_speed(
+    rows: list[tuple[object, float]],
+) -> None:
+    """Per member (rows without an id belong to none): its first row's speed minus its
+    lowest; the KPI is the largest of those that is a number."""
     from sumo_erss.metrics.history_table import HistoryTable
     from sumo_erss.metrics.kpis import _speed_drop
 
-    frame = pd.DataFrame(rows, columns=["id", "speed"])
-    old = float(frame.groupby("id")["speed"].agg(lambda v: float(v.iloc[0] - v.min())).max())
-    new = _speed_drop(HistoryTable(["id", "speed"], rows))
-    if math.isnan(old):
-        assert math.isnan(new)
-    else:
-        assert new == old and math.copysign(1.0, new) == math.copysign(1.0, old)
+    speeds: dict[str, list[float]] = {}
+    for vid, v in rows:
+        if isinstance(vid, str):
+            speeds.setdefault(vid, []).append(v)
+    drops = []
+    for vs in speeds.values():
+        kept = [v for v in vs if not math.isnan(v)]
+        if kept and not math.isnan(vs[0] - min(kept)):
+            drops.append(vs[0] - min(kept))
+    got = _speed_drop(HistoryTable(["id", "speed"], rows))
+    assert (math.isnan(got) and not drops) or got == max(drops)
+    if drops and not math.isinf(got):
+        assert got >= 0.0 or all(math.isnan(vs[0]) for vs in speeds.values())
 
 
 def test_a_run_computes_its_kpis_without_pandas_and_hands_out_the_same_history() -> None:
@@ -310,53 +321,31 @@ def test_a_run_computes_its_kpis_without_pandas_and_hands_out_the_same_history()
     assert out.stdout.startswith("ok ")
 
 
-def _old_contact_events(history: pd.DataFrame, column: str, step_length_s: float) -> int:
-    """contact_events' row selection as it was written on pandas (the reference); the
-    episodes are counted by the same code."""
-    from sumo_erss.metrics.kpis import _episodes
-
-    cells = history[column].fillna("").astype(str)
-    hit = history.loc[cells != "", ["t", "id"]].assign(partners=cells[cells != ""])
-    return _episodes(list(hit.itertuples(index=False, name=None)), step_length_s)
-
-
-def _old_pandas_kpis(frame: pd.DataFrame) -> dict[str, float]:
-    """The KPIs whose pandas expressions were replaced, computed the old way."""
-    ego = frame[frame["role"] == "ego"].reset_index(drop=True)
-    col = ego["long_mode"]
-    mode = np.where(col.isna(), "", col.astype(str)).astype(str)
-    return {
-        "max_abs_sideslip_rad": float(
-            np.max(np.abs(ego["sideslip"].where(ego["speed"] >= 1.0, 0.0)))
-        ),
-        "ego_min_speed_mps": float(ego["speed"].min()),
-        "max_abs_steer_deg": float(np.degrees(np.max(np.abs(ego["steer"])))),
-        "max_abs_yaw_rate_radps": float(np.max(np.abs(ego["yaw_rate"]))),
-        "collisions_geom": float(_old_contact_events(frame, "collision_geom", DT)),
-        "comfort_steps": float(np.count_nonzero(mode == "comfort")),
-    }
-
-
 _cell = _float_or_nan  # (the recorder fills a float column with NaN, never None)
 _text_cell = st.sampled_from(["", "p1", "p1;p2", "ego", math.nan, None])
 _mode_cell = st.sampled_from(["", "comfort", "urgent", math.nan, None])
 
 
-@pytest.mark.filterwarnings("ignore::FutureWarning")  # the reference's fillna("") on floats
+def _same(a: object, b: object) -> bool:
+    return a == b or (isinstance(a, float) and isinstance(b, float) and a != a and b != b)
+
+
 @settings(max_examples=150, deadline=None)
 @given(
     st.lists(
         st.tuples(_cell, _cell, _cell, _cell, _text_cell, _mode_cell, st.booleans()),
         min_size=1,
         max_size=25,
-    )
+    ),
+    st.booleans(),
 )
-def test_the_kpis_without_pandas_are_the_pandas_expressions(
-    cells: list[tuple[object, ...]],
+def test_kpis_with_missing_cells_follow_their_definitions(
+    cells: list[tuple[object, ...]], pandas_na: bool
 ) -> None:
-    """Histories with NaN, None, signed zeros and missing text: each replaced pandas
-    expression (NaN-skipping max/min, ``where``, ``fillna("").astype(str)``, ``isna``)
-    gives what it gave on pandas, from a DataFrame and from the loop's own table."""
+    """Histories with NaN, None (or pandas' NA) and missing text: the loop's table and
+    a DataFrame of it give the same KPIs, and those with a one-line definition in
+    docs/kpis.md have it (peaks skip NaN, sideslip counts only at >= 1 m/s, a missing
+    collision cell is no collision)."""
     from sumo_erss.metrics.history_table import HistoryTable
 
     rec = Recorder()
@@ -366,19 +355,27 @@ def test_the_kpis_without_pandas_are_the_pandas_expressions(
             speed=speed, sideslip=slip, steer=steer, yaw_rate=yaw, accel=0.0, d=0.0,
             heading_error=0.0, phase="approach", collision_geom=hit, long_mode=mode,
         )  # fmt: skip
-    frame = rec.frame()
-    if not (frame["role"] == "ego").any():
+    ego = [c for c in cells if not c[6]]
+    if not ego:
         return
-    old = _old_pandas_kpis(frame)
-    ego_mode = [m for m, (*_, p) in zip([c[5] for c in cells], cells, strict=True) if not p]
-    assert old["comfort_steps"] == sum(1 for m in ego_mode if m == "comfort")
-    for new in (compute_kpis(frame, DT), compute_kpis(HistoryTable(rec.table().columns,
-                                                                   rec._rows), DT)):  # fmt: skip
-        for name, want in old.items():
-            if name == "comfort_steps":
-                continue
-            got = float(new[name])
-            if math.isnan(want):
-                assert math.isnan(got), name
-            else:
-                assert got == want and math.copysign(1, got) == math.copysign(1, want), name
+    frame = rec.frame()
+    if pandas_na:  # a user's DataFrame with pandas' own missing value in its text columns
+        for col in ("collision_geom", "long_mode"):
+            frame[col] = frame[col].astype("string")
+    table = compute_kpis(HistoryTable(rec.table().columns, rec._rows), DT)
+    from_frame = compute_kpis(frame, DT)
+    assert all(_same(table[k], from_frame[k]) for k in table), "a DataFrame differs"
+
+    def peak(vals: list[float]) -> float:
+        kept = [abs(v) for v in vals if not math.isnan(v)]
+        return max(kept) if kept else math.nan
+
+    speeds = [float(c[0]) for c in ego]  # type: ignore[arg-type]
+    assert _same(table["max_abs_yaw_rate_radps"], peak([float(c[3]) for c in ego]))  # type: ignore[arg-type]
+    assert _same(table["max_abs_steer_deg"], math.degrees(peak([float(c[2]) for c in ego])))  # type: ignore[arg-type]
+    slip = [float(c[1]) if s >= 1.0 else 0.0 for c, s in zip(ego, speeds, strict=True)]  # type: ignore[arg-type]
+    assert _same(table["max_abs_sideslip_rad"], peak(slip))
+    kept = [v for v in speeds if not math.isnan(v)]
+    assert _same(table["ego_min_speed_mps"], min(kept) if kept else math.nan)
+    if all(not isinstance(c[4], str) or c[4] == "" for c in cells):
+        assert table["collisions_geom"] == 0

@@ -17,7 +17,6 @@ FUNCTION_LINES = 60
 #: over the limit today: the most lines each may have (to be split, issue 29)
 MODULES_OVER: dict[str, int] = {
     "cli.py": 680,
-    "metrics/kpis.py": 485,
     "safety/responsibility.py": 554,
     "scenario/load.py": 424,
     "sim/backend.py": 457,

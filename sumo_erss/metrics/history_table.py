@@ -2,12 +2,12 @@
 
 The loop records one row per step per controlled vehicle (``sim/recorder.py``). The
 KPIs read the rows here, column by column; pandas is imported only when a DataFrame is
-handed to the user (:meth:`HistoryTable.frame`), and that DataFrame is built from the
-same rows exactly as before, so what the user sees does not change.
+handed to the user (:meth:`HistoryTable.frame`), built from these rows.
 
 Column values are the recorded Python objects (floats, ints, strings; NaN where a
-column was not given). :meth:`HistoryTable.floats` converts a column as pandas'
-``to_numpy(dtype=float)`` does; :meth:`HistoryTable.__getitem__` gives the objects.
+column was not given; None for a DataFrame's missing cell). :meth:`HistoryTable.floats`
+gives a column as float64 (NaN for a missing value); :meth:`HistoryTable.__getitem__`
+gives the objects.
 """
 
 from __future__ import annotations
@@ -33,9 +33,11 @@ class HistoryTable:
 
     @classmethod
     def from_frame(cls, frame: pd.DataFrame) -> HistoryTable:
-        """A DataFrame's rows (the KPIs of a history read back from ``trajectory.csv``)."""
+        """A DataFrame's rows (the KPIs of a history read back from ``trajectory.csv``);
+        a missing cell (NaN, None, pandas' NA) becomes None."""
         columns = [str(c) for c in frame.columns]
-        rows = list(frame.itertuples(index=False, name=None))
+        cells = frame.astype(object).where(frame.notna(), None)
+        rows = list(cells.itertuples(index=False, name=None))
         return cls(columns, rows)
 
     def __len__(self) -> int:

@@ -1,13 +1,9 @@
 """KPIs of the README's output section, computed from the recorded history alone.
 
-The history is the trajectory table (``sim/recorder.py`` columns). The merge
-interval is geometric and the same for every planner: it starts at the first step
-at which the ego has moved 0.2 m toward the target lane in its final approach
-(:func:`lateral_start`) and ends at the first step, after the last ``changing``
-phase began (T_LC^dec, its own column), with ``|d - d_target| < 0.2 m`` and
-``|heading - lane heading| < 1 deg``. Times are after the takeover (the ego's first
-row).
-A KPI that does not apply is NaN (an empty CSV cell), never 0.
+The history is the trajectory table (``sim/recorder.py`` columns); the merge interval
+is ``metrics/merge_interval.py``'s. Times are after the takeover (the ego's first row).
+A KPI that does not apply is NaN (an empty CSV cell), never 0. A peak or a lowest value
+skips NaN cells (:func:`nan_max`, :func:`nan_min`) and is NaN when every cell is.
 
 ``min_rss_margin_m`` / ``rss_violation_s`` follow RSS responsibility: the gap to
 the ego's leader minus D_rss^long at every step, and the gap to its follower
@@ -20,22 +16,19 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Protocol
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from sumo_erss.metrics.cells import NAN, missing, nan_max, nan_min, nan_min_over, text
 from sumo_erss.metrics.history_table import HistoryTable
+from sumo_erss.metrics.merge_interval import Columns, merge_interval, merge_window
 from sumo_erss.metrics.registry import Metric, MetricGroup, RunHistory, Value, compute_all
 from sumo_erss.metrics.traffic import TRAFFIC_METRICS, traffic_metric_rows
-from sumo_erss.road.merge import merge_done
 
 PO_OVERSHOOT_M = 0.1
 PO_VLAT_DEADBAND_MPS = 0.05
 PO_AFTER_S = 5.0
-#: the merge interval starts once the ego has moved this far toward the target lane, m
-MERGE_START_D_M = 0.2
-#: a lane change that stops (below this speed) has ended; a change from there is new, m/s
-STANDSTILL_MPS = 0.1
 #: ISO 15622 / 22179 average the comfort jerk over 1 s
 JERK_WINDOW_S = 1.0
 #: comfort steps this soon after an urgent one still carry the brake release, s
@@ -46,38 +39,15 @@ STEER_DEADBAND_RAD = math.radians(0.1)  # steering below this counts as straight
 #: and rounding stay above it).
 PLATOON_BRAKE_MPS2 = -0.5
 
-NAN = float("nan")
-
 if TYPE_CHECKING:
     import pandas as pd
-    from numpy.typing import ArrayLike
-
-
-class Columns(Protocol):
-    """Rows read by column name: a :class:`HistoryTable` or a pandas DataFrame."""
-
-    def __getitem__(self, name: str) -> Any: ...
-
-    def __len__(self) -> int: ...
-
-
-def _missing(value: object) -> bool:
-    """pandas' ``isna`` of one cell: None, NaN, and pandas' own NA / NaT."""
-    if value is None or (isinstance(value, float) and math.isnan(value)):
-        return True
-    return type(value).__name__ in ("NAType", "NaTType")
-
-
-def _text(value: object) -> str:
-    """A text cell as pandas' ``fillna("").astype(str)`` has it: "" for a missing value."""
-    return "" if _missing(value) else str(value)
 
 
 def contact_events(history: Columns, column: str, step_length_s: float) -> int:
     """Number of contacts in ``column`` (``collision_geom`` / ``collision_sumo``): each
     pair of vehicles counts once per episode, however many of their rows list it (both
     vehicles' rows do when both are recorded), and again only after a step without it."""
-    cells = [_text(x) for x in np.asarray(history[column], dtype=object)]
+    cells = [text(x) for x in np.asarray(history[column], dtype=object)]
     ts, ids = np.asarray(history["t"], dtype=object), np.asarray(history["id"], dtype=object)
     hit = [(t, vid, c) for t, vid, c in zip(ts, ids, cells, strict=True) if c != ""]
     return _episodes(hit, step_length_s)
@@ -112,67 +82,6 @@ def steer_sign_changes(steer_rad: np.ndarray, deadband_rad: float = STEER_DEADBA
     return int(np.count_nonzero(np.diff(signs)))
 
 
-def _decision_and_end(ego: Columns, d_target_m: float) -> tuple[int, int] | None:
-    """Row positions of T_LC^dec (the first step of the last ``changing`` run before the
-    merge ends) and of the merge's end (the first later step that is merge-done)."""
-    phase = np.asarray(ego["phase"], dtype=object)
-    d = np.asarray(ego["d"], dtype=float)
-    herr = np.asarray(ego["heading_error"], dtype=float)
-    changing = phase == "changing"
-    if not changing.any():
-        return None
-    done = merge_done(d - d_target_m, herr)
-    # candidate ends: steps that are done and follow some changing step
-    first_change = int(np.argmax(changing))
-    ends = np.nonzero(done & (np.arange(d.size) > first_change))[0]
-    if ends.size == 0:
-        return None
-    end = int(ends[0])
-    idx = np.nonzero(changing[:end])[0]
-    if idx.size == 0:
-        return None
-    dec = int(idx[-1])
-    while dec > 0 and changing[dec - 1]:
-        dec -= 1
-    return dec, end
-
-
-def lateral_start(d: np.ndarray, speed: np.ndarray, end: int, d_target_m: float) -> int:
-    """The geometric start of the merge that ends at row ``end``, the same for every
-    planner: the first step at which the ego has moved more than ``MERGE_START_D_M``
-    toward the target lane from the farthest point of its final approach (its last step
-    there). The final approach goes back
-    from the end until the ego stood (below ``STANDSTILL_MPS``) or had moved away from the
-    target lane by more than ``MERGE_START_D_M`` (a revoked change); a weave smaller than
-    that is part of the approach."""
-    off = np.abs(d[: end + 1] - d_target_m)
-    j, peak = end, off[end]
-    while j > 0 and speed[j - 1] >= STANDSTILL_MPS and off[j - 1] >= peak - MERGE_START_D_M:
-        j -= 1
-        peak = max(peak, off[j])
-    # from the approach's farthest point (its last step there), the first 0.2 m
-    far = j + int(np.flatnonzero(off[j:] >= peak - 1e-9)[-1])
-    moved = np.nonzero(off[far:] < peak - MERGE_START_D_M)[0]
-    return far + int(moved[0]) if moved.size else end
-
-
-def merge_window(ego: Columns, d_target_m: float = 0.0) -> tuple[int, int, int] | None:
-    """Row positions (T_LC^dec, geometric start, end) of the merge, or None."""
-    found = _decision_and_end(ego, d_target_m)
-    if found is None:
-        return None
-    dec, end = found
-    d, speed = np.asarray(ego["d"], dtype=float), np.asarray(ego["speed"], dtype=float)
-    start = lateral_start(d, speed, end, d_target_m)
-    return dec, min(start, end), end
-
-
-def merge_interval(ego: Columns, d_target_m: float = 0.0) -> tuple[int, int] | None:
-    """Row positions (start, end) of the merge interval in ``ego``, or None."""
-    w = merge_window(ego, d_target_m)
-    return None if w is None else (w[1], w[2])
-
-
 def _path_curvature(x: np.ndarray, y: np.ndarray, t: np.ndarray) -> np.ndarray:
     if x.size < 3:
         return np.zeros_like(x)
@@ -182,24 +91,6 @@ def _path_curvature(x: np.ndarray, y: np.ndarray, t: np.ndarray) -> np.ndarray:
     with np.errstate(divide="ignore", invalid="ignore"):
         k = (dx * ddy - dy * ddx) / speed2**1.5
     return np.where(speed2 > 0.25, k, 0.0)
-
-
-def _finite_min(*series: ArrayLike) -> float:
-    vals = np.concatenate([np.asarray(s, dtype=float) for s in series])
-    vals = vals[~np.isnan(vals)]
-    return float(vals.min()) if vals.size else NAN
-
-
-def _nanmax(values: np.ndarray) -> float:
-    """pandas' ``Series.max()``: NaN skipped (filled with -inf), NaN when all are."""
-    missing = np.isnan(values)
-    return NAN if missing.all() else float(np.max(np.where(missing, -np.inf, values)))
-
-
-def _nanmin(values: np.ndarray) -> float:
-    """pandas' ``Series.min()``: NaN skipped (filled with +inf), NaN when all are."""
-    missing = np.isnan(values)
-    return NAN if missing.all() else float(np.min(np.where(missing, np.inf, values)))
 
 
 @dataclass(frozen=True, slots=True)
@@ -275,7 +166,7 @@ def _rss_margins(h: RunHistory) -> tuple[np.ndarray, np.ndarray]:
 
 def _min_rss_margin(h: RunHistory) -> float:
     lead_m, follow_m = _rss_margins(h)
-    return _finite_min(lead_m, follow_m)
+    return nan_min_over(lead_m, follow_m)
 
 
 def _rss_violation(h: RunHistory) -> float:
@@ -334,7 +225,7 @@ def _max_comfort_jerk(h: RunHistory) -> float:
     ``COMFORT_SETTLE_S`` after the last urgent one: the car's response to a released
     emergency brake settles within that time (3 lag constants of 0.33 s). NaN when SUMO
     drives the ego (it has no such mode) or no step qualifies."""
-    mode = np.array([_text(x) for x in h.ego["long_mode"]], dtype=str)
+    mode = np.array([text(x) for x in h.ego["long_mode"]], dtype=str)
     accel = h.ego_column("accel")
     if accel.size < 2 or not np.any(mode == "comfort"):
         return NAN
@@ -353,7 +244,7 @@ def _sideslip(h: RunHistory) -> float:
     # sideslip = atan2(vy, vx) is meaningless near standstill: only at >= 1 m/s
     ego = h.ego
     moving = ego.floats("speed") >= 1.0
-    return _nanmax(np.abs(np.where(moving, ego.floats("sideslip"), 0.0)))
+    return nan_max(np.abs(np.where(moving, ego.floats("sideslip"), 0.0)))
 
 
 def _platoon_metric(value: Callable[[HistoryTable], Value]) -> Callable[[RunHistory], Value]:
@@ -366,14 +257,14 @@ def _platoon_metric(value: Callable[[HistoryTable], Value]) -> Callable[[RunHist
 
 
 def _speed_drop(platoon: HistoryTable) -> float:
-    """The largest drop of a member's speed below its first row's (pandas' groupby by id,
-    in sorted id order, then the max)."""
+    """The largest drop of a member's speed below its speed in its first row (rows
+    without an id belong to no member)."""
     ids, speed = platoon["id"], platoon.floats("speed")
     drops = []
-    for vid in sorted({x for x in ids if not _missing(x)}):  # groupby drops missing keys
+    for vid in {x for x in ids if not missing(x)}:
         v = speed[ids == vid]
-        drops.append(float(v[0] - _nanmin(v)))
-    return _nanmax(np.array(drops, dtype=np.float64))
+        drops.append(float(v[0]) - nan_min(v))
+    return nan_max(drops)
 
 
 def _first_brake(h: RunHistory) -> float:
@@ -418,9 +309,9 @@ METRICS: tuple[Metric, ...] = (
     Metric("t_merge_end_s", "s", _M, "end of the merge interval, after the takeover",
            _merge_metric(lambda m, h: float(h.t[m.i1] - h.t[0]))),
     Metric("min_ttc_s", "s", _S, "lowest TTC of any controlled vehicle to its leader/follower",
-           lambda h: _finite_min(h.frame["lead_ttc_s"], h.frame["follow_ttc_s"])),
+           lambda h: nan_min_over(h.frame["lead_ttc_s"], h.frame["follow_ttc_s"])),
     Metric("min_gap_m", "m", _S, "smallest bumper gap of any controlled vehicle",
-           lambda h: _finite_min(h.frame["lead_gap_m"], h.frame["follow_gap_m"])),
+           lambda h: nan_min_over(h.frame["lead_gap_m"], h.frame["follow_gap_m"])),
     Metric("min_rss_margin_m", "m", _S,
            "smallest gap minus D_rss^long the ego is responsible for", _min_rss_margin),
     Metric("rss_violation_s", "s", _S, "time with a negative such margin", _rss_violation),
@@ -437,15 +328,15 @@ METRICS: tuple[Metric, ...] = (
     Metric("collisions_geom", "count", _S, "footprint-overlap episodes (once per pair)",
            lambda h: contact_events(h.frame, "collision_geom", h.step_length_s)),
     Metric("max_abs_steer_deg", "deg", _C, "peak steering angle",
-           lambda h: float(np.degrees(_nanmax(np.abs(h.ego_column("steer")))))),
+           lambda h: float(np.degrees(nan_max(np.abs(h.ego_column("steer")))))),
     Metric("steer_sign_changes", "count", _C,
            "steering sign changes beyond 0.1 deg (1 for a clean lane change)",
            lambda h: steer_sign_changes(h.ego_column("steer"))),
     Metric("max_abs_sideslip_rad", "rad", _C, "peak sideslip at >= 1 m/s", _sideslip),
     Metric("max_abs_yaw_rate_radps", "rad/s", _C, "peak yaw rate",
-           lambda h: _nanmax(np.abs(h.ego_column("yaw_rate")))),
+           lambda h: nan_max(np.abs(h.ego_column("yaw_rate")))),
     Metric("max_abs_heading_rad", "rad", _C, "peak heading relative to the lane",
-           lambda h: _nanmax(np.abs(h.ego_column("heading_error")))),
+           lambda h: nan_max(np.abs(h.ego_column("heading_error")))),
     Metric("max_decel_mps2", "m/s^2", _C, "peak deceleration of the ego",
            lambda h: _max_decel(h.ego_column("accel"))),
     Metric("max_jerk_mps3", "m/s^3", _C,
@@ -459,14 +350,14 @@ METRICS: tuple[Metric, ...] = (
            "largest speed drop of a platoon member from its first row",
            _platoon_metric(_speed_drop)),
     Metric("platoon_min_gap_m", "m", _P, "smallest gap of a platoon member to its leader",
-           _platoon_metric(lambda p: _finite_min(p["lead_gap_m"]))),
+           _platoon_metric(lambda p: nan_min_over(p["lead_gap_m"]))),
     Metric("platoon_first_brake_s", "s", _P,
            "first time a member brakes harder than 0.5 m/s^2, after the takeover (empty if none)",
            _first_brake),
     Metric("platoon_max_decel_mps2", "m/s^2", _P, "peak deceleration of a platoon member",
            _platoon_metric(lambda p: _max_decel(p.floats("accel")))),
     Metric("ego_min_speed_mps", "m/s", _C, "lowest ego speed",
-           lambda h: _nanmin(h.ego_column("speed"))),
+           lambda h: nan_min(h.ego_column("speed"))),
 )  # fmt: skip
 
 #: The KPI columns, in order (kpis.csv adds scenario, planner, seed, status first).
