@@ -539,9 +539,11 @@ def test_only_braking_partners_let_the_change_start_on_acceptance(ctx: PlannerCo
     assert ahead.restartable
 
 
-def _old_recheck(gaps: object, gap: object, ego: object, target: list, t_cp: float,
-                 t_end: float) -> str:  # fmt: skip
-    """GapSearch.recheck as it was: both rules over the whole target lane (reference)."""
+def _recheck_by_definition(gaps: object, gap: object, ego: object, target: list, t_cp: float,
+                           t_end: float) -> str:  # fmt: skip
+    """What the re-check means (docs/performance.md, "The gap re-check"): ineq_1 against
+    every target-lane vehicle behind the gap that is not to be passed, then ineq_2
+    against every one ahead of it, over the whole lane; the first failure, or ""."""
     if not target:
         return ""
     ids = [o.id for o in target]
@@ -572,7 +574,7 @@ def _old_recheck(gaps: object, gap: object, ego: object, target: list, t_cp: flo
     [("merge-dense", "eramp-c", 2), ("merge-dense", "eramp-nc", 5),
      ("static-obstacles", "eramp-c", 1)],
 )  # fmt: skip
-def test_the_gap_recheck_per_side_is_the_whole_lane_check(
+def test_the_gap_recheck_is_both_rules_over_the_whole_lane(
     scenario: str, planner: str, seed: int, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """Every re-check of real runs (dense on-ramp traffic; parked cars to pass) returns
@@ -600,7 +602,7 @@ def test_the_gap_recheck_per_side_is_the_whole_lane_check(
         for lane, scale, v in itertools.product(lanes, (1.0, 0.0, 3.0), (None, 0.0, 10.0, 40.0)):
             e = ego if v is None else dataclasses.replace(ego, speed_mps=v)  # type: ignore[type-var]
             got = new(self, gap, e, lane, t_cp * scale, t_end * scale)  # type: ignore[arg-type]
-            want = _old_recheck(self, gap, e, lane, t_cp * scale, t_end * scale)
+            want = _recheck_by_definition(self, gap, e, lane, t_cp * scale, t_end * scale)
             assert got == want, (scale, v, got, want)
             seen["calls"] += 1
             seen["failures"] += bool(want)

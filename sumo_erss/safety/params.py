@@ -5,7 +5,7 @@ All times in s, accelerations as positive magnitudes in m/s^2, lengths in m.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, replace
 from typing import Any, Self
 
 from sumo_erss.checks import check_range
@@ -101,10 +101,6 @@ class RssParams:
     def total_delay_s(self) -> float:
         """rho = rho_rt + rho_cd, the time before the guaranteed braking starts, s."""
         return self.response_time_s + self.comm_delay_s
-
-    @classmethod
-    def field_names(cls) -> tuple[str, ...]:
-        return tuple(f.name for f in fields(cls))
 
     @classmethod
     def from_preset(cls, name: str, **changes: Any) -> RssParams:
