@@ -1,5 +1,6 @@
 """Reference pages generated from the code (docs/cli.md, docs/scenario-reference.md), so
-that they cannot drift: tests/test_docs.py regenerates them and compares."""
+that they cannot drift: tests/test_docs.py regenerates them and compares.
+``python -m sumo_erss.devtools.reference docs`` writes both into ``docs``."""
 
 from __future__ import annotations
 
@@ -9,6 +10,19 @@ import os
 import sys
 from collections.abc import Callable
 from typing import Any
+
+from sumo_erss.cli import build_parser
+from sumo_erss.planning.config import LaneChangeTrigger, Occlusion
+from sumo_erss.safety.params import RSS_PRESETS
+from sumo_erss.scenario.config import (
+    DEMAND_LEVELS,
+    SUMO_OUTPUT_FORMATS,
+    SUMO_OUTPUTS,
+    VEHICLE_ROLES,
+    BackgroundConfig,
+    VehicleConfig,
+)
+from sumo_erss.scenario.load import _SECTIONS
 
 
 def _subparsers(parser: argparse.ArgumentParser) -> dict[str, argparse.ArgumentParser]:
@@ -20,8 +34,6 @@ def _subparsers(parser: argparse.ArgumentParser) -> dict[str, argparse.ArgumentP
 
 def cli_md() -> str:
     """Every command's ``--help``, in the order of ``sumo-erss --help``."""
-    from sumo_erss.cli import build_parser
-
     parser = build_parser()
     version = f"{sys.version_info.major}.{sys.version_info.minor}"
     parts = [
@@ -240,9 +252,6 @@ _COMPANIONS: dict[str, Callable[[Any], dict[str, Any]]] = {
 
 
 def _sections() -> list[tuple[str, type, dict[str, Any]]]:
-    from sumo_erss.scenario.config import BackgroundConfig, VehicleConfig
-    from sumo_erss.scenario.load import _SECTIONS
-
     needs = {"road": {"target_lanes": ("t_0",), "merge_lanes": ("m_0",)}}
     out: list[tuple[str, type, dict[str, Any]]] = [
         (k, c, needs.get(k, {})) for k, c in _SECTIONS.items()
@@ -253,15 +262,6 @@ def _sections() -> list[tuple[str, type, dict[str, Any]]]:
 
 
 def _choices() -> dict[str, tuple[str, ...]]:
-    from sumo_erss.planning.config import LaneChangeTrigger, Occlusion
-    from sumo_erss.safety.params import RSS_PRESETS
-    from sumo_erss.scenario.config import (
-        DEMAND_LEVELS,
-        SUMO_OUTPUT_FORMATS,
-        SUMO_OUTPUTS,
-        VEHICLE_ROLES,
-    )
-
     return {
         "background.demand": DEMAND_LEVELS,
         "background.rss_preset": ("", *RSS_PRESETS),
@@ -331,3 +331,19 @@ def scenario_md() -> str:
             )
         parts.append("")
     return "\n".join(parts)
+
+
+def main(argv: list[str]) -> int:
+    """Write docs/cli.md and docs/scenario-reference.md into the folder ``argv[0]``."""
+    if len(argv) != 1 or not os.path.isdir(argv[0]):
+        print("usage: python -m sumo_erss.devtools.reference DOCS_DIR", file=sys.stderr)
+        return 2
+    for name, text in (("cli.md", cli_md()), ("scenario-reference.md", scenario_md())):
+        with open(os.path.join(argv[0], name), "w", encoding="utf-8") as f:
+            f.write(text)
+        print(f"wrote {os.path.join(argv[0], name)}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main(sys.argv[1:]))
