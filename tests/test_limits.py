@@ -16,8 +16,6 @@ FUNCTION_LINES = 60
 
 #: over the limit today: the most lines each may have (to be split, issue 29)
 MODULES_OVER: dict[str, int] = {
-    "metrics/kpis.py": 485,
-    "safety/erss.py": 604,
     "safety/responsibility.py": 554,
 }
 FUNCTIONS_OVER: dict[str, int] = {}
