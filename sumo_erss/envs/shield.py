@@ -9,8 +9,9 @@ The rules, in order, each one the planner's own (``safety/erss.py``,
    would not be longitudinally safe over the lane change (``ineq_1`` for one behind the
    ego, ``ineq_2`` for one ahead, both over ``planner.rho_lc_s``) *blocks* the side it
    is on: the ego's lateral target is clipped so that it stays Lemma 2's distance (with
-   both lateral speeds, plus a margin) away from it - the nearest safe lateral target.
-   An ego already closer than that holds its offset (never moves toward it).
+   both lateral speeds, plus a margin) and at least a lane's width away from it - the
+   nearest safe lateral target. An ego already closer than that holds its offset (it
+   never moves toward the blocker).
 2. **RSS rule 1** (Lemma 1). The target speed is at most the RSS-safe following speed
    behind every vehicle ahead that the ego overlaps laterally now or on its way to the
    target (``max_following_speed``).
@@ -125,7 +126,8 @@ class ErssShield:
                 continue  # alongside in the lane already: rule 1 (RSS rule 1) governs
             if self._longitudinally_safe(ego, o):
                 continue
-            bound = gap + LATERAL_MARGIN_M
+            # Lemma 2's distance and a margin, and never into the blocker's lane
+            bound = max(gap + LATERAL_MARGIN_M, self.ctx.geometry.lane_width_m)
             if o.d_m > ego.d_m:
                 high = min(high, max(o.d_m - bound, ego.d_m))
             else:

@@ -1,0 +1,237 @@
+"""The Gymnasium environment on real SUMO (docs/gym.md): registration, Gymnasium's own
+checker for both action types, bad input, the shield's rules, rendering, PettingZoo,
+and vectorised runs against sequential ones."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+gym = pytest.importorskip("gymnasium")
+
+from gymnasium.utils.env_checker import check_env  # noqa: E402
+
+from sumo_erss.envs import ENV_ID, MergeEnv  # noqa: E402
+from sumo_erss.envs.agent import AGENT_PLANNER  # noqa: E402
+from sumo_erss.envs.shield import ErssShield, Request  # noqa: E402
+from sumo_erss.planning.base import EgoObs, ObjectObs, SpeedCommand  # noqa: E402
+from sumo_erss.runs import load  # noqa: E402
+from sumo_erss.sim.cosim import CoSimulation  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[1]
+#: a short episode on a real ramp with traffic: a10kw-east, light demand, 12 s
+SHORT = {"background.demand": "light", "sim.duration_s": 12.0}
+
+
+def _flat(obs: dict[str, np.ndarray]) -> np.ndarray:
+    return np.concatenate([obs[k].ravel() for k in sorted(obs)])
+
+
+def _rollout(env: MergeEnv, seed: int, actions: list[object]) -> list[tuple[object, ...]]:
+    obs, _ = env.reset(seed=seed)
+    out: list[tuple[object, ...]] = [tuple(_flat(obs))]
+    for a in actions:
+        obs, r, te, tr, info = env.step(a)
+        flat = _flat(obs)
+        out.append((*flat.tolist(), r, te, tr, info["cost"]))
+        if te or tr:
+            break
+    return out
+
+
+@pytest.mark.parametrize("action", ["continuous", "meta"])
+def test_check_env_passes(action: str) -> None:
+    env = MergeEnv("a10kw-east", action=action, shield="erss", overrides=SHORT)
+    try:
+        check_env(env, skip_render_check=True)
+    finally:
+        env.close()
+
+
+def test_gymnasium_make_by_id_runs_an_episode_with_kpis() -> None:
+    env = gym.make(ENV_ID, scenario="a10kw-east", action="meta", overrides=SHORT)
+    try:
+        obs, _ = env.reset(seed=2)
+        assert obs["vehicles"].shape == (8, 6)
+        assert obs["vehicles"][0, 0] == 1.0  # the ego's row
+        assert obs["road"][1] == -1.0  # it starts in the acceleration lane
+        end: dict[str, object] = {}
+        for _ in range(200):
+            obs, reward, terminated, truncated, end = env.step(4)  # idle
+            assert math.isfinite(reward)
+            if terminated or truncated:
+                break
+        assert terminated or truncated
+        assert "kpis" in end and "status" in end
+    finally:
+        env.close()
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "needle"),
+    [
+        ({"scenario": "no-such-scenario"}, "no-such-scenario"),
+        ({"scenario": "a10kw-east", "action": "steer"}, "'continuous', 'meta'"),
+        ({"scenario": "a10kw-east", "shield": "rss"}, "'none', 'erss'"),
+        ({"scenario": "a10kw-east", "vehicles_count": 0}, "vehicles_count"),
+        ({"scenario": "a10kw-east", "policy_period_s": 0.15}, "policy_period_s"),
+        ({"scenario": "a10kw-east", "render_mode": "human"}, "render_mode"),
+        ({"scenario": "a10kw-east", "reward": {"progres": 1.0}}, "progres"),
+    ],
+)
+def test_bad_options_are_value_errors_before_sumo_starts(kwargs: dict, needle: str) -> None:
+    with pytest.raises((ValueError, TypeError), match=None) as err:
+        MergeEnv(**kwargs)
+    assert needle in str(err.value)
+
+
+def test_an_action_outside_the_space_is_a_value_error_at_that_step() -> None:
+    env = MergeEnv("a10kw-east", overrides=SHORT)
+    try:
+        env.reset(seed=1)
+        with pytest.raises(ValueError, match="accel m/s"):
+            env.step(np.array([20.0, 0.0], dtype=np.float32))
+        with pytest.raises(ValueError, match="accel m/s"):
+            env.step([0.0])
+        obs, *_ = env.step(np.array([0.0, -3.0], dtype=np.float32))  # still usable
+        assert obs["vehicles"][0, 0] == 1.0
+    finally:
+        env.close()
+    meta = MergeEnv("a10kw-east", action="meta", overrides=SHORT)
+    try:
+        meta.reset(seed=1)
+        with pytest.raises(ValueError, match="keep_lane"):
+            meta.step(5)
+    finally:
+        meta.close()
+
+
+def test_network_and_zone_make_an_environment() -> None:
+    net = ROOT / "networks" / "a10kw_east" / "a10kw_east.net.xml"
+    env = MergeEnv(network=net, zone="264308374_0", action="meta")
+    try:
+        obs, _ = env.reset(seed=1)
+        assert obs["vehicles"][0, 0] == 1.0
+    finally:
+        env.close()
+    with pytest.raises(ValueError, match="not both"):
+        MergeEnv("merge", network=net)
+
+
+# ------------------------------------------------------------------ the shield's rules
+def _shield() -> ErssShield:
+    cfg = load("merge-dense", planner=AGENT_PLANNER)
+    ctx = CoSimulation(cfg, AGENT_PLANNER).planner.ctx  # type: ignore[attr-defined]
+    return ErssShield(ctx)
+
+
+def _ego(shield: ErssShield, v_mps: float) -> EgoObs:
+    g = shield.ctx.geometry
+    return EgoObs(g.merge_start_s_m + 10.0, g.merge_lane_d_m, v_mps, 0.0, 0.0, -1, 4.8, 1.8)
+
+
+def _car(vid: str, s_m: float, d_m: float, v_mps: float, lane: int) -> ObjectObs:
+    return ObjectObs(vid, s_m, d_m, v_mps, 0.0, 4.8, 1.8, lane)
+
+
+def test_shield_lets_a_free_lane_change_through() -> None:
+    shield = _shield()
+    ego = _ego(shield, 20.0)
+    verdict = shield.check(ego, (), Request(SpeedCommand(20.0), 0.0))
+    assert not verdict.intervened
+    assert verdict.request.target_d_m == 0.0
+
+
+def test_shield_stops_a_change_in_front_of_a_faster_car_alongside_behind() -> None:
+    shield = _shield()
+    ego = _ego(shield, 20.0)
+    rear = _car("r", ego.s_m - 6.0, 0.0, 27.0, 0)
+    verdict = shield.check(ego, (rear,), Request(SpeedCommand(20.0), 0.0))
+    assert "lateral" in verdict.reasons
+    assert verdict.request.target_d_m <= ego.d_m + 1e-9  # never toward the blocker
+
+
+def test_shield_brakes_properly_behind_a_close_slow_car() -> None:
+    shield = _shield()
+    ego = _ego(shield, 20.0)
+    front = _car("f", ego.s_m + 12.0, ego.d_m, 10.0, -1)
+    verdict = shield.check(ego, (front,), Request(SpeedCommand(25.0), ego.d_m))
+    assert "proper_response" in verdict.reasons and "rss_follow" in verdict.reasons
+    speed = verdict.request.speed
+    assert speed.brake_floor_mps2 == shield.ctx.rss.brake_min_mps2
+    assert speed.target_mps < 10.0
+
+
+# ------------------------------------------------------------------ render, agents, vectors
+def test_rgb_array_shows_the_ego() -> None:
+    env = MergeEnv("a10kw-east", render_mode="rgb_array", overrides=SHORT)
+    try:
+        env.reset(seed=1)
+        img = env.render()
+        assert img is not None and img.shape == (150, 600, 3) and img.dtype == np.uint8
+        ego_px = np.all(img == np.array([40, 200, 60], dtype=np.uint8), axis=-1)
+        assert ego_px.sum() > 20
+    finally:
+        env.close()
+
+
+def test_pettingzoo_parallel_api_with_the_ego_as_its_one_agent() -> None:
+    pz_test = pytest.importorskip("pettingzoo.test")
+    from sumo_erss.envs.parallel import MergeParallelEnv
+
+    env = MergeParallelEnv(scenario="a10kw-east", action="meta", overrides=SHORT)
+    try:
+        assert env.possible_agents == ["ego"]
+        pz_test.parallel_api_test(env, num_cycles=20)
+    finally:
+        env.close()
+
+
+def test_async_vector_envs_give_the_episodes_of_sequential_ones() -> None:
+    seeds = [3, 4]
+    rng = np.random.default_rng(0)
+    actions = [rng.integers(0, 5, size=2) for _ in range(25)]
+    vec = gym.make_vec(
+        ENV_ID,
+        num_envs=2,
+        vectorization_mode="async",
+        scenario="a10kw-east",
+        action="meta",
+        overrides=SHORT,
+    )
+    try:
+        obs, _ = vec.reset(seed=seeds)
+        got: list[list[tuple[object, ...]]] = [[], []]
+        for i in range(2):
+            got[i].append(tuple(np.concatenate([obs[k][i].ravel() for k in sorted(obs)])))
+        done = [False, False]
+        for a in actions:
+            obs, r, te, tr, info = vec.step(a)
+            for i in range(2):
+                if done[i]:
+                    continue
+                flat = np.concatenate([obs[k][i].ravel() for k in sorted(obs)])
+                got[i].append((*flat.tolist(), r[i], te[i], tr[i], info["cost"][i]))
+                done[i] = bool(te[i] or tr[i])
+    finally:
+        vec.close()
+    single = MergeEnv("a10kw-east", action="meta", overrides=SHORT)
+    try:
+        for i, seed in enumerate(seeds):
+            want = _rollout(single, seed, [int(a[i]) for a in actions])
+            assert len(want) == len(got[i])
+            for w, g in zip(want, got[i], strict=True):
+                np.testing.assert_allclose(np.array(w, dtype=float), np.array(g, dtype=float))
+    finally:
+        single.close()
+
+
+def test_training_example_runs_a_few_steps_when_the_rl_extra_is_installed() -> None:
+    pytest.importorskip("stable_baselines3", reason="the rl extra is not installed")
+    import runpy
+
+    example = runpy.run_path(str(ROOT / "examples" / "train_ppo.py"))
+    example["main"](["--timesteps", "64", "--scenario", "a10kw-east"])
