@@ -5,7 +5,8 @@ One episode is one co-simulation run (``sim/cosim.py``) of the scenario with the
 episode's seed, stepped from outside (:mod:`.stepping`). One environment step is one
 policy period: the action is decoded into a request (:mod:`.actions`), checked by the
 shield (:mod:`.shield`) every control period when there is one, and the ego follows it
-as a plan (path and speed, tracked as a planner's are).
+as a plan (path and speed, tracked as a planner's are) through the co-simulation's
+stepping API (``CoSimulation.start`` / ``step`` / ``command_ego`` / ``close``).
 """
 
 from __future__ import annotations
@@ -28,7 +29,6 @@ from sumo_erss.envs.observation import FEATURES, observe
 from sumo_erss.envs.render import top_view
 from sumo_erss.envs.reward import StepTally, reward
 from sumo_erss.envs.shield import ErssShield, Verdict
-from sumo_erss.envs.stepping import Stepper, stepper
 from sumo_erss.metrics.kpis import compute_kpis
 from sumo_erss.planning.base import Phase, Plan
 from sumo_erss.road.merge import MERGE_DONE_D_M
@@ -67,7 +67,6 @@ class Episode:
     """One episode's parts."""
 
     sim: CoSimulation
-    run: Stepper
     planner: AgentPlanner
     decoder: ActionDecoder
     paths: LateralPaths
@@ -174,12 +173,11 @@ class MergeEnv(gym.Env[dict[str, np.ndarray], Any]):
     def _start(self, cfg: ScenarioConfig) -> Episode:
         gui = self.render_mode == "sumo-gui"
         sim = CoSimulation(cfg, AGENT_PLANNER, "traci" if gui else "libsumo", gui)
-        run = stepper(sim)
-        run.start()
+        sim.start()
         while True:  # the warm-up, SUMO's insertion and the takeover
-            step = run.step()
+            step = sim.step()
             if isinstance(step, Ending):
-                outcome = run.close()
+                outcome = sim.close()
                 raise RuntimeError(
                     f"MergeEnv.reset: the episode ended before the ego was on the road "
                     f"({cfg.name}, seed {cfg.seed}): {outcome.status}: {outcome.reason}"
@@ -190,7 +188,6 @@ class MergeEnv(gym.Env[dict[str, np.ndarray], Any]):
         c = self.config
         return Episode(
             sim,
-            run,
             planner,
             ActionDecoder(ctx, c.action, cfg.road.left_lanes, c.speed_step_mps),
             LateralPaths(ctx),
@@ -254,13 +251,13 @@ class MergeEnv(gym.Env[dict[str, np.ndarray], Any]):
         phase = Phase.MERGED if ep.planner.merged_at_s is not None else Phase.APPROACH
         if phase is Phase.APPROACH and abs(req.target_d_m - ego.d_m) > MERGE_DONE_D_M:
             phase = Phase.CHANGING
-        ep.run.command_ego(Plan(ep.paths.path(ego, req.target_d_m), req.speed, phase))
+        ep.sim.command_ego(Plan(ep.paths.path(ego, req.target_d_m), req.speed, phase))
         return verdict
 
     def _advance(self, ep: Episode) -> Ending | None:
         """One control period of SUMO steps; the ending, if the run ended."""
         for _ in range(ep.sim.cfg.sim.control_every):
-            step = ep.run.step()
+            step = ep.sim.step()
             if isinstance(step, Ending):
                 return step
             ep.last = step
@@ -268,8 +265,7 @@ class MergeEnv(gym.Env[dict[str, np.ndarray], Any]):
         return None
 
     def _clock_done(self, ep: Episode) -> bool:
-        clock = ep.sim.clock
-        return clock.index >= clock.config.steps
+        return ep.sim.clock.done
 
     def _obs(self, step: StepState) -> dict[str, np.ndarray]:
         assert step.ego is not None
@@ -292,9 +288,9 @@ class MergeEnv(gym.Env[dict[str, np.ndarray], Any]):
     def _finish(self, ep: Episode, end: Ending) -> dict[str, Any]:
         """The run's outcome and KPIs (``info["kpis"]``), SUMO closed."""
         if end.status is Status.ERROR:
-            ep.outcome = ep.run.close()
+            ep.outcome = ep.sim.close()
             raise RuntimeError(f"MergeEnv.step: the run failed: {end.reason}\n{end.traceback}")
-        ep.outcome = outcome = ep.run.close()
+        ep.outcome = outcome = ep.sim.close()
         kpis = compute_kpis(outcome.history, self.scenario.sim.step_length_s)
         kpis.update(outcome.traffic.get("kpis", {}))
         ep.kpis = kpis
@@ -314,7 +310,7 @@ class MergeEnv(gym.Env[dict[str, np.ndarray], Any]):
     def _close_episode(self) -> None:
         ep, self._episode = self._episode, None
         if ep is not None and ep.outcome is None:
-            ep.outcome = ep.run.close()
+            ep.outcome = ep.sim.close()
 
 
 def _agent(sim: CoSimulation) -> AgentPlanner:
