@@ -34,8 +34,12 @@ def test_bench_quick_reports_all_ratios() -> None:
         "peak RSS of one run",
         "import sumo_erss",
         "sumo-erss --help",
+        "Merge-v0 env steps/s",
+        "highway-env merge-v0 steps/s",
     ]
-    assert all(math.isfinite(r.value) and r.value > 0 for r in rows)
+    measured = [r for r in rows if not r.detail.startswith("skipped:")]  # (optional extras)
+    assert all(math.isfinite(r.value) and r.value > 0 for r in measured)
+    assert len(measured) >= len(rows) - 1  # only highway-env's may be skipped
 
 
 def test_bench_json_holds_the_rows_the_machine_and_the_versions() -> None:

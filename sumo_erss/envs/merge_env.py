@@ -155,6 +155,11 @@ class MergeEnv(gym.Env[dict[str, np.ndarray], Any]):
         return spaces.Box(low, high, dtype=np.float32)
 
     @property
+    def last_step(self) -> StepState | None:
+        """The episode's last SUMO step as the loop's parts saw it (None: no episode)."""
+        return self._episode.last if self._episode is not None else None
+
+    @property
     def period_s(self) -> float:
         """The time one action holds, s."""
         return self._every * self.scenario.sim.control_period_s
