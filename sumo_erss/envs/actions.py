@@ -85,7 +85,7 @@ class ActionDecoder:
         if action == MetaAction.KEEP_LANE:
             self.target_lane = ego.lane
         elif action == MetaAction.CHANGE_LEFT:
-            self.target_lane = min(max(self.target_lane, ego.lane) + 1, self.left_lanes)
+            self.target_lane = min(ego.lane + 1, self.left_lanes)  # (of where it is)
         elif action == MetaAction.FASTER:
             self.target_mps = min(self.target_mps + self.step_mps, v_top)
         elif action == MetaAction.SLOWER:

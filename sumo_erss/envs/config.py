@@ -29,7 +29,7 @@ class MetaAction:
     """The indices of the ``meta`` action space (highway-env's names where they exist)."""
 
     KEEP_LANE = 0  # back to the centre of the lane the ego is in (ends a change)
-    CHANGE_LEFT = 1  # a sigmoid change to the next lane on the left
+    CHANGE_LEFT = 1  # a sigmoid change to the lane left of the one the ego is in
     FASTER = 2  # the target speed up by EnvConfig.speed_step_mps
     SLOWER = 3  # ... down by it
     IDLE = 4  # keep the current target lane and speed
