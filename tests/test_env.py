@@ -235,3 +235,35 @@ def test_training_example_runs_a_few_steps_when_the_rl_extra_is_installed() -> N
 
     example = runpy.run_path(str(ROOT / "examples" / "train_ppo.py"))
     example["main"](["--timesteps", "64", "--scenario", "a10kw-east"])
+
+
+def test_a_heuristic_merges_behind_the_shield() -> None:
+    """Faster to 18 m/s, then change left until out of the acceleration lane, then idle:
+    the shield lets the change through when it is safe (merge, light traffic) and the
+    episode ends merged (change_left pressed again before the change began targeted the
+    lane beyond the target lane: the ego drove through it and never merged)."""
+    env = MergeEnv("merge", action="meta", shield="erss", policy_period_s=1.0)
+    try:
+        obs, _ = env.reset(seed=1)
+        info: dict[str, object] = {}
+        for _ in range(60):
+            slow, on_ramp = obs["vehicles"][0, 3] < 18.0, obs["road"][1] < 0
+            a = 2 if slow else 1 if on_ramp else 4
+            obs, _, terminated, truncated, info = env.step(a)
+            if terminated or truncated:
+                break
+        assert info["status"] == "completed", info["reason"]
+    finally:
+        env.close()
+
+
+def test_change_left_targets_the_lane_left_of_the_ego() -> None:
+    from sumo_erss.envs.actions import ActionDecoder
+    from sumo_erss.envs.config import ActionType, MetaAction
+
+    shield = _shield()
+    decoder = ActionDecoder(shield.ctx, ActionType.META, 1, 2.5)
+    ego = _ego(shield, 20.0)
+    for _ in range(3):  # pressed again before the change began
+        req = decoder.request(ego, MetaAction.CHANGE_LEFT)
+        assert req.target_d_m == 0.0  # the target lane's centre
