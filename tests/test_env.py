@@ -88,6 +88,22 @@ def test_bad_options_are_value_errors_before_sumo_starts(kwargs: dict, needle: s
     assert needle in str(err.value)
 
 
+def test_the_gymnasium_entry_point_registers_the_environment() -> None:
+    from importlib.metadata import entry_points
+
+    (ep,) = [e for e in entry_points(group="gymnasium.envs") if e.name == "sumo_erss"]
+    gym.registry.pop(ENV_ID, None)
+    ep.load()()
+    assert ENV_ID in gym.registry
+
+
+def test_sumo_gui_without_a_display_is_a_value_error(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    with pytest.raises(ValueError, match="xvfb-run"):
+        MergeEnv("a10kw-east", render_mode="sumo-gui")
+
+
 def test_an_action_outside_the_space_is_a_value_error_at_that_step() -> None:
     env = MergeEnv("a10kw-east", overrides=SHORT)
     try:

@@ -115,14 +115,13 @@ class LateralPaths:
         offset = target_d_m - ego.d_m
         if abs(offset) < _KEEP_M:
             return LaneKeepPath(target_d_m)
+        width = offset / 0.99  # f(s_now) = d_now (1 % of the way), f(inf) = target
         v = max(ego.speed_mps, 1.0)
         kappa = min(
             2.0 * SETTLE_LOGIT / (v * c.rho_lc_s),
-            kappa_for_lateral_accel(offset, v, c.lat_accel_max_mps2),
+            kappa_for_lateral_accel(width, v, c.lat_accel_max_mps2),
         )
         kappa = min(max(kappa, c.kappa_min_1pm), c.kappa_max_1pm)
-        # f(s_now) = d_now (1 % of the way), f(inf) = target
-        width = offset / 0.99
         return SigmoidPath(
             Sigmoid(width, kappa, ego.s_m + SETTLE_LOGIT / kappa, target_d_m - width)
         )

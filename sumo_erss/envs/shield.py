@@ -82,6 +82,8 @@ class ErssShield:
         target_d = self._lateral(ego, near, req.target_d_m)
         if abs(target_d - req.target_d_m) > 1e-6:
             reasons.append("lateral")
+        else:
+            target_d = req.target_d_m  # (a rounding's difference is none)
         speed = req.speed
         cap, rule = self._speed_cap(ego, near, target_d)
         if cap < speed.target_mps:
