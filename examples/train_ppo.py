@@ -14,6 +14,8 @@ from __future__ import annotations
 import argparse
 from collections.abc import Sequence
 
+import sumo_erss.envs
+
 
 def parse(argv: Sequence[str] | None) -> argparse.Namespace:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -31,8 +33,6 @@ def main(argv: Sequence[str] | None = None) -> float:
     from stable_baselines3 import PPO
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.vec_env import SubprocVecEnv
-
-    import sumo_erss.envs
 
     kwargs = {
         "scenario": args.scenario,

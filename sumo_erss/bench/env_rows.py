@@ -29,7 +29,7 @@ class EnvTiming:
 
 def sumo_erss_env_steps(steps: int) -> EnvTiming:
     """``sumo_erss/Merge-v0`` on merge-dense, meta actions, without the shield."""
-    from sumo_erss.envs import MergeEnv
+    from sumo_erss.envs import MergeEnv  # noqa: PLC0415 (needs the gym extra, optional)
 
     env = MergeEnv("merge-dense", action="meta", policy_period_s=1.0 / POLICY_HZ)
     env.reset(seed=1)
@@ -50,7 +50,7 @@ def sumo_erss_env_steps(steps: int) -> EnvTiming:
 def highway_env_steps(steps: int) -> EnvTiming:
     """highway-env's ``merge-v0`` (its defaults: 1 Hz policy, 15 Hz simulation)."""
     import gymnasium
-    import highway_env
+    import highway_env  # noqa: PLC0415 (optional: the row is skipped without it)
 
     gymnasium.register_envs(highway_env)
     env = gymnasium.make("merge-v0", config={"policy_frequency": POLICY_HZ})
