@@ -4,14 +4,18 @@ never RSS-responsible; the same policy without it is (docs/gym.md, "The shield")
 Random meta actions held for 1 s (highway-env's policy frequency), seeds 1-20, on
 merge-dense and on a10kw-east with medium background demand (its bundled demand is
 none: nothing to be unsafe with). Measured on 2026-12-22 (runs with a collision / runs
-with ego-responsible time, of 20):
+with ego-responsible time, of 20; about 25 min on a loaded 2-core machine):
 
-=============  ===========  ================
+=============  ===========  =========
 scenario       shield=erss  no shield
-=============  ===========  ================
-merge-dense    0 / 0        see COUNTS below
-a10kw-east     0 / 0        see COUNTS below
-=============  ===========  ================
+=============  ===========  =========
+merge-dense    0 / 0        11 / 19
+a10kw-east     0 / 0        15 / 18
+=============  ===========  =========
+
+The episodes are deterministic (same seed, same actions, same episode), so the counts
+are asserted as measured: a change to the loop or to SUMO's traffic that moves them is
+re-measured here, like the golden KPIs.
 """
 
 from __future__ import annotations
@@ -27,7 +31,7 @@ from sumo_erss.envs import MergeEnv  # noqa: E402
 SEEDS = range(1, 21)
 CASES = [("merge-dense", None), ("a10kw-east", {"background.demand": "medium"})]
 #: without the shield, as measured: (runs with a collision, runs with ego-responsible time)
-COUNTS = {"merge-dense": (0, 0), "a10kw-east": (0, 0)}
+COUNTS = {"merge-dense": (11, 19), "a10kw-east": (15, 18)}
 
 
 def _episode(env: MergeEnv, seed: int) -> tuple[bool, float]:
