@@ -39,6 +39,7 @@ from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.sim.backend import SumoBackend, SumoOptions
 from sumo_erss.sim.clock import Clock
 from sumo_erss.sim.ego_control import BicycleEgo, EgoCommand
+from sumo_erss.sim.gui_overlay import bind_overlays
 from sumo_erss.sim.parts import build_parts, clock_config
 from sumo_erss.sim.step import Ending, Status, StepListener, StepState
 from sumo_erss.sim.timing import Timing
@@ -155,6 +156,7 @@ class CoSimulation:
     ) -> None:
         self.cfg = cfg
         self.parts = parts = build_parts(cfg, planner_name, listeners)
+        bind_overlays(listeners, parts.run, parts.geometry, parts.rss_monitor)  # --show-rss
         self.geometry, self.planner, self.run_state = parts.geometry, parts.planner, parts.run
         self.rss_monitor, self.ego = parts.rss_monitor, parts.ego
         self.clock = Clock(clock_config(cfg.sim))  # the loop's alone (step)
@@ -185,6 +187,8 @@ class CoSimulation:
     def start(self) -> None:
         """Start SUMO (with the GUI's view settings and the traffic KPIs' outputs). A
         SUMO that does not start ends the run at once (status error, :meth:`step`)."""
+        if self._sumo is not None or self._ending is not None:
+            raise RuntimeError("CoSimulation.start: a simulation runs once")
         self.parts.timer.run_started()
         try:
             if self.options.gui:
