@@ -19,7 +19,6 @@ MODULES_OVER: dict[str, int] = {
     "cli.py": 680,
     "metrics/kpis.py": 485,
     "safety/erss.py": 604,
-    "safety/responsibility.py": 554,
     "scenario/load.py": 424,
     "sim/backend.py": 457,
     "studies/bench.py": 410,

@@ -1,0 +1,207 @@
+"""Lemma 1 and Lemma 2 for every pair of vehicles of one control period, vectorised with
+numpy (docs/responsibility.md, "What is judged"): the vehicles' lane coordinates and RSS
+parameters (:class:`Traffic`, :class:`RssArrays`) and which pairs are longitudinally and
+laterally safe (:func:`pair_safety`). The monitor over time is
+:mod:`sumo_erss.safety.responsibility`.
+"""
+
+from __future__ import annotations
+
+import functools
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from sumo_erss.safety.params import RssParams
+from sumo_erss.safety.rss import FloatArray, lateral_travel
+
+IntArray = NDArray[np.int64]
+BoolArray = NDArray[np.bool_]
+
+
+_RSS_FIELDS = (
+    "total_delay_s",
+    "accel_max_mps2",
+    "brake_min_mps2",
+    "brake_max_mps2",
+    "lat_accel_max_mps2",
+    "lat_brake_min_mps2",
+    "lateral_margin_m",
+)
+
+
+@dataclass(frozen=True, slots=True)
+class RssArrays:
+    """RSS parameters as arrays, one row per vehicle, one column per field (what
+    :mod:`.rss` reads, as attributes)."""
+
+    table: FloatArray  # (n, len(_RSS_FIELDS))
+
+    @staticmethod
+    def row(p: RssParams) -> tuple[float, ...]:
+        return tuple(float(getattr(p, f)) for f in _RSS_FIELDS)
+
+    @classmethod
+    def of(cls, params: Sequence[RssParams]) -> RssArrays:
+        return cls.of_rows([cls.row(p) for p in params])
+
+    @classmethod
+    def of_rows(cls, rows: Sequence[tuple[float, ...]]) -> RssArrays:
+        table = np.array(rows, dtype=np.float64).reshape(len(rows), len(_RSS_FIELDS))
+        return cls(table)
+
+    def take(self, index: IntArray) -> RssArrays:
+        return RssArrays(self.table[index])
+
+    def __len__(self) -> int:
+        return len(self.table)
+
+    @property
+    def total_delay_s(self) -> FloatArray:
+        return self.table[:, 0]
+
+    @property
+    def accel_max_mps2(self) -> FloatArray:
+        return self.table[:, 1]
+
+    @property
+    def brake_min_mps2(self) -> FloatArray:
+        return self.table[:, 2]
+
+    @property
+    def brake_max_mps2(self) -> FloatArray:
+        return self.table[:, 3]
+
+    @property
+    def lat_accel_max_mps2(self) -> FloatArray:
+        return self.table[:, 4]
+
+    @property
+    def lat_brake_min_mps2(self) -> FloatArray:
+        return self.table[:, 5]
+
+    @property
+    def lateral_margin_m(self) -> FloatArray:
+        return self.table[:, 6]
+
+
+@dataclass(frozen=True, slots=True)
+class Traffic:
+    """Every vehicle of one control period in lane coordinates (centre ``s``, ``d`` left of
+    the reference line), speeds along and across the road, sizes, RSS parameters."""
+
+    ids: tuple[str, ...]
+    types: tuple[str, ...]
+    s_m: FloatArray
+    d_m: FloatArray
+    length_m: FloatArray
+    width_m: FloatArray
+    v_lon_mps: FloatArray
+    v_lat_mps: FloatArray
+    rss: RssArrays
+
+    def __post_init__(self) -> None:
+        n = len(self.ids)
+        for name in ("s_m", "d_m", "length_m", "width_m", "v_lon_mps", "v_lat_mps"):
+            if len(getattr(self, name)) != n:
+                raise ValueError(f"Traffic.{name}: needs {n} entries (one per id)")
+        if len(self.types) != n or len(self.rss) != n:
+            raise ValueError(f"Traffic.types / rss: need {n} entries (one per id)")
+
+    @classmethod
+    def build(cls, rows: Sequence[tuple[str, str, float, float, float, float, float, float]],
+              params: Sequence[RssParams | tuple[float, ...]]) -> Traffic:  # fmt: skip
+        """From ``(id, type, s, d, length, width, v_lon, v_lat)`` rows and their parameters
+        (each an :class:`RssParams` or its :meth:`RssArrays.row`)."""
+        n = len(rows)
+        num = np.array([r[2:] for r in rows], dtype=np.float64).reshape(n, 6)
+        rss = RssArrays.of_rows([p if isinstance(p, tuple) else RssArrays.row(p) for p in params])
+        return cls(
+            tuple(r[0] for r in rows), tuple(r[1] for r in rows),
+            num[:, 0], num[:, 1], num[:, 2], num[:, 3], num[:, 4], num[:, 5], rss,
+        )  # fmt: skip
+
+
+@dataclass(frozen=True, slots=True)
+class PairSafety:
+    """Every pair ``(i[k], j[k])`` of a :class:`Traffic` within range (indices, i < j):
+    which of the two is behind and which is on the left, and whether the pair is
+    longitudinally and laterally safe."""
+
+    i: IntArray
+    j: IntArray
+    rear: IntArray
+    left: IntArray
+    lon_safe: BoolArray
+    lat_safe: BoolArray
+
+    @property
+    def dangerous(self) -> BoolArray:
+        out: BoolArray = ~self.lon_safe & ~self.lat_safe
+        return out
+
+
+def pair_safety(tr: Traffic, range_m: float) -> PairSafety:
+    """Lemma 1 and 2 for every pair closer than ``range_m`` along the road."""
+    i, j = _upper_pairs(len(tr.ids))
+    near = np.abs(tr.s_m[j] - tr.s_m[i]) <= range_m
+    i, j = i[near], j[near]
+    d = pair_distances(tr, i, j)
+    lon_safe = tr.s_m[d.front] - tr.s_m[d.rear] > d.d_long_m
+    lat_safe = tr.d_m[d.left] - tr.d_m[d.right] > d.d_lat_m
+    return PairSafety(i, j, d.rear, d.left, lon_safe, lat_safe)
+
+
+@dataclass(frozen=True, slots=True)
+class PairDistances:
+    """Lemma 1's and 2's safe distances of pairs ``(i[k], j[k])``, and who is where."""
+
+    rear: IntArray
+    front: IntArray
+    d_long_m: FloatArray
+    left: IntArray
+    right: IntArray
+    d_lat_m: FloatArray
+
+
+def pair_distances(tr: Traffic, i: IntArray, j: IntArray) -> PairDistances:
+    """Each pair's safe distances with each vehicle's own parameters.
+
+    The terms that depend on one vehicle alone are computed once per vehicle and then
+    combined per pair, in the same order of operations as
+    :func:`~sumo_erss.safety.rss.safe_longitudinal_distance` and
+    :func:`~sumo_erss.safety.rss.safe_lateral_distance`: the same floats, bit for bit
+    (``tests/test_responsibility.py``), without building each pair's parameters."""
+    i_behind = tr.s_m[i] <= tr.s_m[j]
+    rear, front = np.where(i_behind, i, j), np.where(i_behind, j, i)
+    p = tr.rss
+    # Lemma 1: [K]_+ with K = (rear's own terms) - v_f^2 / (2 a_brake_max,front)
+    rho, a = p.total_delay_s, p.accel_max_mps2
+    v = tr.v_lon_mps
+    v_after = v + a * rho
+    rear_terms = v * rho + 0.5 * a * rho**2 + v_after**2 / (2.0 * p.brake_min_mps2)
+    front_terms = v**2 / (2.0 * p.brake_max_mps2)
+    half_long = 0.5 * (tr.length_m[rear] + tr.length_m[front])
+    d_long = half_long + np.maximum(rear_terms[rear] - front_terms[front], 0.0)
+    i_left = tr.d_m[i] >= tr.d_m[j]
+    left, right = np.where(i_left, i, j), np.where(i_left, j, i)
+    # Lemma 2's frame points from the left vehicle toward the right one (d points left)
+    toward_right = -tr.v_lat_mps
+    as_left = lateral_travel(toward_right, 1.0, p)
+    as_right = lateral_travel(toward_right, -1.0, p)
+    half_lat = 0.5 * (tr.width_m[left] + tr.width_m[right])
+    mu = np.maximum(p.lateral_margin_m[left], p.lateral_margin_m[right])
+    d_lat = half_lat + mu + np.maximum(as_left[left] + as_right[right], 0.0)
+    return PairDistances(rear, front, d_long, left, right, d_lat)
+
+
+@functools.lru_cache(maxsize=256)
+def _upper_pairs(n: int) -> tuple[IntArray, IntArray]:
+    """Every index pair ``i < j`` of ``n`` vehicles (row-major, as ``np.triu_indices``);
+    read-only, since the same arrays are handed out for every period with ``n``."""
+    i, j = (x.astype(np.int64) for x in np.triu_indices(n, k=1))
+    i.flags.writeable = False
+    j.flags.writeable = False
+    return i, j
