@@ -7,9 +7,10 @@ laterally safe (:func:`pair_safety`). The monitor over time is
 
 from __future__ import annotations
 
+import dataclasses
 import functools
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
@@ -101,6 +102,11 @@ class Traffic:
     v_lon_mps: FloatArray
     v_lat_mps: FloatArray
     rss: RssArrays
+    #: the parameters each vehicle is judged by behind a vehicle it follows over V2V, and
+    #: those pairs: (rear row, front row) -> the rear's response time to the front's
+    #: announced braking, s (:meth:`coordinate`)
+    coordinated: RssArrays | None = None
+    chain: Mapping[tuple[int, int], float] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         n = len(self.ids)
@@ -109,6 +115,10 @@ class Traffic:
                 raise ValueError(f"Traffic.{name}: needs {n} entries (one per id)")
         if len(self.types) != n or len(self.rss) != n:
             raise ValueError(f"Traffic.types / rss: need {n} entries (one per id)")
+        if self.coordinated is not None and len(self.coordinated) != n:
+            raise ValueError(f"Traffic.coordinated: needs {n} entries (one per id)")
+        if self.chain and self.coordinated is None:
+            raise ValueError("Traffic.chain: needs the coordinated parameters")
 
     @classmethod
     def build(cls, rows: Sequence[tuple[str, str, float, float, float, float, float, float]],
@@ -122,6 +132,33 @@ class Traffic:
             tuple(r[0] for r in rows), tuple(r[1] for r in rows),
             num[:, 0], num[:, 1], num[:, 2], num[:, 3], num[:, 4], num[:, 5], rss,
         )  # fmt: skip
+
+    def coordinate(
+        self, followers: Mapping[str, tuple[str, RssParams | tuple[float, ...]]]
+    ) -> Traffic:
+        """These vehicles with V2V-coordinated followers, ``follower -> (its CACC
+        predecessor, its parameters behind it)`` (docs/responsibility.md, "Pairs inside a
+        CACC platoon"). A follower is coordinated with every vehicle ahead of it along its
+        chain of predecessors: the braking reaches it one link after the other, so its
+        response time is the sum of the links' (while that is below its plain one). A
+        follower or a predecessor not among the vehicles is left out."""
+        index = {vid: k for k, vid in enumerate(self.ids)}
+        pred: dict[int, int] = {}
+        table = self.rss.table.copy()
+        for vid, (ahead, params) in followers.items():
+            if vid in index and ahead in index and ahead != vid:
+                pred[index[vid]] = index[ahead]
+                table[index[vid]] = params if isinstance(params, tuple) else RssArrays.row(params)
+        chain: dict[tuple[int, int], float] = {}
+        for rear in pred:
+            rho, plain, at = 0.0, float(self.rss.table[rear, 0]), rear
+            while at in pred and len(chain) <= len(pred) ** 2:  # (a cycle stops)
+                rho += float(table[at, 0])
+                at = pred[at]
+                if at == rear or rho >= plain:
+                    break
+                chain[(rear, at)] = rho
+        return dataclasses.replace(self, coordinated=RssArrays(table), chain=chain)
 
 
 @dataclass(frozen=True, slots=True)
@@ -178,13 +215,22 @@ def pair_distances(tr: Traffic, i: IntArray, j: IntArray) -> PairDistances:
     rear, front = np.where(i_behind, i, j), np.where(i_behind, j, i)
     p = tr.rss
     # Lemma 1: [K]_+ with K = (rear's own terms) - v_f^2 / (2 a_brake_max,front)
-    rho, a = p.total_delay_s, p.accel_max_mps2
     v = tr.v_lon_mps
-    v_after = v + a * rho
-    rear_terms = v * rho + 0.5 * a * rho**2 + v_after**2 / (2.0 * p.brake_min_mps2)
     front_terms = v**2 / (2.0 * p.brake_max_mps2)
     half_long = 0.5 * (tr.length_m[rear] + tr.length_m[front])
-    d_long = half_long + np.maximum(rear_terms[rear] - front_terms[front], 0.0)
+    d_long = half_long + np.maximum(_rear_terms(v, p)[rear] - front_terms[front], 0.0)
+    if tr.chain and tr.coordinated is not None:
+        # a V2V-coordinated follower behind a vehicle of its chain: Lemma 1 with its
+        # coordinated parameters (the braking announced, docs/responsibility.md)
+        rho_c = _chain_delays(tr, rear, front)
+        coord = ~np.isnan(rho_c)
+        if bool(coord.any()):
+            c = tr.coordinated
+            rho = np.where(coord, rho_c, 0.0)
+            a, b, v_r = c.accel_max_mps2[rear], c.brake_min_mps2[rear], v[rear]
+            rear_c = v_r * rho + 0.5 * a * rho**2 + (v_r + a * rho) ** 2 / (2.0 * b)
+            d_c = half_long + np.maximum(rear_c - front_terms[front], 0.0)
+            d_long = np.where(coord, d_c, d_long)
     i_left = tr.d_m[i] >= tr.d_m[j]
     left, right = np.where(i_left, i, j), np.where(i_left, j, i)
     # Lemma 2's frame points from the left vehicle toward the right one (d points left)
@@ -195,6 +241,28 @@ def pair_distances(tr: Traffic, i: IntArray, j: IntArray) -> PairDistances:
     mu = np.maximum(p.lateral_margin_m[left], p.lateral_margin_m[right])
     d_lat = half_lat + mu + np.maximum(as_left[left] + as_right[right], 0.0)
     return PairDistances(rear, front, d_long, left, right, d_lat)
+
+
+def _chain_delays(tr: Traffic, rear: IntArray, front: IntArray) -> FloatArray:
+    """Each pair's coordinated response time (:attr:`Traffic.chain`), NaN where the rear
+    does not follow the front over V2V, s."""
+    n = len(tr.ids)
+    keys = np.array([r * n + f for r, f in tr.chain], dtype=np.int64)
+    order = np.argsort(keys)
+    keys, rho = keys[order], np.array(list(tr.chain.values()), dtype=np.float64)[order]
+    want = rear * n + front
+    pos = np.clip(np.searchsorted(keys, want), 0, len(keys) - 1)
+    out: FloatArray = np.where(keys[pos] == want, rho[pos], np.nan)
+    return out
+
+
+def _rear_terms(v: FloatArray, p: RssArrays) -> FloatArray:
+    """Lemma 1's terms of the rear vehicle alone: its travel during its response time at up
+    to a_accel^max, then braking at a_brake^min to a stop, m."""
+    rho, a = p.total_delay_s, p.accel_max_mps2
+    v_after = v + a * rho
+    out: FloatArray = v * rho + 0.5 * a * rho**2 + v_after**2 / (2.0 * p.brake_min_mps2)
+    return out
 
 
 @functools.lru_cache(maxsize=256)

@@ -123,6 +123,7 @@ class _Episode:
     types: dict[str, str]
     toward: dict[str, float]  # each vehicle's direction toward the other (+1: left)
     lon_s: float = math.nan  # start of the longitudinal envelope (safe_s; reset on a swap)
+    coordinated: bool = False  # judged as a V2V-coordinated follower behind its leader
     last_s: float = 0.0
     responsible_s: dict[str, float] = field(default_factory=dict)
 
@@ -176,15 +177,21 @@ class _Columns:
     v_lon_mps: list[float]
     v_lat_mps: list[float]
     rss: list[list[float]]  # a row per vehicle, a column per ``_RSS_FIELDS`` entry
+    coordinated: list[list[float]]  # its parameters behind a vehicle it follows over V2V
+    chain: dict[tuple[int, int], float]  # (rear, front) -> the rear's response to it, s
 
     @classmethod
     def of(cls, tr: Traffic) -> _Columns:
+        rss = tr.rss.table.tolist()
+        coord = tr.coordinated
         return cls(
             tr.s_m.tolist(),
             tr.d_m.tolist(),
             tr.v_lon_mps.tolist(),
             tr.v_lat_mps.tolist(),
-            tr.rss.table.tolist(),
+            rss,
+            rss if coord is None else coord.table.tolist(),
+            dict(tr.chain),
         )
 
 
@@ -337,8 +344,10 @@ class ResponsibilityMonitor:
             ep.v0_rear_mps, ep.v0_front_mps = cols.v_lon_mps[r], cols.v_lon_mps[f]
         tau = t_s - ep.lon_s
         if ep.mode is not DangerMode.LATERAL:
-            p_rear = cols.rss[r]
-            rho = p_rear[_DELAY]
+            rho_c = cols.chain.get((r, f))  # (a V2V-coordinated follower behind it)
+            ep.coordinated = ep.coordinated or rho_c is not None
+            p_rear = cols.rss[r] if rho_c is None else cols.coordinated[r]
+            rho = p_rear[_DELAY] if rho_c is None else rho_c
             v_rear_max = max(
                 ep.v0_rear_mps
                 + p_rear[_ACCEL] * min(tau, rho)
@@ -379,5 +388,6 @@ class ResponsibilityMonitor:
                 "responsible": sorted(v for v, s in ep.responsible_s.items() if s > 0.0),
                 "responsible_s": {v: round(s, 6) for v, s in sorted(ep.responsible_s.items())},
                 "types": dict(sorted(ep.types.items())),
+                **({"rule": "v2v_coordinated"} if ep.coordinated else {}),
             }
         )

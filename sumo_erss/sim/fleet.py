@@ -63,6 +63,8 @@ class Command:
     cooperating: bool
     #: the cooperation it has accepted is a braking one (it opens a gap ahead of itself)
     braking: bool = False
+    #: age of the predecessor's beacon its CACC fed forward, s (None: no V2V data, ACC)
+    beacon_age_s: float | None = None
 
 
 class ConnectedFleet:
@@ -229,7 +231,12 @@ class ConnectedFleet:
         sumo.set_speed(vid, v_cmd)
         coop = agent.cooperation
         return Command(
-            a, v_cmd, pred.id if pred else "", coop is not None, coop is not None and coop.braking
+            a,
+            v_cmd,
+            pred.id if pred else "",
+            coop is not None,
+            coop is not None and coop.braking,
+            None if beacon is None or pred is None else now_s - beacon.t_sent_s,
         )
 
     def events(self) -> list[dict[str, object]]:

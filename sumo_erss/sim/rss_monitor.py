@@ -113,7 +113,14 @@ class RssMonitor(StepListener):
             if row is None:
                 row = self._rows[o.id] = RssArrays.row(self.params(o.id, vtype))
             params.append(row)
-        return Traffic.build(rows, params)
+        tr = Traffic.build(rows, params)
+        types = dict(zip(tr.ids, tr.types, strict=True))
+        followers = {
+            vid: (c.predecessor, self.rss.coordinated(vid, types[vid], c.beacon_age_s))
+            for vid, c in step.commands.items()
+            if c.beacon_age_s is not None and c.predecessor and vid in types
+        }
+        return tr.coordinate(followers) if followers else tr
 
     def events(self) -> list[dict[str, Any]]:
         """Every dangerous episode (the open ones closed at the end of the run)."""

@@ -7,6 +7,10 @@ folded in, :func:`planner_rss`); the vehicles the scenario commands (connected, 
 scripted obstacles) have the scenario's ``[rss]``; SUMO-driven vehicles have
 ``background.rss_presets[vType]``, else ``background.rss_preset``, else the scenario's
 ``[rss]`` (what the ego assumes of them).
+
+A V2V-coordinated follower (a vehicle we command by CACC with its predecessor's announced
+acceleration fed forward) is judged behind that predecessor by its coordinated set
+(:meth:`VehicleRss.coordinated`, docs/responsibility.md, "Pairs inside a CACC platoon").
 """
 
 from __future__ import annotations
@@ -34,6 +38,8 @@ class VehicleRss:
     scenario: RssParams
     background: RssParams  # SUMO-driven vehicles of a vType not in by_type
     by_type: Mapping[str, RssParams]  # SUMO-driven vehicles by vType
+    control_period_s: float = 0.1  # a command acts over one control period
+    coordinated_brake_mps2: float = 8.0  # the hardest braking a CACC follower commands
 
     def __post_init__(self) -> None:
         if not self.ego_id:
@@ -53,6 +59,8 @@ class VehicleRss:
             scenario=cfg.rss,
             background=rss_preset(bg.rss_preset) if bg.rss_preset else cfg.rss,
             by_type={vt: rss_preset(name) for vt, name in bg.rss_presets},
+            control_period_s=cfg.sim.control_period_s,
+            coordinated_brake_mps2=cfg.platoon.brake_max_mps2,
         )
 
     def of(self, vid: str, vtype: str = "") -> RssParams:
@@ -62,3 +70,21 @@ class VehicleRss:
         if vid in self.controlled:
             return self.scenario
         return self.by_type.get(vtype, self.background)
+
+    def coordinated(self, vid: str, vtype: str, beacon_age_s: float) -> RssParams:
+        """The parameters of ``vid`` as a V2V-coordinated follower behind its CACC
+        predecessor, whose beacon it last received ``beacon_age_s`` after it was sent.
+
+        Lemma 1 with the leader's braking announced: the follower learns of it with the
+        beacon's age and acts on it over one control period, so its response time is
+        that age plus the period (not rho_rt); its controller feeds the announced
+        acceleration forward, so it brakes as hard as the leader, up to its own
+        a_brake^max and the CACC's braking limit (not only a_brake^min). A response no
+        quicker than its own rho leaves its plain parameters.
+        """
+        p = self.of(vid, vtype)
+        rho = max(beacon_age_s, 0.0) + self.control_period_s
+        if rho >= p.total_delay_s:
+            return p
+        brake = max(min(p.brake_max_mps2, self.coordinated_brake_mps2), p.brake_min_mps2)
+        return p.with_(response_time_s=rho, comm_delay_s=0.0, brake_min_mps2=brake)
