@@ -161,7 +161,7 @@ def test_merge_dense_v2v_delay_never_causes_a_collision(delay: float) -> None:
     V2V chain, 15 and 20, where a car that is not connected follows the platoon too closely
     for the ego's ineq_1 with its 1.13 s response time; with the chain rule and the others
     assumed to have the ego's delay too, 11 was lost as well). Seed 17 failed on both links
-    until the rectangle rule (risk.enters_danger) let the fast link merge; on the slow one
+    until the rectangle rule (RiskCheck.evaluate) let the fast link merge; on the slow one
     it still stops at the lane end. In seed 10 the partner's reply comes 0.7 s after the
     request instead of 0.2 s; by then the committed path would cut in where classic RSS
     finds a target-lane car too close, so the ego revokes before its lateral motion begins

@@ -164,7 +164,7 @@ class LaneChange:
             bad, kept = self._still_tenable(t, ego, checked, sig, v, risk, rear_seen)
             if not bad and danger and abs(ego.d_m - sig.bias_m) < LATERAL_START_M:
                 # the lateral motion has not begun: starting it now would be the ego's
-                # cut-in by RSS (risk.enters_danger); nothing has moved yet to revoke
+                # cut-in by RSS (RiskCheck.evaluate); nothing has moved yet to revoke
                 bad = "path enters an RSS-dangerous situation"
             if bad:
                 return self._revoke(t, ego, objects, risk, bad)

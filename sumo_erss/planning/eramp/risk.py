@@ -69,22 +69,6 @@ class RiskCheck:
         """Max obstacle potential along the path over the horizon (constant speeds)."""
         return self.evaluate(path, ego, speed, objects, horizon_s)[0]
 
-    def enters_danger(
-        self,
-        path: LateralPath,
-        ego: EgoObs,
-        speed: float,
-        objects: tuple[ObjectObs, ...],
-        horizon_s: float,
-    ) -> bool:
-        """The path, at constant speeds, puts the ego into an RSS-dangerous situation with
-        some vehicle: at a sample both longitudinally (Lemma 1, whichever is behind) and
-        laterally (Lemma 2, the path's lateral speed) unsafe. The field's ellipses lie
-        inside that rectangle, so a path outside every ellipse can still cross its corners
-        (a car just ahead in the target lane pulling away, one closing from behind): a
-        lane change started there is the ego's cut-in by RSS (docs/responsibility.md)."""
-        return self.evaluate(path, ego, speed, objects, horizon_s)[1]
-
     def evaluate(
         self,
         path: LateralPath,
@@ -93,7 +77,13 @@ class RiskCheck:
         objects: tuple[ObjectObs, ...],
         horizon_s: float,
     ) -> tuple[float, bool]:
-        """:meth:`risk` and :meth:`enters_danger` in one pass."""
+        """:meth:`risk`, and whether the path, at constant speeds, puts the ego into an
+        RSS-dangerous situation with some vehicle: at a sample both longitudinally (Lemma
+        1, whichever is behind) and laterally (Lemma 2, the path's lateral speed) unsafe.
+        The field's ellipses lie inside that rectangle, so a path outside every ellipse
+        can still cross its corners (a car just ahead in the target lane pulling away, one
+        closing from behind): a lane change started there is the ego's cut-in by RSS
+        (docs/responsibility.md)."""
         obs = self._in_view(ego, objects)
         if not obs or horizon_s <= 0.0:
             return 0.0, False
@@ -171,7 +161,7 @@ class RiskCheck:
         horizon_s: float,
     ) -> bool:
         """The risk check before committing: the path enters some vehicle's RSS ellipse
-        (field > eps) or an RSS-dangerous situation (:meth:`enters_danger`). Revoking
+        (field > eps) or an RSS-dangerous situation (:meth:`evaluate`). Revoking
         needs risk_factor * eps, so the two never chatter."""
         risk, danger = self.evaluate(path, ego, speed, objects, horizon_s)
         return danger or risk > self.fields.eps
