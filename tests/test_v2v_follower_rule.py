@@ -6,9 +6,6 @@ real SUMO runs of the emergency-brake platoon."""
 
 from __future__ import annotations
 
-import math
-
-import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -145,4 +142,4 @@ def test_the_emergency_brake_platoon_is_not_dangerous_all_run(planner: str) -> N
     longest = max((e["t_end"] - e["t"] for e in inside), default=0.0)
     assert longest <= 0.2 + 1e-9, inside
     assert r.kpis["collisions_geom"] == 0
-    assert math.isfinite(float(np.float64(r.kpis["ego_responsible_s"])))
+    assert r.kpis["ego_responsible_s"] == 0.0
