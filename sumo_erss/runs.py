@@ -98,7 +98,7 @@ class RunResult:
             "status": self.status,
             **self.kpis,
         }
-        from sumo_erss.metrics.export import kpi_frame
+        from sumo_erss.metrics.export import kpi_frame  # noqa: PLC0415 (export imports pandas: a run imports none)
 
         return kpi_frame([row])
 
@@ -127,7 +127,7 @@ class RunResult:
 
     def write(self, out_dir: Path | str) -> Path:
         """Write kpis.csv, trajectory.csv and run.json into ``out_dir``."""
-        from sumo_erss.metrics.export import write_run
+        from sumo_erss.metrics.export import write_run  # noqa: PLC0415 (export imports pandas: a run imports none)
 
         out = Path(out_dir)
         write_run(out, self.kpi_row(), self.history, self.meta(), self.sumo_files)
@@ -284,7 +284,8 @@ def _result(
     cfg: ScenarioConfig, outcome: RunOutcome, kpis: dict[str, Any], files: dict[str, Path]
 ) -> RunResult:
     traffic = {k: v for k, v in outcome.traffic.items() if k != "kpis"}
-    wall = outcome.wall_time_s
+    timing = outcome.timing
+    wall = timing.wall_s
     return RunResult(
         scenario=cfg.name,
         planner=cfg.planner.name,
@@ -298,12 +299,12 @@ def _result(
         timing={
             "wall_s": wall,
             "sim_s": outcome.sim_time_s,
-            "sumo_s": outcome.sumo_time_s,
-            "loop_s": outcome.loop_time_s,
-            "loop_after_warmup_s": outcome.after_warmup_s,
-            "monitor_s": outcome.monitor_s,
-            "fleet_s": outcome.fleet_s,
-            "connected_steps": float(outcome.connected_steps),
+            "sumo_s": timing.sumo_s,
+            "loop_s": timing.loop_s,
+            "loop_after_warmup_s": timing.loop_after_warmup_s,
+            "monitor_s": timing.monitor_s,
+            "fleet_s": timing.fleet_s,
+            "connected_steps": float(timing.connected_steps),
             "sim_s_per_wall_s": outcome.sim_time_s / wall if wall > 0 else float("nan"),
         },
         sumo_files=files,
