@@ -74,6 +74,8 @@ class RunResult:
     traffic: Mapping[str, Any] = field(default_factory=dict)
     #: status error from an exception inside the run: its traceback (``run.json``)
     traceback: str = field(repr=False, default="")
+    #: merges.csv's rows: one per merging vehicle (metrics/merges.py)
+    merges: tuple[Mapping[str, Any], ...] = field(repr=False, default=())
 
     def __post_init__(self) -> None:
         if not isinstance(self.table, HistoryTable):  # a DataFrame given as the history
@@ -130,7 +132,7 @@ class RunResult:
         from sumo_erss.metrics.export import write_run
 
         out = Path(out_dir)
-        write_run(out, self.kpi_row(), self.history, self.meta(), self.sumo_files)
+        write_run(out, self.kpi_row(), self.history, self.meta(), self.sumo_files, self.merges)
         return out
 
 
@@ -283,7 +285,7 @@ def _kpis(cfg: ScenarioConfig, outcome: RunOutcome) -> dict[str, Any]:
 def _result(
     cfg: ScenarioConfig, outcome: RunOutcome, kpis: dict[str, Any], files: dict[str, Path]
 ) -> RunResult:
-    traffic = {k: v for k, v in outcome.traffic.items() if k != "kpis"}
+    traffic = {k: v for k, v in outcome.traffic.items() if k not in ("kpis", "merges")}
     wall = outcome.wall_time_s
     return RunResult(
         scenario=cfg.name,
@@ -309,6 +311,7 @@ def _result(
         sumo_files=files,
         traffic=traffic,
         traceback=outcome.traceback,
+        merges=tuple(outcome.traffic.get("merges", ())),
     )
 
 

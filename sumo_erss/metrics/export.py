@@ -8,7 +8,7 @@ import math
 import os
 import shutil
 import tempfile
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
@@ -18,6 +18,7 @@ import pandas as pd
 from sumo_erss.errors import InputError
 from sumo_erss.metrics.folder_lock import folder_lock
 from sumo_erss.metrics.kpis import KPI_COLUMNS
+from sumo_erss.metrics.merge_sources import write_merges_csv
 
 ID_COLUMNS: tuple[str, ...] = ("scenario", "planner", "seed", "status")
 
@@ -28,7 +29,7 @@ def kpi_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
 
 
 #: what a run folder holds: its three files and the figures ``plot`` draws into it
-RUN_FILES: tuple[str, ...] = ("kpis.csv", "trajectory.csv", "run.json")
+RUN_FILES: tuple[str, ...] = ("kpis.csv", "trajectory.csv", "run.json", "merges.csv")
 #: the folder of SUMO's own outputs inside a run folder (``sim.sumo_outputs``)
 SUMO_DIR = "sumo"
 #: the figures ``sumo-erss plot`` draws into a run folder (exact names: any other file,
@@ -170,13 +171,15 @@ def write_run(
     history: pd.DataFrame,
     meta: dict[str, Any],
     sumo_files: Mapping[str, Path] | None = None,
+    merges: Sequence[Mapping[str, object]] = (),
 ) -> None:
     """Write the three files of one run into ``out_dir``, atomically: they are written into
     a folder beside it, which then takes its place, so a reader sees the previous run or
     this one, never a mix, and no file of another run is left next to these. SUMO's own
     output files (``sumo_files``, by kind) are copied into ``out_dir/sumo/``. The figures
     ``plot`` drew into the previous run folder are kept (copied into the new one): they
-    show the previous run until ``plot`` draws them again."""
+    show the previous run until ``plot`` draws them again. ``merges``: merges.csv's rows
+    (metrics/merges.py), one per merging vehicle."""
     ensure_writable(Path(out_dir))
     out = Path(out_dir).resolve()
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -184,6 +187,7 @@ def write_run(
     try:
         kpis.to_csv(tmp / "kpis.csv", index=False, float_format="%.6g")
         history.to_csv(tmp / "trajectory.csv", index=False, float_format="%.6f")
+        write_merges_csv(merges, tmp / "merges.csv")
         (tmp / "run.json").write_text(
             json.dumps(_jsonable(meta), indent=2, sort_keys=False) + "\n", encoding="utf-8"
         )

@@ -26,12 +26,13 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
+from sumo_erss.metrics.merges import MERGE_METRICS, merge_metric_rows
 from sumo_erss.metrics.registry import Metric, MetricGroup
 
 NAN = float("nan")
 
-#: The traffic KPI columns and what they are (kpis.csv, after the history's KPIs).
-TRAFFIC_METRICS: tuple[tuple[str, str, str], ...] = (
+#: The traffic KPI columns read here and what they are.
+_OWN_METRICS: tuple[tuple[str, str, str], ...] = (
     ("traffic_dangerous_per_veh_km", "1/km",
      "RSS-dangerous episodes between SUMO-driven vehicles per vehicle-km they drove"),
     ("bg_time_loss_s_mean", "s",
@@ -41,15 +42,19 @@ TRAFFIC_METRICS: tuple[tuple[str, str, str], ...] = (
     ("merge_throughput_vph", "veh/h",
      "vehicles through the loops just past the merge after the takeover, per hour"),
 )  # fmt: skip
+#: Every KPI column from SUMO's outputs (kpis.csv, after the history's KPIs): these and
+#: the merge metrics' per-run medians (metrics/merges.py).
+TRAFFIC_METRICS: tuple[tuple[str, str, str], ...] = (*_OWN_METRICS, *MERGE_METRICS)
 
 
 def traffic_metric_rows() -> tuple[Metric, ...]:
     """The traffic KPIs as registry entries (for the KPI reference; computed here, not
     from the history)."""
-    return tuple(
+    own = tuple(
         Metric(name, unit, MetricGroup.TRAFFIC, text, _not_from_history)
-        for name, unit, text in TRAFFIC_METRICS
+        for name, unit, text in _OWN_METRICS
     )
+    return (*own, *merge_metric_rows())
 
 
 def _not_from_history(_h: object) -> float:

@@ -31,6 +31,7 @@ from typing import Any
 
 from sumo_erss.comm.v2v import V2VBus
 from sumo_erss.metrics.history_table import HistoryTable
+from sumo_erss.metrics.merge_sources import run_merges
 from sumo_erss.metrics.traffic import dangerous_by_type, traffic_kpis
 from sumo_erss.planning.base import PlannerContext, SteeringLimits
 from sumo_erss.planning.registry import make_planner, planner_entry
@@ -155,6 +156,7 @@ def with_traffic_outputs(
             options,
             outputs=(*options.outputs, *files.outputs),
             additional_files=(*options.additional_files, *extra),
+            extra_args=(*options.extra_args, *files.args),
         ),
         files,
     )
@@ -393,4 +395,6 @@ class CoSimulation:
             files, events, cfg.ego.id, ours, km, t_from, self.run_state.last_time_s
         )
         totals["dangerous_per_veh_km_by_type"] = dangerous_by_type(events, ours, km)
+        rows, kpis = run_merges(files, self.geometry, history, cfg.additional, ours)
+        totals["merges"], totals["kpis"] = rows, {**totals["kpis"], **kpis}  # merges.csv
         return totals
