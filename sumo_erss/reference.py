@@ -83,6 +83,10 @@ KEY_DOCS: dict[str, str] = {
     "background.rss_preset": "the RSS preset SUMO-driven vehicles are judged by in the "
     "responsibility monitor; empty: the scenario's [rss] (docs/responsibility.md)",
     "background.rss_presets": "a table vType = preset that overrides rss_preset per vType",
+    "background.drivers": "the background's vTypes: SUMO's defaults or the ones calibrated "
+    "against exiD merges (docs/realism.md)",
+    "background.driver_tuning": "changes to the calibrated cars and trucks, e.g. "
+    "'car.lcStrategic=0.3 truck.maxSpeedLat=0.8' (a calibration study sweeps it)",
     "planner.name": "the planner (sumo-erss planners, or package.module:Class)",
     "planner.sensor_range_m": "how far the ego sees",
     "planner.rho_lc_s": "rho_lc, the longest lane change",
@@ -257,6 +261,7 @@ def _choices() -> dict[str, tuple[str, ...]]:
     from sumo_erss.safety.params import RSS_PRESETS
     from sumo_erss.scenario.config import (
         DEMAND_LEVELS,
+        DRIVER_SETS,
         SUMO_OUTPUT_FORMATS,
         SUMO_OUTPUTS,
         VEHICLE_ROLES,
@@ -264,6 +269,7 @@ def _choices() -> dict[str, tuple[str, ...]]:
 
     return {
         "background.demand": DEMAND_LEVELS,
+        "background.drivers": DRIVER_SETS,
         "background.rss_preset": ("", *RSS_PRESETS),
         "rss.preset": tuple(RSS_PRESETS),
         "vehicles.role": VEHICLE_ROLES,

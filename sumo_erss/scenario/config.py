@@ -32,6 +32,34 @@ SUMO_ARGS_RESERVED: tuple[str, ...] = (
     "-S", "-Q",
 )  # fmt: skip
 VEHICLE_ROLES: tuple[str, ...] = ("ego", "main", "platoon", "obstacle")
+#: the background's drivers (``background.drivers``, scenario/drivers.py)
+DRIVER_SETS: tuple[str, ...] = ("calibrated", "sumo-default")
+#: the vType attributes ``background.driver_tuning`` may change (numbers)
+DRIVER_TUNABLE: tuple[str, ...] = (
+    "accel", "decel", "tau", "minGap", "sigma", "speedFactor", "speedDev", "maxSpeedLat",
+    "lcStrategic", "lcCooperative", "lcSpeedGain", "lcKeepRight", "lcAssertive", "lcSigma",
+    "lcLookaheadLeft", "lcSpeedGainRight", "lcImpatience", "lcMaxSpeedLatStanding",
+    "lcMaxSpeedLatFactor", "lcAccelLat",
+)  # fmt: skip
+
+
+def parse_driver_tuning(text: str) -> tuple[tuple[str, str, float], ...]:
+    """``"car.lcStrategic=0.3 truck.maxSpeedLat=0.8"`` as (group, attribute, value)."""
+    out = []
+    for item in text.replace(";", " ").split():
+        key, eq, value = item.partition("=")
+        group, _, attr = key.partition(".")
+        if not eq or group not in ("car", "truck") or attr not in DRIVER_TUNABLE:
+            raise ValueError(
+                f"background.driver_tuning: {item!r} must be car.ATTR=NUMBER or "
+                f"truck.ATTR=NUMBER with ATTR one of {', '.join(DRIVER_TUNABLE)}"
+            )
+        try:
+            number = float(value)
+        except ValueError:
+            raise ValueError(f"background.driver_tuning: {item!r}: not a number") from None
+        out.append((group, attr, number))
+    return tuple(out)
 
 
 def _check_sumo_outputs(outputs: tuple[str, ...], fmt: str) -> None:
@@ -165,8 +193,17 @@ class BackgroundConfig:
     rss_preset: str = ""
     #: per vType id, a preset that replaces ``rss_preset`` for that type
     rss_presets: tuple[tuple[str, str], ...] = ()
+    #: one of DRIVER_SETS: SUMO's default vTypes or the calibrated ones (docs/realism.md)
+    drivers: str = "sumo-default"
+    #: changes to the calibrated background types, e.g. "car.lcStrategic=0.3"
+    driver_tuning: str = ""
 
     def __post_init__(self) -> None:
+        if self.drivers not in DRIVER_SETS:
+            raise ValueError(
+                f"background.drivers: must be one of {', '.join(DRIVER_SETS)}, got {self.drivers!r}"
+            )
+        parse_driver_tuning(self.driver_tuning)
         check_range("background", "scale", self.scale, 0.0, 100.0, low_open=True)
         check_range("background", "connected_share", self.connected_share, 0.0, 1.0)
         check_range("background", "non_responsive_share", self.non_responsive_share, 0.0, 1.0)

@@ -31,6 +31,7 @@ from sumo_erss.scenario.config import (
     SimConfig,
     VehicleConfig,
 )
+from sumo_erss.scenario.drivers import with_drivers
 from sumo_erss.vehicle.actuator import ActuatorParams
 from sumo_erss.vehicle.platoon import CaccParams
 
@@ -291,7 +292,7 @@ def load_scenario(
     if not isinstance(additional, list):
         raise InputError(f"{path}: additional must be a list of file paths")
     try:
-        return ScenarioConfig(
+        cfg = ScenarioConfig(
             name=_coerce(data["name"], str, "name", path),
             description=_coerce(data.get("description", ""), str, "description", path),
             network=_path(base, data["network"], "network", path),
@@ -314,6 +315,7 @@ def load_scenario(
         raise  # it names the file already
     except ValueError as exc:
         raise InputError(f"{path}: {exc}") from None
+    return with_drivers(cfg, path)  # the background's vTypes (scenario/drivers.py)
 
 
 def _fill_from_zone(data: dict[str, Any], path: Path) -> dict[str, Any]:
@@ -421,4 +423,6 @@ _BACKGROUND_SCALARS: dict[str, type] = {
     "connected_share": float,
     "non_responsive_share": float,
     "rss_preset": str,
+    "drivers": str,
+    "driver_tuning": str,
 }
