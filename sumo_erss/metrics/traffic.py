@@ -10,6 +10,8 @@ Read from SUMO's own outputs (``sim/traffic_outputs.py``), not computed by hand:
   default: NaN means no such conflict);
 * ``merge_throughput_vph``: the vehicles the induction loops just past the merge counted
   from the takeover to the end, per hour;
+* ``capacity_vph`` and its companions: the highest 5-min flow past the merge before
+  breakdown, over the whole run (``metrics/capacity.py``);
 
 and from the RSS monitor's events (``safety/responsibility.py``):
 
@@ -26,6 +28,7 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
+from sumo_erss.metrics.capacity import CAPACITY_METRICS, capacity_kpis, capacity_metric_rows
 from sumo_erss.metrics.merges import MERGE_METRICS, merge_metric_rows
 from sumo_erss.metrics.registry import Metric, MetricGroup
 
@@ -44,7 +47,11 @@ _OWN_METRICS: tuple[tuple[str, str, str], ...] = (
 )  # fmt: skip
 #: Every KPI column from SUMO's outputs (kpis.csv, after the history's KPIs): these and
 #: the merge metrics' per-run medians (metrics/merges.py).
-TRAFFIC_METRICS: tuple[tuple[str, str, str], ...] = (*_OWN_METRICS, *MERGE_METRICS)
+TRAFFIC_METRICS: tuple[tuple[str, str, str], ...] = (
+    *_OWN_METRICS,
+    *CAPACITY_METRICS,
+    *MERGE_METRICS,
+)
 
 
 def traffic_metric_rows() -> tuple[Metric, ...]:
@@ -54,7 +61,7 @@ def traffic_metric_rows() -> tuple[Metric, ...]:
         Metric(name, unit, MetricGroup.TRAFFIC, text, _not_from_history)
         for name, unit, text in _OWN_METRICS
     )
-    return (*own, *merge_metric_rows())
+    return (*own, *capacity_metric_rows(), *merge_metric_rows())
 
 
 def _not_from_history(_h: object) -> float:
@@ -187,6 +194,7 @@ def traffic_kpis(
         "bg_time_loss_s_mean": NAN,
         "bg_ssm_min_ttc_s": NAN,
         "merge_throughput_vph": NAN,
+        **{name: NAN for name, _, _ in CAPACITY_METRICS},
     }
     if "tripinfo" in files:
         out["bg_time_loss_s_mean"] = time_loss_mean(files["tripinfo"], ours, t_from_s)
@@ -194,4 +202,5 @@ def traffic_kpis(
         out["bg_ssm_min_ttc_s"] = ssm_min_ttc(files["ssm"], ego_id, ours, t_from_s)
     if "loops" in files:
         out["merge_throughput_vph"] = throughput_vph(files["loops"], t_from_s, t_end_s)
+        out.update(capacity_kpis(files["loops"]))  # (the whole run, from t = 0)
     return {k: (round(v, 6) if math.isfinite(v) else NAN) for k, v in out.items()}

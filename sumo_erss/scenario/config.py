@@ -13,7 +13,8 @@ from sumo_erss.safety.params import RSS_PRESETS, RssParams
 from sumo_erss.vehicle.actuator import ActuatorParams
 from sumo_erss.vehicle.platoon import CaccParams
 
-DEMAND_LEVELS: tuple[str, ...] = ("none", "light", "medium", "heavy", "source")
+#: (``steps``: demand rising in steps, the merge-capacity scenarios; docs/kpis.md)
+DEMAND_LEVELS: tuple[str, ...] = ("none", "light", "medium", "heavy", "source", "steps")
 #: SUMO's own outputs a run can write (``sim.sumo_outputs``, ``--sumo-output``)
 SUMO_OUTPUTS: tuple[str, ...] = ("fcd", "tripinfo", "summary", "collision", "ssm", "lanechange")
 #: their file formats (``sim.sumo_output_format``); csv and parquet need SUMO >= 1.24
