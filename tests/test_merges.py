@@ -92,7 +92,9 @@ def _merges(out: Path) -> list[dict[str, str]]:
 
 
 def test_merges_csv_from_sumo_lc2013_jumps_and_the_ego_from_its_history(tmp_path: Path) -> None:
-    res = run("merge-dense", planner="eramp-c", seed=1)
+    res = run(
+        "merge-dense", planner="eramp-c", seed=1, overrides={"background.drivers": "sumo-default"}
+    )
     res.write(tmp_path)
     rows = _merges(tmp_path)
     sumo = [r for r in rows if r["source"] == "sumo" and r["crossed"] == "true"]
