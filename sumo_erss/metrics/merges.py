@@ -211,3 +211,16 @@ def merge_kpis(rows: Sequence[Mapping[str, object]]) -> dict[str, float]:
     for name, _, _ in _GAPS:
         out[name] = _median(float(str(r[name[len("merge_") :]])) for r in sumo)
     return {k: (round(v, 6) if math.isfinite(v) else NAN) for k, v in out.items()}
+
+
+#: exiD's ranges of the per-site means (Li et al., arXiv 2303.11531; docs/realism.md):
+#: kpis.csv column -> (low, high); trucks have no lateral-speed figure of their own
+EXID_RANGES: dict[str, tuple[float, float]] = {
+    "merge_car_lc_share": (0.31, 0.46),
+    "merge_car_speed_mps": (21.5, 25.1),
+    "merge_car_time_on_lane_s": (2.2, 4.7),
+    "merge_car_lat_speed_mps": (0.8, 1.3),
+    "merge_truck_lc_share": (0.44, 0.60),
+    "merge_truck_speed_mps": (19.2, 23.2),
+    "merge_truck_time_on_lane_s": (3.6, 7.1),
+}

@@ -14,6 +14,7 @@ import pandas as pd
 
 from sumo_erss.errors import InputError
 from sumo_erss.studies.adherence import adherence_section
+from sumo_erss.studies.realism_report import exid_section
 from sumo_erss.studies.summary import summarise
 from sumo_erss.studies.table import STUDY_JSON, read_runs
 from sumo_erss.viz.study_figures import (
@@ -150,6 +151,8 @@ def write_report(
         *_table(summary, params),
         "",
         *adherence_section(out, runs, meta, params),
+        "",
+        *exid_section(runs, params),
         "",
         "## Figures",
         "",
