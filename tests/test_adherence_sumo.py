@@ -64,13 +64,15 @@ def test_a_braking_partner_covers_its_v2v_chain_and_nothing_else() -> None:
 def test_assuming_a_vehicle_out_of_sight_keeps_the_ego_out_of_blame_at_the_lane_end() -> None:
     """merge-dense seed 35: the ego re-merges from standstill at the lane end while a car
     closes from beyond the 150 m sensor range; perceiving only what it sees, the ego is
-    blamed for the cut-in. Assuming a vehicle just out of sight, it waits instead."""
-    seen = api.run("merge-dense", planner="eramp-nc", seed=35)
+    blamed for the cut-in. Assuming a vehicle just out of sight, it waits instead. (The
+    situation arises in SUMO's default background traffic: pinned to it.)"""
+    default = {"background.drivers": "sumo-default"}
+    seen = api.run("merge-dense", planner="eramp-nc", seed=35, overrides=default)
     assumed = api.run(
         "merge-dense",
         planner="eramp-nc",
         seed=35,
-        overrides={"planner.occlusion": "assume_vehicle"},
+        overrides={**default, "planner.occlusion": "assume_vehicle"},
     )
     assert seen.kpis["ego_responsible_s"] > 1.0
     assert assumed.kpis["ego_responsible_s"] == 0.0
@@ -83,11 +85,17 @@ def test_a_change_takes_no_longer_than_the_duration_its_rules_checked() -> None:
     ego drives it (from its speed, accelerating to v_e*), and the decision records it. A
     re-merge from standstill took up to 0.9 s longer than the length / v_e* it was checked
     with before. Tolerance: 0.5 s (the tracker's lag beyond the planned profile; the
-    re-check every period covers the rest of the change as driven)."""
+    re-check every period covers the rest of the change as driven). The seeds' re-merges
+    are those of SUMO's default background traffic: pinned to it."""
     over = []
     checked = 0
     for seed in (2, 3, 9, 12):
-        r = api.run("merge-dense", planner="eramp-nc", seed=seed)
+        r = api.run(
+            "merge-dense",
+            planner="eramp-nc",
+            seed=seed,
+            overrides={"background.drivers": "sumo-default"},
+        )
         t = r.table.floats("t")[r.table["id"] == "ego"]
         s = r.table.floats("s")[r.table["id"] == "ego"]
         ego = [e for e in r.events if e.get("vehicle") == "ego"]
