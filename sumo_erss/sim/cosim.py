@@ -33,6 +33,7 @@ from pathlib import Path
 from typing import Any
 
 from sumo_erss.metrics.history_table import HistoryTable
+from sumo_erss.metrics.merge_sources import run_merges
 from sumo_erss.metrics.traffic import dangerous_by_type, traffic_kpis
 from sumo_erss.road.merge import MergeGeometry
 from sumo_erss.scenario.config import ScenarioConfig
@@ -136,6 +137,7 @@ def with_traffic_outputs(
             options,
             outputs=(*options.outputs, *files.outputs),
             additional_files=(*options.additional_files, *extra),
+            extra_args=(*options.extra_args, *files.args),
         ),
         files,
     )
@@ -359,4 +361,6 @@ class CoSimulation:
             files, events, cfg.ego.id, ours, km, t_from, self.run_state.last_time_s
         )
         totals["dangerous_per_veh_km_by_type"] = dangerous_by_type(events, ours, km)
+        rows, kpis = run_merges(files, self.geometry, history, cfg.additional, ours)
+        totals["merges"], totals["kpis"] = rows, {**totals["kpis"], **kpis}  # merges.csv
         return totals
