@@ -10,6 +10,7 @@ from sumo_erss.checks import check_range
 from sumo_erss.comm.v2v import V2VConfig
 from sumo_erss.planning.config import PlannerConfig
 from sumo_erss.safety.params import RSS_PRESETS, RssParams
+from sumo_erss.scenario.automation import AutomationConfig
 from sumo_erss.vehicle.actuator import ActuatorParams
 from sumo_erss.vehicle.platoon import CaccParams
 
@@ -284,6 +285,8 @@ class ScenarioConfig:
     v2v: V2VConfig = field(default_factory=V2VConfig)
     platoon: CaccParams = field(default_factory=CaccParams)
     actuator: ActuatorParams = field(default_factory=ActuatorParams)
+    #: background vehicles driven by the planner (docs/automation.md)
+    automation: AutomationConfig = field(default_factory=AutomationConfig)
     source: Path | None = None
 
     def __post_init__(self) -> None:

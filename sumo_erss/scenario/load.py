@@ -23,6 +23,7 @@ from sumo_erss.comm.v2v import V2VConfig
 from sumo_erss.errors import InputError
 from sumo_erss.planning.config import PlannerConfig
 from sumo_erss.safety.params import RSS_PRESETS, RssParams, rss_preset
+from sumo_erss.scenario.automation import AutomationConfig
 from sumo_erss.scenario.catalogue import from_package_ref
 from sumo_erss.scenario.config import (
     BackgroundConfig,
@@ -42,6 +43,7 @@ _SECTIONS: dict[str, type] = {
     "v2v": V2VConfig,
     "platoon": CaccParams,
     "actuator": ActuatorParams,
+    "automation": AutomationConfig,
 }
 
 
@@ -299,15 +301,9 @@ def load_scenario(
                 _path(base, a, f"additional[{i}]", path) for i, a in enumerate(additional)
             ),
             seed=_coerce(data.get("seed", 1), int, "seed", path),
-            sim=sections["sim"],
-            road=sections["road"],
             background=background,
-            planner=sections["planner"],
-            rss=sections["rss"],
-            v2v=sections["v2v"],
-            platoon=sections["platoon"],
-            actuator=sections["actuator"],
             vehicles=vehicles,
+            **sections,  # sim, road, planner, rss, v2v, platoon, actuator, automation
             source=path.resolve(),
         )
     except InputError:

@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from sumo_erss.errors import InputError
+from sumo_erss.scenario.automation_checks import check_automation
 from sumo_erss.scenario.config import ScenarioConfig, VehicleConfig
 from sumo_erss.scenario.sumo_options import check_sumo_args
 
@@ -274,6 +275,7 @@ def preflight(cfg: ScenarioConfig, cache: FileCache | None = None) -> None:
         route_roots.append(route_root)
     types = _type_ids([*roots, *route_roots])
     vmax = _type_max_speeds([*roots, *route_roots])
+    check_automation(cfg, types, route_roots)
     for v in cfg.vehicles:
         _check_vehicle(cfg, v, net, types, vmax)
     known = {v.id for v in cfg.vehicles}
