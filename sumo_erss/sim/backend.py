@@ -8,6 +8,7 @@ Every SUMO exception is converted into :class:`SumoError`.
 
 from __future__ import annotations
 
+import importlib
 import math
 import os
 import sys
@@ -44,15 +45,8 @@ __all__ = [
 
 
 def _load_module(backend: str) -> ModuleType:
-    if backend == "libsumo":
-        import libsumo
-
-        lib: ModuleType = libsumo
-        return lib
-    import traci
-
-    remote: ModuleType = traci
-    return remote
+    """libsumo, or traci for any other backend (imported on first use)."""
+    return importlib.import_module("libsumo" if backend == "libsumo" else "traci")
 
 
 class SumoBackend:
