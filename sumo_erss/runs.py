@@ -27,6 +27,7 @@ from sumo_erss.scenario.catalogue import resolve
 from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.scenario.load import load_scenario
 from sumo_erss.scenario.preflight import preflight
+from sumo_erss.sim.automation_outputs import vehicle_frame
 from sumo_erss.sim.cosim import CoSimulation, GuiOptions, RunOutcome, sumo_output_files
 from sumo_erss.sim.recorder import TRAJECTORY_COLUMNS
 from sumo_erss.sim.step import Ending, Status, StepListener
@@ -130,7 +131,9 @@ class RunResult:
         from sumo_erss.metrics.export import write_run
 
         out = Path(out_dir)
-        write_run(out, self.kpi_row(), self.history, self.meta(), self.sumo_files)
+        rows = self.traffic.get("automated_vehicles")
+        vehicles = None if rows is None else vehicle_frame(rows)
+        write_run(out, self.kpi_row(), self.history, self.meta(), self.sumo_files, vehicles)
         return out
 
 

@@ -28,7 +28,7 @@ def kpi_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
 
 
 #: what a run folder holds: its three files and the figures ``plot`` draws into it
-RUN_FILES: tuple[str, ...] = ("kpis.csv", "trajectory.csv", "run.json")
+RUN_FILES: tuple[str, ...] = ("kpis.csv", "trajectory.csv", "run.json", "vehicles.csv")
 #: the folder of SUMO's own outputs inside a run folder (``sim.sumo_outputs``)
 SUMO_DIR = "sumo"
 #: the figures ``sumo-erss plot`` draws into a run folder (exact names: any other file,
@@ -170,8 +170,10 @@ def write_run(
     history: pd.DataFrame,
     meta: dict[str, Any],
     sumo_files: Mapping[str, Path] | None = None,
+    vehicles: pd.DataFrame | None = None,
 ) -> None:
-    """Write the three files of one run into ``out_dir``, atomically: they are written into
+    """Write the three files of one run (and with ``[automation]``, vehicles.csv: one row
+    per automated vehicle) into ``out_dir``, atomically: they are written into
     a folder beside it, which then takes its place, so a reader sees the previous run or
     this one, never a mix, and no file of another run is left next to these. SUMO's own
     output files (``sumo_files``, by kind) are copied into ``out_dir/sumo/``. The figures
@@ -184,6 +186,8 @@ def write_run(
     try:
         kpis.to_csv(tmp / "kpis.csv", index=False, float_format="%.6g")
         history.to_csv(tmp / "trajectory.csv", index=False, float_format="%.6f")
+        if vehicles is not None:
+            vehicles.to_csv(tmp / "vehicles.csv", index=False, float_format="%.6g")
         (tmp / "run.json").write_text(
             json.dumps(_jsonable(meta), indent=2, sort_keys=False) + "\n", encoding="utf-8"
         )

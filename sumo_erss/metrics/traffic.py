@@ -94,6 +94,33 @@ def time_loss_mean(tripinfo: Path, ours: frozenset[str], t_from_s: float) -> flo
     return sum(losses) / len(losses) if losses else NAN
 
 
+def time_loss_by_origin(
+    tripinfo: Path, ours: frozenset[str], t_from_s: float, main_edges: frozenset[str]
+) -> tuple[float, float]:
+    """Mean ``timeLoss`` of the ramp's and of the main road's vehicles (a vehicle that
+    departs on one of ``main_edges`` is the main road's), with :func:`time_loss_mean`'s
+    choice of trips."""
+    losses: tuple[list[float], list[float]] = ([], [])
+    for r in _rows(tripinfo, "tripinfo"):
+        arrival, loss = _float(r.get("arrival")), _float(r.get("timeLoss"))
+        if r.get("id") in ours or not math.isfinite(loss) or 0 <= arrival < t_from_s:
+            continue
+        edge = str(r.get("departLane", "")).rsplit("_", 1)[0]
+        losses[edge in main_edges].append(loss)
+    return tuple(sum(x) / len(x) if x else NAN for x in losses)  # type: ignore[return-value]
+
+
+def bottleneck_speed(loops: Path, t_from_s: float) -> float:
+    """The loops' mean speed over the whole intervals from the takeover on, weighted by the
+    vehicles each counted (an interval without one reports -1 and weighs nothing), m/s."""
+    n, total = 0.0, 0.0
+    for r in _rows(loops, "interval"):
+        count, speed = _float(r.get("nVehContrib")), _float(r.get("speed"))
+        if _float(r.get("begin")) >= t_from_s - 1e-9 and count > 0 and speed >= 0:
+            n, total = n + count, total + count * speed
+    return total / n if n > 0 else NAN
+
+
 def ssm_min_ttc(ssm: Path, ego_id: str, ours: frozenset[str], t_from_s: float) -> float:
     if not ssm.is_file():
         return NAN

@@ -69,7 +69,7 @@ class SumoBackend:
         self._hub: str | None = None
         self._hub_radius_m = 0.0
         # what does not change during a vehicle's trip: length (m), width (m), vType
-        # (nothing here changes them; a command that did would have to drop the entry)
+        # (set_type changes them: it drops the vehicle's entry)
         self._static: dict[str, tuple[float, float, str]] = {}
         self._last_centre: dict[str, Position3] = {}
         self._process: SumoProcess | None = None  # the TraCI backend's SUMO
@@ -413,6 +413,11 @@ class SumoBackend:
 
     def set_max_speed(self, vid: str, speed_mps: float) -> None:
         self._call("setMaxSpeed", self.api.vehicle.setMaxSpeed, vid, float(speed_mps))
+
+    def set_type(self, vid: str, type_id: str) -> None:
+        """Give ``vid`` the vType ``type_id`` (its length, width, type read anew)."""
+        self._call("setType", self.api.vehicle.setType, vid, type_id)
+        self._static.pop(vid, None)
 
     def set_color(self, vid: str, rgba: tuple[int, int, int, int]) -> None:
         self._call("setColor", self.api.vehicle.setColor, vid, rgba)

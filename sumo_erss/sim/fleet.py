@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sumo_erss.comm.v2v import Delivered, Message, StateBeacon, V2VBus
-from sumo_erss.planning.base import ObjectObs
+from sumo_erss.planning.base import ObjectObs, Phase
 from sumo_erss.planning.scene import SceneIndex
 from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.sim.backend import LaneChangeMode, SpeedMode, SumoBackend
@@ -63,6 +63,8 @@ class Command:
     cooperating: bool
     #: the cooperation it has accepted is a braking one (it opens a gap ahead of itself)
     braking: bool = False
+    #: the history's phase (None: cooperating or CACC); an automated vehicle's planner's
+    phase: Phase | None = None
 
 
 class ConnectedFleet:
@@ -91,6 +93,10 @@ class ConnectedFleet:
         self._judged: set[str] = set()
         self._commanded: set[str] = set()  # background vehicles we command now
         self.beacons: dict[str, StateBeacon] = {}
+        #: automated vehicles (sim/automation.py): they beacon and answer requests; what
+        #: reaches them waits in their inbox here for their planners
+        self.automated: dict[str, ConnectedAgent] = {}
+        self.automated_inbox: dict[str, list[Delivered]] = {}
         self._beacon_every = max(round(cfg.v2v.beacon_period_s / cfg.sim.step_length_s), 1)
         self.observe_radius_m = min(cfg.sim.observe_radius_m, 150.0)
 
@@ -100,10 +106,12 @@ class ConnectedFleet:
 
     def __contains__(self, vid: object) -> bool:
         """Is ``vid`` V2V-equipped (the scenario's or background)?"""
-        return vid in self.agents or vid in self.background
+        return vid in self.agents or vid in self.background or vid in self.automated
 
     def _all_agents(self) -> dict[str, ConnectedAgent]:
-        return {**self.agents, **self.background} if self.background else self.agents
+        if not (self.background or self.automated):
+            return self.agents
+        return {**self.agents, **self.background, **self.automated}
 
     def equip(self, sumo: SumoBackend, seen: Iterable[str]) -> None:
         """Draw, once per SUMO-inserted vehicle seen, whether it is V2V-equipped."""
@@ -151,6 +159,8 @@ class ConnectedFleet:
                 if inbox is None and not agent.has_pending:
                     continue  # nothing to receive, nothing to answer
                 agent.receive(now_s, inbox or [], self.bus.decide)
+                if inbox and vid in self.automated:
+                    self.automated_inbox.setdefault(vid, []).extend(inbox)
                 for msg in agent.outbox(now_s):
                     self.bus.send(msg)
             for_ego.extend(delivered.get(self.ego_id, []))
@@ -163,7 +173,8 @@ class ConnectedFleet:
     def send_beacons(self, step: int, now_s: float, tracks: dict[str, ObjectObs]) -> None:
         if step % self._beacon_every:
             return
-        for vid in (self.ego_id, *sorted(self.adopted), *sorted(self.background)):
+        everyone = (*sorted(self.adopted), *sorted(self.background), *sorted(self.automated))
+        for vid in (self.ego_id, *everyone):
             o = tracks.get(vid)
             if o is not None:
                 self.bus.send(

@@ -155,7 +155,7 @@ class HistoryRecorder(StepListener):
 
     def after_step(self, sumo: SumoBackend, step: StepState) -> None:
         for vid, cmd in step.commands.items():
-            phase = Phase.COOPERATING if cmd.cooperating else Phase.CACC
+            phase = cmd.phase or (Phase.COOPERATING if cmd.cooperating else Phase.CACC)
             self._record_other(step, step.tracks[vid], self.roles[vid], phase, cmd.speed_mps)
         for vid, speed in step.scripted.items():
             if vid in step.tracks and vid in step.snap.vehicles:

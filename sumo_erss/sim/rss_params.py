@@ -12,7 +12,7 @@ scripted obstacles) have the scenario's ``[rss]``; SUMO-driven vehicles have
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from sumo_erss.safety.params import RssParams, rss_preset
 from sumo_erss.scenario.config import ScenarioConfig
@@ -34,6 +34,9 @@ class VehicleRss:
     scenario: RssParams
     background: RssParams  # SUMO-driven vehicles of a vType not in by_type
     by_type: Mapping[str, RssParams]  # SUMO-driven vehicles by vType
+    #: background vehicles the planner drives (sim/automation.py adds them at the
+    #: takeover): judged by the planner's parameters, as the ego is
+    automated: set[str] = field(default_factory=set)
 
     def __post_init__(self) -> None:
         if not self.ego_id:
@@ -57,7 +60,7 @@ class VehicleRss:
 
     def of(self, vid: str, vtype: str = "") -> RssParams:
         """The parameters of vehicle ``vid`` (of SUMO vType ``vtype``)."""
-        if vid == self.ego_id:
+        if vid == self.ego_id or vid in self.automated:
             return self.ego
         if vid in self.controlled:
             return self.scenario
