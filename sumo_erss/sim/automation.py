@@ -3,9 +3,10 @@ each driven by its own instance of the run's planner (docs/automation.md).
 
 Each step, after the perception and the ego's V2V round, :class:`AutomatedFleet`
 
-1. judges every SUMO-inserted vehicle once, where it first reaches the corridor: on an
-   acceleration (merge) lane it is a ramp car, on a target lane a main-road car; it is
-   automated when its seeded draw is below that role's share
+1. judges every SUMO-inserted vehicle once, where it first reaches the corridor's merge
+   or target lanes: on an acceleration (merge) lane it is a ramp car, on the first
+   target lane a main-road car (on a later one it came from a left lane: not a
+   candidate); it is automated when its seeded draw is below that role's share
    (:meth:`~sumo_erss.scenario.automation.AutomationConfig.selects`);
 2. takes the automated ones over there (as the ego is: modes off, the vType of
    ``automation.vtype``, observed and read every step); their model state starts at
@@ -83,8 +84,12 @@ class AutomatedFleet(StepListener):
         self.responsible_s: dict[str, float] = {}  # RSS blame while we drive it, s
         self._judged: set[str] = set()
         self._ours = frozenset({cfg.ego.id, *(v.id for v in cfg.vehicles)})
-        self._roles = {
-            **{lane: AutomatedRole.MAIN for lane in cfg.road.target_lanes},
+        # where a vehicle is judged: on an acceleration lane (a ramp car), on the first
+        # target lane (a main-road car entering the corridor); one first seen on another
+        # target lane entered it elsewhere (from a left lane): it stays SUMO's
+        self._roles: dict[str, AutomatedRole | None] = {
+            **{lane: None for lane in cfg.road.target_lanes[1:]},
+            cfg.road.target_lanes[0]: AutomatedRole.MAIN,
             **{lane: AutomatedRole.RAMP for lane in cfg.road.merge_lanes},
         }
         self._u_max = max(self.auto.ramp_share, self.auto.main_share)
@@ -122,11 +127,12 @@ class AutomatedFleet(StepListener):
             if vid in self.fleet.background or draw_u(self.cfg.seed, vid) >= self._u_max:
                 self._judged.add(vid)
                 continue
-            role = self._roles.get(sumo.lane_id(vid))
-            if role is None:
+            lane = sumo.lane_id(vid)
+            if lane not in self._roles:
                 continue  # not on the corridor yet (on the ramp, upstream, a left lane)
             self._judged.add(vid)
-            if self.auto.selects(self.cfg.seed, vid, role):
+            role = self._roles[lane]
+            if role is not None and self.auto.selects(self.cfg.seed, vid, role):
                 self._take_over(sumo, vid, role)
 
     def _take_over(self, sumo: SumoBackend, vid: str, role: AutomatedRole) -> None:
