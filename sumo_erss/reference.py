@@ -130,6 +130,13 @@ KEY_DOCS: dict[str, str] = {
     "actuator.brake_jerk_mps3": (
         "the brake system's ramp when braking is urgent (R157 / AEB); >= the comfort jerks"
     ),
+    "automation.ramp_share": "share of the ramp's background cars the planner drives "
+    "(seeded per vehicle id, docs/automation.md)",
+    "automation.main_share": "share of the main road's background cars entering on the "
+    "first target lane that the planner drives",
+    "automation.vtype": "the vType the automated cars get at the takeover (the scenario's files')",
+    "automation.release": "after_merge: back to SUMO once merged and settled; never: driven "
+    "to the corridor's end",
     "vehicles.id": "unique id (the ego is the vehicle with role ego)",
     "vehicles.role": (
         "ego, main (a main-lane vehicle), platoon (connected, front to back) or obstacle (scripted)"
@@ -255,6 +262,7 @@ def _sections() -> list[tuple[str, type, dict[str, Any]]]:
 def _choices() -> dict[str, tuple[str, ...]]:
     from sumo_erss.planning.config import LaneChangeTrigger, Occlusion
     from sumo_erss.safety.params import RSS_PRESETS
+    from sumo_erss.scenario.automation import Release
     from sumo_erss.scenario.config import (
         DEMAND_LEVELS,
         SUMO_OUTPUT_FORMATS,
@@ -271,6 +279,7 @@ def _choices() -> dict[str, tuple[str, ...]]:
         "sim.sumo_output_format": SUMO_OUTPUT_FORMATS,
         "planner.lane_change_trigger": tuple(t.value for t in LaneChangeTrigger),
         "planner.occlusion": tuple(o.value for o in Occlusion),
+        "automation.release": tuple(r.value for r in Release),
     }
 
 

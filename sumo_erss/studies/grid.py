@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from sumo_erss.errors import InputError
+from sumo_erss.scenario.automation import AutomationConfig
 
 #: Values an axis may take: what a TOML scalar can be.
 Scalar = str | int | float | bool
@@ -311,12 +312,21 @@ def _canonical(value: Any, cache: dict[Path, str]) -> Any:
     return value
 
 
+#: sections added after the first studies, left out of a run's id at their defaults
+_ADDED_LATER: dict[str, Any] = {"automation": AutomationConfig()}
+
+
 def config_fingerprint(config: Any, cache: dict[Path, str] | None = None) -> dict[str, Any]:
     """The resolved config as plain data, file paths replaced by name and content hash
     (the scenario file's own path is left out: its content is the config)."""
     data = dataclasses.asdict(config)
     data.pop("source", None)
     data.pop("seed", None)
+    # a section added after studies were run is left out at its defaults: the runs
+    # before it keep their ids (the same runs: the section at its defaults does nothing)
+    for name, default in _ADDED_LATER.items():
+        if data.get(name) == dataclasses.asdict(default):
+            data.pop(name)
     out: dict[str, Any] = _canonical(data, {} if cache is None else cache)
     return out
 
