@@ -25,7 +25,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import time
 from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
@@ -94,7 +93,6 @@ class AutomatedFleet(StepListener):
         }
         self._u_max = max(self.auto.ramp_share, self.auto.main_share)
         self._end_s = geometry.reference.length_m - _END_MARGIN_M
-        self.wall_s = 0.0  # wall time of this part (sumo-erss bench), s
         self.vehicle_steps = 0  # automated vehicles driven, summed over the steps
 
     @property
@@ -111,12 +109,10 @@ class AutomatedFleet(StepListener):
     def after_step(self, sumo: SumoBackend, step: StepState) -> None:
         if not self.auto.active:
             return
-        t0 = time.perf_counter()
         present = sumo.present()
         self._judge(sumo, present)
         for vid in list(self.driving):
             self._drive(sumo, step, self.driving[vid], present)
-        self.wall_s += time.perf_counter() - t0
 
     # ------------------------------------------------------------------ selection
     def _judge(self, sumo: SumoBackend, present: frozenset[str]) -> None:
@@ -206,6 +202,7 @@ class AutomatedFleet(StepListener):
                 agreed is not None,
                 agreed is not None and agreed.braking,
                 phase=plan.phase if coop is None else Phase.COOPERATING,
+                partner=agreed.ego_id if agreed is not None else "",
             )
         if self._done(av, t, me.s_m):
             self._finish(sumo, av, t, present=True)

@@ -355,4 +355,5 @@ class CoSimulation:
             files, events, cfg.ego.id, ours, km, t_from, self.run_state.last_time_s
         )
         totals["dangerous_per_veh_km_by_type"] = dangerous_by_type(events, ours, km)
+        self.parts.automation.add_totals(totals, files, history, ours, t_from)
         return totals

@@ -65,6 +65,8 @@ class Command:
     braking: bool = False
     #: the history's phase (None: cooperating or CACC); an automated vehicle's planner's
     phase: Phase | None = None
+    #: the vehicle that asked for the cooperation it has accepted ("": the ego)
+    partner: str = ""
 
 
 class ConnectedFleet:
@@ -240,8 +242,9 @@ class ConnectedFleet:
         sumo.set_speed(vid, v_cmd)
         coop = agent.cooperation
         return Command(
-            a, v_cmd, pred.id if pred else "", coop is not None, coop is not None and coop.braking
-        )
+            a, v_cmd, pred.id if pred else "", coop is not None, coop is not None and coop.braking,
+            partner=coop.ego_id if coop is not None else "",
+        )  # fmt: skip
 
     def events(self) -> list[dict[str, object]]:
         equipped = [

@@ -16,6 +16,7 @@ from sumo_erss.safety.erss_coop import PlatoonSpacing
 from sumo_erss.safety.params import VehicleSize
 from sumo_erss.scenario.config import RoadConfig, ScenarioConfig, SimConfig
 from sumo_erss.sim.adoption import Adoption
+from sumo_erss.sim.automation import AutomatedFleet
 from sumo_erss.sim.clock import ClockConfig
 from sumo_erss.sim.collisions import CollisionCheck
 from sumo_erss.sim.ego_control import BicycleEgo, EgoControl, SumoDrivenEgo
@@ -94,6 +95,7 @@ class Parts:
     rss_monitor: RssMonitor
     history: HistoryRecorder
     termination: Termination
+    automation: AutomatedFleet  # the background vehicles the planner drives ([automation])
     before: tuple[StepListener, ...]
     after: tuple[StepListener, ...]
 
@@ -152,8 +154,9 @@ def build_parts(
     rss, native = shared.rss, shared.native
     history = HistoryRecorder(geometry, vehicle, rss, ego_id, fleet.roles, native, run)
     v2v = _v2v_round(cfg.sim, planner, ego_id, shared, timer)
+    auto = AutomatedFleet(cfg, geometry, context, vehicle, fleet, shared.takeovers, rss, run)
     after = (
-        Adoption(fleet, obstacles, shared.takeovers), ego, perception, *v2v, timer,
+        Adoption(fleet, obstacles, shared.takeovers), ego, perception, *v2v, timer, auto,
         collisions, timer.timed(monitor, Share.MONITOR), history, *listeners,
     )  # fmt: skip
     return Parts(
@@ -170,7 +173,8 @@ def build_parts(
         rss_monitor=monitor,
         history=history,
         termination=Termination(cfg, geometry, not shared.native, run),
-        before=(Insertion(cfg.vehicles, cfg.sim.warmup_s, run), ego, *listeners),
+        automation=auto,
+        before=(Insertion(cfg.vehicles, cfg.sim.warmup_s, run), ego, auto, *listeners),
         after=after,
     )
 

@@ -47,6 +47,20 @@ def covered_by_agreement(commands: Mapping[str, Command]) -> frozenset[str]:
     return frozenset(covered | chain)
 
 
+def agreed_pairs(commands: Mapping[str, Command], ego_id: str) -> frozenset[frozenset[str]]:
+    """The pairs V2V cooperation agreements cover: each vehicle that asked (the ego, or
+    an automated vehicle, docs/automation.md) with the vehicles its agreements cover
+    (:func:`covered_by_agreement` over its partners and the vehicles that follow by CACC)."""
+    asked = sorted({c.partner or ego_id for c in commands.values() if c.cooperating})
+    out: set[frozenset[str]] = set()
+    for who in asked:
+        mine = {
+            v: c for v, c in commands.items() if not c.cooperating or (c.partner or ego_id) == who
+        }
+        out |= {frozenset((vid, who)) for vid in covered_by_agreement(mine)}
+    return frozenset(out)
+
+
 class RssMonitor(StepListener):
     """Fills in ``StepState.dangers`` each step (judged once per control period)."""
 
@@ -75,9 +89,7 @@ class RssMonitor(StepListener):
         for o in step.tracks.values():
             if o.id != self.ego_id and o.id not in self.controlled:
                 self.background_m += max(o.speed_mps, 0.0) * period
-        agreed = frozenset(
-            frozenset((vid, self.ego_id)) for vid in covered_by_agreement(step.commands)
-        )
+        agreed = agreed_pairs(step.commands, self.ego_id)
         self._last = self.monitor.update(step.time_s, self.traffic(step), agreed)
         step.dangers = self._last
 

@@ -68,7 +68,11 @@ class ConnectedAgent:
         for item in inbox:
             msg = item.message
             if isinstance(msg, CooperationRequest | PlatoonCommand) and self.responsive:
-                accepted = decide()
+                # one cooperation at a time: a partner that holds (or is about to hold)
+                # another vehicle's agreement declines (with automated vehicles several
+                # ask; docs/automation.md). The draw is taken either way (the same draws
+                # as with one asking vehicle)
+                accepted = decide() and not self._busy_with_other(msg.sender)
                 braking = (
                     msg.response == "brake"
                     if isinstance(msg, CooperationRequest)
@@ -96,6 +100,7 @@ class ConnectedAgent:
                 isinstance(msg, CooperationEnd)
                 and self.cooperation is not None
                 and (msg.request_id == self.cooperation.request_id)
+                and msg.sender == self.cooperation.ego_id  # (ids are each asker's own)
             ):
                 self.log.append(
                     {
@@ -106,6 +111,13 @@ class ConnectedAgent:
                     }
                 )
                 self.cooperation = None
+
+    def _busy_with_other(self, sender: str) -> bool:
+        """It holds, or has accepted and is about to hold, a cooperation with another
+        vehicle than ``sender``."""
+        held = [self.cooperation] if self.cooperation is not None else []
+        held += [coop for _, _, coop in self._pending if coop is not None]
+        return any(c.ego_id != sender for c in held)
 
     @property
     def has_pending(self) -> bool:
