@@ -25,6 +25,7 @@ import os
 import platform
 from typing import Any
 
+from sumo_erss.bench.automation import automation_rows
 from sumo_erss.bench.loop import loop_repeats, loop_rows
 from sumo_erss.bench.parts import connected_row, memory_and_import_rows, planner_rows
 from sumo_erss.bench.row import BenchRow
@@ -40,7 +41,8 @@ def run_bench(quick: bool = False) -> list[BenchRow]:
     connected = connected_row(reps)
     parts = memory_and_import_rows(repeats=2 if quick else 5)
     study = study_rows(runs=10 if quick else 20, repeats=1 if quick else 3)
-    return [*loop_rows(loops), *planner, connected, *study, *parts]
+    automation = automation_rows(reps)
+    return [*loop_rows(loops), *planner, connected, *automation, *study, *parts]
 
 
 def bench_json(rows: list[BenchRow]) -> dict[str, Any]:

@@ -13,6 +13,7 @@ from typing import Any, TextIO
 import pandas as pd
 
 from sumo_erss.errors import InputError
+from sumo_erss.studies.automation_report import automation_figures
 from sumo_erss.studies.table import STUDY_JSON, read_runs
 
 _FORMATS = ("png", "pdf", "svg")
@@ -73,7 +74,8 @@ def _figures(
             first = next(p for p in paths if p.suffix == f".{formats[0]}")
             captions += [f"![{first.stem}]({first.name})", "", f"*{first.stem}: "
                          f"{pooled_note(axis, params)}.*", ""]  # fmt: skip
-    return figures, captions
+    curves, notes = automation_figures(runs, params, out, formats)  # (docs/automation.md)
+    return figures + curves, captions + notes
 
 
 _COLUMNS = (

@@ -34,6 +34,13 @@ SUMMARY_KPIS: tuple[str, ...] = (
     "others_responsible_s",
     "bg_time_loss_s_mean",
     "merge_throughput_vph",
+    # [automation] (docs/automation.md)
+    "automated_n",
+    "automated_merged_share",
+    "automated_responsible_s",
+    "ramp_time_loss_s_mean",
+    "main_time_loss_s_mean",
+    "bottleneck_speed_mps",
 )
 
 
