@@ -40,6 +40,18 @@ TRAFFIC_METRICS: tuple[tuple[str, str, str], ...] = (
      "lowest SSM minTTC of a SUMO-driven vehicle after the takeover (NaN: none below 3 s)"),
     ("merge_throughput_vph", "veh/h",
      "vehicles through the loops just past the merge after the takeover, per hour"),
+    ("bottleneck_speed_mps", "m/s",
+     "mean speed of the vehicles the loops just past the merge counted after the takeover"),
+    ("ramp_time_loss_s_mean", "s",
+     "tripinfo timeLoss of the ramp's background vehicles (automated ones too), mean"),
+    ("main_time_loss_s_mean", "s",
+     "tripinfo timeLoss of the main road's background vehicles (automated ones too), mean"),
+    ("automated_n", "",
+     "background vehicles the planner drove ([automation], docs/automation.md)"),
+    ("automated_merged_share", "",
+     "of the automated ramp vehicles, the share that merged (NaN: none)"),
+    ("automated_responsible_s", "s",
+     "RSS-dangerous time an automated vehicle was responsible for, summed over them"),
 )  # fmt: skip
 
 
