@@ -8,6 +8,7 @@ Every SUMO exception is converted into :class:`SumoError`.
 
 from __future__ import annotations
 
+import importlib
 import math
 import os
 import sys
@@ -44,15 +45,8 @@ __all__ = [
 
 
 def _load_module(backend: str) -> ModuleType:
-    if backend == "libsumo":
-        import libsumo  # noqa: PLC0415 (the backend asked for; a broken libsumo is a row's reason)
-
-        lib: ModuleType = libsumo
-        return lib
-    import traci
-
-    remote: ModuleType = traci
-    return remote
+    """libsumo, or traci for any other backend (imported on first use)."""
+    return importlib.import_module("libsumo" if backend == "libsumo" else "traci")
 
 
 class SumoBackend:
@@ -73,7 +67,7 @@ class SumoBackend:
         # ContextMode.ONE: one context subscription that covers every observer's circle
         self._hub: ContextHub | None = None
         # what does not change during a vehicle's trip: length (m), width (m), vType
-        # (nothing here changes them; a command that did would have to drop the entry)
+        # (set_type changes them: it drops the vehicle's entry)
         self._static: dict[str, tuple[float, float, str]] = {}
         self._process: SumoProcess | None = None  # the TraCI backend's SUMO
 
@@ -339,6 +333,11 @@ class SumoBackend:
 
     def set_max_speed(self, vid: str, speed_mps: float) -> None:
         self._call("setMaxSpeed", self.api.vehicle.setMaxSpeed, vid, float(speed_mps))
+
+    def set_type(self, vid: str, type_id: str) -> None:
+        """Give ``vid`` the vType ``type_id`` (its length, width, type read anew)."""
+        self._call("setType", self.api.vehicle.setType, vid, type_id)
+        self._static.pop(vid, None)
 
     def set_color(self, vid: str, rgba: tuple[int, int, int, int]) -> None:
         self._call("setColor", self.api.vehicle.setColor, vid, rgba)

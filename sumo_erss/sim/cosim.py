@@ -363,4 +363,5 @@ class CoSimulation:
         totals["dangerous_per_veh_km_by_type"] = dangerous_by_type(events, ours, km)
         rows, kpis = run_merges(files, self.geometry, history, cfg.additional, ours)
         totals["merges"], totals["kpis"] = rows, {**totals["kpis"], **kpis}  # merges.csv
+        self.parts.automation.add_totals(totals, files, history, ours, t_from)
         return totals

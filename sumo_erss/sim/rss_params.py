@@ -16,7 +16,7 @@ acceleration fed forward) is judged behind that predecessor by its coordinated s
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from sumo_erss.safety.params import RssParams, rss_preset
 from sumo_erss.scenario.config import ScenarioConfig
@@ -40,6 +40,9 @@ class VehicleRss:
     by_type: Mapping[str, RssParams]  # SUMO-driven vehicles by vType
     control_period_s: float = 0.1  # a command acts over one control period
     coordinated_brake_mps2: float = 8.0  # the hardest braking a CACC follower commands
+    #: background vehicles the planner drives (sim/automation.py adds them at the
+    #: takeover): judged by the planner's parameters, as the ego is
+    automated: set[str] = field(default_factory=set)
 
     def __post_init__(self) -> None:
         if not self.ego_id:
@@ -65,7 +68,7 @@ class VehicleRss:
 
     def of(self, vid: str, vtype: str = "") -> RssParams:
         """The parameters of vehicle ``vid`` (of SUMO vType ``vtype``)."""
-        if vid == self.ego_id:
+        if vid == self.ego_id or vid in self.automated:
             return self.ego
         if vid in self.controlled:
             return self.scenario

@@ -14,6 +14,7 @@ import pandas as pd
 
 from sumo_erss.errors import InputError
 from sumo_erss.studies.adherence import adherence_section
+from sumo_erss.studies.automation_report import automation_figures
 from sumo_erss.studies.intervals import wilson_ci
 from sumo_erss.studies.realism_report import exid_section
 from sumo_erss.studies.summary import summarise
@@ -78,7 +79,8 @@ def _figures(
             first = next(p for p in paths if p.suffix == f".{formats[0]}")
             captions += [f"![{first.stem}]({first.name})", "", f"*{first.stem}: "
                          f"{pooled_note(axis, params)}.*", ""]  # fmt: skip
-    return figures, captions
+    curves, notes = automation_figures(runs, params, out, formats)  # (docs/automation.md)
+    return figures + curves, captions + notes
 
 
 _COLUMNS = (
