@@ -219,7 +219,7 @@ def test_a_run_folder_holds_one_run_or_the_previous_one(
     second.write(out)  # the new run replaces the folder: no file of the old run is left,
     # but plot's figure (not a run's file) is kept as it was (issue 27, item 13 a)
     assert sorted(p.name for p in out.iterdir()) == [
-        "kpis.csv", "paths.png", "run.json", "trajectory.csv"
+        "kpis.csv", "merges.csv", "paths.png", "run.json", "trajectory.csv"
     ]  # fmt: skip
     assert (out / "paths.png").read_bytes() == b"old figure"
     assert json.loads((out / "run.json").read_text())["seed"] == 2

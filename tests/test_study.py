@@ -387,7 +387,8 @@ def test_keep_runs_writes_each_run_folder(tmp_path: Path) -> None:
     run_study(StudySpec(("merge",), ("eramp-nc",), (1,)), out, keep_runs=True, quiet=True)
     run_id = pd.read_csv(out / "runs.csv")["run_id"].iloc[0]
     folder = out / "runs" / run_id
-    assert {p.name for p in folder.iterdir()} == {"kpis.csv", "trajectory.csv", "run.json"}
+    names = {"kpis.csv", "trajectory.csv", "run.json", "merges.csv"}
+    assert {p.name for p in folder.iterdir()} == names
     assert not [p for p in (out / "runs").iterdir() if p.name.startswith(".")]
 
 

@@ -21,7 +21,9 @@ ROOT = Path(__file__).resolve().parents[1]
 _BUNDLED_IDS = {
     "coop-faults": (90, "8a8dd4dacd9f4e1d"),
     "merge-demand": (90, "a361aeb1e152d324"),
-    "penetration": (400, "d37bda676e9d9e6a"),
+    # its a10kw-east cells are new runs: that scenario's background became the calibrated
+    # drivers (docs/realism.md); its merge-dense cells keep their ids
+    "penetration": (400, "33fd7518babbb464"),
     "rss-presets": (80, "6f9a6d5da3e8a03d"),
     "rss-sensitivity": (180, "b97871336c6ac4ad"),
 }
@@ -160,7 +162,11 @@ def test_the_adherence_study_covers_every_scenario_and_variation() -> None:
     seeds: dict[tuple[str, str], set[int]] = {}
     for c in cells:
         seeds.setdefault((c.cell.scenario, c.cell.planner), set()).add(c.cell.seed)
-    assert set(seeds) == {(s, p) for s in bundled() for p in ("eramp-c", "eramp-nc")}
+    # the merge-capacity scenarios (docs/kpis.md, "capacity") are left out: each is a 3,000 s
+    # run of rising demand, about 100x an adherence run; their adherence is not measured
+    # (docs/responsibility.md, "The adherence study")
+    scenarios = {s for s in bundled() if not s.startswith("merge-capacity")}
+    assert set(seeds) == {(s, p) for s in scenarios for p in ("eramp-c", "eramp-nc")}
     assert min(len(v) for v in seeds.values()) >= 20
     for key in ("vehicles.fv.brake_decel_mps2", "vehicles.fv.brake_at_s", "rss.preset",
                 "vehicles.fv.swerve_at_s", "vehicles.o2.pos_m", "vehicles.ego.speed_mps",

@@ -317,6 +317,10 @@ def _canonical(value: Any, cache: dict[Path, str]) -> Any:
 
 #: sections added after the first studies, left out of a run's id at their defaults
 _ADDED_LATER: dict[str, Any] = {"automation": AutomationConfig()}
+#: fields added to a section after the first studies, left out at these defaults
+_FIELDS_ADDED_LATER: dict[str, dict[str, Any]] = {
+    "background": {"drivers": "sumo-default", "driver_tuning": ""},
+}
 
 
 def config_fingerprint(config: Any, cache: dict[Path, str] | None = None) -> dict[str, Any]:
@@ -330,6 +334,11 @@ def config_fingerprint(config: Any, cache: dict[Path, str] | None = None) -> dic
     for name, default in _ADDED_LATER.items():
         if data.get(name) == dataclasses.asdict(default):
             data.pop(name)
+    for section, fields in _FIELDS_ADDED_LATER.items():
+        values = data.get(section)
+        for key, default in fields.items():
+            if isinstance(values, dict) and values.get(key) == default:
+                values.pop(key)
     out: dict[str, Any] = _canonical(data, {} if cache is None else cache)
     return out
 
