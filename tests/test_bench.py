@@ -60,7 +60,7 @@ def test_the_memory_floor_is_bare_sumo_without_pandas() -> None:
 
     code = (
         "import sys\n"
-        "from sumo_erss.bench.loop import bare_peak_mib\n"
+        "from sumo_erss.bench.bare import bare_peak_mib\n"
         "peak = bare_peak_mib(('merge-dense', 1, 65.0))\n"
         "print('pandas' in sys.modules, peak)\n"
     )

@@ -1,103 +1,36 @@
 """The closed-loop rows of ``sumo-erss bench`` (docs/performance.md): the co-simulation
 (``eramp-c`` on ``merge-dense``) against bare SUMO stepping the same scenario with SUMO
-driving everything, the loops alone over the same steps; SUMO's own traffic-KPI outputs;
-the RSS monitor's share; TraCI against libsumo. Start-up (imports, SUMO load, TraCI
-connect, close) is reported on its own. Each repeat runs the closed loop, the bare loops
-and the TraCI loop one after the other, each in a fresh process (one SUMO per process).
+driving everything (bench/bare.py), the loops alone over the same steps; SUMO's own
+traffic-KPI outputs; the RSS monitor's share; TraCI against libsumo. Start-up (imports,
+SUMO load, TraCI connect, close) is reported on its own: the imports as the wall time of
+``python -c "import ..."`` in a fresh interpreter, the rest inside each run's process.
+Each repeat runs the closed loop, the bare loops and the TraCI loop one after the other,
+each in a fresh process (one SUMO per process).
 """
 
 from __future__ import annotations
 
 import time
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
-from sumo_erss.bench.row import BenchRow, in_process, med_min, peak_rss_mib
-
-if TYPE_CHECKING:  # (imported inside the functions: what a fresh process measures)
-    from sumo_erss.scenario.config import ScenarioConfig, VehicleConfig
-    from sumo_erss.sim.sumo_types import SumoOptions
+from sumo_erss.bench.bare import bare
+from sumo_erss.bench.row import BenchRow, import_s, in_process, med_min
+from sumo_erss.runs import run
 
 
 def _closed_loop(args: tuple[str, str, str, int]) -> tuple[float, float, float, float]:
     """The co-simulation in a fresh process: (loop s after the warm-up, start-up and close
-    s, simulated s, the RSS monitor's s). Imports, SUMO's start (and TraCI's connect) and
-    the close are the start-up; the warm-up (SUMO's traffic alone, the ego not yet in) is
-    in neither."""
+    s, simulated s, the RSS monitor's s). SUMO's start (and TraCI's connect) and the close
+    are the start-up (the imports, paid before this function runs, are timed on their own
+    by :func:`~sumo_erss.bench.row.import_s`); the warm-up (SUMO's traffic alone, the ego
+    not yet in) is in neither."""
     scenario, planner, backend, seed = args
     t0 = time.perf_counter()
-    from sumo_erss.runs import run  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
-
     r = run(scenario, planner=planner, seed=seed, backend=backend)
     total = time.perf_counter() - t0
     startup = total - float(r.timing["loop_s"])
     loop = float(r.timing["loop_after_warmup_s"])
     return loop, startup, float(r.timing["sim_s"]), float(r.timing["monitor_s"])
-
-
-def _bare(args: tuple[str, int, float, bool]) -> tuple[float, float, float]:
-    """The same scenario with SUMO driving every vehicle for the same number of steps the
-    closed loop ran: insert, step, nothing else; timed as :func:`_closed_loop`. With
-    ``outputs``, SUMO writes what the closed loop has it write for the traffic KPIs (the
-    SSM device in every vehicle, tripinfo, the induction loops)."""
-    scenario, seed, sim_s, outputs = args
-    t0 = time.perf_counter()
-    from sumo_erss.road.merge import merge_geometry  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
-    from sumo_erss.scenario.catalogue import resolve  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
-    from sumo_erss.scenario.load import load_scenario  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
-    from sumo_erss.sim.cosim import sumo_options, with_traffic_outputs  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
-
-    # sumo_erss.load's way for a name and a seed, with no more of sumo_erss than starting
-    # SUMO takes: bare_peak_mib reads this process's peak memory
-    cfg = load_scenario(resolve(scenario), {"seed": str(seed)})
-    steps = max(round(sim_s / cfg.sim.step_length_s), 1)
-    pending = sorted(cfg.vehicles, key=lambda v: v.depart_s)
-    warm_k = round(cfg.sim.warmup_s / cfg.sim.step_length_s)
-    options, files = sumo_options(cfg), None
-    if outputs and cfg.sim.traffic_kpis:
-        road = cfg.road
-        geometry = merge_geometry(cfg.network, road.target_lanes, road.merge_lanes, road.left_lanes)
-        options, files = with_traffic_outputs(options, cfg, geometry, None)
-    try:
-        return _bare_loop(options, cfg, steps, warm_k, pending, t0)
-    finally:
-        if files is not None:
-            files.discard()
-
-
-def bare_peak_mib(args: tuple[str, int, float]) -> float:
-    """The peak resident memory of a fresh process in which bare SUMO runs the scenario to
-    ``sim_s`` writing the closed loop's traffic-KPI outputs (pandas never imported), MiB:
-    the floor under one run's peak."""
-    scenario, seed, sim_s = args
-    _bare((scenario, seed, sim_s, True))
-    return peak_rss_mib()
-
-
-def _bare_loop(
-    options: SumoOptions,
-    cfg: ScenarioConfig,
-    steps: int,
-    warm_k: int,
-    pending: list[VehicleConfig],
-    t0: float,
-) -> tuple[float, float, float]:
-    """:func:`_bare`'s stepping: (loop s after the warm-up, start-up s, steps timed)."""
-    from sumo_erss.sim.backend import SumoBackend  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
-
-    with SumoBackend(options) as sumo:
-        t_loop = t_warm = time.perf_counter()
-        for k in range(steps):
-            if k == warm_k:
-                t_warm = time.perf_counter()
-            t = k * cfg.sim.step_length_s
-            while pending and cfg.sim.warmup_s + pending[0].depart_s <= t + 1e-9:
-                v = pending.pop(0)
-                sumo.add_vehicle(v.id, v.route, v.type_id, v.lane, v.pos_m, v.speed_mps)
-            sumo.step()
-        end = time.perf_counter()
-    total = time.perf_counter() - t0
-    return end - t_warm, total - (end - t_loop), float(max(steps - warm_k, 1))
 
 
 @dataclass(frozen=True)
@@ -125,13 +58,15 @@ def loop_repeats(repeats: int, scenario: str = "merge-dense", seed: int = 1) -> 
         c_loop, c_start, sim_s, mon = in_process(
             _closed_loop, (scenario, "eramp-c", "libsumo", seed)
         )
-        b_loop, b_start, n = in_process(_bare, (scenario, seed, sim_s, False))
-        o_loop, _, _ = in_process(_bare, (scenario, seed, sim_s, True))
+        b_loop, b_start, n = in_process(bare, (scenario, seed, sim_s, False))
+        o_loop, _, _ = in_process(bare, (scenario, seed, sim_s, True))
         steps = int(n)
         t_loop, t_start, _, _ = in_process(_closed_loop, (scenario, "eramp-c", "traci", seed))
+        # the imports each process paid before its function ran, in a fresh interpreter
+        closed_imports, bare_imports = import_s(run.__module__), import_s(bare.__module__)
         out.append(
-            LoopRepeat(c_loop, c_start, b_loop, b_start, t_loop, t_start, sim_s, steps, mon,
-                       o_loop)
+            LoopRepeat(c_loop, c_start + closed_imports, b_loop, b_start + bare_imports,
+                       t_loop, t_start + closed_imports, sim_s, steps, mon, o_loop)
         )  # fmt: skip
     return out
 

@@ -5,7 +5,6 @@ import time. Each measurement runs in a fresh process (``bench.row.in_process``)
 from __future__ import annotations
 
 import dataclasses
-import os
 import statistics
 import subprocess
 import sys
@@ -16,8 +15,14 @@ from typing import Any
 
 import numpy as np
 
-from sumo_erss.bench.loop import bare_peak_mib
-from sumo_erss.bench.row import BenchRow, in_process, med_min, peak_rss_mib
+from sumo_erss.bench.bare import bare_peak_mib
+from sumo_erss.bench.row import BenchRow, fresh_python_s, in_process, med_min, peak_rss_mib
+from sumo_erss.planning.registry import make_planner
+from sumo_erss.runs import load, run
+from sumo_erss.sim.backend import ContextMode, SumoBackend
+from sumo_erss.sim.cosim import CoSimulation, sumo_options
+from sumo_erss.sim.parts import planner_context
+from sumo_erss.vehicle.bicycle import BicycleParams
 
 
 @dataclass(frozen=True)
@@ -32,9 +37,6 @@ class ReplayTiming:
 def record_observations(scenario: str, planner: str, seed: int) -> tuple[Any, Any, list[Any]]:
     """Run ``scenario`` once and keep every Observation the planner was given (with its
     V2V deliveries): (config, simulation, observations)."""
-    from sumo_erss.runs import load  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
-    from sumo_erss.sim.cosim import CoSimulation  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
-
     cfg = load(scenario, planner=planner, seed=seed)
     sim = CoSimulation(cfg, planner)
     recorded: list[Any] = []
@@ -58,10 +60,6 @@ def planner_replay(args: tuple[str, str, tuple[int, ...], int]) -> ReplayTiming:
     keeps its state, so every phase is reached as it was: approach, waiting for replies,
     the lane change, merged), ``repeats`` times per seed."""
     scenario, planner_name, seeds, repeats = args
-    from sumo_erss.planning.registry import make_planner  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
-    from sumo_erss.sim.parts import planner_context  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
-    from sumo_erss.vehicle.bicycle import BicycleParams  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
-
     by_phase: dict[str, list[float]] = {}
     neighbours: list[int] = []
     match = True
@@ -89,8 +87,6 @@ def connected_cost(args: tuple[str, int]) -> dict[str, float]:
     """Per vehicle and step: a connected vehicle's cost (its V2V, CACC command and context
     subscription) and a background vehicle's (bare SUMO stepping per vehicle), s."""
     scenario, seed = args
-    from sumo_erss.runs import run  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
-
     r = run(scenario, planner="eramp-c", seed=seed)
     fleet_s, steps = float(r.timing["fleet_s"]), float(r.timing["connected_steps"])
     return {"fleet_s": fleet_s, "connected_steps": steps, "sim_s": float(r.timing["sim_s"])}
@@ -112,11 +108,6 @@ def bare_with_subscriptions(args: tuple[str, int, float, Observers, str]) -> dic
     step. Returns the loop's wall time, the vehicle-steps and the connected vehicles'
     observing steps."""
     scenario, seed, sim_s, observers, contexts = args
-
-    from sumo_erss.runs import load  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
-    from sumo_erss.sim.backend import ContextMode, SumoBackend  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
-    from sumo_erss.sim.cosim import sumo_options  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
-
     cfg = load(scenario, seed=seed)
     steps = max(round(sim_s / cfg.sim.step_length_s), 1)
     pending = sorted(cfg.vehicles, key=lambda v: v.depart_s)
@@ -153,40 +144,33 @@ def peak_memory_mib(args: tuple[str, str, int]) -> dict[str, float]:
     """One run's peak resident memory in this (fresh) process, MiB; whether the run
     imported pandas (1.0) or not (0.0); and the simulated seconds it covered."""
     scenario, planner, seed = args
-    from sumo_erss.runs import run  # noqa: PLC0415 (measured in a fresh process: part of the start-up timed)
-
     r = run(scenario, planner=planner, seed=seed)
     return {"peak_mib": peak_rss_mib(), "pandas_imported": float("pandas" in sys.modules),
             "sim_s": float(r.timing["sim_s"])}  # fmt: skip
 
 
-def pandas_import_mib(_: object) -> float:
-    """What ``import pandas`` alone adds to a fresh process's peak memory, MiB (what a run
-    would carry if it imported pandas; ``result.history`` and the output files do)."""
-    base = peak_rss_mib()
-    import pandas  # noqa: F401, PLC0415 (what import pandas adds is measured)
-
-    return peak_rss_mib() - base
+def pandas_import_mib() -> float:
+    """What ``import pandas`` alone adds to a fresh interpreter's peak memory (one that
+    has numpy, as a run has), MiB: what a run would carry if it imported pandas;
+    ``result.history`` and the output files do."""
+    code = (
+        "import numpy\n"
+        "from sumo_erss.bench.row import peak_rss_mib\n"
+        "base = peak_rss_mib()\n"
+        "import pandas\n"
+        "print(peak_rss_mib() - base)\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True)
+    return float(out.stdout.split()[-1])
 
 
 def import_times_s(repeats: int = 5) -> dict[str, float]:
     """Wall time of ``import sumo_erss`` and ``sumo-erss --help`` in fresh interpreters,
     above a bare ``python -c pass`` (min over the repeats), s."""
-
-    def wall(cmd: list[str]) -> float:
-        best = float("inf")
-        env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1"}
-        for _ in range(repeats):
-            t0 = time.perf_counter()
-            subprocess.run(cmd, check=True, capture_output=True, env=env)
-            best = min(best, time.perf_counter() - t0)
-        return best
-
-    py = sys.executable
-    bare = wall([py, "-c", "pass"])
+    bare = fresh_python_s(["-c", "pass"], repeats)
     return {
-        "import_s": wall([py, "-c", "import sumo_erss"]) - bare,
-        "help_s": wall([py, "-m", "sumo_erss", "--help"]) - bare,
+        "import_s": fresh_python_s(["-c", "import sumo_erss"], repeats) - bare,
+        "help_s": fresh_python_s(["-m", "sumo_erss", "--help"], repeats) - bare,
         "python_s": bare,
     }
 
@@ -281,7 +265,7 @@ def connected_row(repeats: int) -> BenchRow:
 def memory_and_import_rows(repeats: int) -> list[BenchRow]:
     mem = in_process(peak_memory_mib, ("merge-dense", "eramp-c", 1))
     bare = in_process(bare_peak_mib, ("merge-dense", 1, mem["sim_s"]))
-    pandas_mib = in_process(pandas_import_mib, None)
+    pandas_mib = pandas_import_mib()
     imp = import_times_s(repeats)
     return [
         BenchRow("peak RSS of one run", mem["peak_mib"], "MiB", "<= 110", mem["peak_mib"] <= 110,

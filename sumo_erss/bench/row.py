@@ -3,9 +3,12 @@ fresh process, ratios per interleaved repeat reported as median and min."""
 
 from __future__ import annotations
 
+import os
 import resource
 import statistics
+import subprocess
 import sys
+import time
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
@@ -29,6 +32,27 @@ class BenchRow:
 def in_process(fn: Callable[[Any], Any], arg: Any) -> Any:
     with ProcessPoolExecutor(max_workers=1, mp_context=get_context("spawn")) as pool:
         return pool.submit(fn, arg).result()
+
+
+def fresh_python_s(args: list[str], repeats: int = 1) -> float:
+    """Wall time of ``python ARGS`` in a fresh interpreter (no bytecode written), the min
+    over ``repeats``, s."""
+    best = float("inf")
+    env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1"}
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        subprocess.run([sys.executable, *args], check=True, capture_output=True, env=env)
+        best = min(best, time.perf_counter() - t0)
+    return best
+
+
+def import_s(module: str, repeats: int = 1) -> float:
+    """What ``import module`` costs a fresh interpreter above ``python -c pass``, s: the
+    start-up share of the imports, measured apart from the process that runs (whose
+    imports are at the top of its modules, paid before its function is called)."""
+    return fresh_python_s(["-c", f"import {module}"], repeats) - fresh_python_s(
+        ["-c", "pass"], repeats
+    )
 
 
 def med_min(vals: list[float]) -> tuple[float, float]:
