@@ -121,7 +121,9 @@ def test_a_single_runs_folder_is_refused(
 def test_a_refused_dask_study_writes_nothing(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    monkeypatch.setitem(sys.modules, "distributed", None)  # the dask extra is not installed
+    # the dask extra is not installed (nor, then, the module of the Dask engine)
+    for module in ("dask", "distributed", "sumo_erss.studies.dask_engine"):
+        monkeypatch.setitem(sys.modules, module, None)
     out = tmp_path / "s"
     with pytest.raises(InputError, match="needs the dask extra"):
         run_study(ONE, out, dask="local", quiet=True)

@@ -21,7 +21,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
 
-from sumo_erss.studies.engines import DaskEngine, Engine, LocalEngine, default_workers
+from sumo_erss.errors import InputError
+from sumo_erss.studies.engines import Engine, LocalEngine, default_workers
 from sumo_erss.studies.grid import Part, ResolvedCell, StudySpec, resolve_cells
 from sumo_erss.studies.rows import columns, is_failure
 from sumo_erss.studies.table import REJECTED_CSV, RUNS_CSV, StudyFolder, check_out, read_runs
@@ -143,6 +144,10 @@ def make_engine(
     n = default_workers() if workers is None else workers
     if dask is None:
         return LocalEngine(n, keep_dir, log_dir)
+    try:  # the Dask engine imports dask at its top: only a study on Dask loads it
+        from sumo_erss.studies.dask_engine import DaskEngine
+    except ImportError:
+        raise InputError("--dask: needs the dask extra (pip install 'sumo-erss[dask]')") from None
     return DaskEngine(dask, n, keep_dir)
 
 
