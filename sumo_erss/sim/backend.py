@@ -8,6 +8,7 @@ Every SUMO exception is converted into :class:`SumoError`.
 
 from __future__ import annotations
 
+import importlib
 import math
 import os
 import sys
@@ -43,16 +44,12 @@ __all__ = [
 ]
 
 
-def _load_module(backend: str) -> ModuleType:
-    if backend == "libsumo":
-        import libsumo  # noqa: PLC0415 (the backend asked for; a broken libsumo is a row's reason)
-
-        lib: ModuleType = libsumo
-        return lib
-    import traci
-
-    remote: ModuleType = traci
-    return remote
+def _load_module(name: str) -> ModuleType:
+    """The one place SUMO's Python modules are loaded: ``libsumo``, ``traci`` or
+    ``traci.constants``, when a simulation starts (or libsumo's version is asked for).
+    Not at import time: a broken libsumo is then a run's reason (a study's row), not a
+    process that cannot import the package."""
+    return importlib.import_module(name)
 
 
 class SumoBackend:
@@ -91,7 +88,7 @@ class SumoBackend:
     def start(self) -> None:
         try:
             api = _load_module(self.options.backend)
-            import traci.constants as tc
+            tc = _load_module("traci.constants")
 
             self._tc = tc
             self._vars = [
@@ -372,6 +369,4 @@ class SumoBackend:
 def libsumo_version() -> str:
     """The version of the libsumo this process loads, e.g. ``1.28.0`` (sim/versions.py
     checks it against the sumo binary's)."""
-    import libsumo  # noqa: PLC0415 (a broken libsumo is a row's reason, not a crash on import)
-
-    return str(libsumo.__version__)
+    return str(_load_module("libsumo").__version__)

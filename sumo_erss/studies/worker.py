@@ -7,9 +7,10 @@ simulation prints goes to stderr). Imports and the first SUMO start are paid onc
 worker, not once per run; libsumo is restarted in the same process between runs (the
 co-simulation steps once more before it closes; docs/studies.md).
 
-A Python exception in a run becomes a row with status ``error``; a crash of the process
-itself (a segfault in SUMO) or a run past its time limit is turned into a row by the
-parent. The worker exits when its parent dies, when stdin closes, or on SIGTERM; it
+A Python exception in a run becomes a row with status ``error`` (a broken libsumo among
+them: the backend loads it when SUMO starts, so every row says why); a crash of the
+process itself (a segfault in SUMO, or a package it cannot import at all) or a run past
+its time limit is turned into a row by the parent, naming the worker's last log line. The worker exits when its parent dies, when stdin closes, or on SIGTERM; it
 ignores SIGINT, which the parent handles for the whole study.
 """
 
@@ -24,6 +25,7 @@ import time
 from pathlib import Path
 from typing import Any, TextIO
 
+from sumo_erss.runs import RunResult, run
 from sumo_erss.studies.rows import make_row, versions
 
 
@@ -35,7 +37,7 @@ def _watch_parent(parent_pid: int) -> None:
         time.sleep(0.5)
 
 
-def _write_run_folder(result: Any, keep_dir: Path, run_id: str) -> None:
+def _write_run_folder(result: RunResult, keep_dir: Path, run_id: str) -> None:
     """``keep_dir/run_id`` holds this run's three files, or the previous ones (the run is
     written beside the folder and takes its place)."""
     try:
@@ -44,18 +46,11 @@ def _write_run_folder(result: Any, keep_dir: Path, run_id: str) -> None:
         result.discard_sumo_files()
 
 
-def execute(
-    job: dict[str, Any], env: dict[str, str], import_error: str | None = None
-) -> dict[str, Any]:
-    """Run one cell; every outcome of the run itself is a row (never raises).
-    ``import_error``: why the package could not be imported when the worker started."""
+def execute(job: dict[str, Any], env: dict[str, str]) -> dict[str, Any]:
+    """Run one cell; every outcome of the run itself is a row (never raises)."""
     payload = job["cell"]
     t0 = time.perf_counter()
     try:
-        if import_error is not None:
-            raise ImportError(import_error)
-        from sumo_erss.runs import run  # noqa: PLC0415 (a broken install is each row's reason)
-
         result = run(
             payload["scenario"],
             planner=payload["planner"],
@@ -84,12 +79,12 @@ def execute(
     return {"row": row, "events": events}
 
 
-def serve(jobs: TextIO, answers: TextIO, import_error: str | None = None) -> None:
+def serve(jobs: TextIO, answers: TextIO) -> None:
     env = versions()
     for line in jobs:
         if not line.strip():
             continue
-        answer = execute(json.loads(line), env, import_error)
+        answer = execute(json.loads(line), env)
         answers.write(json.dumps(answer, default=str) + "\n")
         answers.flush()
 
@@ -100,14 +95,7 @@ def main() -> None:
     answers = os.fdopen(os.dup(1), "w", buffering=1, encoding="utf-8")
     os.dup2(2, 1)  # whatever SUMO or a planner prints goes to stderr, not the protocol
     sys.stdout = sys.stderr
-    # the imports are paid before the first job arrives; a failure is reported in the
-    # rows of the jobs (the worker's environment sets one numpy / BLAS thread)
-    import_error = None
-    try:
-        import sumo_erss.runs  # noqa: F401, PLC0415 (a broken install is each row's reason)
-    except Exception as exc:  # a broken install: each row says why
-        import_error = f"{type(exc).__name__}: {exc}"
-    serve(sys.stdin, answers, import_error)
+    serve(sys.stdin, answers)
 
 
 if __name__ == "__main__":
