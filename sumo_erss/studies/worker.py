@@ -10,8 +10,9 @@ co-simulation steps once more before it closes; docs/studies.md).
 A Python exception in a run becomes a row with status ``error`` (a broken libsumo among
 them: the backend loads it when SUMO starts, so every row says why); a crash of the
 process itself (a segfault in SUMO, or a package it cannot import at all) or a run past
-its time limit is turned into a row by the parent, naming the worker's last log line. The worker exits when its parent dies, when stdin closes, or on SIGTERM; it
-ignores SIGINT, which the parent handles for the whole study.
+its time limit is turned into a row by the parent, naming the worker's last log line.
+The worker exits when its parent dies, when stdin closes, or on SIGTERM; it ignores
+SIGINT, which the parent handles for the whole study.
 """
 
 from __future__ import annotations
