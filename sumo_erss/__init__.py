@@ -11,7 +11,9 @@ layout is in the README and the errata we apply are in docs/errata.md.
     table = sumo_erss.study("studies/merge-demand.toml", out="out/study")  # runs.csv
 
 The API is imported on first use, so ``import sumo_erss.safety.rss`` (or a study
-worker) loads neither pandas nor SUMO until it needs them.
+worker) loads neither pandas nor SUMO until it needs them: ``run`` and ``RunResult`` come
+from ``sumo_erss.runs`` (a run imports no pandas), ``study`` from ``sumo_erss.api`` (a
+study's table is a DataFrame: that side imports pandas at its top).
 """
 
 from __future__ import annotations
@@ -21,14 +23,19 @@ from typing import TYPE_CHECKING, Any
 from sumo_erss.version import __version__
 
 if TYPE_CHECKING:
-    from sumo_erss.api import RunResult, run, study
+    from sumo_erss.api import study
+    from sumo_erss.runs import RunResult, run
 
 __all__ = ["RunResult", "__version__", "run", "study"]
 
 
 def __getattr__(name: str) -> Any:
-    if name in ("RunResult", "run", "study"):
+    if name in ("RunResult", "run"):
+        from sumo_erss import runs  # noqa: PLC0415 (import sumo_erss stays light: a run on first use)
+
+        return getattr(runs, name)
+    if name == "study":
         from sumo_erss import api  # noqa: PLC0415 (import sumo_erss stays light: the API on first use)
 
-        return getattr(api, name)
+        return api.study
     raise AttributeError(f"module 'sumo_erss' has no attribute {name!r}")

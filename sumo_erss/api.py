@@ -15,9 +15,9 @@ from typing import TYPE_CHECKING, Any
 from sumo_erss.errors import InputError
 from sumo_erss.runs import RunResult, load, run
 from sumo_erss.studies.batch import run_study
+from sumo_erss.studies.frames import read_runs
 from sumo_erss.studies.grid import Axis, StudySpec, parse_seeds
 from sumo_erss.studies.study_file import load_study, override_study
-from sumo_erss.studies.table import read_runs
 
 if TYPE_CHECKING:  # pandas is imported where a DataFrame is made: a run alone needs none
     import pandas as pd

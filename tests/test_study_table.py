@@ -15,8 +15,9 @@ import sumo_erss
 from sumo_erss.cli import main
 from sumo_erss.errors import InputError
 from sumo_erss.studies.batch import run_study
+from sumo_erss.studies.frames import read_runs
 from sumo_erss.studies.grid import StudySpec
-from sumo_erss.studies.table import REJECTED_CSV, StudyFolder, read_runs
+from sumo_erss.studies.table import REJECTED_CSV, StudyFolder
 
 ONE = StudySpec(("merge",), ("eramp-nc",), (1, 2))
 

@@ -23,12 +23,11 @@ from typing import Any, TextIO
 
 from sumo_erss.errors import InputError
 from sumo_erss.studies.engines import Engine, LocalEngine, default_workers
+from sumo_erss.studies.frames import write_summary
 from sumo_erss.studies.grid import Part, ResolvedCell, StudySpec, resolve_cells
 from sumo_erss.studies.rows import columns, is_failure
-from sumo_erss.studies.table import REJECTED_CSV, RUNS_CSV, StudyFolder, check_out, read_runs
+from sumo_erss.studies.table import REJECTED_CSV, RUNS_CSV, StudyFolder, check_out
 from sumo_erss.version import __version__
-
-SUMMARY_CSV = "summary.csv"
 
 
 class StudyInterrupted(Exception):
@@ -360,17 +359,3 @@ def _notes(out: Path, others: int, rejected: int, quiet: bool, stream: TextIO | 
             "a run left without a row is run again",
             file=err,
         )
-
-
-def write_summary(out: Path, spec: StudySpec, run_ids: set[str] | None = None) -> Path:
-    """``summary.csv`` of the study's rows (those of ``run_ids`` when given)."""
-    from sumo_erss.studies.summary import summarise  # noqa: PLC0415 (summary imports pandas: api.run imports none)
-
-    runs = read_runs(out)
-    if run_ids is not None:
-        runs = runs[runs["run_id"].astype(str).isin(run_ids)]
-    path = out / SUMMARY_CSV
-    tmp = out / f".{SUMMARY_CSV}.tmp"
-    summarise(runs, spec.param_columns).to_csv(tmp, index=False)
-    tmp.replace(path)
-    return path

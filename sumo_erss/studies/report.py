@@ -14,8 +14,9 @@ import pandas as pd
 
 from sumo_erss.errors import InputError
 from sumo_erss.studies.adherence import adherence_section
+from sumo_erss.studies.frames import read_runs
 from sumo_erss.studies.summary import summarise
-from sumo_erss.studies.table import STUDY_JSON, read_runs
+from sumo_erss.studies.table import STUDY_JSON
 from sumo_erss.viz.study_figures import (
     box_plots,
     completion_plot,

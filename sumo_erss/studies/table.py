@@ -31,10 +31,6 @@ STUDY_JSON = "study.json"
 REJECTED_CSV = "runs.rejected.csv"
 #: the files of a single run's folder (``sumo-erss run --out``)
 _RUN_FILES = ("run.json", "kpis.csv", "trajectory.csv")
-#: columns ``read_runs`` reads as text, whatever they hold (``123e4567``, ``NA``)
-_TEXT_COLUMNS = ("run_id", "config_hash", "scenario", "planner", "status", "reason", "host")
-#: the columns without which a table is not a study's
-_REQUIRED = ("run_id", "scenario", "planner", "seed", "status")
 
 
 def _cell_text(value: Any) -> str:
@@ -224,31 +220,3 @@ def check_out(out: Path) -> None:
             f"--out {out}: holds a single run's files ({', '.join(found)}), not a study; "
             "use another --out"
         )
-
-
-def read_runs(out: Path) -> Any:
-    """The study's table as a DataFrame (pandas is imported here, not in the run path).
-    Ids, names, statuses and reasons are text; only an empty cell is missing. An old
-    table's ``timeout`` is read as ``time_limit`` or ``duration_reached`` (its reason)."""
-    import pandas as pd  # noqa: PLC0415 (pandas only here, not in the run path)
-
-    path = Path(out) / RUNS_CSV
-    if not path.is_file():
-        raise InputError(f"{path}: no runs.csv here; run 'sumo-erss study run ... --out {out}'")
-    try:
-        runs = pd.read_csv(
-            path,
-            dtype={c: str for c in _TEXT_COLUMNS},
-            keep_default_na=False,
-            na_values=[""],
-        )
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as exc:
-        raise InputError(f"{path}: not a study table ({exc})") from None
-    missing = [c for c in _REQUIRED if c not in runs.columns]
-    if missing:
-        raise InputError(f"{path}: not a study table; missing columns: {', '.join(missing)}")
-    reasons = runs["reason"] if "reason" in runs else pd.Series("", index=runs.index)
-    runs["status"] = [
-        read_status(str(s), str(r)) for s, r in zip(runs["status"], reasons.fillna(""), strict=True)
-    ]
-    return runs
