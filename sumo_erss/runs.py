@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from importlib import metadata
 from pathlib import Path
+from types import ModuleType
 from typing import TYPE_CHECKING, Any
 
 from sumo_erss.errors import InputError
@@ -44,6 +45,15 @@ def _versions() -> dict[str, str]:
         except metadata.PackageNotFoundError:
             out[pkg] = "missing"
     return out
+
+
+def _frames() -> ModuleType:
+    """The pandas side of a result (metrics/export.py: the DataFrames and the output
+    files; it imports pandas at its top), loaded the first time a result hands one out.
+    The one place a run crosses to it: a run itself imports no pandas."""
+    from sumo_erss.metrics import export  # noqa: PLC0415 (export imports pandas: a run imports none)
+
+    return export
 
 
 #: the temporary folder SUMO writes a run's own outputs into
@@ -87,7 +97,8 @@ class RunResult:
     def history(self) -> pd.DataFrame:
         """One row per step per controlled vehicle (``trajectory.csv``); pandas is imported
         here, on first access."""
-        return self.table.frame()
+        frame: pd.DataFrame = _frames().history_frame(self.table)
+        return frame
 
     def kpi_row(self) -> pd.DataFrame:
         """The KPIs as a one-row DataFrame (id columns first)."""
@@ -98,9 +109,8 @@ class RunResult:
             "status": self.status,
             **self.kpis,
         }
-        from sumo_erss.metrics.export import kpi_frame  # noqa: PLC0415 (export imports pandas: a run imports none)
-
-        return kpi_frame([row])
+        frame: pd.DataFrame = _frames().kpi_frame([row])
+        return frame
 
     def meta(self) -> dict[str, Any]:
         return {
@@ -127,10 +137,8 @@ class RunResult:
 
     def write(self, out_dir: Path | str) -> Path:
         """Write kpis.csv, trajectory.csv and run.json into ``out_dir``."""
-        from sumo_erss.metrics.export import write_run  # noqa: PLC0415 (export imports pandas: a run imports none)
-
         out = Path(out_dir)
-        write_run(out, self.kpi_row(), self.history, self.meta(), self.sumo_files)
+        _frames().write_run(out, self.kpi_row(), self.history, self.meta(), self.sumo_files)
         return out
 
 

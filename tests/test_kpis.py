@@ -8,6 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from sumo_erss.metrics.export import history_frame
 from sumo_erss.metrics.kpis import KPI_COLUMNS, compute_kpis, merge_interval
 from sumo_erss.sim.recorder import TRAJECTORY_COLUMNS, Recorder
 
@@ -44,7 +45,7 @@ def history(d: np.ndarray, phase: list[str], speed: float = 20.0, **extra: objec
             }
         )
         rec.add(**row)
-    return rec.frame()
+    return history_frame(rec.table())
 
 
 def sigmoid_merge(n: int = 200, start: int = 50, overshoot: float = 0.0) -> pd.DataFrame:
@@ -366,7 +367,7 @@ def test_the_kpis_without_pandas_are_the_pandas_expressions(
             speed=speed, sideslip=slip, steer=steer, yaw_rate=yaw, accel=0.0, d=0.0,
             heading_error=0.0, phase="approach", collision_geom=hit, long_mode=mode,
         )  # fmt: skip
-    frame = rec.frame()
+    frame = history_frame(rec.table())
     if not (frame["role"] == "ego").any():
         return
     old = _old_pandas_kpis(frame)

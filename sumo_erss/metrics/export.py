@@ -17,6 +17,7 @@ import pandas as pd
 
 from sumo_erss.errors import InputError
 from sumo_erss.metrics.folder_lock import folder_lock
+from sumo_erss.metrics.history_table import HistoryTable
 from sumo_erss.metrics.kpis import KPI_COLUMNS
 
 ID_COLUMNS: tuple[str, ...] = ("scenario", "planner", "seed", "status")
@@ -25,6 +26,12 @@ ID_COLUMNS: tuple[str, ...] = ("scenario", "planner", "seed", "status")
 def kpi_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
     """Tidy KPI table, id columns first."""
     return pd.DataFrame(rows, columns=[*ID_COLUMNS, *KPI_COLUMNS])
+
+
+def history_frame(table: HistoryTable) -> pd.DataFrame:
+    """A run's history (``trajectory.csv``) as a DataFrame: one row per step per
+    controlled vehicle, the recorded values as they are."""
+    return pd.DataFrame(list(table.rows), columns=list(table.columns))
 
 
 #: what a run folder holds: its three files and the figures ``plot`` draws into it

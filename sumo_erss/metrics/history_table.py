@@ -1,9 +1,9 @@
 """A run's history as columns of numpy arrays, without pandas (docs/performance.md).
 
 The loop records one row per step per controlled vehicle (``sim/recorder.py``). The
-KPIs read the rows here, column by column; pandas is imported only when a DataFrame is
-handed to the user (:meth:`HistoryTable.frame`), and that DataFrame is built from the
-same rows exactly as before, so what the user sees does not change.
+KPIs read the rows here, column by column; the DataFrame handed to the user is built
+from the same rows by ``metrics/export.py`` (``history_frame``), the pandas side, which
+a run does not import.
 
 Column values are the recorded Python objects (floats, ints, strings; NaN where a
 column was not given). :meth:`HistoryTable.floats` converts a column as pandas'
@@ -71,8 +71,7 @@ class HistoryTable:
         rows = self._rows
         return HistoryTable(self.columns, [rows[i] for i in keep])
 
-    def frame(self) -> pd.DataFrame:
-        """The rows as a DataFrame (pandas is imported here)."""
-        import pandas as pd  # noqa: PLC0415 (pandas only when a DataFrame is asked for: a run imports none)
-
-        return pd.DataFrame(list(self._rows), columns=list(self.columns))
+    @property
+    def rows(self) -> Sequence[tuple[Any, ...]]:
+        """The rows, tuples in ``columns`` order (shared: not to be changed)."""
+        return self._rows

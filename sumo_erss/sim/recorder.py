@@ -22,8 +22,6 @@ from sumo_erss.vehicle.bicycle import BicycleParams, BicycleState
 from sumo_erss.vehicle.tracking import wrap_angle
 
 if TYPE_CHECKING:
-    import pandas as pd
-
     from sumo_erss.sim.backend import SumoBackend
 
 #: Columns of trajectory.csv, in order (docs/running.md's output first, then monitor columns:
@@ -98,9 +96,6 @@ class Recorder:
     def table(self) -> HistoryTable:
         """The rows read by column (no pandas: the KPIs are computed from this)."""
         return HistoryTable(TRAJECTORY_COLUMNS, self._rows)
-
-    def frame(self) -> pd.DataFrame:
-        return self.table().frame()
 
 
 def _pair_columns(
