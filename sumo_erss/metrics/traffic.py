@@ -20,6 +20,7 @@ and from the RSS monitor's events (``safety/responsibility.py``):
 
 from __future__ import annotations
 
+import csv
 import math
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Mapping
@@ -58,7 +59,8 @@ def _not_from_history(_h: object) -> float:
 
 def _rows(path: Path, element: str) -> list[dict[str, str]]:
     """Every ``element`` of a SUMO output as attribute dicts: XML, or SUMO's CSV /
-    Parquet (columns ``<element>_<attribute>``)."""
+    Parquet (columns ``<element>_<attribute>``). The CSV is read as text (the values are
+    parsed by their readers, :func:`_float`); Parquet needs pyarrow, an optional package."""
     if not path.is_file():
         return []
     if path.suffix == ".xml":
@@ -66,14 +68,23 @@ def _rows(path: Path, element: str) -> list[dict[str, str]]:
             return [dict(e.attrib) for e in ET.parse(path).getroot().iter(element)]
         except ET.ParseError:
             return []
-    import pandas as pd  # noqa: PLC0415 (pandas only when a DataFrame is asked for: a run imports none)
+    if path.suffix == ".csv":
+        with path.open(newline="", encoding="utf-8") as f:
+            records: list[dict[str, Any]] = list(csv.DictReader(f, delimiter=";"))
+    else:
+        import pyarrow.parquet as pq
 
-    frame = pd.read_csv(path, sep=";") if path.suffix == ".csv" else pd.read_parquet(path)
+        records = pq.read_table(path).to_pylist()
     # SUMO prefixes the element's own attributes (tripinfo_timeLoss, conflict_ego) but not
     # those of its children (minTTC_value): strip the prefix, keep every column
     prefix = f"{element}_"
-    cols = {c: str(c)[len(prefix) :] if str(c).startswith(prefix) else str(c) for c in frame}
-    return [{cols[c]: str(v) for c, v in row.items()} for row in frame.to_dict("records")]
+    return [
+        {
+            (str(c)[len(prefix) :] if str(c).startswith(prefix) else str(c)): str(v)
+            for c, v in row.items()
+        }
+        for row in records
+    ]
 
 
 def _float(text: str | None) -> float:
