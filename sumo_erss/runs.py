@@ -28,6 +28,7 @@ from sumo_erss.scenario.catalogue import resolve
 from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.scenario.load import load_scenario
 from sumo_erss.scenario.preflight import preflight
+from sumo_erss.sim.automation_outputs import VEHICLE_COLUMNS
 from sumo_erss.sim.cosim import CoSimulation, GuiOptions, RunOutcome, sumo_output_files
 from sumo_erss.sim.recorder import TRAJECTORY_COLUMNS
 from sumo_erss.sim.step import Ending, Status, StepListener
@@ -84,6 +85,8 @@ class RunResult:
     traffic: Mapping[str, Any] = field(default_factory=dict)
     #: status error from an exception inside the run: its traceback (``run.json``)
     traceback: str = field(repr=False, default="")
+    #: merges.csv's rows: one per merging vehicle (metrics/merges.py)
+    merges: tuple[Mapping[str, Any], ...] = field(repr=False, default=())
 
     def __post_init__(self) -> None:
         if not isinstance(self.table, HistoryTable):  # a DataFrame given as the history
@@ -138,7 +141,18 @@ class RunResult:
     def write(self, out_dir: Path | str) -> Path:
         """Write kpis.csv, trajectory.csv and run.json into ``out_dir``."""
         out = Path(out_dir)
-        _frames().write_run(out, self.kpi_row(), self.history, self.meta(), self.sumo_files)
+        rows = self.traffic.get("automated_vehicles")
+        frames = _frames()
+        vehicles = None if rows is None else frames.table_frame(rows, VEHICLE_COLUMNS)
+        frames.write_run(
+            out,
+            self.kpi_row(),
+            self.history,
+            self.meta(),
+            self.sumo_files,
+            self.merges,
+            vehicles,
+        )
         return out
 
 
@@ -291,7 +305,7 @@ def _kpis(cfg: ScenarioConfig, outcome: RunOutcome) -> dict[str, Any]:
 def _result(
     cfg: ScenarioConfig, outcome: RunOutcome, kpis: dict[str, Any], files: dict[str, Path]
 ) -> RunResult:
-    traffic = {k: v for k, v in outcome.traffic.items() if k != "kpis"}
+    traffic = {k: v for k, v in outcome.traffic.items() if k not in ("kpis", "merges")}
     timing = outcome.timing
     wall = timing.wall_s
     return RunResult(
@@ -318,6 +332,7 @@ def _result(
         sumo_files=files,
         traffic=traffic,
         traceback=outcome.traceback,
+        merges=tuple(outcome.traffic.get("merges", ())),
     )
 
 

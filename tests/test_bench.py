@@ -28,14 +28,22 @@ def test_bench_quick_reports_all_ratios() -> None:
         "plan() in the lane change, median",
         "plan() in the lane change, p99",
         "connected / background vehicle",
+        "automated vehicle-step, 1 at once",
+        "automated vehicle-step, 10 at once",
+        "automated vehicle-step, 30 at once",
+        "automated fleet cost(30) / cost(10)",
         "study 2 workers / ceiling",
         "dask local / pool",
         "study / serial run()",
         "peak RSS of one run",
         "import sumo_erss",
         "sumo-erss --help",
+        "Merge-v0 env steps/s",
+        "highway-env merge-v0 steps/s",
     ]
-    assert all(math.isfinite(r.value) and r.value > 0 for r in rows)
+    measured = [r for r in rows if not r.detail.startswith("skipped:")]  # (optional extras)
+    assert all(math.isfinite(r.value) and r.value > 0 for r in measured)
+    assert len(measured) >= len(rows) - 1  # only highway-env's may be skipped
 
 
 def test_bench_json_holds_the_rows_the_machine_and_the_versions() -> None:

@@ -14,10 +14,10 @@ ROOT = Path(__file__).resolve().parents[1]
 PACKAGE = ROOT / "sumo_erss"
 MAX_LOCAL_IMPORTS = 10
 #: viz/ (its owner's): matplotlib, its submodules and PIL, imported where each figure
-#: needs them. They are extras, but seven of them: the bound keeps it from growing until
+#: needs them. They are extras, but nine of them: the bound keeps it from growing until
 #: they move into one viz module that imports matplotlib at its top (as
 #: studies/dask_engine.py does dask), which the plotting entry points import when asked.
-MAX_VIZ_LOCAL_IMPORTS = 7
+MAX_VIZ_LOCAL_IMPORTS = 9
 
 #: the deferred imports that are not of an extra, each a lazy entry point (file, module
 #: imported -> how many): ``import sumo_erss`` stays light until ``sumo_erss.run`` or

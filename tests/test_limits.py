@@ -15,11 +15,7 @@ MODULE_LINES = 400
 FUNCTION_LINES = 60
 
 #: over the limit today: the most lines each may have (to be split, issue 29)
-MODULES_OVER: dict[str, int] = {
-    "metrics/kpis.py": 485,
-    "safety/erss.py": 604,
-    "safety/responsibility.py": 554,
-}
+MODULES_OVER: dict[str, int] = {}
 FUNCTIONS_OVER: dict[str, int] = {}
 
 

@@ -14,8 +14,10 @@ from typing import Any
 from sumo_erss.cli import build_parser
 from sumo_erss.planning.config import LaneChangeTrigger, Occlusion
 from sumo_erss.safety.params import RSS_PRESETS
+from sumo_erss.scenario.automation import Release
 from sumo_erss.scenario.config import (
     DEMAND_LEVELS,
+    DRIVER_SETS,
     SUMO_OUTPUT_FORMATS,
     SUMO_OUTPUTS,
     VEHICLE_ROLES,
@@ -95,6 +97,10 @@ KEY_DOCS: dict[str, str] = {
     "background.rss_preset": "the RSS preset SUMO-driven vehicles are judged by in the "
     "responsibility monitor; empty: the scenario's [rss] (docs/responsibility.md)",
     "background.rss_presets": "a table vType = preset that overrides rss_preset per vType",
+    "background.drivers": "the background's vTypes: SUMO's defaults or the ones calibrated "
+    "against exiD merges (docs/realism.md)",
+    "background.driver_tuning": "changes to the calibrated cars and trucks, e.g. "
+    "'car.lcStrategic=0.3 truck.maxSpeedLat=0.8' (a calibration study sweeps it)",
     "planner.name": "the planner (sumo-erss planners, or package.module:Class)",
     "planner.sensor_range_m": "how far the ego sees",
     "planner.rho_lc_s": "rho_lc, the longest lane change",
@@ -142,6 +148,13 @@ KEY_DOCS: dict[str, str] = {
     "actuator.brake_jerk_mps3": (
         "the brake system's ramp when braking is urgent (R157 / AEB); >= the comfort jerks"
     ),
+    "automation.ramp_share": "share of the ramp's background cars the planner drives "
+    "(seeded per vehicle id, docs/automation.md)",
+    "automation.main_share": "share of the main road's background cars entering on the "
+    "first target lane that the planner drives",
+    "automation.vtype": "the vType the automated cars get at the takeover (the scenario's files')",
+    "automation.release": "after_merge: back to SUMO once merged and settled; never: driven "
+    "to the corridor's end",
     "vehicles.id": "unique id (the ego is the vehicle with role ego)",
     "vehicles.role": (
         "ego, main (a main-lane vehicle), platoon (connected, front to back) or obstacle (scripted)"
@@ -264,6 +277,7 @@ def _sections() -> list[tuple[str, type, dict[str, Any]]]:
 def _choices() -> dict[str, tuple[str, ...]]:
     return {
         "background.demand": DEMAND_LEVELS,
+        "background.drivers": DRIVER_SETS,
         "background.rss_preset": ("", *RSS_PRESETS),
         "rss.preset": tuple(RSS_PRESETS),
         "vehicles.role": VEHICLE_ROLES,
@@ -271,6 +285,7 @@ def _choices() -> dict[str, tuple[str, ...]]:
         "sim.sumo_output_format": SUMO_OUTPUT_FORMATS,
         "planner.lane_change_trigger": tuple(t.value for t in LaneChangeTrigger),
         "planner.occlusion": tuple(o.value for o in Occlusion),
+        "automation.release": tuple(r.value for r in Release),
     }
 
 

@@ -8,7 +8,7 @@ import math
 import os
 import shutil
 import tempfile
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
@@ -19,6 +19,7 @@ from sumo_erss.errors import InputError
 from sumo_erss.metrics.folder_lock import folder_lock
 from sumo_erss.metrics.history_table import HistoryTable
 from sumo_erss.metrics.kpis import KPI_COLUMNS
+from sumo_erss.metrics.merge_sources import write_merges_csv
 
 ID_COLUMNS: tuple[str, ...] = ("scenario", "planner", "seed", "status")
 
@@ -34,8 +35,20 @@ def history_frame(table: HistoryTable) -> pd.DataFrame:
     return pd.DataFrame(list(table.rows), columns=list(table.columns))
 
 
+def table_frame(rows: list[dict[str, Any]], columns: Sequence[str]) -> pd.DataFrame:
+    """Rows of dicts as a DataFrame with these columns (even without a row): e.g.
+    vehicles.csv's table (sim/automation_outputs.py's VEHICLE_COLUMNS)."""
+    return pd.DataFrame(rows, columns=list(columns))
+
+
 #: what a run folder holds: its three files and the figures ``plot`` draws into it
-RUN_FILES: tuple[str, ...] = ("kpis.csv", "trajectory.csv", "run.json")
+RUN_FILES: tuple[str, ...] = (
+    "kpis.csv",
+    "trajectory.csv",
+    "run.json",
+    "merges.csv",
+    "vehicles.csv",
+)
 #: the folder of SUMO's own outputs inside a run folder (``sim.sumo_outputs``)
 SUMO_DIR = "sumo"
 #: the figures ``sumo-erss plot`` and ``animate`` draw into a run folder (exact names: any
@@ -179,13 +192,17 @@ def write_run(
     history: pd.DataFrame,
     meta: dict[str, Any],
     sumo_files: Mapping[str, Path] | None = None,
+    merges: Sequence[Mapping[str, object]] = (),
+    vehicles: pd.DataFrame | None = None,
 ) -> None:
-    """Write the three files of one run into ``out_dir``, atomically: they are written into
+    """Write the three files of one run (and with ``[automation]``, vehicles.csv: one row
+    per automated vehicle) into ``out_dir``, atomically: they are written into
     a folder beside it, which then takes its place, so a reader sees the previous run or
     this one, never a mix, and no file of another run is left next to these. SUMO's own
     output files (``sumo_files``, by kind) are copied into ``out_dir/sumo/``. The figures
     ``plot`` drew into the previous run folder are kept (copied into the new one): they
-    show the previous run until ``plot`` draws them again."""
+    show the previous run until ``plot`` draws them again. ``merges``: merges.csv's rows
+    (metrics/merges.py), one per merging vehicle."""
     ensure_writable(Path(out_dir))
     out = Path(out_dir).resolve()
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -193,6 +210,9 @@ def write_run(
     try:
         kpis.to_csv(tmp / "kpis.csv", index=False, float_format="%.6g")
         history.to_csv(tmp / "trajectory.csv", index=False, float_format="%.6f")
+        write_merges_csv(merges, tmp / "merges.csv")
+        if vehicles is not None:
+            vehicles.to_csv(tmp / "vehicles.csv", index=False, float_format="%.6g")
         (tmp / "run.json").write_text(
             json.dumps(_jsonable(meta), indent=2, sort_keys=False) + "\n", encoding="utf-8"
         )

@@ -6,8 +6,9 @@ from the same rows by ``metrics/export.py`` (``history_frame``), the pandas side
 a run does not import.
 
 Column values are the recorded Python objects (floats, ints, strings; NaN where a
-column was not given). :meth:`HistoryTable.floats` converts a column as pandas'
-``to_numpy(dtype=float)`` does; :meth:`HistoryTable.__getitem__` gives the objects.
+column was not given; None for a DataFrame's missing cell). :meth:`HistoryTable.floats`
+gives a column as float64 (NaN for a missing value); :meth:`HistoryTable.__getitem__`
+gives the objects.
 """
 
 from __future__ import annotations
@@ -33,9 +34,11 @@ class HistoryTable:
 
     @classmethod
     def from_frame(cls, frame: pd.DataFrame) -> HistoryTable:
-        """A DataFrame's rows (the KPIs of a history read back from ``trajectory.csv``)."""
+        """A DataFrame's rows (the KPIs of a history read back from ``trajectory.csv``);
+        a missing cell (NaN, None, pandas' NA) becomes None."""
         columns = [str(c) for c in frame.columns]
-        rows = list(frame.itertuples(index=False, name=None))
+        cells = frame.astype(object).where(frame.notna(), None)
+        rows = list(cells.itertuples(index=False, name=None))
         return cls(columns, rows)
 
     def __len__(self) -> int:

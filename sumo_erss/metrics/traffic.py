@@ -10,6 +10,8 @@ Read from SUMO's own outputs (``sim/traffic_outputs.py``), not computed by hand:
   default: NaN means no such conflict);
 * ``merge_throughput_vph``: the vehicles the induction loops just past the merge counted
   from the takeover to the end, per hour;
+* ``capacity_vph`` and its companions: the highest 5-min flow past the merge before
+  breakdown, over the whole run (``metrics/capacity.py``);
 
 and from the RSS monitor's events (``safety/responsibility.py``):
 
@@ -27,12 +29,14 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
+from sumo_erss.metrics.capacity import CAPACITY_METRICS, capacity_kpis, capacity_metric_rows
+from sumo_erss.metrics.merges import MERGE_METRICS, merge_metric_rows
 from sumo_erss.metrics.registry import Metric, MetricGroup
 
 NAN = float("nan")
 
-#: The traffic KPI columns and what they are (kpis.csv, after the history's KPIs).
-TRAFFIC_METRICS: tuple[tuple[str, str, str], ...] = (
+#: The traffic KPI columns read here and what they are.
+_OWN_METRICS: tuple[tuple[str, str, str], ...] = (
     ("traffic_dangerous_per_veh_km", "1/km",
      "RSS-dangerous episodes between SUMO-driven vehicles per vehicle-km they drove"),
     ("bg_time_loss_s_mean", "s",
@@ -41,16 +45,36 @@ TRAFFIC_METRICS: tuple[tuple[str, str, str], ...] = (
      "lowest SSM minTTC of a SUMO-driven vehicle after the takeover (NaN: none below 3 s)"),
     ("merge_throughput_vph", "veh/h",
      "vehicles through the loops just past the merge after the takeover, per hour"),
+    ("bottleneck_speed_mps", "m/s",
+     "mean speed of the vehicles the loops just past the merge counted after the takeover"),
+    ("ramp_time_loss_s_mean", "s",
+     "tripinfo timeLoss of the ramp's background vehicles (automated ones too), mean"),
+    ("main_time_loss_s_mean", "s",
+     "tripinfo timeLoss of the main road's background vehicles (automated ones too), mean"),
+    ("automated_n", "",
+     "background vehicles the planner drove ([automation], docs/automation.md)"),
+    ("automated_merged_share", "",
+     "of the automated ramp vehicles, the share that merged (NaN: none)"),
+    ("automated_responsible_s", "s",
+     "RSS-dangerous time an automated vehicle was responsible for, summed over them"),
 )  # fmt: skip
+#: Every KPI column from SUMO's outputs (kpis.csv, after the history's KPIs): these and
+#: the merge metrics' per-run medians (metrics/merges.py).
+TRAFFIC_METRICS: tuple[tuple[str, str, str], ...] = (
+    *_OWN_METRICS,
+    *CAPACITY_METRICS,
+    *MERGE_METRICS,
+)
 
 
 def traffic_metric_rows() -> tuple[Metric, ...]:
     """The traffic KPIs as registry entries (for the KPI reference; computed here, not
     from the history)."""
-    return tuple(
+    own = tuple(
         Metric(name, unit, MetricGroup.TRAFFIC, text, _not_from_history)
-        for name, unit, text in TRAFFIC_METRICS
+        for name, unit, text in _OWN_METRICS
     )
+    return (*own, *capacity_metric_rows(), *merge_metric_rows())
 
 
 def _not_from_history(_h: object) -> float:
@@ -103,6 +127,33 @@ def time_loss_mean(tripinfo: Path, ours: frozenset[str], t_from_s: float) -> flo
     ]
     losses = [x for x in losses if math.isfinite(x)]
     return sum(losses) / len(losses) if losses else NAN
+
+
+def time_loss_by_origin(
+    tripinfo: Path, ours: frozenset[str], t_from_s: float, main_edges: frozenset[str]
+) -> tuple[float, float]:
+    """Mean ``timeLoss`` of the ramp's and of the main road's vehicles (a vehicle that
+    departs on one of ``main_edges`` is the main road's), with :func:`time_loss_mean`'s
+    choice of trips."""
+    losses: tuple[list[float], list[float]] = ([], [])
+    for r in _rows(tripinfo, "tripinfo"):
+        arrival, loss = _float(r.get("arrival")), _float(r.get("timeLoss"))
+        if r.get("id") in ours or not math.isfinite(loss) or 0 <= arrival < t_from_s:
+            continue
+        edge = str(r.get("departLane", "")).rsplit("_", 1)[0]
+        losses[edge in main_edges].append(loss)
+    return tuple(sum(x) / len(x) if x else NAN for x in losses)  # type: ignore[return-value]
+
+
+def bottleneck_speed(loops: Path, t_from_s: float) -> float:
+    """The loops' mean speed over the whole intervals from the takeover on, weighted by the
+    vehicles each counted (an interval without one reports -1 and weighs nothing), m/s."""
+    n, total = 0.0, 0.0
+    for r in _rows(loops, "interval"):
+        count, speed = _float(r.get("nVehContrib")), _float(r.get("speed"))
+        if _float(r.get("begin")) >= t_from_s - 1e-9 and count > 0 and speed >= 0:
+            n, total = n + count, total + count * speed
+    return total / n if n > 0 else NAN
 
 
 def ssm_min_ttc(ssm: Path, ego_id: str, ours: frozenset[str], t_from_s: float) -> float:
@@ -193,6 +244,7 @@ def traffic_kpis(
         "bg_time_loss_s_mean": NAN,
         "bg_ssm_min_ttc_s": NAN,
         "merge_throughput_vph": NAN,
+        **{name: NAN for name, _, _ in CAPACITY_METRICS},
     }
     if "tripinfo" in files:
         out["bg_time_loss_s_mean"] = time_loss_mean(files["tripinfo"], ours, t_from_s)
@@ -200,4 +252,5 @@ def traffic_kpis(
         out["bg_ssm_min_ttc_s"] = ssm_min_ttc(files["ssm"], ego_id, ours, t_from_s)
     if "loops" in files:
         out["merge_throughput_vph"] = throughput_vph(files["loops"], t_from_s, t_end_s)
+        out.update(capacity_kpis(files["loops"]))  # (the whole run, from t = 0)
     return {k: (round(v, 6) if math.isfinite(v) else NAN) for k, v in out.items()}

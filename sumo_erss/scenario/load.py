@@ -22,6 +22,7 @@ from sumo_erss.comm.v2v import V2VConfig
 from sumo_erss.errors import InputError
 from sumo_erss.planning.config import PlannerConfig
 from sumo_erss.safety.params import RSS_PRESETS, RssParams, rss_preset
+from sumo_erss.scenario.automation import AutomationConfig
 from sumo_erss.scenario.catalogue import from_package_ref
 from sumo_erss.scenario.config import (
     BackgroundConfig,
@@ -30,6 +31,7 @@ from sumo_erss.scenario.config import (
     SimConfig,
     VehicleConfig,
 )
+from sumo_erss.scenario.drivers import with_drivers
 from sumo_erss.scenario.zone_fill import default_warmup_s, fill_from_zone
 from sumo_erss.vehicle.actuator import ActuatorParams
 from sumo_erss.vehicle.platoon import CaccParams
@@ -42,6 +44,7 @@ _SECTIONS: dict[str, type] = {
     "v2v": V2VConfig,
     "platoon": CaccParams,
     "actuator": ActuatorParams,
+    "automation": AutomationConfig,
 }
 
 
@@ -281,7 +284,7 @@ def load_scenario(
     if not isinstance(additional, list):
         raise InputError(f"{path}: additional must be a list of file paths")
     try:
-        return ScenarioConfig(
+        cfg = ScenarioConfig(
             name=_coerce(data["name"], str, "name", path),
             description=_coerce(data.get("description", ""), str, "description", path),
             network=_path(base, data["network"], "network", path),
@@ -289,21 +292,16 @@ def load_scenario(
                 _path(base, a, f"additional[{i}]", path) for i, a in enumerate(additional)
             ),
             seed=_coerce(data.get("seed", 1), int, "seed", path),
-            sim=sections["sim"],
-            road=sections["road"],
             background=background,
-            planner=sections["planner"],
-            rss=sections["rss"],
-            v2v=sections["v2v"],
-            platoon=sections["platoon"],
-            actuator=sections["actuator"],
             vehicles=vehicles,
+            **sections,  # sim, road, planner, rss, v2v, platoon, actuator, automation
             source=path.resolve(),
         )
     except InputError:
         raise  # it names the file already
     except ValueError as exc:
         raise InputError(f"{path}: {exc}") from None
+    return with_drivers(cfg, path)  # the background's vTypes (scenario/drivers.py)
 
 
 def _fill_from_zone(data: dict[str, Any], path: Path) -> dict[str, Any]:
@@ -378,4 +376,6 @@ _BACKGROUND_SCALARS: dict[str, type] = {
     "connected_share": float,
     "non_responsive_share": float,
     "rss_preset": str,
+    "drivers": str,
+    "driver_tuning": str,
 }
