@@ -8,6 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from sumo_erss.metrics.export import history_frame
 from sumo_erss.metrics.kpis import KPI_COLUMNS, compute_kpis
 from sumo_erss.metrics.merge_interval import merge_interval
 from sumo_erss.sim.recorder import TRAJECTORY_COLUMNS, Recorder
@@ -45,7 +46,7 @@ def history(d: np.ndarray, phase: list[str], speed: float = 20.0, **extra: objec
             }
         )
         rec.add(**row)
-    return rec.frame()
+    return history_frame(rec.table())
 
 
 def sigmoid_merge(n: int = 200, start: int = 50, overshoot: float = 0.0) -> pd.DataFrame:
@@ -358,7 +359,7 @@ def test_kpis_with_missing_cells_follow_their_definitions(
     ego = [c for c in cells if not c[6]]
     if not ego:
         return
-    frame = rec.frame()
+    frame = history_frame(rec.table())
     if pandas_na:  # a user's DataFrame with pandas' own missing value in its text columns
         for col in ("collision_geom", "long_mode"):
             frame[col] = frame[col].astype("string")

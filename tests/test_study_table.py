@@ -15,8 +15,9 @@ import sumo_erss
 from sumo_erss.cli import main
 from sumo_erss.errors import InputError
 from sumo_erss.studies.batch import run_study
+from sumo_erss.studies.frames import read_runs
 from sumo_erss.studies.grid import StudySpec
-from sumo_erss.studies.table import REJECTED_CSV, StudyFolder, read_runs
+from sumo_erss.studies.table import REJECTED_CSV, StudyFolder
 
 ONE = StudySpec(("merge",), ("eramp-nc",), (1, 2))
 
@@ -121,7 +122,9 @@ def test_a_single_runs_folder_is_refused(
 def test_a_refused_dask_study_writes_nothing(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    monkeypatch.setitem(sys.modules, "distributed", None)  # the dask extra is not installed
+    # the dask extra is not installed (nor, then, the module of the Dask engine)
+    for module in ("dask", "distributed", "sumo_erss.studies.dask_engine"):
+        monkeypatch.setitem(sys.modules, module, None)
     out = tmp_path / "s"
     with pytest.raises(InputError, match="needs the dask extra"):
         run_study(ONE, out, dask="local", quiet=True)

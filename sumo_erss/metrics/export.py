@@ -17,6 +17,7 @@ import pandas as pd
 
 from sumo_erss.errors import InputError
 from sumo_erss.metrics.folder_lock import folder_lock
+from sumo_erss.metrics.history_table import HistoryTable
 from sumo_erss.metrics.kpis import KPI_COLUMNS
 from sumo_erss.metrics.merge_sources import write_merges_csv
 
@@ -26,6 +27,18 @@ ID_COLUMNS: tuple[str, ...] = ("scenario", "planner", "seed", "status")
 def kpi_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
     """Tidy KPI table, id columns first."""
     return pd.DataFrame(rows, columns=[*ID_COLUMNS, *KPI_COLUMNS])
+
+
+def history_frame(table: HistoryTable) -> pd.DataFrame:
+    """A run's history (``trajectory.csv``) as a DataFrame: one row per step per
+    controlled vehicle, the recorded values as they are."""
+    return pd.DataFrame(list(table.rows), columns=list(table.columns))
+
+
+def table_frame(rows: list[dict[str, Any]], columns: Sequence[str]) -> pd.DataFrame:
+    """Rows of dicts as a DataFrame with these columns (even without a row): e.g.
+    vehicles.csv's table (sim/automation_outputs.py's VEHICLE_COLUMNS)."""
+    return pd.DataFrame(rows, columns=list(columns))
 
 
 #: what a run folder holds: its three files and the figures ``plot`` draws into it

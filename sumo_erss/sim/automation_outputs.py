@@ -21,7 +21,7 @@ from sumo_erss.scenario.config import ScenarioConfig
 from sumo_erss.sim.automated_vehicle import AutomatedVehicle
 
 if TYPE_CHECKING:
-    import pandas as pd
+    pass
 
 NAN = float("nan")
 
@@ -113,13 +113,6 @@ def vehicle_rows(
             }
         )
     return rows
-
-
-def vehicle_frame(rows: list[dict[str, Any]]) -> pd.DataFrame:
-    """vehicles.csv's table (its columns even without a row)."""
-    import pandas as pd  # noqa: PLC0415 (the run folder's writing side; a run loads no pandas)
-
-    return pd.DataFrame(rows, columns=list(VEHICLE_COLUMNS))
 
 
 def automation_kpis(

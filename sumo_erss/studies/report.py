@@ -15,10 +15,11 @@ import pandas as pd
 from sumo_erss.errors import InputError
 from sumo_erss.studies.adherence import adherence_section
 from sumo_erss.studies.automation_report import automation_figures
+from sumo_erss.studies.frames import read_runs
 from sumo_erss.studies.intervals import wilson_ci
 from sumo_erss.studies.realism_report import exid_section
 from sumo_erss.studies.summary import summarise
-from sumo_erss.studies.table import STUDY_JSON, read_runs
+from sumo_erss.studies.table import STUDY_JSON
 from sumo_erss.viz.study_figures import (
     box_plots,
     completion_plot,
