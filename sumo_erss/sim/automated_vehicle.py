@@ -23,10 +23,11 @@ from sumo_erss.safety.rss import max_safe_rear_speed
 from sumo_erss.scenario.automation import AutomatedRole
 from sumo_erss.sim.backend import VehicleSnapshot
 from sumo_erss.sim.fleet import in_path
+from sumo_erss.sim.perception import model_obs
 from sumo_erss.vehicle.bicycle import BicycleModel, BicycleParams, BicycleState
 from sumo_erss.vehicle.connected import ConnectedAgent
 from sumo_erss.vehicle.takeover_pose import along_the_road
-from sumo_erss.vehicle.tracking import PathTracker, SpeedTracker, wrap_angle
+from sumo_erss.vehicle.tracking import PathTracker, SpeedTracker
 
 #: the RSS-safe start keeps this much more than D_rss^long (as the ego's), m
 _START_MARGIN_M = 0.01
@@ -109,21 +110,9 @@ class AutomatedVehicle:
         self.outcome.takeover_s = t_s
 
     def observe(self, st: BicycleState) -> EgoObs:
-        """Itself from its model state: centre in lane coordinates, speed along the road."""
-        cx, cy = st.centre(self.vehicle)
-        ref = self.geometry.reference
-        s, d, self._segment = ref.project_one(cx, cy, self._segment)
-        heading_err = ref.side * wrap_angle(st.yaw_rad - ref.heading_one(s))
-        return EgoObs(
-            s,
-            d,
-            st.speed_mps * math.cos(heading_err),
-            st.accel_mps2,
-            heading_err,
-            self.geometry.lane_index(d),
-            self.vehicle.length_m,
-            self.vehicle.width_m,
-        )
+        """Itself from its model state (sim/perception.py :func:`model_obs`)."""
+        obs, self._segment = model_obs(self.geometry, self.vehicle, st, self._segment)
+        return obs
 
     # ------------------------------------------------------------------ each step
     def decide(self, t_s: float, me: EgoObs, objects: tuple[ObjectObs, ...]) -> Plan:

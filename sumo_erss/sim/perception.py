@@ -116,18 +116,28 @@ class Perception(StepListener):
         return tuple(out)
 
     def ego_obs(self, st: BicycleState) -> EgoObs:
-        """The ego from its model state: centre in lane coordinates, speed along the road."""
-        cx, cy = st.centre(self.vehicle)
-        ref = self.geometry.reference
-        s, d, self._ego_segment = ref.project_one(cx, cy, self._ego_segment)
-        heading_err = ref.side * wrap_angle(st.yaw_rad - ref.heading_one(s))
-        return EgoObs(
-            s,
-            d,
-            st.speed_mps * math.cos(heading_err),
-            st.accel_mps2,
-            heading_err,
-            self.geometry.lane_index(d),
-            self.vehicle.length_m,
-            self.vehicle.width_m,
-        )
+        """The ego from its model state (:func:`model_obs`)."""
+        obs, self._ego_segment = model_obs(self.geometry, self.vehicle, st, self._ego_segment)
+        return obs
+
+
+def model_obs(
+    geometry: MergeGeometry, vehicle: BicycleParams, st: BicycleState, segment: int | None
+) -> tuple[EgoObs, int | None]:
+    """A driven vehicle from its model state: its centre in lane coordinates and its speed
+    along the road, and the reference segment it projected onto (the next call's hint)."""
+    cx, cy = st.centre(vehicle)
+    ref = geometry.reference
+    s, d, segment = ref.project_one(cx, cy, segment)
+    heading_err = ref.side * wrap_angle(st.yaw_rad - ref.heading_one(s))
+    obs = EgoObs(
+        s,
+        d,
+        st.speed_mps * math.cos(heading_err),
+        st.accel_mps2,
+        heading_err,
+        geometry.lane_index(d),
+        vehicle.length_m,
+        vehicle.width_m,
+    )
+    return obs, segment
